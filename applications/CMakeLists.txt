@@ -1,0 +1,1 @@
+# Solvers and pre-processors (issue 4).

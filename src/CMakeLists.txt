@@ -1,0 +1,3 @@
+# One library per concern.
+add_subdirectory(caseIO)   # OpenFOAM dictionaries, meshes, clouds, fields, time control
+add_subdirectory(sph)      # the SPH engine: evaluators, neighbour search, integrators, CPU and CUDA backends

@@ -1,0 +1,1 @@
+# sph: the SPH engine (issue 3).

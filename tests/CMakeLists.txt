@@ -1,0 +1,28 @@
+# ScourSPH test suite (GoogleTest, run by ctest).  Labels:
+#   unit      fast unit tests; also run under AddressSanitizer + UBSan by tests/Alltest
+#   openfoam  round trips through Debian's OpenFOAM binaries (blockMesh, foamToVTK, postProcess, ...)
+#   physics   coarse physics cases against analytical solutions and measurements
+#   cuda      the CUDA backend; needs a GPU, run on the device by bench/deviceCheck
+include(GoogleTest)
+
+# scour_add_gtest(<name> LABELS <labels...> SOURCES <files...> LIBS <libs...>)
+function(scour_add_gtest name)
+    cmake_parse_arguments(T "" "TIMEOUT" "LABELS;SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE
+        SCOUR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SCOUR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    scour_warnings(${name})
+    if(NOT T_TIMEOUT)
+        set(T_TIMEOUT 600)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+        PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+add_subdirectory(caseIO)
+add_subdirectory(sph)
+if(SCOUR_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+    add_subdirectory(fuzz)
+endif()

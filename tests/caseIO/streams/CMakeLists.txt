@@ -1,0 +1,1 @@
+scour_add_gtest(testFileContents LABELS unit SOURCES testFileContents.C LIBS caseIO)

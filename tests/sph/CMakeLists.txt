@@ -1,0 +1,1 @@
+# SPH engine tests (issue 3).

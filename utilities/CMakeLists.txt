@@ -1,0 +1,1 @@
+# Post-processing utilities (issue 6).
