@@ -1,3 +1,4 @@
 # One library per concern.
-add_subdirectory(caseIO)   # OpenFOAM dictionaries, meshes, clouds, fields, time control
-add_subdirectory(sph)      # the SPH engine: evaluators, neighbour search, integrators, CPU and CUDA backends
+add_subdirectory(caseIO)      # OpenFOAM dictionaries, meshes, clouds, fields, time control
+add_subdirectory(sph)         # the SPH engine: evaluators, neighbour search, integrators, CPU and CUDA backends
+add_subdirectory(application) # what every executable shares: command line, banner, clocks, stop signals

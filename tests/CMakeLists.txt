@@ -22,6 +22,7 @@ function(scour_add_gtest name)
 endfunction()
 
 add_subdirectory(caseIO)
+add_subdirectory(application)
 add_subdirectory(sph)
 if(SCOUR_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
     add_subdirectory(fuzz)

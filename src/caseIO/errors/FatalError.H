@@ -2,7 +2,8 @@
 // Errors in OpenFOAM's style.  Every bad input ends in one of these exceptions; applications catch
 // them in main(), print what() and exit non-zero, so nothing is half-written after a fatal error.
 //
-//   --> FOAM FATAL IO ERROR: keyword endTime is undefined in dictionary "/case/system/controlDict" at line 17
+//   --> FOAM FATAL IO ERROR: keyword endTime is undefined in dictionary "/case/system/controlDict"
+//   at line 17
 //   --> FOAM FATAL ERROR: <message>
 
 #include <stdexcept>
@@ -46,7 +47,8 @@ private:
 void printFatal(const std::exception& e);
 
 // Runs an application's body, turning scour errors (and any other exception) into an OpenFOAM-style
-// message on stderr and exit code 1.  Usage: int main(int c, char** v) { return runGuarded([&]{...}); }
+// message on stderr and exit code 1.  Usage: int main(int c, char** v) { return
+// runGuarded([&]{...}); }
 template <class Body> int runGuarded(Body&& body)
 {
     try

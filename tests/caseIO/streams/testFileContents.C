@@ -15,7 +15,8 @@ namespace
 {
 fs::path freshDir(const std::string& name)
 {
-    const fs::path dir = fs::temp_directory_path() / ("scourTest_" + name + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("scourTest_" + name + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
