@@ -5,5 +5,5 @@
 file(GLOB_RECURSE caseIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.C)
 add_library(caseIO STATIC ${caseIO_SOURCES})
 target_include_directories(caseIO PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(caseIO PUBLIC ZLIB::ZLIB Eigen3::Eigen)
+target_link_libraries(caseIO PUBLIC ZLIB::ZLIB Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 scour_warnings(caseIO)
