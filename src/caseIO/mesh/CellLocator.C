@@ -1,5 +1,7 @@
 #include "mesh/CellLocator.H"
 
+#include "errors/FatalError.H"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -197,6 +199,13 @@ CellLocator::CellLocator(const PolyMesh& mesh) : mesh_(mesh)
             for (std::size_t b = 0; b < nBinsTotal; ++b)
             {
                 counts[b + 1] += counts[b];
+            }
+            if (counts.back() > INT32_MAX)
+            {
+                // Only cells spanning most of the mesh (a broken mesh) get here.
+                throw FatalError("the cells of mesh \"" + mesh.name() + "\" overlap " +
+                                 std::to_string(counts.back()) +
+                                 " bins of the cell locator: more than 32-bit offsets hold");
             }
             binOffsets_.assign(counts.begin(), counts.end());
             binCells_.resize(static_cast<std::size_t>(counts.back()));

@@ -212,10 +212,18 @@ fs::path PolyMesh::polyMeshDir(const fs::path& caseDir, const std::string& timeN
     return caseDir / "constant" / "polyMesh";
 }
 
-PolyMesh::PolyMesh(const fs::path& polyMeshDir) : name_(polyMeshDir.string())
+PolyMesh::PolyMesh(const fs::path& polyMeshDir)
+    : PolyMesh(polyMeshDir.string(),
+               [&](const std::string& file) { return FoamListReader(polyMeshDir / file); })
+{
+}
+
+PolyMesh::PolyMesh(const std::string& name,
+                   const std::function<FoamListReader(const std::string&)>& open)
+    : name_(name)
 {
     {
-        FoamListReader reader(polyMeshDir / "points");
+        FoamListReader reader = open("points");
         const std::vector<FoamVector> points = reader.readVectorList();
         if (points.size() > static_cast<std::size_t>(INT32_MAX))
         {
@@ -232,7 +240,7 @@ PolyMesh::PolyMesh(const fs::path& polyMeshDir) : name_(polyMeshDir.string())
         }
     }
     {
-        FoamListReader reader(polyMeshDir / "faces");
+        FoamListReader reader = open("faces");
         faces_ = reader.readFaceList(nPoints() - 1);
         for (std::size_t f = 0; f < faces_.size(); ++f)
         {
@@ -247,7 +255,7 @@ PolyMesh::PolyMesh(const fs::path& polyMeshDir) : name_(polyMeshDir.string())
     FoamLabel noteCells = -1;
     std::string ownerFile;
     {
-        FoamListReader reader(polyMeshDir / "owner");
+        FoamListReader reader = open("owner");
         ownerFile = reader.fileName();
         noteCells = nCellsFromNote(reader.header().note);
         owner_ = reader.readLabelList(0, noteCells > 0 ? noteCells - 1 : INT32_MAX);
@@ -258,7 +266,7 @@ PolyMesh::PolyMesh(const fs::path& polyMeshDir) : name_(polyMeshDir.string())
         }
     }
     {
-        FoamListReader reader(polyMeshDir / "neighbour");
+        FoamListReader reader = open("neighbour");
         neighbour_ = reader.readLabelList(0, noteCells > 0 ? noteCells - 1 : INT32_MAX);
         if (neighbour_.size() > faces_.size())
         {
@@ -275,7 +283,7 @@ PolyMesh::PolyMesh(const fs::path& polyMeshDir) : name_(polyMeshDir.string())
         }
     }
     std::vector<int> patchLines;
-    FoamListReader boundaryReader(polyMeshDir / "boundary");
+    FoamListReader boundaryReader = open("boundary");
     patches_ = readBoundary(boundaryReader, patchLines);
     // The patches must cover the boundary faces [nInternalFaces, nFaces) in order.
     FoamLabel next = nInternalFaces();
@@ -389,7 +397,15 @@ void PolyMesh::validate(const std::string& ownerFile, FoamLabel nCellsFromNote)
         }
         maxCell = std::max(maxCell, c);
     }
-    nCells_ = nCellsFromNote > 0 ? nCellsFromNote : maxCell + 1;
+    if (nCellsFromNote > maxCell + 1)
+    {
+        // Checked before allocating per cell: a corrupt note must not ask for gigabytes.
+        throw FatalIOError("the note gives nCells " + std::to_string(nCellsFromNote) +
+                               " but owner and neighbour address " + std::to_string(maxCell + 1) +
+                               " cells",
+                           ownerFile, 0, "note");
+    }
+    nCells_ = maxCell + 1;
 
     // Cell-to-face addressing; every cell must be closed by at least 4 faces (a tetrahedron).
     cellFaceOffsets_.assign(static_cast<std::size_t>(nCells_) + 1, 0);

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ public:
     // Reads the five polyMesh files of "polyMeshDir" (each may be X.gz); FatalIOError naming the
     // file on any malformed, truncated or inconsistent input.
     explicit PolyMesh(const std::filesystem::path& polyMeshDir);
+    // The same from readers made by open("points"), open("faces"), open("owner"),
+    // open("neighbour") and open("boundary") (e.g. files in memory); "name" names the mesh.
+    PolyMesh(const std::string& name,
+             const std::function<FoamListReader(const std::string&)>& open);
     // A mesh from arrays (generated meshes, tests); validated as a read one; "name" is used in
     // error messages in place of the file names.
     PolyMesh(std::vector<Point> points, CompactFaceList faces, std::vector<FoamLabel> owner,

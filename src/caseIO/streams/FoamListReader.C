@@ -433,6 +433,11 @@ FoamListReader::Opener FoamListReader::readOpener(const char* what)
     if (pos_ < n && bytes_[pos_] >= '0' && bytes_[pos_] <= '9')
     {
         const FoamLabel count = readLabel();
+        if (count > maxEntries_)
+        {
+            fail("list of " + std::to_string(count) + " entries is longer than the limit of " +
+                 std::to_string(maxEntries_));
+        }
         opener.count = count;
         skipSpace();
         if (pos_ < n && bytes_[pos_] == '(')

@@ -69,6 +69,11 @@ public:
     FoamListReader(std::string bytes, std::string fileName);
 
     const FoamFileHeader& header() const { return header_; }
+
+    // Lists longer than this are a FatalIOError (default: the label=32 limit).  Only a uniform
+    // list `N{v}` allocates more than its bytes; callers that know the size to expect (or a
+    // fuzzer) bound the memory a corrupt count can ask for with it.
+    void limitEntries(std::int64_t maxEntries) { maxEntries_ = maxEntries; }
     const std::string& fileName() const { return fileName_; }
 
     // The next list in the file.  Labels are checked against [minLabel, maxLabel]
@@ -132,6 +137,7 @@ private:
     std::string fileName_;
     std::size_t pos_ = 0;
     FoamFileHeader header_;
+    std::int64_t maxEntries_ = INT32_MAX;
 };
 
 } // namespace scour

@@ -391,3 +391,17 @@ TEST(FoamListReader, MissingFileIsAnIOError)
     const FatalIOError e = ioErrorOf([] { FoamListReader r("/nonexistent/polyMesh/points"); });
     EXPECT_EQ(e.file(), "/nonexistent/polyMesh/points");
 }
+
+TEST(FoamListReader, LimitEntriesBoundsUniformLists)
+{
+    // A uniform list is the one form whose memory is not bounded by the file's bytes.
+    FoamListReader r("2000000000{1.5}", "p");
+    r.limitEntries(1000);
+    const FatalIOError e = ioErrorOf([&] { r.readScalarList(); });
+    EXPECT_TRUE(
+        contains(e.message(), "list of 2000000000 entries is longer than the limit of 1000"))
+        << e.what();
+    FoamListReader ok("1000{1.5}", "p");
+    ok.limitEntries(1000);
+    EXPECT_EQ(ok.readScalarList().size(), 1000u);
+}

@@ -235,6 +235,17 @@ TEST(PolyMesh, InconsistentFilesAreIOErrors)
         EXPECT_NE(e.message().find("label 24 of entry 0"), std::string::npos) << e.what();
     }
     {
+        // A note announcing more cells than owner and neighbour address.
+        const fs::path d = fresh("note");
+        edit(d / "owner", "nCells:24", "nCells:25");
+        const FatalIOError e = meshError(d);
+        EXPECT_EQ(e.file(), (d / "owner").string());
+        EXPECT_EQ(e.keyword(), "note");
+        EXPECT_NE(e.message().find("the note gives nCells 25 but owner and neighbour address 24"),
+                  std::string::npos)
+            << e.what();
+    }
+    {
         // A gap between the patches.
         const fs::path d = fresh("patchGap");
         const std::string start = std::to_string(m.patches[2].startFace);
@@ -307,5 +318,18 @@ TEST(PolyMesh, InconsistentFilesAreIOErrors)
             EXPECT_EQ(e.file(), (d / "faces").string()) << cut;
         }
     }
+    fs::remove_all(dir);
+}
+
+TEST(PolyMesh, FromReadersInMemory)
+{
+    // The same mesh from files in memory, as the fuzzer builds it.
+    const fs::path dir = freshDir("polyMemory");
+    const MeshArrays m = boxMeshArrays(BoxMeshSpec{});
+    writePolyMesh(m, dir, true);
+    const PolyMesh mesh("memory", [&](const std::string& name)
+                        { return FoamListReader(readText(dir / name), name); });
+    expectSameMesh(mesh, m);
+    EXPECT_EQ(mesh.name(), "memory");
     fs::remove_all(dir);
 }
