@@ -267,12 +267,23 @@ PolyMesh::PolyMesh(const std::string& name,
     }
     {
         FoamListReader reader = open("neighbour");
-        neighbour_ = reader.readLabelList(0, noteCells > 0 ? noteCells - 1 : INT32_MAX);
+        neighbour_ = reader.readLabelList(-1, noteCells > 0 ? noteCells - 1 : INT32_MAX);
         if (neighbour_.size() > faces_.size())
         {
             reader.fail("neighbour has " + std::to_string(neighbour_.size()) +
                         " entries, more than the " + std::to_string(faces_.size()) + " faces");
         }
+        // Older meshes (e.g. the tutorials tank3D, sphereTransport) list a neighbour for every
+        // face, -1 for the boundary faces; OpenFOAM takes the faces before the first -1 as the
+        // internal ones, as here.
+        const auto firstBoundary = std::find(neighbour_.begin(), neighbour_.end(), -1);
+        if (std::find_if(firstBoundary, neighbour_.end(), [](FoamLabel c) { return c != -1; }) !=
+            neighbour_.end())
+        {
+            reader.fail("neighbour has a cell after a -1 (boundary) entry: the internal faces "
+                        "must come first");
+        }
+        neighbour_.erase(firstBoundary, neighbour_.end());
         for (std::size_t f = 0; f < neighbour_.size(); ++f)
         {
             if (neighbour_[f] == owner_[f])

@@ -392,6 +392,28 @@ TEST(MeshOpenFOAM, GradedSkewedCurvedBlock)
     fs::remove_all(dir.parent_path());
 }
 
+TEST(MeshOpenFOAM, GzippedTutorialMeshInTheOldNeighbourFormat)
+{
+    // driftFluxFoam tank3D ships a gzipped polyMesh whose neighbour file lists all faces, -1 for
+    // the boundary ones, with 20 patches and cells that are not convex.
+    const fs::path dir = freshDir("tank3D") / "tank3D";
+    fs::copy("/usr/share/doc/openfoam-examples/examples/multiphase/driftFluxFoam/RAS/tank3D", dir,
+             fs::copy_options::recursive);
+    runFoam(dir, "find system -name '*.gz' -exec gunzip -f {} +", "gunzip");
+    ASSERT_TRUE(fs::exists(dir / "constant/polyMesh/neighbour.gz"));
+    const PolyMesh mesh(dir / "constant/polyMesh");
+    expectMatchesCheckMesh(mesh, checkMesh(dir));
+    const CellLocator locator(mesh);
+    FoamLabel nonConvex = 0;
+    for (FoamLabel c = 0; c < mesh.nCells(); ++c)
+    {
+        nonConvex += locator.convex(c) ? 0 : 1;
+    }
+    EXPECT_GT(nonConvex, 0);
+    expectCentresAndVolumes(dir, mesh, locator);
+    fs::remove_all(dir.parent_path());
+}
+
 TEST(MeshOpenFOAM, MalformedFilesOfARealMesh)
 {
     const fs::path dir = damBreakCase("damBreakBad");

@@ -333,3 +333,25 @@ TEST(PolyMesh, FromReadersInMemory)
     EXPECT_EQ(mesh.name(), "memory");
     fs::remove_all(dir);
 }
+
+TEST(PolyMesh, OldNeighbourFormatWithMinusOnes)
+{
+    // Older meshes give a neighbour for every face, -1 on the boundary faces.
+    const fs::path dir = freshDir("polyOldNeighbour");
+    const MeshArrays m = boxMeshArrays(BoxMeshSpec{});
+    writePolyMesh(m, dir, false);
+    std::string padded =
+        foamHeader("ascii", "labelList", "neighbour") + std::to_string(m.owner.size()) + "\n(\n";
+    for (std::size_t f = 0; f < m.owner.size(); ++f)
+    {
+        padded += std::to_string(f < m.neighbour.size() ? m.neighbour[f] : -1) + "\n";
+    }
+    writeText(dir / "neighbour", padded + ")\n");
+    expectSameMesh(PolyMesh(dir), m);
+    // A cell after a -1: the internal faces are not first.
+    edit(dir / "neighbour", "\n-1\n-1\n", "\n-1\n3\n");
+    const FatalIOError e = meshError(dir);
+    EXPECT_EQ(e.file(), (dir / "neighbour").string());
+    EXPECT_NE(e.message().find("after a -1"), std::string::npos) << e.what();
+    fs::remove_all(dir);
+}
