@@ -8,6 +8,7 @@
 // 1 + 0.1*maxCo/Co, 1.2) = 1.2 while Co < 5e5), which the prediction requests too.
 #include "../output/FoamTestCase.H"
 
+#include "time/RunTime.H"
 #include "time/TimeControl.H"
 #include "time/TimeList.H"
 
@@ -43,7 +44,10 @@ std::string controlDictFor(const SolverRun& run)
     const TimeSettings& s = run.settings;
     std::ostringstream d;
     d.precision(17);
-    d << dictHeader("controlDict") << "application interFoam;\nstartFrom startTime;\n"
+    const char* startFrom = s.startFrom == StartFrom::latestTime  ? "latestTime"
+                            : s.startFrom == StartFrom::firstTime ? "firstTime"
+                                                                  : "startTime";
+    d << dictHeader("controlDict") << "application interFoam;\nstartFrom " << startFrom << ";\n"
       << "startTime " << s.startTime << ";\nstopAt endTime;\nendTime " << s.endTime << ";\n"
       << "deltaT " << s.deltaT << ";\nwriteControl " << writeControlName(s.writeControl)
       << ";\nwriteInterval " << s.writeInterval << ";\npurgeWrite 0;\nwriteFormat ascii;\n"
@@ -90,13 +94,13 @@ double entryValue(const std::string& text, const std::string& keyword)
     return std::stod(m[1].str());
 }
 
-// The time directories interFoam wrote (all but the initial "0").
-std::vector<WriteRecord> written(const fs::path& caseDir)
+// The time directories interFoam wrote after time "after".
+std::vector<WriteRecord> written(const fs::path& caseDir, double after = 0)
 {
     std::vector<WriteRecord> writes;
     for (const TimeInstant& t : listTimes(caseDir))
     {
-        if (t.name == "0")
+        if (t.value <= after)
         {
             continue;
         }
@@ -187,6 +191,54 @@ TEST_F(TimeAgainstInterFoam, RunTimeWithScientificFormat)
     run.settings.timeFormat = TimeFormat::scientific;
     run.settings.timePrecision = 4;
     compareWithInterFoam(run, 4);
+}
+
+TEST_F(TimeAgainstInterFoam, RestartFromLatestTimeThroughRunTime)
+{
+    // interFoam runs to 0.03, then restarts from latestTime with another writeInterval and
+    // endTime.  The prediction is RunTime's, reading the case itself: the real controlDict,
+    // the time directories and 0.03/uniform/time (whose index interFoam continues and whose
+    // deltaT, rounded to writePrecision 6, it restarts with under adjustTimeStep).  Write times
+    // count from the start time: 0.03 + k*0.0125.
+    SolverRun first;
+    first.settings.startFrom = StartFrom::startTime;
+    first.settings.endTime = 0.03;
+    first.settings.deltaT = 0.001;
+    first.settings.writeControl = WriteControl::adjustableRunTime;
+    first.settings.writeInterval = 0.01;
+    first.settings.adjustTimeStep = true;
+    first.maxDeltaT = 0.003;
+    compareWithInterFoam(first, 3);
+
+    SolverRun restart = first;
+    restart.settings.startFrom = StartFrom::latestTime;
+    restart.settings.endTime = 0.08;
+    restart.settings.writeInterval = 0.0125;
+    writeText(caseDir_ / "system/controlDict", controlDictFor(restart));
+    RunTime time(caseDir_, TimeControl::systemClocks(), [](const std::string&) {});
+    time.start();
+    ASSERT_EQ(time.timeName(), "0.03");
+    std::vector<WriteRecord> expected;
+    while (time.running())
+    {
+        time.advance(std::min(1.2 * time.deltaT(), restart.maxDeltaT));
+        if (time.writeTime())
+        {
+            expected.push_back(
+                {time.timeName(), static_cast<long>(time.timeIndex()), time.deltaT()});
+        }
+    }
+    ASSERT_EQ(runInCase(caseDir_, "interFoam"), 0) << logOf(caseDir_, "interFoam");
+    const std::vector<WriteRecord> actual = written(caseDir_, 0.03);
+    ASSERT_EQ(expected.size(), 4u);
+    ASSERT_EQ(actual.size(), expected.size()) << logOf(caseDir_, "interFoam");
+    for (std::size_t i = 0; i < expected.size(); ++i)
+    {
+        EXPECT_EQ(actual[i].name, expected[i].name);
+        EXPECT_EQ(actual[i].index, expected[i].index) << expected[i].name;
+        EXPECT_NEAR(actual[i].deltaT, expected[i].deltaT, 5e-6 * expected[i].deltaT)
+            << expected[i].name;
+    }
 }
 
 TEST(TimeAgainstCheckMesh, StartTimePrecisionSearch)
