@@ -36,6 +36,11 @@ std::string volFieldText(const std::string& name, const std::string& location, i
         throw FatalError("invalid field name \"" + name + "\"");
     }
     checkWriteOptions(options.write, what);
+    if (!uniform && options.nCells != 0 && count != options.nCells)
+    {
+        throw FatalError(what + ": " + std::to_string(count) + " values for a mesh of " +
+                         std::to_string(options.nCells) + " cells");
+    }
     const bool isScalar = nComponents == 1;
 
     std::string text = foamFileHeader(isScalar ? "volScalarField" : "volVectorField", location,

@@ -37,11 +37,14 @@ struct VolFieldOptions
     // The SI dimension exponents [kg m s K mol A cd].
     std::array<double, 7> dimensions{};
     GenericPatchField genericPatchField = GenericPatchField::zeroGradient;
+    // The mesh's cell count: when non-zero, a nonuniform field must have exactly this many
+    // values (OpenFOAM refuses a field whose size differs from nCells).
+    std::size_t nCells = 0;
 };
 
 // Writes "<time>/<name>" (or ".gz") with one value per cell.  FatalError if the name is not a
-// valid word, a patch type is "processor" (decomposed cases are not supported), a patch name is
-// repeated or a value is not finite.
+// valid word, the values do not number options.nCells (when set), a patch type is "processor"
+// (decomposed cases are not supported), a patch name is repeated or a value is not finite.
 void writeVolScalarField(TimeDirectoryWriter& dir, const std::string& name,
                          const std::vector<PatchInfo>& patches,
                          const std::vector<double>& cellValues, const VolFieldOptions& options);

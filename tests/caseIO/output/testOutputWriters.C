@@ -276,6 +276,10 @@ TEST(VolFieldWriter, BoundaryFieldHasAnEntryOpenFOAMAcceptsPerPatch)
         FatalError);
     EXPECT_THROW(volFieldText("U", "1", 3, {{"a", "wall"}, {"a", "wall"}}, u, 2, false, options),
                  FatalError);
+    options.nCells = 3; // 2 values on a 3-cell mesh
+    EXPECT_THROW(volFieldText("U", "1", 3, patches, u, 2, false, options), FatalError);
+    options.nCells = 2;
+    EXPECT_NO_THROW(volFieldText("U", "1", 3, patches, u, 2, false, options));
 }
 
 TEST(VolFieldWriter, BinaryInternalFieldHasFoamFormatConvertLayout)

@@ -227,6 +227,7 @@ TEST_F(VolFieldsThroughOpenFOAM, ProbesReadAsciiBinaryAndCompressedFields)
 {
     VolFieldOptions ascii;
     ascii.write.precision = 15;
+    ascii.nCells = nCells;
     writeTime("1", 10, ascii);
     VolFieldOptions binary;
     binary.write.format = StreamFormat::binary;
