@@ -238,3 +238,29 @@ TEST_F(CloudThroughFoamToVTK, CompressedBinaryCloudConverts)
     EXPECT_TRUE(fs::exists(*caseDir_ / "0.8/lagrangian/sph/rho.gz"));
     checkVtp(vtp, 0);
 }
+
+TEST_F(CloudThroughFoamToVTK, EmptyCloudConvertsToZeroPoints)
+{
+    // All particles gone (e.g. out through an outlet): "0()" lists, which foamToVTK converts to
+    // a .vtp with no points and empty arrays.
+    LagrangianCloud cloud("sph", {}, {});
+    cloud.addScalarField("rho", {});
+    cloud.addVectorField("U", {});
+    TimeDirectoryWriter dir(*caseDir_, "0.9");
+    writeUniformTime(dir, UniformTime{"0.9", "0.9", 900, 0.001, 0.001}, WriteOptions{});
+    WriteOptions binary;
+    binary.format = StreamFormat::binary;
+    cloud.write(dir, binary);
+    dir.commit();
+    ASSERT_EQ(runInCase(*caseDir_, "foamToVTK -time 0.9 -no-internal -no-boundary"), 0)
+        << logOf(*caseDir_, "foamToVTK");
+    const fs::path vtp = *caseDir_ / "VTK/lagrangian/sph/sph_900.vtp";
+    ASSERT_TRUE(fs::exists(vtp)) << logOf(*caseDir_, "foamToVTK");
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(vtp.c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+    vtkDataArray* rho = reader->GetOutput()->GetPointData()->GetArray("rho");
+    ASSERT_NE(rho, nullptr);
+    EXPECT_EQ(rho->GetNumberOfTuples(), 0);
+}
