@@ -24,7 +24,7 @@ namespace
 // Bounds that keep hostile input from exhausting the stack or the memory.
 constexpr int maxDepth = 100;                     // nested dictionaries and include levels
 constexpr std::size_t maxBracketDepth = 1000;     // nested ( [ { inside one value
-constexpr std::size_t expansionBudget = 1u << 23; // tokens created by macro copies
+constexpr std::size_t expansionBudget = 1u << 20; // tokens created by macro copies
 
 struct Conditional
 {
@@ -394,19 +394,25 @@ private:
     }
 
     // ---- macros ---------------------------------------------------------------------------
-    static std::string variableName(const Token& var)
+    // The name of a $variable without '$' and braces; "${a${b}}" has its inner variables
+    // expanded first (OpenFOAM's recursive substitution).
+    std::string variableName(const Dictionary& d, const Token& var)
     {
         std::string name = var.text().substr(1);
         if (name.size() >= 2 && name.front() == '{' && name.back() == '}')
         {
             name = name.substr(1, name.size() - 2);
+            if (name.find('$') != std::string::npos)
+            {
+                name = expandString(d, name, var.pos(), true);
+            }
         }
         return name;
     }
 
     const Entry* resolve(const Dictionary& d, const Token& var, const std::string& key)
     {
-        const std::string name = variableName(var);
+        const std::string name = variableName(d, var);
         if (name.empty())
         {
             fail("empty variable name " + var.text(), var.pos(), key);
@@ -424,6 +430,11 @@ private:
         {
             return caseDir_.filename().string();
         }
+        if (name == "FOAM_EXECUTABLE" && !std::getenv("FOAM_EXECUTABLE"))
+        {
+            // OpenFOAM applications set it to their own name.
+            return std::string("scourSPH");
+        }
         if (const char* v = std::getenv(name.c_str()))
         {
             return std::string(v);
@@ -439,9 +450,9 @@ private:
         return std::nullopt;
     }
 
-    Token environmentToken(const Dictionary& d, const Token& var, const std::string& key) const
+    Token environmentToken(const Dictionary& d, const Token& var, const std::string& key)
     {
-        const std::string name = variableName(var);
+        const std::string name = variableName(d, var);
         const std::optional<std::string> value = special(name);
         if (!value)
         {
@@ -458,13 +469,14 @@ private:
         const Entry* e = resolve(d, var, "");
         if (!e)
         {
-            fail("undefined variable " + var.text() + " in dictionary \"" + d.name() + "\"",
-                 var.pos(), variableName(var));
+            // OpenFOAM ignores an undefined $variable used as a keyword (e.g. the tutorials'
+            // "${_${FOAM_EXECUTABLE}};" selecting optional settings).
+            return;
         }
         if (!e->isDict())
         {
             fail("variable " + var.text() + " used as a keyword is not a dictionary", var.pos(),
-                 variableName(var));
+                 variableName(d, var));
         }
         const Dictionary copy(e->dict());
         charge(copy.size() + 1, var.pos());
@@ -993,8 +1005,85 @@ private:
         {
             unsupported(t);
         }
+        if (name == "#include" || name == "#sinclude" || name == "#includeIfPresent" ||
+            name == "#includeEtc")
+        {
+            // An include inside a value inserts the file's tokens (e.g. "value #include "faces";").
+            const std::string file = fileNameArgument(d, s, t);
+            fs::path path = name == "#includeEtc" ? etcDir() / file : resolveInclude(file, s);
+            includeTokens(d, path, t, key, name == "#sinclude" || name == "#includeIfPresent", out,
+                          0);
+            return;
+        }
         fail("directive " + name + " is not allowed in the value of entry '" + key + "'", t.pos(),
              key);
+    }
+
+    void includeTokens(const Dictionary& d, const fs::path& path, const Token& at,
+                       const std::string& key, bool optional, std::vector<Token>& out, int depth)
+    {
+        if (!fileOrGzExists(path))
+        {
+            if (optional)
+            {
+                return;
+            }
+            fail(at.text() + ": cannot open include file \"" + path.string() + "\"", at.pos(), key);
+        }
+        if (depth > 16)
+        {
+            fail(at.text() + ": includes inside a value nested too deeply (an include cycle?)",
+                 at.pos(), key);
+        }
+        FileContents contents;
+        try
+        {
+            contents = readFileContents(path);
+        }
+        catch (const FatalError& e)
+        {
+            fail(at.text() + ": " + e.message(), at.pos(), key);
+        }
+        const auto file = std::make_shared<const std::string>(contents.path.string());
+        DictionaryLexer lexer(contents.bytes, file);
+        Token x;
+        while (lexer.next(x))
+        {
+            if (x.isVariable())
+            {
+                const Entry* e = resolve(d, x, key);
+                if (!e)
+                {
+                    out.push_back(environmentToken(d, x, key));
+                }
+                else if (!e->isDict())
+                {
+                    charge(e->tokens().size(), x.pos());
+                    out.insert(out.end(), e->tokens().begin(), e->tokens().end());
+                }
+                else
+                {
+                    fail("dictionary variable " + x.text() + " inside an included value", x.pos(),
+                         key);
+                }
+            }
+            else if (x.isDirective() && x.text() == "#include")
+            {
+                Token f;
+                if (!lexer.next(f) || !f.isWordOrString())
+                {
+                    fail("#include: expected a file name", x.pos(), key);
+                }
+                includeTokens(
+                    d, contents.path.parent_path() / expandString(d, f.text(), f.pos(), false), x,
+                    key, false, out, depth + 1);
+            }
+            else
+            {
+                charge(1, x.pos());
+                out.push_back(std::move(x));
+            }
+        }
     }
 
     // #includeFunc name(arg1, arg2, key=value): the function object dictionary from the case's
@@ -1091,9 +1180,13 @@ private:
             }
             return toks;
         };
+        // A word list as OpenFOAM writes one: "N(a b ...)".
         auto listOf = [&](const std::vector<std::string>& items)
         {
-            std::vector<Token> toks{Token::makePunctuation('(', arg.pos())};
+            Token open = Token::makePunctuation('(', arg.pos());
+            open.setSpaced(false);
+            std::vector<Token> toks{
+                Token::makeLabel(static_cast<long long>(items.size()), arg.pos()), open};
             for (const auto& a : items)
             {
                 for (Token& x : words(a))
@@ -1104,24 +1197,14 @@ private:
             toks.push_back(Token::makePunctuation(')', arg.pos()));
             return toks;
         };
+        // As OpenFOAM v1912: one argument sets both "field" and "fields", several set "fields".
         if (args.size() == 1)
         {
-            if (funcDict.found("objects"))
-            {
-                funcDict.set("objects", listOf(args));
-            }
-            else if (funcDict.found("field"))
-            {
-                funcDict.set("field", words(args[0]));
-            }
-            else if (funcDict.found("fields"))
-            {
-                funcDict.set("fields", listOf(args));
-            }
+            funcDict.set("field", words(args[0]));
         }
-        else if (args.size() > 1)
+        if (!args.empty())
         {
-            funcDict.set(funcDict.found("objects") ? "objects" : "fields", listOf(args));
+            funcDict.set("fields", listOf(args));
         }
         for (const auto& [k, v] : named)
         {

@@ -57,21 +57,39 @@ void writeHeader(std::string& out, const Dictionary* stored, const std::string& 
 std::string tokensToString(const std::vector<Token>& tokens, int precision)
 {
     std::string out;
+    // Braces of uniform lists "N{v}" are written tight like OpenFOAM's; the flags say, for each
+    // open brace, whether it is one.
+    std::vector<bool> tightBraces;
+    bool afterTightBrace = false;
     for (std::size_t i = 0; i < tokens.size(); ++i)
     {
         const Token& t = tokens[i];
+        bool closesTight = false;
+        if (t.isPunctuation('}') && !tightBraces.empty())
+        {
+            closesTight = tightBraces.back();
+            tightBraces.pop_back();
+        }
+        const bool labelBefore = i > 0 && tokens[i - 1].isLabel();
+        const bool tightOpen =
+            labelBefore && (t.isPunctuation('(') || t.isPunctuation('{')) && !t.spaced();
         if (i > 0)
         {
             const Token& prev = tokens[i - 1];
-            const bool noSpace =
-                prev.isPunctuation('(') || prev.isPunctuation('[') || t.isPunctuation(')') ||
-                t.isPunctuation(']') || t.isPunctuation(';') ||
-                (prev.isLabel() && (t.isPunctuation('(') || t.isPunctuation('{')) && !t.spaced());
+            const bool noSpace = prev.isPunctuation('(') || prev.isPunctuation('[') ||
+                                 t.isPunctuation(')') || t.isPunctuation(']') ||
+                                 t.isPunctuation(';') || tightOpen || afterTightBrace ||
+                                 closesTight;
             if (!noSpace)
             {
                 out += ' ';
             }
         }
+        if (t.isPunctuation('{'))
+        {
+            tightBraces.push_back(tightOpen);
+        }
+        afterTightBrace = t.isPunctuation('{') && tightOpen;
         out += t.toString(precision);
     }
     return out;
