@@ -37,6 +37,12 @@ std::shared_ptr<const std::regex> compilePattern(const std::string& pattern, con
     }
     try
     {
+        // A leading "(?i)" makes the match case-insensitive, as in OpenFOAM's regExp.
+        if (pattern.rfind("(?i)", 0) == 0)
+        {
+            return std::make_shared<const std::regex>(pattern.substr(4),
+                                                      std::regex::ECMAScript | std::regex::icase);
+        }
         return std::make_shared<const std::regex>(pattern, std::regex::ECMAScript);
     }
     catch (const std::regex_error& e)

@@ -132,7 +132,7 @@ fs::path copyCase(const std::string& tutorial, const std::string& tag)
 }
 } // namespace
 
-// Every dictionary with a FoamFile header under system/ and constant/ of the tutorials (not
+// Every dictionary with a FoamFile header under system/, constant/ and 0/ of the tutorials (not
 // polyMesh or triSurface data, nor m4/template sources that scripts process first) is read
 // without error, except: #codeStream/#calc files (the clear "unsupported directive" error), and
 // files that OpenFOAM's foamDictionary rejects as well (fragments using macros of the file that
@@ -151,7 +151,8 @@ TEST(DictionaryOpenFOAM, EveryTutorialDictionaryParses)
         const std::string p = it->path().string();
         const std::string ext = it->path().extension().string();
         const bool inCaseDir =
-            p.find("/system/") != std::string::npos || p.find("/constant/") != std::string::npos;
+            p.find("/system/") != std::string::npos || p.find("/constant/") != std::string::npos ||
+            p.find("/0/") != std::string::npos || p.find("/0.orig/") != std::string::npos;
         if (!inCaseDir || p.find("/polyMesh/") != std::string::npos ||
             p.find("/triSurface/") != std::string::npos || ext == ".m4" || ext == ".template" ||
             p.find(".m4.gz") != std::string::npos)
@@ -228,8 +229,8 @@ TEST(DictionaryOpenFOAM, EveryTutorialDictionaryParses)
     {
         ADD_FAILURE() << u;
     }
-    // Debian's v1912 tutorials: about 3900 such dictionaries and 7 #codeStream users.
-    EXPECT_GT(files.size(), 3000u);
+    // Debian's v1912 tutorials: about 6400 such dictionaries and 7 #codeStream users.
+    EXPECT_GT(files.size(), 5000u);
     EXPECT_GE(unsupported, 5u);
     EXPECT_LT(rejectedByOpenFOAM, 40u);
 }
