@@ -1,5 +1,7 @@
 #include "mesh/PolyMesh.H"
 
+#include "dictionary/Dictionary.H"
+#include "dictionary/DictionaryValues.H"
 #include "errors/FatalError.H"
 #include "streams/FileContents.H"
 
@@ -18,14 +20,6 @@ namespace
 // Guards the divisions of the geometry by areas and volumes (OpenFOAM's VSMALL).
 constexpr double vSmall = 1e-300;
 
-// A label from a whole value text ("4432"), or false.
-bool parseLabel(const std::string& text, FoamLabel& value)
-{
-    const char* end = text.data() + text.size();
-    const auto [next, ec] = std::from_chars(text.data(), end, value);
-    return ec == std::errc() && next == end;
-}
-
 // "nCells:2268" in the owner/neighbour note; -1 when absent.
 FoamLabel nCellsFromNote(const std::string& note)
 {
@@ -40,66 +34,33 @@ FoamLabel nCellsFromNote(const std::string& note)
     return result.ec == std::errc() ? value : -1;
 }
 
-// The words of a word list value: "1(wall)", "(wall patch)", "List<word> 2(a b)", "0()".
-std::vector<std::string> parseWordList(const std::string& text, FoamListReader& reader,
-                                       const std::string& keyword)
+// inGroups as a word list: "1(wall)", "(wall patch)", "0()", or with the "List<word>" prefix
+// that OpenFOAM.org versions write (`inGroups List<word> 1(wall);`).
+std::vector<std::string> readGroups(const Dictionary& patch)
 {
-    std::string body = text;
-    if (body.rfind("List<word>", 0) == 0)
+    const Entry* entry = patch.findEntry("inGroups", false);
+    if (!entry || entry->isDict())
     {
-        body = body.substr(10);
+        return patch.getOrDefault<std::vector<std::string>>("inGroups", {});
     }
-    const std::size_t open = body.find('(');
-    const std::size_t close = body.rfind(')');
-    if (open == std::string::npos || close == std::string::npos || close < open)
+    std::vector<Token> tokens = entry->tokens();
+    if (!tokens.empty() && tokens.front().isWord() && tokens.front().text() == "List<word>")
     {
-        reader.fail("expected a word list, found \"" + text + "\"", keyword);
+        tokens.erase(tokens.begin());
     }
-    std::vector<std::string> words;
-    std::size_t i = open + 1;
-    while (i < close)
-    {
-        while (i < close && std::isspace(static_cast<unsigned char>(body[i])))
-        {
-            ++i;
-        }
-        const std::size_t start = i;
-        while (i < close && !std::isspace(static_cast<unsigned char>(body[i])))
-        {
-            ++i;
-        }
-        if (i > start)
-        {
-            std::string word = body.substr(start, i - start);
-            if (word.size() >= 2 && word.front() == '"' && word.back() == '"')
-            {
-                word = word.substr(1, word.size() - 2);
-            }
-            words.push_back(word);
-        }
-    }
-    const std::string countText = body.substr(0, open);
-    FoamLabel count = -1;
-    std::string trimmed;
-    for (char c : countText)
-    {
-        if (!std::isspace(static_cast<unsigned char>(c)))
-        {
-            trimmed += c;
-        }
-    }
-    if (!trimmed.empty() &&
-        (!parseLabel(trimmed, count) || count != static_cast<FoamLabel>(words.size())))
-    {
-        reader.fail("word list \"" + text + "\" does not have the size it gives", keyword);
-    }
-    return words;
+    TokenCursor in(tokens, "inGroups", patch.name(), entry->pos());
+    std::vector<std::string> groups;
+    DictionaryValue<std::vector<std::string>>::read(in, groups);
+    in.checkEnd();
+    return groups;
 }
 
-// The patches of a polyBoundaryMesh, with the line of each patch name (for messages).
+// The patches of a polyBoundaryMesh, with the line of each patch name (for messages).  The file
+// is a list `N ( name { ... } ... )` of patch dictionaries: the list's contents are parsed by
+// the Dictionary reader as a dictionary of patches (in order), with everything outside the
+// list blanked out so that its lines are those of the file.
 std::vector<PolyPatch> readBoundary(FoamListReader& reader, std::vector<int>& lines)
 {
-    std::vector<PolyPatch> patches;
     FoamLabel count = -1;
     if (reader.peek() != '(')
     {
@@ -109,76 +70,51 @@ std::vector<PolyPatch> readBoundary(FoamListReader& reader, std::vector<int>& li
             reader.fail("negative number of patches " + std::to_string(count));
         }
     }
-    reader.expect('(');
-    while (reader.peek() != ')')
+    if (reader.peek() != '(')
     {
-        if (reader.atEnd())
-        {
-            reader.fail("truncated boundary list: no closing ')'");
-        }
-        PolyPatch patch;
-        patch.name = reader.readWord();
-        lines.push_back(reader.line());
-        reader.expect('{');
-        bool haveType = false;
-        bool haveNFaces = false;
-        bool haveStart = false;
-        while (reader.peek() != '}')
-        {
-            if (reader.atEnd())
-            {
-                reader.fail("truncated patch " + patch.name + ": no closing '}'");
-            }
-            const std::string key = reader.readWord();
-            if (reader.peek() == '{')
-            {
-                reader.skipBlock(); // a sub-dictionary of a patch type (e.g. coupling data)
-                continue;
-            }
-            const std::string value = reader.readValueText();
-            if (key == "type")
-            {
-                patch.type = value;
-                haveType = true;
-            }
-            else if (key == "physicalType")
-            {
-                patch.physicalType = value;
-            }
-            else if (key == "inGroups")
-            {
-                patch.inGroups = parseWordList(value, reader, key);
-            }
-            else if (key == "nFaces" || key == "startFace")
-            {
-                FoamLabel label = 0;
-                if (!parseLabel(value, label) || label < 0)
-                {
-                    reader.fail("expected a non-negative label for " + key + " of patch " +
-                                    patch.name + ", found \"" + value + "\"",
-                                key);
-                }
-                (key == "nFaces" ? patch.nFaces : patch.startFace) = label;
-                (key == "nFaces" ? haveNFaces : haveStart) = true;
-            }
-        }
-        reader.expect('}');
-        const char* missing = !haveType     ? "type"
-                              : !haveNFaces ? "nFaces"
-                              : !haveStart  ? "startFace"
-                                            : nullptr;
-        if (missing)
-        {
-            reader.fail("keyword " + std::string(missing) + " is undefined in patch " + patch.name,
-                        missing);
-        }
-        patches.push_back(patch);
+        reader.fail("expected '(' to open the boundary list");
     }
-    reader.expect(')');
+    const std::size_t open = reader.position(); // at the '('
+    reader.skipBlock('(');
+    const std::size_t close = reader.position() - 1;
+    if (!reader.atEnd())
+    {
+        reader.fail("unexpected text after the boundary list");
+    }
+    std::string text = reader.bytes();
+    for (std::size_t i = 0; i < text.size(); ++i)
+    {
+        if ((i <= open || i >= close) && text[i] != '\n')
+        {
+            text[i] = ' ';
+        }
+    }
+    const Dictionary patchDicts = Dictionary::parse(text, reader.fileName());
+    std::vector<PolyPatch> patches;
+    for (std::size_t i = 0; i < patchDicts.size(); ++i)
+    {
+        const Entry& entry = patchDicts.entry(i);
+        if (!entry.isDict())
+        {
+            throw FatalIOError("expected a patch dictionary \"" + entry.keyword() + " { ... }\"",
+                               reader.fileName(), entry.line(), entry.keyword());
+        }
+        const Dictionary& d = entry.dict();
+        PolyPatch patch;
+        patch.name = entry.keyword();
+        patch.type = d.get<std::string>("type");
+        patch.physicalType = d.getOrDefault<std::string>("physicalType", "");
+        patch.inGroups = readGroups(d);
+        patch.nFaces = d.getCheck<FoamLabel>("nFaces", nonNegative(), ">= 0");
+        patch.startFace = d.getCheck<FoamLabel>("startFace", nonNegative(), ">= 0");
+        patches.push_back(patch);
+        lines.push_back(entry.line());
+    }
     if (count >= 0 && static_cast<std::size_t>(count) != patches.size())
     {
-        reader.fail("the boundary list gives " + std::to_string(count) + " patches but has " +
-                    std::to_string(patches.size()));
+        throw FatalIOError("the boundary list gives " + std::to_string(count) +
+                               " patches but has " + std::to_string(patches.size()),
+                           reader.fileName(), reader.lineOf(open));
     }
     return patches;
 }

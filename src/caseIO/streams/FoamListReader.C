@@ -304,9 +304,10 @@ std::string FoamListReader::readValueText()
     failAt(start, "missing ';' at the end of the entry");
 }
 
-void FoamListReader::skipBlock()
+void FoamListReader::skipBlock(char open)
 {
-    expect('{');
+    const char close = open == '(' ? ')' : open == '[' ? ']' : '}';
+    expect(open);
     const std::size_t start = pos_ - 1;
     const std::size_t n = bytes_.size();
     int depth = 1;
@@ -315,7 +316,8 @@ void FoamListReader::skipBlock()
         skipSpace();
         if (pos_ >= n)
         {
-            failAt(start, "unterminated '{' block");
+            failAt(start,
+                   std::string("unterminated '") + open + "' block: no closing '" + close + "'");
         }
         const char c = bytes_[pos_];
         if (c == '"')
@@ -323,7 +325,7 @@ void FoamListReader::skipBlock()
             readWord();
             continue;
         }
-        depth += c == '{' ? 1 : c == '}' ? -1 : 0;
+        depth += c == open ? 1 : c == close ? -1 : 0;
         ++pos_;
     }
 }

@@ -98,14 +98,20 @@ public:
     void expect(char c);    // the next non-blank character must be c
     char peek();            // the next non-blank character ('\0' at the end of the input)
     bool atEnd();           // only white space and comments are left
-    // Skips a `{ ... }` block (nested blocks, strings and comments included).
-    void skipBlock();
+    // Skips a `{ ... }` block, or `( ... )` or `[ ... ]` for open '(' or '[' (nested blocks,
+    // strings and comments included).
+    void skipBlock(char open = '{');
+    // The bytes read (decompressed) and the current offset into them.
+    const std::string& bytes() const { return bytes_; }
+    std::size_t position() const { return pos_; }
     // The raw text of the entry value up to (not including) the next ';' at bracket depth 0;
     // the ';' is consumed.
     std::string readValueText();
 
     // The 1-based line of the current position.
     int line() const { return lineOf(pos_); }
+    // The 1-based line of the byte offset "pos".
+    int lineOf(std::size_t pos) const;
     // Throws FatalIOError "message" with the file name and the current line.
     [[noreturn]] void fail(const std::string& message, const std::string& keyword = "") const;
 
@@ -113,7 +119,6 @@ private:
     void parseHeader();
     void checkArch();
     void skipSpace();
-    int lineOf(std::size_t pos) const;
     [[noreturn]] void failAt(std::size_t pos, const std::string& message,
                              const std::string& keyword = "") const;
 

@@ -275,8 +275,12 @@ TEST(PolyMesh, InconsistentFilesAreIOErrors)
         edit(d / "boundary", "nFaces          " + std::to_string(m.patches[0].nFaces) + ";", "");
         const FatalIOError e = meshError(d);
         EXPECT_EQ(e.keyword(), "nFaces");
-        EXPECT_NE(e.message().find("keyword nFaces is undefined in patch xMin"), std::string::npos)
+        // The Dictionary reader's message, naming the patch as OpenFOAM names sub-dictionaries.
+        EXPECT_NE(std::string(e.what()).find("keyword nFaces is undefined in dictionary \"" +
+                                             (d / "boundary").string() + ".xMin\""),
+                  std::string::npos)
             << e.what();
+        EXPECT_GT(e.line(), 0);
     }
     {
         // A truncated binary points file.
