@@ -54,6 +54,17 @@ bool insideTet(const Point& a, const Point& b, const Point& c, const Point& d, c
     return true;
 }
 
+// The bin of the scaled coordinate x in [0, n), clamped; also for x infinite or NaN (meshes
+// whose coordinates span more than a double's range), where a plain cast is undefined.
+int binOf(double x, int n)
+{
+    if (!(x >= 0))
+    {
+        return 0;
+    }
+    return x < n ? static_cast<int>(x) : n - 1;
+}
+
 } // namespace
 
 CellLocator::CellLocator(const PolyMesh& mesh) : mesh_(mesh)
@@ -158,10 +169,8 @@ CellLocator::CellLocator(const PolyMesh& mesh) : mesh_(mesh)
     {
         for (int d = 0; d < 3; ++d)
         {
-            from[d] = std::clamp(static_cast<int>((boxes_[c][d] - origin_[d]) * invBinSize_[d]), 0,
-                                 nBins_[d] - 1);
-            to[d] = std::clamp(static_cast<int>((boxes_[c][d + 3] - origin_[d]) * invBinSize_[d]),
-                               0, nBins_[d] - 1);
+            from[d] = binOf((boxes_[c][d] - origin_[d]) * invBinSize_[d], nBins_[d]);
+            to[d] = binOf((boxes_[c][d + 3] - origin_[d]) * invBinSize_[d], nBins_[d]);
         }
     };
     const std::size_t nBinsTotal =

@@ -48,7 +48,9 @@ std::vector<std::string> readGroups(const Dictionary& patch)
     {
         tokens.erase(tokens.begin());
     }
-    TokenCursor in(tokens, "inGroups", patch.name(), entry->pos());
+    // TokenCursor keeps references to its strings: they must outlive it.
+    const std::string keyword = "inGroups";
+    TokenCursor in(tokens, keyword, patch.name(), entry->pos());
     std::vector<std::string> groups;
     DictionaryValue<std::vector<std::string>>::read(in, groups);
     in.checkEnd();
@@ -351,6 +353,17 @@ void PolyMesh::validate(const std::string& ownerFile, FoamLabel nCellsFromNote)
                                " but owner and neighbour address " + std::to_string(maxCell + 1) +
                                " cells",
                            ownerFile, 0, "note");
+    }
+    // Every cell is closed by at least 4 faces and a face closes at most 2 cells: a larger cell
+    // label is corrupt (checked before allocating per cell).
+    const std::size_t maxCells = (owner_.size() + neighbour_.size()) / 4;
+    if (static_cast<std::size_t>(maxCell) + 1 > maxCells)
+    {
+        throw FatalIOError("owner and neighbour address cell " + std::to_string(maxCell) +
+                               " but their " + std::to_string(owner_.size() + neighbour_.size()) +
+                               " entries can close at most " + std::to_string(maxCells) +
+                               " cells of 4 or more faces",
+                           ownerFile, 0);
     }
     nCells_ = maxCell + 1;
 

@@ -359,3 +359,21 @@ TEST(PolyMesh, OldNeighbourFormatWithMinusOnes)
     EXPECT_NE(e.message().find("after a -1"), std::string::npos) << e.what();
     fs::remove_all(dir);
 }
+
+TEST(PolyMesh, CorruptCellLabelIsRefusedBeforeAllocating)
+{
+    // 98 faces (46 internal) close at most 36 cells of 4 faces: cell 100000000 is corrupt and
+    // must not allocate per-cell arrays of that size.
+    MeshArrays m = boxMeshArrays(BoxMeshSpec{});
+    m.owner.back() = 100000000;
+    try
+    {
+        PolyMesh mesh(m.points, m.faces, m.owner, m.neighbour, m.patches, "corrupt");
+        ADD_FAILURE() << "no FatalIOError";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.file(), "corrupt");
+        EXPECT_NE(e.message().find("address cell 100000000"), std::string::npos) << e.what();
+    }
+}
