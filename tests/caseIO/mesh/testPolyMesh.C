@@ -275,8 +275,12 @@ TEST(PolyMesh, InconsistentFilesAreIOErrors)
         edit(d / "boundary", "nFaces          " + std::to_string(m.patches[0].nFaces) + ";", "");
         const FatalIOError e = meshError(d);
         EXPECT_EQ(e.keyword(), "nFaces");
-        EXPECT_NE(e.message().find("keyword nFaces is undefined in patch xMin"), std::string::npos)
+        // The Dictionary reader's message, naming the patch as OpenFOAM names sub-dictionaries.
+        EXPECT_NE(std::string(e.what()).find("keyword nFaces is undefined in dictionary \"" +
+                                             (d / "boundary").string() + ".xMin\""),
+                  std::string::npos)
             << e.what();
+        EXPECT_GT(e.line(), 0);
     }
     {
         // A truncated binary points file.
@@ -354,4 +358,22 @@ TEST(PolyMesh, OldNeighbourFormatWithMinusOnes)
     EXPECT_EQ(e.file(), (dir / "neighbour").string());
     EXPECT_NE(e.message().find("after a -1"), std::string::npos) << e.what();
     fs::remove_all(dir);
+}
+
+TEST(PolyMesh, CorruptCellLabelIsRefusedBeforeAllocating)
+{
+    // 98 faces (46 internal) close at most 36 cells of 4 faces: cell 100000000 is corrupt and
+    // must not allocate per-cell arrays of that size.
+    MeshArrays m = boxMeshArrays(BoxMeshSpec{});
+    m.owner.back() = 100000000;
+    try
+    {
+        PolyMesh mesh(m.points, m.faces, m.owner, m.neighbour, m.patches, "corrupt");
+        ADD_FAILURE() << "no FatalIOError";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.file(), "corrupt");
+        EXPECT_NE(e.message().find("address cell 100000000"), std::string::npos) << e.what();
+    }
 }
