@@ -65,7 +65,8 @@ static std::string gzipBytes(std::string_view bytes, const fs::path& file)
 {
     z_stream zs{};
     // 15 + 16: write a gzip (not zlib) header, as OpenFOAM's writeCompression does.
-    if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
+        Z_OK)
     {
         throw FatalError("cannot initialise zlib to write \"" + file.string() + "\"");
     }
@@ -117,8 +118,8 @@ FileContents readFileContents(const fs::path& file)
 void writeFileAtomically(const fs::path& file, std::string_view bytes, bool compress)
 {
     const fs::path target = compress ? fs::path(file.string() + ".gz") : file;
-    const fs::path temporary = target.parent_path() /
-                               ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp" +
+                                                       std::to_string(getpid()));
     std::string compressed;
     if (compress)
     {

@@ -24,8 +24,9 @@ FileContents readFileContents(const std::filesystem::path& file);
 
 // Writes "bytes" to "file" atomically: to a temporary file in the same directory, flushed to disk,
 // then renamed over "file", so a crash or a full disk never leaves a half-written "file".
-// With compress=true writes gzip data to "file.gz" instead (and removes a stale uncompressed "file").
-// FatalError (naming the file and the system's reason) on any failure; the temporary is removed.
+// With compress=true writes gzip data to "file.gz" instead (and removes a stale uncompressed
+// "file"). FatalError (naming the file and the system's reason) on any failure; the temporary is
+// removed.
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes,
                          bool compress = false);
 

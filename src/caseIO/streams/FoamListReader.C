@@ -236,8 +236,6 @@ double FoamListReader::readScalar()
     }
     double value = 0;
     const auto [next, ec] = std::from_chars(begin, end, value);
-    // result_out_of_range: a denormal or overflowing literal; keep from_chars' rounded value only
-    // for underflow (it is then 0 or denormal), otherwise it is an error.
     if ((ec != std::errc() && ec != std::errc::result_out_of_range) ||
         (next < end && !isNumberEnd(*next)))
     {
@@ -245,7 +243,15 @@ double FoamListReader::readScalar()
     }
     if (ec == std::errc::result_out_of_range)
     {
-        fail("scalar " + describe(bytes_, pos_) + " is out of the range of a 64-bit scalar");
+        // Too small for a double (e.g. 1e-400) reads as zero, as strtod and OpenFOAM read it;
+        // too large (1e400) is an error.
+        const std::string_view text(begin, static_cast<std::size_t>(next - begin));
+        const std::size_t e = text.find_first_of("eE");
+        if (e == std::string_view::npos || e + 1 >= text.size() || text[e + 1] != '-')
+        {
+            fail("scalar " + describe(bytes_, pos_) + " is out of the range of a 64-bit scalar");
+        }
+        value = *begin == '-' ? -0.0 : 0.0;
     }
     pos_ = static_cast<std::size_t>(next - bytes_.data());
     return value;

@@ -405,3 +405,19 @@ TEST(FoamListReader, LimitEntriesBoundsUniformLists)
     ok.limitEntries(1000);
     EXPECT_EQ(ok.readScalarList().size(), 1000u);
 }
+
+TEST(FoamListReader, ScalarUnderflowIsZeroOverflowAnError)
+{
+    FoamListReader r("3(1e-400 -2e-500 4.9e-324)", "s");
+    const std::vector<double> v = r.readScalarList();
+    EXPECT_EQ(v[0], 0.0);
+    EXPECT_EQ(v[1], 0.0);
+    EXPECT_GT(v[2], 0.0); // the smallest denormal is representable
+    const FatalIOError e = ioErrorOf(
+        [&]
+        {
+            FoamListReader big("1(1e400)", "s");
+            big.readScalarList();
+        });
+    EXPECT_TRUE(contains(e.message(), "out of the range of a 64-bit scalar")) << e.what();
+}
