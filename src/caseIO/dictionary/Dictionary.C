@@ -3,6 +3,7 @@
 #include "errors/FatalError.H"
 
 #include <algorithm>
+#include <iostream>
 
 namespace scour
 {
@@ -649,6 +650,10 @@ void Dictionary::add(std::unique_ptr<Entry> entry, InputMode mode)
     case InputMode::Protect:
         return;
     case InputMode::Warn:
+        std::cerr << "--> FOAM Warning : #inputMode warn: keeping the first entry '"
+                  << entry->keyword_ << "' (line " << existing->line() << " of " << existing->file()
+                  << "), ignoring the one at line " << entry->line() << " of " << entry->file()
+                  << std::endl;
         return;
     case InputMode::Error:
         throw FatalIOError("duplicate entry '" + entry->keyword_ + "' in dictionary \"" + name_ +

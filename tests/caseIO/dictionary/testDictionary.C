@@ -474,22 +474,6 @@ TEST(Dictionary, IncludesRememberTheirFile)
     fs::remove_all(dir);
 }
 
-TEST(Dictionary, IncludeFuncExpandsTheEtcFunctionObject)
-{
-    // Needs the etc tree of Debian's OpenFOAM (caseDicts/postProcessing).
-    ASSERT_TRUE(fs::is_directory("/usr/share/openfoam/etc/caseDicts/postProcessing"));
-    setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 1);
-    const Dictionary d = Dictionary::parse("functions\n{\n    #includeFunc mag(U)\n"
-                                           "    #includeFunc residuals\n}\n");
-    const Dictionary& f = d.subDict("functions");
-    ASSERT_TRUE(f.isDict("mag(U)"));
-    EXPECT_EQ(f.subDict("mag(U)").get<std::string>("type"), "mag");
-    EXPECT_EQ(f.subDict("mag(U)").get<std::string>("field"), "U");
-    EXPECT_EQ(f.subDict("mag(U)").get<std::vector<std::string>>("fields"),
-              std::vector<std::string>{"U"});
-    EXPECT_EQ(f.subDict("residuals").get<std::string>("type"), "solverInfo");
-}
-
 TEST(Dictionary, UnsupportedDirectivesAreClearErrors)
 {
     for (const char* text : {"a 1;\n\nb #calc \"$a*2\";\n", "a 1;\n\n#codeStream { code #{ #}; }\n",

@@ -235,6 +235,22 @@ TEST(DictionaryOpenFOAM, EveryTutorialDictionaryParses)
     EXPECT_LT(rejectedByOpenFOAM, 40u);
 }
 
+TEST(DictionaryOpenFOAM, IncludeFuncExpandsTheEtcFunctionObject)
+{
+    // Needs the etc tree of Debian's OpenFOAM (caseDicts/postProcessing).
+    ASSERT_TRUE(fs::is_directory("/usr/share/openfoam/etc/caseDicts/postProcessing"));
+    setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 1);
+    const Dictionary d = Dictionary::parse("functions\n{\n    #includeFunc mag(U)\n"
+                                           "    #includeFunc residuals\n}\n");
+    const Dictionary& f = d.subDict("functions");
+    ASSERT_TRUE(f.isDict("mag(U)"));
+    EXPECT_EQ(f.subDict("mag(U)").get<std::string>("type"), "mag");
+    EXPECT_EQ(f.subDict("mag(U)").get<std::string>("field"), "U");
+    EXPECT_EQ(f.subDict("mag(U)").get<std::vector<std::string>>("fields"),
+              std::vector<std::string>{"U"});
+    EXPECT_EQ(f.subDict("residuals").get<std::string>("type"), "solverInfo");
+}
+
 // The expansion of directives and macros equals foamDictionary -expand's.
 TEST(DictionaryOpenFOAM, ExpandedResultEqualsFoamDictionaryExpand)
 {
