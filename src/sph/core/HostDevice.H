@@ -1,8 +1,8 @@
 #pragma once
 // One formula, two backends: every physics function of the engine is a small inline function or
-// struct marked SPH_HD, compiled for the host by the C++ compiler (CPU backend, OpenMP loops) and for
-// the GPU by nvcc (CUDA backend, kernels).  The backends supply loops only, never physics.
-// (The pattern is HOOMD-blue's pair evaluators.)
+// struct marked SPH_HD, compiled for the host by the C++ compiler (CPU backend, OpenMP loops) and
+// for the GPU by nvcc (CUDA backend, kernels).  The backends supply loops only, never physics. (The
+// pattern is HOOMD-blue's pair evaluators.)
 
 #if defined(__CUDACC__)
 #define SPH_HD __host__ __device__ __forceinline__

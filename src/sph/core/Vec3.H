@@ -36,16 +36,37 @@ template <class Real> struct Vec3
     }
 };
 
-template <class Real> SPH_HD Vec3<Real> operator+(Vec3<Real> a, const Vec3<Real>& b) { return a += b; }
-template <class Real> SPH_HD Vec3<Real> operator-(Vec3<Real> a, const Vec3<Real>& b) { return a -= b; }
-template <class Real> SPH_HD Vec3<Real> operator-(const Vec3<Real>& a) { return {-a.x, -a.y, -a.z}; }
-template <class Real> SPH_HD Vec3<Real> operator*(Vec3<Real> a, Real s) { return a *= s; }
-template <class Real> SPH_HD Vec3<Real> operator*(Real s, Vec3<Real> a) { return a *= s; }
+template <class Real> SPH_HD Vec3<Real> operator+(Vec3<Real> a, const Vec3<Real>& b)
+{
+    return a += b;
+}
+template <class Real> SPH_HD Vec3<Real> operator-(Vec3<Real> a, const Vec3<Real>& b)
+{
+    return a -= b;
+}
+template <class Real> SPH_HD Vec3<Real> operator-(const Vec3<Real>& a)
+{
+    return {-a.x, -a.y, -a.z};
+}
+template <class Real> SPH_HD Vec3<Real> operator*(Vec3<Real> a, Real s)
+{
+    return a *= s;
+}
+template <class Real> SPH_HD Vec3<Real> operator*(Real s, Vec3<Real> a)
+{
+    return a *= s;
+}
 template <class Real> SPH_HD Real dot(const Vec3<Real>& a, const Vec3<Real>& b)
 {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
-template <class Real> SPH_HD Real norm2(const Vec3<Real>& a) { return dot(a, a); }
-template <class Real> SPH_HD Real norm(const Vec3<Real>& a) { return std::sqrt(dot(a, a)); }
+template <class Real> SPH_HD Real norm2(const Vec3<Real>& a)
+{
+    return dot(a, a);
+}
+template <class Real> SPH_HD Real norm(const Vec3<Real>& a)
+{
+    return std::sqrt(dot(a, a));
+}
 
 } // namespace scour::sph

@@ -1,0 +1,77 @@
+#pragma once
+// The interface every backend implements: storage of the particle arrays and the loops that run
+// the SPH_HD per-particle functions over them.  Backends hold no physics; Simulation (the time
+// loop) calls the phases in order:
+//   sortParticles -> [computeBoundaryDensity (mDBC)] -> computeInteraction -> [updateSpsStress]
+//   -> reduce (time step) -> integrate(stage) -> collectExcluded
+// Header-only so that the CUDA library needs nothing compiled in the CPU library.
+
+#include "core/CellGridView.H"
+#include "core/Parameters.H"
+#include "core/ParticleSet.H"
+#include "core/Real4.H"
+#include "diagnostics/ParticleExclusion.H"
+#include "integration/IntegrationStage.H"
+#include "integration/TimeStepCriteria.H"
+
+#include <string>
+#include <vector>
+
+namespace scour::sph
+{
+
+template <class Real> class Backend
+{
+public:
+    virtual ~Backend() = default;
+
+    // "cpu", "cuda".
+    virtual std::string name() const = 0;
+
+    // Parameters (finalised) and the cell grid (makeCellGrid; its cellBegin/cellEnd pointers are
+    // ignored: the backend owns those arrays).  Called before uploadParticles and whenever they
+    // change.
+    virtual void setParameters(const Parameters<Real>& params, const CellGridView<Real>& grid) = 0;
+
+    // Copies particles in (converted to Real; replaces any earlier set; the start-of-step copies
+    // pos0/velRho0 are initialised to the same state, exclusion flags to 0, SPS stress to 0).
+    virtual void uploadParticles(const ParticleSet& particles) = 0;
+
+    // Copies the active particles out, in the current (sorted) order.
+    virtual void downloadParticles(ParticleSet& particles) const = 0;
+
+    // Active particles (excluded ones are removed by the next sortParticles).
+    virtual unsigned particleCount() const = 0;
+
+    // Cell keys (computeCellKey), stable sort by key (CUB radix sort on the GPU, a counting sort
+    // on the CPU: both stable, so both backends keep the same order), permutation of the
+    // persistent arrays (copyParticle), removal of the excluded particles (they sort last),
+    // cell ranges (markCellRange) and positions relative to the cells (updateRelativePosition).
+    virtual void sortParticles() = 0;
+
+    // mDBC: computeMdbcDensity over all particles (only walls do work).
+    virtual void computeBoundaryDensity() = 0;
+
+    // computeInteraction over all particles.
+    virtual void computeInteraction() = 0;
+
+    // updateSpsStress over all particles (LaminarSps only).
+    virtual void updateSpsStress() = 0;
+
+    // Max over particles of reductionTerms (combineReductions).
+    virtual StepReductions<Real> reduce() const = 0;
+
+    // integrateParticle over all particles; time is t^n, the start of the step.
+    virtual void integrate(IntegrationStage stage, Real dt, double time) = 0;
+
+    // The particles flagged by integrate since the last call (not yet removed), with time left 0
+    // for the caller to fill; the order is that of the sorted arrays.
+    virtual std::vector<ExcludedParticle> collectExcluded() const = 0;
+
+    // Interaction outputs of the active particles in sorted order, for tests: acceleration and
+    // drho/dt, shifting gradient and div(r).
+    virtual void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
+                                     std::vector<Real4<Real>>& shiftDivr) const = 0;
+};
+
+} // namespace scour::sph

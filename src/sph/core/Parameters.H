@@ -1,0 +1,134 @@
+#pragma once
+// All run-time parameters of the engine in one plain struct, passed by value to every SPH_HD
+// function (and as a kernel argument on the GPU).  Options are run-time switches (enums), never
+// template parameters, so that only Real = float and Real = double are instantiated.
+// The application maps the case dictionaries onto this struct; finaliseParameters() computes the
+// derived constants.
+
+#include "boundaries/PrescribedMotion.H"
+#include "core/HostDevice.H"
+#include "core/Vec3.H"
+
+#include <cmath>
+
+namespace scour::sph
+{
+
+enum class KernelType : int
+{
+    WendlandC2 = 0, // Wendland (1995) C2, the default
+    CubicSpline = 1 // Monaghan & Lattanzio (1985) M4 cubic spline
+};
+
+enum class ViscosityModel : int
+{
+    Artificial = 0, // Monaghan (1992), coefficient alpha
+    Laminar = 1,    // Lo & Shao (2002) / Morris et al. (1997), kinematic viscosity nu
+    LaminarSps = 2  // laminar + SPS turbulence, Dalrymple & Rogers (2006)
+};
+
+enum class DensityDiffusionModel : int
+{
+    None = 0,
+    MolteniColagrossi = 1, // Molteni & Colagrossi (2009)
+    Fourtakas = 2          // Fourtakas et al. (2019), hydrostatic-corrected
+};
+
+enum class ShiftingModel : int
+{
+    None = 0,
+    Lind = 1 // Lind et al. (2012) with tangential-only shifting at the free surface
+};
+
+enum class BoundaryModel : int
+{
+    Dbc = 0, // dynamic boundary particles, Crespo et al. (2007)
+    Mdbc = 1 // modified DBC with ghost nodes, English et al. (2022)
+};
+
+enum class TimeIntegrator : int
+{
+    Symplectic = 0, // symplectic position Verlet (Leimkuhler et al. 1996), two force evaluations
+    Verlet = 1      // Verlet with an Euler step every verletEulerEvery steps
+};
+
+enum class CellSizeMode : int
+{
+    TwoH = 0, // cell = kernel support 2h, 3x3(x3) cells searched
+    H = 1     // cell = h, 5x5(x5) cells searched (fewer candidate pairs)
+};
+
+inline constexpr int maxPrescribedMotions = 8;
+
+template <class Real> struct Parameters
+{
+    // --- geometry and kernel
+    int dimension = 2; // 2: x-z plane (y = 0, gravity along -z); 3
+    KernelType kernel = KernelType::WendlandC2;
+    Real dp = Real(0.01);   // initial inter-particle distance
+    Real coefh = Real(1.5); // h = coefh * dp
+    CellSizeMode cellSizeMode = CellSizeMode::TwoH;
+
+    // --- fluid and equation of state (Tait)
+    Real rho0 = Real(1000);
+    Real c0 = Real(20); // reference speed of sound, >= 10 * maximum expected speed
+    Real gamma = Real(7);
+
+    // --- viscosity
+    ViscosityModel viscosity = ViscosityModel::Artificial;
+    Real alpha = Real(0.01);                // artificial viscosity coefficient
+    Real nu = Real(1e-6);                   // kinematic viscosity (laminar, laminar + SPS)
+    Real viscosityBoundaryFactor = Real(1); // multiplies the viscous term of fluid-boundary pairs
+    Real smagorinsky = Real(0.12);          // Cs, Dalrymple & Rogers (2006)
+    Real blin = Real(0.0066);               // CI, Dalrymple & Rogers (2006)
+
+    // --- density diffusion
+    DensityDiffusionModel diffusion = DensityDiffusionModel::Fourtakas;
+    Real delta = Real(0.1);
+
+    // --- forces
+    Vec3<Real> gravity{0, 0, Real(-9.81)};
+    Vec3<Real> bodyForce{0, 0, 0}; // constant acceleration added to fluid particles
+
+    // --- particle shifting (Lind et al. 2012, Skillen et al. 2013)
+    ShiftingModel shifting = ShiftingModel::None;
+    Real shiftingA = Real(2);             // dr = -A h |u| dt grad C
+    Real shiftingMaxFraction = Real(0.1); // |dr| <= shiftingMaxFraction * dp
+    Real shiftingTensileR = Real(0.2);    // Lind et al. (2012) eq. 13: R and n
+    Real shiftingTensileN = Real(4);
+    Real freeSurfaceThreshold = Real(0); // div(r) below it: free surface; 0: 1.5 (2-D) or 2.4 (3-D)
+
+    // --- walls
+    BoundaryModel boundary = BoundaryModel::Dbc;
+    int numMotions = 0;
+    PrescribedMotion<Real> motion[maxPrescribedMotions];
+
+    // --- time integration
+    TimeIntegrator integrator = TimeIntegrator::Symplectic;
+    int verletEulerEvery = 40;
+    Real cfl = Real(0.2);
+    Real dtMin =
+        Real(0); // dt below it: the step is taken with dtMin and counted (DualSPHysics DtMin)
+    Real dtFixed = Real(0); // > 0: constant time step instead of the criteria
+
+    // --- exclusion limits (a particle beyond them is taken out and reported)
+    Real rhoMinFactor = Real(0.7); // rho < rhoMinFactor * rho0
+    Real rhoMaxFactor = Real(1.3); // rho > rhoMaxFactor * rho0
+    Real speedMax = Real(1e30);    // |u| > speedMax
+
+    // --- domain: particles outside [domainMin, domainMax] are excluded, except along periodic axes
+    Vec3<double> domainMin{0, 0, 0};
+    Vec3<double> domainMax{1, 0, 1};
+    int periodic[3] = {0, 0, 0};
+
+    // --- derived by finaliseParameters()
+    Real h = Real(0);           // smoothing length
+    Real support = Real(0);     // kernel support radius 2h
+    Real B = Real(0);           // Tait constant c0^2 rho0 / gamma
+    Real eta2 = Real(0);        // 0.01 h^2, the singularity guard of the viscous terms
+    Real kernelAlpha = Real(0); // kernel normalisation for this dimension
+    Real wDp = Real(0);         // W(dp), the reference of the shifting tensile term
+    Real freeSurfaceDivr = Real(0);
+};
+
+} // namespace scour::sph

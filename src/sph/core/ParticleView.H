@@ -1,0 +1,65 @@
+#pragma once
+// The particle arrays as raw pointers (structure of arrays), the argument of every per-particle
+// SPH_HD function.  Each backend owns the storage (std::vector on the CPU, device memory on the
+// GPU) and fills a view.  Particles are sorted by cell: index i is the sorted position, id[i]
+// the original particle number.
+//
+// "Persistent" arrays carry the state from step to step and are permuted by the sort
+// (copyParticle lists them); "scratch" arrays are outputs of one phase, recomputed every step.
+
+#include "core/HostDevice.H"
+#include "core/Real4.H"
+#include "core/SymTensor.H"
+#include "core/Vec3.H"
+
+#include <cstdint>
+
+namespace scour::sph
+{
+
+template <class Real> struct ParticleView
+{
+    unsigned n = 0; // active particles
+
+    // --- persistent
+    Vec3<double>* pos = nullptr;       // global position (double: 30 m at dp = 1 mm)
+    Real4<Real>* relPosMass = nullptr; // xyz: position relative to the origin of its cell; w: mass
+    Real4<Real>* velRho = nullptr;     // xyz: velocity; w: density
+    std::uint32_t* type = nullptr;     // ParticleType code
+    std::uint32_t* id = nullptr;       // original particle number
+    Vec3<double>* pos0 = nullptr;      // Symplectic: start of step; Verlet: unused
+    Real4<Real>* velRho0 = nullptr;    // Symplectic: start of step; Verlet: previous step (n-1)
+    Vec3<Real>* ghostOffset = nullptr; // mDBC: ghost node minus particle position (walls only)
+    SymTensor<Real>* spsTau = nullptr; // SPS stress (LaminarSps only; may stay null otherwise)
+    int* exclusion = nullptr;          // ExclusionReason, 0 while the particle is in
+
+    // --- per step
+    std::uint32_t* cellKey = nullptr;  // cell of the particle (numCells: excluded)
+    Real4<Real>* accDrho = nullptr;    // xyz: acceleration; w: drho/dt
+    Real4<Real>* shiftDivr = nullptr;  // xyz: shifting concentration gradient; w: div(r)
+    SymTensor<Real>* strain = nullptr; // strain rate for SPS (LaminarSps only)
+    Real* viscDt = nullptr;            // max_j |u_ij . r_ij| / (r_ij^2 + eta^2) (time step)
+};
+
+// Copies the persistent state of particle s of view src to slot d of view dst (the permutation
+// after the sort; both backends use it so that CPU and GPU keep the same order).
+template <class Real>
+SPH_HD void copyParticle(const ParticleView<Real>& dst, unsigned d, const ParticleView<Real>& src,
+                         unsigned s)
+{
+    dst.pos[d] = src.pos[s];
+    dst.relPosMass[d] = src.relPosMass[s];
+    dst.velRho[d] = src.velRho[s];
+    dst.type[d] = src.type[s];
+    dst.id[d] = src.id[s];
+    dst.pos0[d] = src.pos0[s];
+    dst.velRho0[d] = src.velRho0[s];
+    dst.ghostOffset[d] = src.ghostOffset[s];
+    if (src.spsTau != nullptr)
+    {
+        dst.spsTau[d] = src.spsTau[s];
+    }
+    dst.exclusion[d] = src.exclusion[s];
+}
+
+} // namespace scour::sph

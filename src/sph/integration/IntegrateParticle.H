@@ -1,0 +1,131 @@
+#pragma once
+// The per-particle update of one integration stage: fluid particles by the selected scheme
+// (Symplectic.H, Verlet.H) plus particle shifting in the last stage of a step; DBC walls only
+// their density (kept >= rho0); walls with a prescribed motion move by its exact displacement;
+// mDBC walls get their density from computeMdbcDensity.  Then periodic wrapping and the
+// exclusion check (diagnostics/ParticleExclusion.H).
+
+#include "boundaries/DynamicBoundary.H"
+#include "boundaries/Periodicity.H"
+#include "boundaries/PrescribedMotion.H"
+#include "core/CellGridView.H"
+#include "core/HostDevice.H"
+#include "core/Parameters.H"
+#include "core/ParticleType.H"
+#include "core/ParticleView.H"
+#include "diagnostics/ParticleExclusion.H"
+#include "integration/IntegrationStage.H"
+#include "integration/Symplectic.H"
+#include "integration/Verlet.H"
+#include "physics/FreeSurfaceDetection.H"
+#include "physics/ParticleShifting.H"
+
+#include <cmath>
+
+namespace scour::sph
+{
+
+// time: t^n, the start of the step; dt: the step.
+template <class Real>
+SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
+                              const Parameters<Real>& p, IntegrationStage stage, Real dt,
+                              double time)
+{
+    const std::uint32_t type = v.type[i];
+    Vec3<double> x = v.pos[i];
+    Real4<Real> vr = v.velRho[i];
+    const Real4<Real> ad = v.accDrho[i];
+    const bool symplectic = stage == IntegrationStage::SymplecticPredictor ||
+                            stage == IntegrationStage::SymplecticCorrector;
+    const bool lastStage = stage != IntegrationStage::SymplecticPredictor;
+
+    if (isFluid(type))
+    {
+        if (stage == IntegrationStage::SymplecticPredictor)
+        {
+            v.pos0[i] = x;
+            v.velRho0[i] = vr;
+            Symplectic::predict(x, vr, ad, dt);
+        }
+        else if (stage == IntegrationStage::SymplecticCorrector)
+        {
+            Symplectic::correct(x, vr, v.pos0[i], v.velRho0[i], ad, dt);
+        }
+        else
+        {
+            Real4<Real> prev = v.velRho0[i];
+            Verlet::step(x, vr, prev, ad, dt, stage == IntegrationStage::VerletEuler);
+            v.velRho0[i] = prev;
+        }
+        if (lastStage && p.shifting != ShiftingModel::None)
+        {
+            const ParticleShifting<Real> shifting(p);
+            const Real4<Real> sd = v.shiftDivr[i];
+            const bool surface = FreeSurfaceDetection::isFreeSurface(sd.w, p.freeSurfaceDivr);
+            const Real speed = std::sqrt(vr.x * vr.x + vr.y * vr.y + vr.z * vr.z);
+            const Vec3<Real> dr = shifting.displacement(sd.xyz(), surface, speed, dt);
+            x.x += double(dr.x);
+            x.y += double(dr.y);
+            x.z += double(dr.z);
+        }
+    }
+    else
+    {
+        // Walls: density (DBC only; mDBC sets it from the ghost node before the force loop).
+        if (p.boundary == BoundaryModel::Dbc)
+        {
+            if (stage == IntegrationStage::SymplecticPredictor)
+            {
+                v.velRho0[i] = vr;
+                vr.w = clampWallDensity(vr.w + Real(0.5) * dt * ad.w, p.rho0);
+            }
+            else if (stage == IntegrationStage::SymplecticCorrector)
+            {
+                vr.w = clampWallDensity(Symplectic::correctDensity(v.velRho0[i].w, vr.w, ad.w, dt),
+                                        p.rho0);
+            }
+            else
+            {
+                const Real4<Real> prev = v.velRho0[i];
+                const Real base = stage == IntegrationStage::VerletEuler ? vr.w : prev.w;
+                const Real f = stage == IntegrationStage::VerletEuler ? dt : Real(2) * dt;
+                v.velRho0[i].w = vr.w;
+                vr.w = clampWallDensity(base + f * ad.w, p.rho0);
+            }
+        }
+        if (particleKind(type) == kindMovingBoundary)
+        {
+            const PrescribedMotion<Real> motion = p.motion[motionIndex(type)];
+            if (stage == IntegrationStage::SymplecticPredictor)
+            {
+                v.pos0[i] = x;
+                const Vec3<double> d = motion.displacement(time, 0.5 * double(dt));
+                x += d;
+                const Vec3<Real> u = motion.velocityAt(time + 0.5 * double(dt));
+                vr.x = u.x;
+                vr.y = u.y;
+                vr.z = u.z;
+            }
+            else
+            {
+                const Vec3<double> base = symplectic ? v.pos0[i] : x;
+                x = base + motion.displacement(time, double(dt));
+                const Vec3<Real> u = motion.velocityAt(time + double(dt));
+                vr.x = u.x;
+                vr.y = u.y;
+                vr.z = u.z;
+            }
+        }
+    }
+
+    x = wrapPosition(x, p);
+    v.pos[i] = x;
+    v.velRho[i] = vr;
+    const int reason = checkExclusion(type, x, vr, g, p);
+    if (reason != exclusionNone)
+    {
+        v.exclusion[i] = reason;
+    }
+}
+
+} // namespace scour::sph

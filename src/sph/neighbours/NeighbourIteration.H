@@ -1,0 +1,98 @@
+#pragma once
+// Neighbour search from the cell ranges (no neighbour lists, as in DualSPHysics): the
+// (2 range + 1)^d block of cells around a point, each cell's particles a contiguous range of the
+// sorted arrays.  Periodic axes wrap the cell index; the pair offset keeps the un-wrapped cell
+// difference, so r_ij is the distance to the nearest periodic image.
+
+#include "core/CellGridView.H"
+#include "core/HostDevice.H"
+#include "core/ParticleView.H"
+#include "core/Vec3.H"
+#include "neighbours/CellGrid.H"
+
+#include <cstdint>
+
+namespace scour::sph
+{
+
+// Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
+// (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
+// particle is included (rr = 0): callers skip j == i.
+template <class Real, class F>
+SPH_HD void forEachNeighbourOfPoint(const Vec3<Real>& relPos, int cx, int cy, int cz,
+                                    const ParticleView<Real>& v, const CellGridView<Real>& g,
+                                    Real support2, F&& f)
+{
+    const int R = g.range;
+    const int yLo = g.dimension == 2 ? 0 : -R;
+    const int yHi = g.dimension == 2 ? 0 : R;
+    for (int dz = -R; dz <= R; ++dz)
+    {
+        int kz = cz + dz;
+        if (g.periodicZ)
+        {
+            kz = (kz + g.nz) % g.nz;
+        }
+        else if (kz < 0 || kz >= g.nz)
+        {
+            continue;
+        }
+        for (int dy = yLo; dy <= yHi; ++dy)
+        {
+            int ky = cy + dy;
+            if (g.periodicY)
+            {
+                ky = (ky + g.ny) % g.ny;
+            }
+            else if (ky < 0 || ky >= g.ny)
+            {
+                continue;
+            }
+            for (int dx = -R; dx <= R; ++dx)
+            {
+                int kx = cx + dx;
+                if (g.periodicX)
+                {
+                    kx = (kx + g.nx) % g.nx;
+                }
+                else if (kx < 0 || kx >= g.nx)
+                {
+                    continue;
+                }
+                const std::uint32_t cell =
+                    std::uint32_t(kx) +
+                    std::uint32_t(g.nx) *
+                        (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+                // Offset of the neighbour cell's origin from the point's cell origin.
+                const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
+                                       Real(dz) * g.cellSizeReal.z};
+                const std::uint32_t end = g.cellEnd[cell];
+                for (std::uint32_t j = g.cellBegin[cell]; j < end; ++j)
+                {
+                    const Real4<Real> pj = v.relPosMass[j];
+                    // (x_i - x_j) - shift: bitwise the negative of what j computes for i, so the
+                    // pair forces are exactly antisymmetric (momentum conserved to round-off).
+                    const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
+                                       (relPos.z - pj.z) - shift.z};
+                    const Real rr = norm2(r);
+                    if (rr < support2)
+                    {
+                        f(j, r, rr);
+                    }
+                }
+            }
+        }
+    }
+}
+
+// The neighbours of particle i.
+template <class Real, class F>
+SPH_HD void forEachNeighbour(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
+                             Real support2, F&& f)
+{
+    int cx, cy, cz;
+    cellCoordinates(v.cellKey[i], g, cx, cy, cz);
+    forEachNeighbourOfPoint(v.relPosMass[i].xyz(), cx, cy, cz, v, g, support2, f);
+}
+
+} // namespace scour::sph

@@ -1,0 +1,56 @@
+#pragma once
+// delta-SPH density diffusion, the term D_i added to the continuity equation:
+//   D_i = delta h c0 sum_j psi_ij . grad_i W_ij V_j,   V_j = m_j / rho_j.
+// Molteni & Colagrossi (2009), Comput. Phys. Commun. 180:861, eq. 12:
+//   psi_ij = 2 (rho_j - rho_i) r_ji / |r_ij|^2.
+// Fourtakas et al. (2019), Comput. Fluids 190:346, eq. 15: the dynamic density only, i.e.
+//   (rho_j - rho_i) -> (rho_j - rho_i) - (rho_j^H - rho_i^H),
+// with rho^H the hydrostatic density of the Tait EOS (see hydrostaticDifference).
+// With grad_i W_ij = F r_ij and r_ji = -r_ij, psi_ij . grad_i W_ij = -2 (rho_j - rho_i) F.
+// Applied between fluid particles only (both papers; DBC wall densities are not hydrostatic).
+
+#include "core/HostDevice.H"
+#include "core/Parameters.H"
+#include "core/Vec3.H"
+
+#include <cmath>
+
+namespace scour::sph
+{
+
+template <class Real> struct DensityDiffusion
+{
+    DensityDiffusionModel model;
+    Real coefficient; // delta h c0
+    Real rho0, rho0OverB, invGamma;
+    Vec3<Real> gravity;
+
+    SPH_HD explicit DensityDiffusion(const Parameters<Real>& p)
+        : model(p.diffusion), coefficient(p.delta * p.h * p.c0), rho0(p.rho0),
+          rho0OverB(p.rho0 / p.B), invGamma(Real(1) / p.gamma), gravity(p.gravity)
+    {
+    }
+
+    // rho_j^H - rho_i^H for r_ij = x_i - x_j.  Hydrostatic pressure P^H(x) = rho0 g.(x - x_s)
+    // (g points down, so P grows with depth); P_j^H - P_i^H = rho0 g.(x_j - x_i) = -rho0 g.r_ij,
+    // converted to a density difference by the Tait EOS linearised about the pair as in
+    // Fourtakas et al. (2019) eq. 16: rho0 [(1 + (P_j^H - P_i^H)/B)^(1/gamma) - 1].
+    SPH_HD Real hydrostaticDifference(const Vec3<Real>& rij) const
+    {
+        const Real x = Real(1) - rho0OverB * dot(gravity, rij);
+        return rho0 * (std::pow(x, invGamma) - Real(1));
+    }
+
+    // Contribution of fluid neighbour j to D_i.
+    SPH_HD Real term(Real rhoi, Real rhoj, Real volumej, Real F, const Vec3<Real>& rij) const
+    {
+        Real drho = rhoj - rhoi;
+        if (model == DensityDiffusionModel::Fourtakas)
+        {
+            drho -= hydrostaticDifference(rij);
+        }
+        return Real(-2) * coefficient * drho * F * volumej;
+    }
+};
+
+} // namespace scour::sph

@@ -1,0 +1,52 @@
+#pragma once
+// Tait equation of state (Batchelor 1967; Monaghan 1994 for WCSPH):
+//   P = B [(rho/rho0)^gamma - 1],  B = c0^2 rho0 / gamma,
+// and the local speed of sound c = sqrt(dP/drho) = c0 (rho/rho0)^((gamma - 1)/2).
+// gamma = 7 (the usual value) takes a multiply-only path.
+
+#include "core/HostDevice.H"
+#include "core/Parameters.H"
+
+#include <cmath>
+
+namespace scour::sph
+{
+
+template <class Real> struct TaitEquationOfState
+{
+    Real rho0, invRho0, B, gamma, c0;
+    bool gamma7;
+
+    SPH_HD explicit TaitEquationOfState(const Parameters<Real>& p)
+        : rho0(p.rho0), invRho0(Real(1) / p.rho0), B(p.B), gamma(p.gamma), c0(p.c0),
+          gamma7(p.gamma == Real(7))
+    {
+    }
+
+    SPH_HD Real pressure(Real rho) const
+    {
+        const Real x = rho * invRho0;
+        if (gamma7)
+        {
+            const Real x2 = x * x;
+            const Real x3 = x2 * x;
+            return B * (x3 * x3 * x - Real(1));
+        }
+        return B * (std::pow(x, gamma) - Real(1));
+    }
+
+    SPH_HD Real soundSpeed(Real rho) const
+    {
+        const Real x = rho * invRho0;
+        if (gamma7)
+        {
+            return c0 * x * x * x;
+        }
+        return c0 * std::pow(x, Real(0.5) * (gamma - Real(1)));
+    }
+
+    // Inverse: the density giving pressure P (hydrostatic initialisation, Fourtakas correction).
+    SPH_HD Real density(Real P) const { return rho0 * std::pow(Real(1) + P / B, Real(1) / gamma); }
+};
+
+} // namespace scour::sph

@@ -1,0 +1,117 @@
+#include "solver/Simulation.H"
+
+#include "backends/BackendFactory.H"
+#include "core/FinaliseParameters.H"
+#include "neighbours/CellGrid.H"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace scour::sph
+{
+
+template <class Real>
+Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Real>& params,
+                             const ParticleSet& particles)
+    : params_(params), backend_(makeBackend<Real>(backendName)),
+      report_([](const ExcludedParticle& e) { std::cerr << "sph: " << describe(e) << '\n'; })
+{
+    finaliseParameters(params_);
+    backend_->setParameters(params_, makeCellGrid(params_));
+    backend_->uploadParticles(particles);
+}
+
+template <class Real> StepReductions<Real> Simulation<Real>::evaluateForces()
+{
+    backend_->sortParticles();
+    backend_->computeBoundaryDensity();
+    backend_->computeInteraction();
+    backend_->updateSpsStress();
+    return backend_->reduce();
+}
+
+template <class Real> void Simulation<Real>::collectExcluded()
+{
+    for (ExcludedParticle e : backend_->collectExcluded())
+    {
+        e.time = time_;
+        excluded_.push_back(e);
+        if (report_)
+        {
+            report_(e);
+        }
+    }
+}
+
+template <class Real> void Simulation<Real>::takeStep(double dtLimit)
+{
+    const StepReductions<Real> r = evaluateForces();
+    double dt = double(timeStepFromCriteria(r, params_));
+    if (dt > dtLimit)
+    {
+        dt = dtLimit;
+    }
+    const Real dtr = Real(dt);
+    if (params_.integrator == TimeIntegrator::Symplectic)
+    {
+        backend_->integrate(IntegrationStage::SymplecticPredictor, dtr, time_);
+        collectExcluded();
+        evaluateForces();
+        backend_->integrate(IntegrationStage::SymplecticCorrector, dtr, time_);
+    }
+    else
+    {
+        const bool euler = params_.verletEulerEvery > 0 &&
+                           (steps_ + 1) % std::uint64_t(params_.verletEulerEvery) == 0;
+        backend_->integrate(steps_ == 0 || euler ? IntegrationStage::VerletEuler
+                                                 : IntegrationStage::Verlet,
+                            dtr, time_);
+    }
+    time_ += double(dtr);
+    dt_ = double(dtr);
+    ++steps_;
+    collectExcluded();
+}
+
+template <class Real> void Simulation<Real>::step()
+{
+    takeStep(1e30);
+}
+
+template <class Real> void Simulation<Real>::advanceTo(double endTime)
+{
+    // A step within 1e-9 of the end is not worth taking (round-off of the sum of dt).
+    while (time_ < endTime - 1e-9 * (endTime > 1 ? endTime : 1))
+    {
+        takeStep(endTime - time_);
+    }
+}
+
+template <class Real> ParticleSet Simulation<Real>::particles() const
+{
+    ParticleSet ps;
+    backend_->downloadParticles(ps);
+    return ps;
+}
+
+template <class Real>
+void Simulation<Real>::onExclusion(std::function<void(const ExcludedParticle&)> report)
+{
+    report_ = std::move(report);
+}
+
+template class Simulation<float>;
+template class Simulation<double>;
+
+std::unique_ptr<Solver> makeSolver(const SolverOptions& options, const Parameters<double>& params,
+                                   const ParticleSet& particles)
+{
+    if (options.doublePrecision)
+    {
+        return std::make_unique<Simulation<double>>(options.backend, params, particles);
+    }
+    return std::make_unique<Simulation<float>>(options.backend, convertParameters<float>(params),
+                                               particles);
+}
+
+} // namespace scour::sph
