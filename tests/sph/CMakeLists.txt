@@ -1,1 +1,16 @@
-# SPH engine tests (issue 3).
+# SPH engine tests (issue 3).  Each test source is written once; the backend it runs on is the
+# compile definition SCOUR_TEST_BACKEND ("cpu" by default).  The CPU executables carry the labels
+# unit and physics; when the CUDA backend is built (target sphCuda), the same sources are compiled
+# again with SCOUR_TEST_BACKEND="cuda" into executables labelled cuda (run on a GPU machine).
+scour_add_gtest(testSphKernels LABELS unit SOURCES testSphKernels.C LIBS sph)
+#ENGINE
+scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)
+
+if(TARGET sphCuda)
+#ENGINECUDA1
+#ENGINECUDA2
+    scour_add_gtest(testSphPhysicsCuda LABELS cuda SOURCES testSphPhysics.C LIBS sph)
+    target_compile_definitions(testSphPhysicsCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
+#AGREE1
+#AGREE2
+endif()

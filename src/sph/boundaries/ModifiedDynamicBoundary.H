@@ -10,7 +10,10 @@
 // rho_g. Where the matrix is singular (few fluid particles near the ghost: the wall near the free
 // surface) the Shepard-filtered value is used (English et al. 2022 sec. 2.3), and rho0 when no
 // fluid particle is near.  As in DBC, the result is not allowed below rho0.
-// Wall velocities stay the prescribed ones (the no-slip variant of later papers is not done).
+// Velocity: by default the wall keeps its prescribed velocity (English et al. 2022); with
+// Parameters::mdbcNoSlip the wall particle gets u_b = 2 u_wall - u_g (u_g interpolated at the ghost
+// node the same way), the no-slip variant of DualSPHysics 5.2, which puts the no-slip point on
+// the wall surface instead of on the first layer of wall particles.
 
 #include "boundaries/DynamicBoundary.H"
 #include "core/CellGridView.H"
@@ -64,9 +67,11 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
 
     const SmoothingKernel<Real> kernel(p);
     const bool threeD = g.dimension == 3;
-    // Unknowns: rho_g, then the gradient components (x, z) in 2-D or (x, y, z) in 3-D.
+    const bool noSlip = p.mdbcNoSlip != 0;
+    // Unknowns (rows): the value at the ghost node, then its gradient (x, z) in 2-D or (x, y, z)
+    // in 3-D.  Right-hand sides (columns): density, then u_x, u_y, u_z when no-slip.
     Real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-    Real b[4] = {0, 0, 0, 0};
+    Real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
     forEachNeighbourOfPoint(gp, cx, cy, cz, v, g, p.support * p.support,
                             [&](unsigned j, const Vec3<Real>& r, Real rr)
                             {
@@ -80,65 +85,68 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
                                 const Real d = std::sqrt(rr);
                                 const Real W = kernel.value(d);
                                 const Real F = kernel.gradF(d);
-                                // x_j - x_g = -r; grad_g W_gj = F r.
-                                Real dx[3] = {-r.x, -r.y, -r.z};
-                                Real gw[3] = {F * r.x, F * r.y, F * r.z};
-                                Real e[3], w[3];
-                                int m = 0;
-                                for (int c = 0; c < 3; ++c)
+                                // Test functions W_gj and grad_g W_gj = F r; Taylor offsets x_j -
+                                // x_g = -r.
+                                Real t[4] = {W, F * r.x, threeD ? F * r.y : F * r.z, F * r.z};
+                                Real e[4] = {1, -r.x, threeD ? -r.y : -r.z, -r.z};
+                                const int n = threeD ? 4 : 3;
+                                const Real f[4] = {vrj.w, vrj.x, vrj.y, vrj.z};
+                                for (int row = 0; row < n; ++row)
                                 {
-                                    if (c == 1 && !threeD)
+                                    const Real w = volumej * t[row];
+                                    for (int c = 0; c < n; ++c)
                                     {
-                                        continue;
+                                        A[row][c] += w * e[c];
                                     }
-                                    e[m] = dx[c];
-                                    w[m] = gw[c];
-                                    ++m;
-                                }
-                                A[0][0] += volumej * W;
-                                for (int c = 0; c < m; ++c)
-                                {
-                                    A[0][c + 1] += volumej * e[c] * W;
-                                    A[c + 1][0] += volumej * w[c];
-                                    for (int k = 0; k < m; ++k)
+                                    for (int k = 0; k < 4; ++k)
                                     {
-                                        A[c + 1][k + 1] += volumej * w[c] * e[k];
+                                        B[row][k] += w * f[k];
                                     }
-                                    b[c + 1] += massj * w[c];
                                 }
-                                b[0] += massj * W;
                             });
 
     const int n = threeD ? 4 : 3;
-    Real rho = p.rho0;
+    const int nrhs = noSlip ? 4 : 1;
     const Real shepardSum = A[0][0];
-    const Real shepard = shepardSum > Real(0) ? b[0] / shepardSum : p.rho0;
-    Real sol[4] = {0, 0, 0, 0};
-    // The matrix is O(1) when the ghost's support is full (A00 ~ 1, the gradient block ~ -I);
-    // a pivot below 1e-3 means the linear extrapolation is ill-conditioned.
-    Real Acopy[4][4];
-    Real bcopy[4];
+    Real rho = p.rho0;
+    Vec3<Real> ug{0, 0, 0};
+    Real Ac[4][4], Bc[4][4], X[4][4];
     for (int r = 0; r < 4; ++r)
     {
-        bcopy[r] = b[r];
         for (int c = 0; c < 4; ++c)
         {
-            Acopy[r][c] = A[r][c];
+            Ac[r][c] = A[r][c];
+            Bc[r][c] = B[r][c];
+            X[r][c] = 0;
         }
     }
-    if (shepardSum > Real(0.5) && solveSmallSystem(n, Acopy, bcopy, sol, Real(1e-3)))
+    // With a full support the matrix is O(1) (A00 ~ 1, the gradient block ~ -I); a kernel sum
+    // below 1/2 or a pivot below 1e-3 means the linear extrapolation is ill-conditioned.
+    if (shepardSum > Real(0.5) && solveSmallSystem(n, nrhs, Ac, Bc, X, Real(1e-3)))
     {
         // rho_b = rho_g + (x_b - x_g) . grad rho_g, x_b - x_g = -offset.
-        const Real gx = sol[1];
-        const Real gy = threeD ? sol[2] : Real(0);
-        const Real gz = threeD ? sol[3] : sol[2];
-        rho = sol[0] - (offset.x * gx + offset.y * gy + offset.z * gz);
+        const Real gx = X[1][0];
+        const Real gy = threeD ? X[2][0] : Real(0);
+        const Real gz = threeD ? X[3][0] : X[2][0];
+        rho = X[0][0] - (offset.x * gx + offset.y * gy + offset.z * gz);
+        ug = {X[0][1], X[0][2], X[0][3]};
     }
     else if (shepardSum > Real(0))
     {
-        rho = shepard;
+        rho = B[0][0] / shepardSum;
+        ug = {B[0][1] / shepardSum, B[0][2] / shepardSum, B[0][3] / shepardSum};
     }
-    v.velRho[i].w = clampWallDensity(rho, p.rho0);
+    Real4<Real> vr = v.velRho[i];
+    vr.w = clampWallDensity(rho, p.rho0);
+    if (noSlip)
+    {
+        // velRho0 holds the wall's own (prescribed) velocity for mDBC walls.
+        const Real4<Real> uw = v.velRho0[i];
+        vr.x = Real(2) * uw.x - ug.x;
+        vr.y = Real(2) * uw.y - ug.y;
+        vr.z = Real(2) * uw.z - ug.z;
+    }
+    v.velRho[i] = vr;
 }
 
 } // namespace scour::sph

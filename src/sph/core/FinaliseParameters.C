@@ -56,6 +56,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.rho0 = To(s.rho0);
     d.c0 = To(s.c0);
     d.gamma = To(s.gamma);
+    d.pressureGradient = s.pressureGradient;
     d.viscosity = s.viscosity;
     d.alpha = To(s.alpha);
     d.nu = To(s.nu);
@@ -73,6 +74,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.shiftingTensileN = To(s.shiftingTensileN);
     d.freeSurfaceThreshold = To(s.freeSurfaceThreshold);
     d.boundary = s.boundary;
+    d.mdbcNoSlip = s.mdbcNoSlip;
     d.numMotions = s.numMotions;
     for (int k = 0; k < maxPrescribedMotions; ++k)
     {

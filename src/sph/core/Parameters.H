@@ -40,6 +40,12 @@ enum class ShiftingModel : int
     Lind = 1 // Lind et al. (2012) with tangential-only shifting at the free surface
 };
 
+enum class PressureGradientForm : int
+{
+    SumOverProduct = 0, // (P_i + P_j) / (rho_i rho_j): model.md, DualSPHysics
+    Monaghan = 1        // P_i / rho_i^2 + P_j / rho_j^2: Monaghan (1992, 2005), variational form
+};
+
 enum class BoundaryModel : int
 {
     Dbc = 0, // dynamic boundary particles, Crespo et al. (2007)
@@ -73,6 +79,7 @@ template <class Real> struct Parameters
     Real rho0 = Real(1000);
     Real c0 = Real(20); // reference speed of sound, >= 10 * maximum expected speed
     Real gamma = Real(7);
+    PressureGradientForm pressureGradient = PressureGradientForm::SumOverProduct;
 
     // --- viscosity
     ViscosityModel viscosity = ViscosityModel::Artificial;
@@ -100,6 +107,10 @@ template <class Real> struct Parameters
 
     // --- walls
     BoundaryModel boundary = BoundaryModel::Dbc;
+    // mDBC only: 0 keeps the wall velocity (English et al. 2022); 1 no-slip, the wall particle
+    // velocity set to 2 u_wall - u_ghost so that the velocity vanishes (relative to the wall) at
+    // the wall surface, midway between particle and ghost node.
+    int mdbcNoSlip = 0;
     int numMotions = 0;
     PrescribedMotion<Real> motion[maxPrescribedMotions];
 

@@ -1,8 +1,9 @@
 #pragma once
 // Gaussian elimination with partial pivoting for the 3x3 (2-D) and 4x4 (3-D) systems of the mDBC
-// first-order corrected interpolation.  Written by hand because it must run inside GPU kernels:
-// Eigen's fixed-size solvers are not usable in device code here (they are not marked
-// __host__ __device__ for nvcc in the Debian Eigen 3.4 build, and pull in host-only asserts).
+// first-order corrected interpolation, with up to 4 right-hand sides (density and the velocity
+// components).  Written by hand because it must run inside GPU kernels: Eigen's solvers are
+// not usable in CUDA device code (its decompositions are host code, with dynamic checks and
+// asserts that nvcc cannot compile for the device).
 
 #include "core/HostDevice.H"
 
@@ -11,10 +12,12 @@
 namespace scour::sph
 {
 
-// Solves A x = b in place for n <= 4 (A row-major n x n, overwritten).  Returns false, leaving x
+// Solves A X = B in place for n <= 4 unknowns and nrhs <= 4 right-hand sides (A row-major, B and
+// X with one column per right-hand side; A and B are overwritten).  Returns false, leaving X
 // unspecified, when a pivot is smaller than tolerance (a nearly singular system).
 template <class Real>
-SPH_HD bool solveSmallSystem(int n, Real (&A)[4][4], Real (&b)[4], Real (&x)[4], Real tolerance)
+SPH_HD bool solveSmallSystem(int n, int nrhs, Real (&A)[4][4], Real (&B)[4][4], Real (&X)[4][4],
+                             Real tolerance)
 {
     for (int k = 0; k < n; ++k)
     {
@@ -41,9 +44,12 @@ SPH_HD bool solveSmallSystem(int n, Real (&A)[4][4], Real (&b)[4], Real (&x)[4],
                 A[k][c] = A[pivot][c];
                 A[pivot][c] = t;
             }
-            const Real t = b[k];
-            b[k] = b[pivot];
-            b[pivot] = t;
+            for (int c = 0; c < nrhs; ++c)
+            {
+                const Real t = B[k][c];
+                B[k][c] = B[pivot][c];
+                B[pivot][c] = t;
+            }
         }
         for (int r = k + 1; r < n; ++r)
         {
@@ -52,17 +58,23 @@ SPH_HD bool solveSmallSystem(int n, Real (&A)[4][4], Real (&b)[4], Real (&x)[4],
             {
                 A[r][c] -= f * A[k][c];
             }
-            b[r] -= f * b[k];
+            for (int c = 0; c < nrhs; ++c)
+            {
+                B[r][c] -= f * B[k][c];
+            }
         }
     }
-    for (int k = n - 1; k >= 0; --k)
+    for (int c = 0; c < nrhs; ++c)
     {
-        Real s = b[k];
-        for (int c = k + 1; c < n; ++c)
+        for (int k = n - 1; k >= 0; --k)
         {
-            s -= A[k][c] * x[c];
+            Real s = B[k][c];
+            for (int m = k + 1; m < n; ++m)
+            {
+                s -= A[k][m] * X[m][c];
+            }
+            X[k][c] = s / A[k][k];
         }
-        x[k] = s / A[k][k];
     }
     return true;
 }

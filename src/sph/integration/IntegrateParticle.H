@@ -105,6 +105,11 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
                 vr.x = u.x;
                 vr.y = u.y;
                 vr.z = u.z;
+                if (p.boundary == BoundaryModel::Mdbc)
+                {
+                    // mDBC keeps the wall's own velocity in velRho0 (computeMdbcDensity).
+                    v.velRho0[i] = vr;
+                }
             }
             else
             {
@@ -114,6 +119,10 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
                 vr.x = u.x;
                 vr.y = u.y;
                 vr.z = u.z;
+                if (p.boundary == BoundaryModel::Mdbc)
+                {
+                    v.velRho0[i] = vr;
+                }
             }
         }
     }

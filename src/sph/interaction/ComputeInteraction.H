@@ -2,7 +2,10 @@
 // The force loop: one gather over the neighbours of particle i, one write per particle, no
 // atomics (each pair is evaluated from both sides).  It accumulates
 //   drho_i/dt = rho_i sum_j V_j u_ij . grad_i W_ij + D_i       (continuity + delta-SPH),
-//   a_i = -sum_j m_j (P_i + P_j)/(rho_i rho_j) grad_i W_ij + viscous terms + g + body force,
+//   a_i = -sum_j m_j (P_i + P_j)/(rho_i rho_j) grad_i W_ij + viscous terms + g + body force
+// (or P_i/rho_i^2 + P_j/rho_j^2, Parameters::pressureGradient: the (P_i + P_j) form is not
+// zeroth-order consistent where the density varies, an error of about 2 g H / c0^2 relative in a
+// hydrostatic column of depth H; the Monaghan form has none on a regular lattice),
 // the shifting concentration gradient and the divergence of position (free surface), the strain
 // rate for SPS and the viscous time-step term.  Wall particles (DBC) get drho/dt from the fluid
 // only and no acceleration (Crespo et al. 2007); with mDBC their density comes from
@@ -54,6 +57,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const bool useArtificial = p.viscosity == ViscosityModel::Artificial;
     const bool useSps = p.viscosity == ViscosityModel::LaminarSps;
     const bool useShifting = p.shifting != ShiftingModel::None;
+    const bool monaghanForm = p.pressureGradient == PressureGradientForm::Monaghan;
 
     const Vec3<Real> ui = vri.xyz();
     const Real rhoi = vri.w;
@@ -103,7 +107,9 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
             }
             const Real Pj = eos.pressure(rhoj);
-            acc += rij * (-massj * (Pi + Pj) / (rhoi * rhoj) * F);
+            const Real pressureTerm =
+                monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
+            acc += rij * (-massj * pressureTerm * F);
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {

@@ -37,8 +37,18 @@ template <class Real> struct DensityDiffusion
     // Fourtakas et al. (2019) eq. 16: rho0 [(1 + (P_j^H - P_i^H)/B)^(1/gamma) - 1].
     SPH_HD Real hydrostaticDifference(const Vec3<Real>& rij) const
     {
-        const Real x = Real(1) - rho0OverB * dot(gravity, rij);
-        return rho0 * (std::pow(x, invGamma) - Real(1));
+        const Real e = -rho0OverB * dot(gravity, rij);
+        // (1 + e)^(1/gamma) - 1 by its Taylor series when |e| is small (always, in practice:
+        // |e| <= 2 g h gamma / c0^2 ~ 1e-3), which is exact to float round-off for |e| < 0.01
+        // (next term ~ e^4 / gamma) and avoids a pow per pair in the force loop.
+        if (e > Real(-0.01) && e < Real(0.01))
+        {
+            const Real a1 = invGamma;
+            const Real a2 = a1 * (a1 - Real(1)) * Real(0.5);
+            const Real a3 = a2 * (a1 - Real(2)) * (Real(1) / Real(3));
+            return rho0 * e * (a1 + e * (a2 + e * a3));
+        }
+        return rho0 * (std::pow(Real(1) + e, invGamma) - Real(1));
     }
 
     // Contribution of fluid neighbour j to D_i.

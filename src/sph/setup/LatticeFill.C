@@ -106,6 +106,16 @@ std::size_t addTankWalls(ParticleSet& set, const Vec3<double>& lo, const Vec3<do
     return added;
 }
 
+void setMassesFromDensity(ParticleSet& set, std::size_t first, std::size_t last, double dp,
+                          int dimension)
+{
+    const double volume = std::pow(dp, dimension);
+    for (std::size_t i = first; i < last && i < set.size(); ++i)
+    {
+        set.mass[i] = set.density[i] * volume;
+    }
+}
+
 double hydrostaticDensity(double z, double surfaceZ, const Parameters<double>& p)
 {
     const double depth = surfaceZ - z;
@@ -116,7 +126,8 @@ double hydrostaticDensity(double z, double surfaceZ, const Parameters<double>& p
     const double g = std::sqrt(p.gravity.x * p.gravity.x + p.gravity.y * p.gravity.y +
                                p.gravity.z * p.gravity.z);
     const double B = p.c0 * p.c0 * p.rho0 / p.gamma;
-    return p.rho0 * std::pow(1.0 + p.rho0 * g * depth / B, 1.0 / p.gamma);
+    return p.rho0 * std::pow(1.0 + (p.gamma - 1.0) / p.gamma * p.rho0 * g * depth / B,
+                             1.0 / (p.gamma - 1.0));
 }
 
 } // namespace scour::sph

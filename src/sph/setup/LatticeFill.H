@@ -36,7 +36,19 @@ std::size_t addTankWalls(ParticleSet& set, const Vec3<double>& lo, const Vec3<do
                          double dp, int layers, int dimension, double rho0, std::uint32_t typeCode,
                          const TankWalls& walls = {});
 
-// Hydrostatic density of the Tait EOS at depth surfaceZ - z (0 above the surface: rho0).
+// Sets the mass of particles [first, last) to density * dp^dimension, so that each particle's
+// volume m/rho is exactly dp^dimension: with a hydrostatic density on a regular lattice the
+// kernel sums are then consistent and the column starts in equilibrium (with the common
+// m = rho0 dp^d the lattice is too loose at depth, and the pressure gradient settles about
+// 2 g (H - z) / c0^2 too high).
+void setMassesFromDensity(ParticleSet& set, std::size_t first, std::size_t last, double dp,
+                          int dimension);
+
+// Hydrostatic density of the Tait EOS at depth d = surfaceZ - z (rho0 above the surface): the
+// exact solution of dP/dz = -rho(P) g with P = B[(rho/rho0)^gamma - 1],
+//   rho = rho0 [1 + (gamma - 1)/gamma rho0 g d / B]^(1/(gamma - 1)),
+// not the common rho0 [1 + rho0 g d / B]^(1/gamma), which has P = rho0 g d and so is out of
+// balance by (rho - rho0) g (about 1% of g at the bottom with c0 = 10 sqrt(g H)).
 double hydrostaticDensity(double z, double surfaceZ, const Parameters<double>& p);
 
 } // namespace scour::sph

@@ -11,6 +11,15 @@
 namespace scour::sph
 {
 
+namespace
+{
+
+// Below this many particles the loops run on one thread: a step then takes well under a
+// millisecond, less than what OpenMP's barriers cost on a loaded machine.
+constexpr unsigned minParallelParticles = 4096;
+
+} // namespace
+
 template <class Real> void CpuBackend<Real>::State::resize(std::size_t n)
 {
     pos.resize(n);
@@ -117,7 +126,7 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     const unsigned n = n_;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
         computeCellKey(i, v, g);
@@ -142,7 +151,7 @@ template <class Real> void CpuBackend<Real>::sortParticles()
         sortedKey_[slot] = cellKey_[i];
     }
     const ParticleView<Real> dst = view(other_);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned d = 0; d < n; ++d)
     {
         copyParticle(dst, d, v, order_[d]);
@@ -164,7 +173,7 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     std::uint32_t* end = cellEnd_.data();
     const std::uint32_t* keys = cellKey_.data();
     const std::uint32_t numCells = grid_.numCells;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < active; ++i)
     {
         markCellRange(i, keys, active, numCells, begin, end);
@@ -182,7 +191,7 @@ template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
         computeMdbcDensity(i, v, g, p);
@@ -195,7 +204,7 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
         scour::sph::computeInteraction(i, v, g, p);
@@ -211,7 +220,7 @@ template <class Real> void CpuBackend<Real>::updateSpsStress()
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
         scour::sph::updateSpsStress(i, v, p);
@@ -224,7 +233,7 @@ template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
     const Parameters<Real> p = params_;
     StepReductions<Real> total;
     const unsigned n = n_;
-#pragma omp parallel
+#pragma omp parallel if (n >= minParallelParticles)
     {
         StepReductions<Real> local;
 #pragma omp for schedule(static) nowait
@@ -244,7 +253,7 @@ template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, R
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
         integrateParticle(i, v, g, p, stage, dt, time);
