@@ -3,12 +3,12 @@
 # unit and physics; when the CUDA backend is built (target sphCuda), the same sources are compiled
 # again with SCOUR_TEST_BACKEND="cuda" into executables labelled cuda (run on a GPU machine).
 scour_add_gtest(testSphKernels LABELS unit SOURCES testSphKernels.C LIBS sph)
-#ENGINE
+scour_add_gtest(testSphEngine LABELS unit SOURCES testSphEngine.C LIBS sph)
 scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)
 
 if(TARGET sphCuda)
-#ENGINECUDA1
-#ENGINECUDA2
+    scour_add_gtest(testSphEngineCuda LABELS cuda SOURCES testSphEngine.C LIBS sph)
+    target_compile_definitions(testSphEngineCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
     scour_add_gtest(testSphPhysicsCuda LABELS cuda SOURCES testSphPhysics.C LIBS sph)
     target_compile_definitions(testSphPhysicsCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
 #AGREE1

@@ -60,7 +60,13 @@ SPH_HD int checkExclusion(std::uint32_t type, const Vec3<double>& x, const Real4
     {
         return exclusionNotFinite;
     }
-    if (cellKeyOfPosition(x, g) >= g.numCells)
+    // Outside [domainMin, domainMax] along a non-periodic axis (the cell grid may extend a little
+    // beyond domainMax: whole cells), or outside the grid.
+    const bool outside =
+        (!p.periodic[0] && (x.x < p.domainMin.x || x.x > p.domainMax.x)) ||
+        (p.dimension == 3 && !p.periodic[1] && (x.y < p.domainMin.y || x.y > p.domainMax.y)) ||
+        (!p.periodic[2] && (x.z < p.domainMin.z || x.z > p.domainMax.z));
+    if (outside || cellKeyOfPosition(x, g) >= g.numCells)
     {
         return exclusionOutOfDomain;
     }

@@ -1,0 +1,464 @@
+// Engine unit tests, written once and run on the backend SCOUR_TEST_BACKEND ("cpu" here; "cuda"
+// in testSphEngineCuda): precision far from the origin, conservation, integrators, periodicity,
+// prescribed motion, exclusion reports, mDBC consistency, free-surface detection (label unit).
+#include "SphTestCases.H"
+
+#include "backends/BackendFactory.H"
+#include "core/FinaliseParameters.H"
+#include "physics/ParticleShifting.H"
+#include "solver/Simulation.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+
+using namespace scour::sph;
+using namespace scour::sph::test;
+
+namespace
+{
+
+// Deterministic pseudo-random numbers in [-1, 1) (a 64-bit LCG), identical on every platform.
+struct Lcg
+{
+    std::uint64_t s = 12345;
+    double next()
+    {
+        s = s * 6364136223846793005ull + 1442695040888963407ull;
+        return double(s >> 11) / double(1ull << 52) - 1.0;
+    }
+};
+
+// A periodic box of fluid (all axes periodic, no walls, no gravity) with random velocities and
+// slightly perturbed densities.
+Case periodicBox(int dimension, int n, double dp, ViscosityModel viscosity)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dimension = dimension;
+    p.dp = dp;
+    p.coefh = 1.5;
+    p.c0 = 10;
+    p.gravity = {0, 0, 0};
+    p.viscosity = viscosity;
+    p.alpha = 0.1;
+    p.nu = 1e-3;
+    p.diffusion = DensityDiffusionModel::MolteniColagrossi;
+    const double L = n * dp;
+    p.periodic[0] = p.periodic[1] = p.periodic[2] = 1;
+    p.domainMin = {0, 0, 0};
+    p.domainMax = {L, dimension == 3 ? L : 0.0, L};
+    fillBox(c.particles, {0, 0, 0}, {L, L, L}, dp, dimension, p.rho0, kindFluid);
+    Lcg rng;
+    for (std::size_t i = 0; i < c.particles.size(); ++i)
+    {
+        c.particles.velocity[i] = {0.1 * rng.next(), dimension == 3 ? 0.1 * rng.next() : 0.0,
+                                   0.1 * rng.next()};
+        c.particles.density[i] = p.rho0 * (1 + 0.002 * rng.next());
+    }
+    return c;
+}
+
+Vec3<double> totalMomentum(const ParticleSet& ps, double& scale)
+{
+    Vec3<double> P{0, 0, 0};
+    scale = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        P += ps.velocity[i] * ps.mass[i];
+        scale += ps.mass[i] * norm(ps.velocity[i]);
+    }
+    return P;
+}
+
+void checkMomentumConservation(int dimension, int n, ViscosityModel viscosity, int steps)
+{
+    Case c = periodicBox(dimension, n, 0.01, viscosity);
+    c.params.shifting = ShiftingModel::Lind; // moves particles, never changes momentum
+    auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+    double scale0 = 0;
+    const Vec3<double> P0 = totalMomentum(solver->particles(), scale0);
+    for (int s = 0; s < steps; ++s)
+    {
+        solver->step();
+    }
+    double scale = 0;
+    const Vec3<double> P = totalMomentum(solver->particles(), scale);
+    // The pair forces are exactly antisymmetric (r_ij is bitwise -r_ji, every pair term
+    // symmetric), so only the round-off of summing them and of the updates remains: ~1e-16 per
+    // particle and step, far below 1e-12 of sum m|u| after a few hundred steps.  A missing or
+    // one-sided pair term would change P by ~1e-3 of it.
+    EXPECT_LT(norm(P - P0), 1e-12 * scale0) << dimension << "-D";
+    EXPECT_GT(scale, 0.1 * scale0); // the flow is still moving
+    EXPECT_TRUE(solver->excluded().empty());
+}
+
+} // namespace
+
+TEST(SphEngine, BackendFactory)
+{
+    EXPECT_EQ(makeBackend<float>(testBackend())->name(), testBackend());
+    EXPECT_EQ(makeBackend<double>(testBackend())->name(), testBackend());
+    EXPECT_THROW(makeBackend<float>("abacus"), std::invalid_argument);
+    bool listed = false;
+    for (const std::string& n : availableBackends())
+    {
+        listed = listed || n == testBackend();
+    }
+    EXPECT_TRUE(listed);
+}
+
+// Linear momentum in a closed (all-periodic) box, artificial viscosity, 2-D, 300 steps.
+TEST(SphEngine, MomentumConservedPeriodicBox2D)
+{
+    checkMomentumConservation(2, 20, ViscosityModel::Artificial, 300);
+}
+
+// Laminar + SPS viscosity, 2-D.
+TEST(SphEngine, MomentumConservedPeriodicBoxSps2D)
+{
+    checkMomentumConservation(2, 20, ViscosityModel::LaminarSps, 200);
+}
+
+// 3-D, artificial viscosity, 10^3 particles, 30 steps.
+TEST(SphEngine, MomentumConservedPeriodicBox3D)
+{
+    checkMomentumConservation(3, 10, ViscosityModel::Artificial, 30);
+}
+
+namespace
+{
+
+// A 2-D patch of 16 x 16 fluid particles at dp = 1 mm with smooth density and velocity fields,
+// placed with its lower corner at `origin` (the domain box moves with it).
+Case patchAt(const Vec3<double>& origin)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dp = 0.001;
+    p.c0 = 20;
+    p.viscosity = ViscosityModel::Laminar;
+    p.nu = 1e-6;
+    p.shifting = ShiftingModel::Lind;
+    const double L = 16 * p.dp;
+    p.domainMin = origin - Vec3<double>{L, 0, L};
+    p.domainMax = origin + Vec3<double>{2 * L, 0, 2 * L};
+    fillBox(c.particles, origin, origin + Vec3<double>{L, 0, L}, p.dp, 2, p.rho0, kindFluid);
+    for (std::size_t i = 0; i < c.particles.size(); ++i)
+    {
+        const Vec3<double> x = c.particles.position[i] - origin;
+        c.particles.density[i] = p.rho0 * (1 + 0.01 * std::sin(300 * x.x) * std::cos(200 * x.z));
+        c.particles.velocity[i] = {0.1 * std::cos(250 * x.z), 0, 0.05 * std::sin(150 * x.x)};
+    }
+    return c;
+}
+
+std::map<std::uint32_t, Real4<float>> forcesById(const Case& c)
+{
+    Simulation<float> sim(testBackend(), convertParameters<float>(c.params), c.particles);
+    sim.evaluateForces();
+    std::vector<Real4<float>> acc, shift;
+    sim.backend().downloadDerivatives(acc, shift);
+    const ParticleSet ps = sim.particles();
+    std::map<std::uint32_t, Real4<float>> out;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        out[ps.id[i]] = acc[i];
+    }
+    return out;
+}
+
+} // namespace
+
+// Pair distances come from positions relative to the particle's cell, so float forces do not
+// depend on where the patch is: the same patch at the origin and at (30 m, 0, 30 m) (a 30 m
+// domain at dp = 1 mm; a float global position there has an ulp of 2 um = dp/500, which would
+// make the pressure-gradient sums wrong by tens of percent) gives the same accelerations and
+// drho/dt.  Tolerance 1e-5 of the largest value: the relative positions agree to float
+// round-off (the double positions differ in the last bits), ~1e-7 relative per pair.
+TEST(SphEngine, ForcesIndependentOfDistanceFromOrigin)
+{
+    const auto near = forcesById(patchAt({0, 0, 0}));
+    const auto far = forcesById(patchAt({30, 0, 30}));
+    ASSERT_EQ(near.size(), far.size());
+    double maxA = 0, maxD = 0;
+    for (const auto& [id, a] : near)
+    {
+        maxA = std::max(maxA, double(std::sqrt(a.x * a.x + a.z * a.z)));
+        maxD = std::max(maxD, double(std::fabs(a.w)));
+    }
+    ASSERT_GT(maxA, 0);
+    ASSERT_GT(maxD, 0);
+    for (const auto& [id, a] : near)
+    {
+        const Real4<float>& b = far.at(id);
+        EXPECT_NEAR(a.x, b.x, 1e-5 * maxA) << id;
+        EXPECT_NEAR(a.z, b.z, 1e-5 * maxA) << id;
+        EXPECT_NEAR(a.w, b.w, 1e-5 * maxD) << id;
+    }
+}
+
+// Cell size h (5x5 cells searched) finds the same neighbours as cell size 2h (3x3): the forces
+// agree to the round-off of a different summation order (double: 1e-12 relative).
+TEST(SphEngine, CellSizeHMatchesTwoH)
+{
+    Case c = patchAt({0.3, 0, 0.2});
+    Simulation<double> a(testBackend(), c.params, c.particles);
+    c.params.cellSizeMode = CellSizeMode::H;
+    Simulation<double> b(testBackend(), c.params, c.particles);
+    a.evaluateForces();
+    b.evaluateForces();
+    std::vector<Real4<double>> accA, accB, s;
+    a.backend().downloadDerivatives(accA, s);
+    b.backend().downloadDerivatives(accB, s);
+    const ParticleSet pa = a.particles(), pb = b.particles();
+    std::map<std::uint32_t, Real4<double>> byId;
+    double scale = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        byId[pa.id[i]] = accA[i];
+        scale = std::max(scale, std::fabs(accA[i].x) + std::fabs(accA[i].z));
+    }
+    for (std::size_t i = 0; i < pb.size(); ++i)
+    {
+        const Real4<double>& r = byId.at(pb.id[i]);
+        EXPECT_NEAR(accB[i].x, r.x, 1e-12 * scale);
+        EXPECT_NEAR(accB[i].z, r.z, 1e-12 * scale);
+    }
+}
+
+namespace
+{
+
+// One fluid particle alone (no neighbours) in free fall or in uniform motion.
+Case loneParticle(const Vec3<double>& x, const Vec3<double>& u, const Vec3<double>& g)
+{
+    Case c;
+    c.params.dp = 0.01;
+    c.params.gravity = g;
+    c.params.domainMin = {0, 0, 0};
+    c.params.domainMax = {1, 0, 10};
+    c.particles.add(x, u, 1000, 0.1, kindFluid);
+    return c;
+}
+
+} // namespace
+
+// Both integrators are exact for a constant acceleration (Symplectic: x += dt (u^n + u^{n+1})/2;
+// Verlet: x += dt u + dt^2 a/2 and the leap-frog velocity, exact at a fixed dt), so a lone particle
+// falls as z0 - g t^2/2 to round-off (1e-9 m over 500 steps in double).
+TEST(SphEngine, FreeFallExactWithBothIntegrators)
+{
+    for (TimeIntegrator scheme : {TimeIntegrator::Symplectic, TimeIntegrator::Verlet})
+    {
+        Case c = loneParticle({0.5, 0, 9}, {0.1, 0, 0}, {0, 0, -9.81});
+        c.params.integrator = scheme;
+        c.params.dtFixed = 1e-3;
+        auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+        solver->advanceTo(0.5);
+        const ParticleSet ps = solver->particles();
+        ASSERT_EQ(ps.size(), 1u);
+        EXPECT_NEAR(ps.position[0].z, 9 - 0.5 * 9.81 * 0.25, 1e-9);
+        EXPECT_NEAR(ps.position[0].x, 0.5 + 0.1 * 0.5, 1e-12);
+        EXPECT_NEAR(ps.velocity[0].z, -9.81 * 0.5, 1e-9);
+        EXPECT_GT(solver->stepCount(), 10u);
+    }
+}
+
+// Periodic x: a particle moving at 1 m/s from x = 0.9 in a domain [0, 1) is at x = 0.4 after
+// 0.5 s (wrapped once), not excluded.
+TEST(SphEngine, PeriodicWrapAnyAxis)
+{
+    for (int axis : {0, 2})
+    {
+        Case c = loneParticle({0.9, 0, 0.9}, {axis == 0 ? 1.0 : 0.0, 0, axis == 2 ? 1.0 : 0.0},
+                              {0, 0, 0});
+        c.params.domainMax = {1, 0, 1};
+        c.params.periodic[axis] = 1;
+        c.params.dtFixed = 1e-3;
+        auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+        solver->advanceTo(0.5);
+        const ParticleSet ps = solver->particles();
+        ASSERT_EQ(ps.size(), 1u) << "axis " << axis;
+        EXPECT_NEAR(axis == 0 ? ps.position[0].x : ps.position[0].z, 0.4, 1e-9);
+        EXPECT_NEAR(axis == 0 ? ps.position[0].z : ps.position[0].x, 0.9, 1e-12);
+    }
+}
+
+// Without periodicity the same particle leaves the domain: it is excluded, counted and reported
+// with its id, the time, its position and the reason, through the callback too.
+TEST(SphEngine, ParticleLeavingDomainIsReported)
+{
+    Case c = loneParticle({0.9, 0, 0.9}, {1.0, 0, 0}, {0, 0, 0});
+    c.particles.add({0.5, 0, 0.5}, {0, 0, 0}, 1000, 0.1, kindFluid); // stays
+    c.params.domainMax = {1, 0, 1};
+    c.params.dtFixed = 1e-3;
+    auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+    std::vector<ExcludedParticle> reported;
+    solver->onExclusion([&](const ExcludedParticle& e) { reported.push_back(e); });
+    solver->advanceTo(0.5);
+    ASSERT_EQ(solver->excluded().size(), 1u);
+    ASSERT_EQ(reported.size(), 1u);
+    const ExcludedParticle& e = solver->excluded()[0];
+    EXPECT_EQ(e.id, 0u);
+    EXPECT_EQ(e.reason, exclusionOutOfDomain);
+    EXPECT_GT(e.position.x, 1.0);
+    EXPECT_NEAR(e.time, 0.1, 2e-3); // leaves at t = 0.1 s
+    EXPECT_NE(describe(e).find("left the domain"), std::string::npos);
+    const ParticleSet ps = solver->particles();
+    ASSERT_EQ(ps.size(), 1u);
+    EXPECT_EQ(ps.id[0], 1u);
+}
+
+// Density and speed limits: a particle denser than rhoMaxFactor rho0, and one faster than
+// speedMax, are excluded with those reasons after the first step.
+TEST(SphEngine, DensityAndSpeedLimitsExclude)
+{
+    Case c = loneParticle({0.2, 0, 0.2}, {0, 0, 0}, {0, 0, 0});
+    c.particles.density[0] = 1400; // > 1.3 rho0
+    c.particles.add({0.6, 0, 0.6}, {5, 0, 0}, 1000, 0.1, kindFluid);
+    c.particles.add({0.4, 0, 0.8}, {0, 0, 0}, 650, 0.1, kindFluid); // < 0.7 rho0
+    c.params.domainMax = {1, 0, 1};
+    c.params.speedMax = 2;
+    c.params.dtFixed = 1e-4;
+    auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+    solver->onExclusion([](const ExcludedParticle&) {});
+    solver->step();
+    std::map<std::uint32_t, int> reasons;
+    for (const ExcludedParticle& e : solver->excluded())
+    {
+        reasons[e.id] = e.reason;
+    }
+    EXPECT_EQ(reasons.size(), 3u);
+    EXPECT_EQ(reasons[0], exclusionDensityTooHigh);
+    EXPECT_EQ(reasons[1], exclusionSpeedTooHigh);
+    EXPECT_EQ(reasons[2], exclusionDensityTooLow);
+    EXPECT_EQ(solver->particles().size(), 0u);
+}
+
+// A gate lifted at 0.5 m/s from t = 0.1 s: its particles (prescribed motion) are at
+// z0 + 0.5 (t - 0.1) whatever the time steps, and move with that velocity.
+TEST(SphEngine, PrescribedMotionGateLift)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dp = 0.01;
+    p.domainMin = {0, 0, 0};
+    p.domainMax = {1, 0, 1};
+    p.numMotions = 1;
+    p.motion[0].velocity = {0, 0, 0.5};
+    p.motion[0].tStart = 0.1;
+    fillBox(c.particles, {0.5, 0, 0.1}, {0.52, 0, 0.3}, p.dp, 2, p.rho0, movingBoundaryCode(0));
+    fillBox(c.particles, {0.2, 0, 0.0}, {0.3, 0, 0.1}, p.dp, 2, p.rho0, kindFluid);
+    const ParticleSet initial = c.particles;
+    auto solver = makeSolver({testBackend(), true}, p, c.particles);
+    solver->advanceTo(0.3);
+    const ParticleSet ps = solver->particles();
+    std::size_t gates = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (particleKind(ps.type[i]) != kindMovingBoundary)
+        {
+            continue;
+        }
+        const Vec3<double>& x0 = initial.position[ps.id[i]];
+        EXPECT_NEAR(ps.position[i].z, x0.z + 0.5 * (0.3 - 0.1), 1e-12);
+        EXPECT_NEAR(ps.position[i].x, x0.x, 1e-15);
+        EXPECT_NEAR(ps.velocity[i].z, 0.5, 1e-12);
+        ++gates;
+    }
+    EXPECT_EQ(gates, 40u);
+}
+
+// mDBC is first-order consistent: above a flat wall (periodic along x, so every ghost node has a
+// full support) with a fluid density linear in z, the wall densities are the linear field
+// extrapolated to the wall particles, to round-off (1e-9 relative in double).  The field grows
+// downwards, so no wall value is clamped at rho0.
+TEST(SphEngine, MdbcExtrapolatesLinearDensityExactly)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dp = 0.01;
+    p.boundary = BoundaryModel::Mdbc;
+    p.periodic[0] = 1;
+    p.domainMin = {0, 0, -0.05};
+    p.domainMax = {0.2, 0, 0.2};
+    auto field = [](double z) { return 1000 * (1.01 - 0.05 * z); };
+    fillBox(c.particles, {0, 0, 0}, {0.2, 0, 0.15}, p.dp, 2, p.rho0, kindFluid,
+            [&](const Vec3<double>& x) { return field(x.z); });
+    TankWalls floor;
+    floor.xMin = floor.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {0.2, 0, 0.15}, p.dp, 3, 2, p.rho0, kindFixedBoundary,
+                 floor);
+    Simulation<double> sim(testBackend(), p, c.particles);
+    sim.evaluateForces();
+    const ParticleSet ps = sim.particles();
+    std::size_t walls = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (isFluid(ps.type[i]))
+        {
+            continue;
+        }
+        EXPECT_NEAR(ps.density[i], field(ps.position[i].z), 1e-9 * 1000) << ps.position[i].z;
+        ++walls;
+    }
+    EXPECT_EQ(walls, 60u);
+}
+
+// Free-surface detection by div(r): on a block of fluid, about 2 inside (2-D; within 2%: the
+// lattice moment sum at h = 1.5 dp), below the 1.5 threshold on the top row.
+TEST(SphEngine, FreeSurfaceDetection)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dp = 0.01;
+    p.shifting = ShiftingModel::Lind;
+    p.domainMin = {-0.1, 0, -0.1};
+    p.domainMax = {0.3, 0, 0.3};
+    fillBox(c.particles, {0, 0, 0}, {0.2, 0, 0.2}, p.dp, 2, p.rho0, kindFluid);
+    Simulation<double> sim(testBackend(), p, c.particles);
+    sim.evaluateForces();
+    std::vector<Real4<double>> acc, shift;
+    sim.backend().downloadDerivatives(acc, shift);
+    const ParticleSet ps = sim.particles();
+    int interior = 0, top = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        const Vec3<double>& x = ps.position[i];
+        if (x.x > 0.05 && x.x < 0.15 && x.z > 0.05 && x.z < 0.15)
+        {
+            EXPECT_NEAR(shift[i].w, 2.0, 0.04);
+            ++interior;
+        }
+        if (x.z > 0.19)
+        {
+            EXPECT_LT(shift[i].w, p.freeSurfaceThreshold > 0 ? p.freeSurfaceThreshold : 1.5);
+            EXPECT_LT(shift[i].z, 0); // grad C points into the fluid (down) at the top
+            ++top;
+        }
+    }
+    EXPECT_EQ(interior, 100);
+    EXPECT_EQ(top, 20);
+}
+
+// At the free surface only the tangential part of the shifting displacement is applied
+// (Lind et al. 2012), inside the full one; the cap holds.
+TEST(SphEngine, ShiftingTangentialAtFreeSurface)
+{
+    Parameters<double> p;
+    p.dp = 0.01;
+    finaliseParameters(p);
+    const ParticleShifting<double> s(p);
+    const Vec3<double> gradC{3, 0, -40};
+    const Vec3<double> inside = s.displacement(gradC, false, 0.5, 1e-4);
+    const Vec3<double> surface = s.displacement(gradC, true, 0.5, 1e-4);
+    EXPECT_NEAR(dot(surface, gradC), 0, 1e-15);
+    EXPECT_GT(norm(surface), 0);
+    const double expected = 2 * p.h * 0.5 * 1e-4; // A h |u| dt |grad C| / |grad C|
+    EXPECT_NEAR(norm(inside), std::min(expected * norm(gradC), 0.1 * p.dp), 1e-15);
+    EXPECT_LT(dot(inside, gradC), 0); // moves down the concentration gradient
+}
