@@ -11,6 +11,6 @@ if(TARGET sphCuda)
     target_compile_definitions(testSphEngineCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
     scour_add_gtest(testSphPhysicsCuda LABELS cuda SOURCES testSphPhysics.C LIBS sph)
     target_compile_definitions(testSphPhysicsCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
-#AGREE1
-#AGREE2
+    scour_add_gtest(testSphBackendAgreement LABELS cuda SOURCES testSphBackendAgreement.C LIBS sph)
+    target_compile_definitions(testSphBackendAgreement PRIVATE SCOUR_TEST_BACKEND="cuda")
 endif()
