@@ -85,11 +85,15 @@ RestState restState(const ParticleSet& ps, const Parameters<double>& p, double H
 // fluid mass exact (no particle lost, masses never changed).
 // Artificial viscosity alpha = 0.3: with 0.1 a slow rearrangement of the square lattice near the
 // side walls grows after 1.5 s to 0.2 dp/s (spurious currents, not a pressure error).
-TEST(SphPhysics, HydrostaticTankAtRestDbc)
+namespace
+{
+
+void runHydrostaticTank(TimeIntegrator integrator)
 {
     const double W = 0.3, H = 0.3, dp = 0.015;
     Case c = hydrostaticTank(W, H, dp, BoundaryModel::Dbc);
     c.params.alpha = 0.3;
+    c.params.integrator = integrator;
     auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
     for (double t = 1.0; t <= 2.0 + 1e-9; t += 0.25)
     {
@@ -102,6 +106,19 @@ TEST(SphPhysics, HydrostaticTankAtRestDbc)
     }
     EXPECT_TRUE(solver->excluded().empty());
     EXPECT_NEAR(solver->time(), 2.0, 1e-6);
+}
+
+} // namespace
+
+TEST(SphPhysics, HydrostaticTankAtRestDbc)
+{
+    runHydrostaticTank(TimeIntegrator::Symplectic);
+}
+
+// The same with the Verlet scheme (Euler step every 40 steps): same tolerances.
+TEST(SphPhysics, HydrostaticTankAtRestDbcVerlet)
+{
+    runHydrostaticTank(TimeIntegrator::Verlet);
 }
 
 // The same tank with mDBC walls (float), pressure only: 2% as above.  (mDBC corner particles at the

@@ -20,6 +20,10 @@ namespace scour::sph
 SPH_HD int cellIndexAlong(double x, double origin, double size, int n, int periodic)
 {
     const double f = std::floor((x - origin) / size);
+    if (!(f == f))
+    {
+        return -1; // NaN: no cell (the particle is excluded as not finite)
+    }
     int c = f < -1.0 ? -2 : (f > double(n) ? n + 1 : int(f));
     if (periodic)
     {
