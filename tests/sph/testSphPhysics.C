@@ -259,28 +259,23 @@ double interpolate(const std::vector<double>& X, const std::vector<double>& Y, d
 
 } // namespace
 
-// 2-D dam break of Martin & Moyce (1952), n^2 = 2, a = 2.25 in, at dp = a/20 (800 fluid
-// particles), DBC walls, float.  Front: the foremost fluid particle centre + dp/2 (so Z(0) = 1);
-// residual height: the highest particle of the column touching the back wall + dp/2.
-// Time origin: T_sim = T_exp - 0.15, i.e. the simulation is compared 0.15 (in T = t sqrt(2g/a))
-// earlier than the measurement: the gate of the experiment took a finite time to clear the column,
-// and the table's note gives dT = 0.1-0.2 as the shift authors use; 0.15 is its middle, not fitted
-// here.  Tolerances: front within 5% (the issue's) at the stations 1.22 <= Z <= 4.11 (the first
-// station Z = 1.11 is 2 particle spacings from the start, within the front's resolution of
-// +-dp/2 plus the rounding of the corner, and is left out); residual height within 10% for
-// tau <= 1.66 (H >= 0.61; measured 2-8% with the shift; unshifted the residual height agrees within
-// 3.5% up to tau = 1.84 while the front runs up to 13% ahead: the coarse SPH front is faster than
-// the measured one for 0.8 < T < 2).
-TEST(SphPhysics, DamBreakMartinMoyce1952)
+namespace
+{
+
+struct DamBreakHistory
+{
+    std::vector<double> T{0}, Z{1}, tau{0}, H{1};
+};
+
+DamBreakHistory runDamBreak(ShiftingModel shifting, std::size_t& excluded)
 {
     const double a = 0.05715, N = 20, dp = a / N;
     Case c = damBreak(a, dp, 6 * a, BoundaryModel::Dbc);
+    c.params.shifting = shifting;
     auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
-    const double shiftT = 0.15;
     const double timeScaleT = std::sqrt(2 * 9.81 / a); // T = t sqrt(2g/a) = t n sqrt(g/a)
     const double timeScaleTau = std::sqrt(9.81 / a);   // tau = t sqrt(g/a)
-
-    std::vector<double> Ts{0}, Zs{1}, taus{0}, Hs{1};
+    DamBreakHistory h;
     const double dT = 0.05;
     for (double T = dT; T < 3.4; T += dT)
     {
@@ -299,13 +294,19 @@ TEST(SphPhysics, DamBreakMartinMoyce1952)
                 eta = std::max(eta, ps.position[i].z + 0.5 * dp);
             }
         }
-        Ts.push_back(solver->time() * timeScaleT);
-        Zs.push_back(front / a);
-        taus.push_back(solver->time() * timeScaleTau);
-        Hs.push_back(eta / (2 * a));
+        h.T.push_back(solver->time() * timeScaleT);
+        h.Z.push_back(front / a);
+        h.tau.push_back(solver->time() * timeScaleTau);
+        h.H.push_back(eta / (2 * a));
     }
-    EXPECT_TRUE(solver->excluded().empty());
+    excluded = solver->excluded().size();
+    return h;
+}
 
+constexpr double damBreakShiftT = 0.15;
+
+void checkSurgeFront(const DamBreakHistory& h)
+{
     const Csv front = readValidationCsv("martin_moyce_1952_surge_front_n2_a2.25in.csv");
     int compared = 0;
     for (const std::vector<double>& r : front.rows)
@@ -315,14 +316,36 @@ TEST(SphPhysics, DamBreakMartinMoyce1952)
         {
             continue;
         }
-        const double Zsph = interpolate(Ts, Zs, T - shiftT);
+        const double Zsph = interpolate(h.T, h.Z, T - damBreakShiftT);
         EXPECT_NEAR(Zsph, Z, 0.05 * Z) << "surge front at T = " << T;
         ++compared;
     }
     EXPECT_EQ(compared, 14);
+}
+
+} // namespace
+
+// 2-D dam break of Martin & Moyce (1952), n^2 = 2, a = 2.25 in, at dp = a/20 (800 fluid
+// particles), DBC walls, float.  Front: the foremost fluid particle centre + dp/2 (so Z(0) = 1);
+// residual height: the highest particle of the column touching the back wall + dp/2.
+// Time origin: T_sim = T_exp - 0.15, i.e. the simulation is compared 0.15 (in T = t sqrt(2g/a))
+// earlier than the measurement: the gate of the experiment took a finite time to clear the column,
+// and the table's note gives dT = 0.1-0.2 as the shift authors use; 0.15 is its middle, not fitted
+// here.  Tolerances: front within 5% (the issue's) at the stations 1.22 <= Z <= 4.11 (measured
+// 0.1-3.7%; the first station Z = 1.11 is 2 particle spacings from the start, within the front's
+// resolution of +-dp/2 plus the rounding of the corner, and is left out: -5.8% there); residual
+// height within 10% for tau <= 1.66 (H >= 0.61; measured 2-8% with the shift; unshifted the
+// residual height agrees within 3.5% up to tau = 1.84 while the front runs up to 13% ahead: the
+// coarse SPH front is faster than the measured one for 0.8 < T < 2).
+TEST(SphPhysics, DamBreakMartinMoyce1952)
+{
+    std::size_t excluded = 0;
+    const DamBreakHistory h = runDamBreak(ShiftingModel::None, excluded);
+    EXPECT_EQ(excluded, 0u);
+    checkSurgeFront(h);
 
     const Csv height = readValidationCsv("martin_moyce_1952_residual_height_n2_a2.25in.csv");
-    compared = 0;
+    int compared = 0;
     for (const std::vector<double>& r : height.rows)
     {
         const double tau = r[height.column("tau")], H = r[height.column("H")];
@@ -330,9 +353,20 @@ TEST(SphPhysics, DamBreakMartinMoyce1952)
         {
             continue;
         }
-        const double Hsph = interpolate(taus, Hs, tau - shiftT / std::sqrt(2.0));
+        const double Hsph = interpolate(h.tau, h.H, tau - damBreakShiftT / std::sqrt(2.0));
         EXPECT_NEAR(Hsph, H, 0.10 * H) << "residual height at tau = " << tau;
         ++compared;
     }
     EXPECT_EQ(compared, 7);
+}
+
+// The same with particle shifting (Lind et al. 2012, tangential at the free surface): the front
+// within the same 5% (measured 0.3-4.1%).  (Its residual height comes out 2-13% high with the
+// shift, so it is not asserted.)
+TEST(SphPhysics, DamBreakMartinMoyce1952WithShifting)
+{
+    std::size_t excluded = 0;
+    const DamBreakHistory h = runDamBreak(ShiftingModel::Lind, excluded);
+    EXPECT_EQ(excluded, 0u);
+    checkSurgeFront(h);
 }
