@@ -91,11 +91,12 @@ struct Case
 
 // 2-D tank of width W and water depth H at rest, hydrostatic initial density, walls of 3 layers
 // on the bottom and sides (open top, side walls up to 1.5 H).
-inline Case hydrostaticTank(double W, double H, double dp, BoundaryModel boundary)
+inline Case hydrostaticTank(double W, double H, double dp, BoundaryModel boundary,
+                            int dimension = 2)
 {
     Case c;
     Parameters<double>& p = c.params;
-    p.dimension = 2;
+    p.dimension = dimension;
     p.dp = dp;
     p.coefh = 1.5;
     p.rho0 = 1000;
@@ -105,17 +106,20 @@ inline Case hydrostaticTank(double W, double H, double dp, BoundaryModel boundar
     p.diffusion = DensityDiffusionModel::Fourtakas;
     p.boundary = boundary;
     const int layers = 3;
-    p.domainMin = {-(layers + 1) * dp, 0, -(layers + 1) * dp};
-    p.domainMax = {W + (layers + 1) * dp, 0, 2 * H};
-    fillBox(c.particles, {0, 0, 0}, {W, 0, H}, dp, 2, p.rho0, kindFluid,
+    const double margin = (layers + 1) * dp;
+    const double Wy = dimension == 3 ? W : 0.0;
+    p.domainMin = {-margin, dimension == 3 ? -margin : 0.0, -margin};
+    p.domainMax = {W + margin, dimension == 3 ? W + margin : 0.0, 2 * H};
+    fillBox(c.particles, {0, 0, 0}, {W, Wy, H}, dp, dimension, p.rho0, kindFluid,
             [&](const Vec3<double>& x) { return hydrostaticDensity(x.z, H, p); });
     const std::size_t first = c.particles.size();
-    addTankWalls(c.particles, {0, 0, 0}, {W, 0, 1.5 * H}, dp, layers, 2, p.rho0, kindFixedBoundary);
+    addTankWalls(c.particles, {0, 0, 0}, {W, Wy, 1.5 * H}, dp, layers, dimension, p.rho0,
+                 kindFixedBoundary);
     for (std::size_t i = first; i < c.particles.size(); ++i)
     {
         c.particles.density[i] = hydrostaticDensity(c.particles.position[i].z, H, p);
     }
-    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, dimension);
     return c;
 }
 

@@ -139,6 +139,27 @@ TEST(SphPhysics, HydrostaticTankAtRestMdbc)
     EXPECT_TRUE(solver->excluded().empty());
 }
 
+// A 3-D tank 0.12 m x 0.12 m, 0.16 m deep at dp = 20 mm (8 particles deep, 2016 particles with
+// the walls), DBC, cell size h (5x5x5 cells searched), 0.5 s: the pressure below the first kernel
+// layer within the same 2% of rho0 g (H - z) (measured 1.4-1.7%), mass exact.  (0.5 s is too short
+// for the 3-D tank to settle below 0.05 dp/s: it is at 0.05 dp/s then, so speed is not asserted.)
+TEST(SphPhysics, HydrostaticTankAtRest3D)
+{
+    const double W = 0.12, H = 0.16, dp = 0.02;
+    Case c = hydrostaticTank(W, H, dp, BoundaryModel::Dbc, 3);
+    c.params.alpha = 0.3;
+    c.params.cellSizeMode = CellSizeMode::H;
+    auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+    for (double t = 0.25; t <= 0.5 + 1e-9; t += 0.25)
+    {
+        solver->advanceTo(t);
+        const ParticleSet ps = solver->particles();
+        EXPECT_LT(restState(ps, c.params, H).pressureError, 0.02) << "t = " << t;
+        EXPECT_EQ(massMismatches(c.particles, ps), 0u) << "t = " << t;
+    }
+    EXPECT_TRUE(solver->excluded().empty());
+}
+
 namespace
 {
 
