@@ -313,30 +313,63 @@ TEST(SphEngine, ParticleLeavingDomainIsReported)
     EXPECT_EQ(ps.id[0], 1u);
 }
 
-// Density and speed limits: a particle denser than rhoMaxFactor rho0, and one faster than
-// speedMax, are excluded with those reasons after the first step.
+// Density and speed limits: a particle falling past speedMax, a pair closing in (its density
+// rises past rhoMaxFactor rho0) and a pair moving apart (density falls below rhoMinFactor rho0)
+// are excluded with those reasons.
 TEST(SphEngine, DensityAndSpeedLimitsExclude)
 {
-    Case c = loneParticle({0.2, 0, 0.2}, {0, 0, 0}, {0, 0, 0});
-    c.particles.density[0] = 1400; // > 1.3 rho0
-    c.particles.add({0.6, 0, 0.6}, {5, 0, 0}, 1000, 0.1, kindFluid);
-    c.particles.add({0.4, 0, 0.8}, {0, 0, 0}, 650, 0.1, kindFluid); // < 0.7 rho0
+    {
+        Case c = loneParticle({0.5, 0, 9}, {0, 0, -1.9}, {0, 0, -9.81});
+        c.params.speedMax = 2;
+        auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
+        solver->onExclusion([](const ExcludedParticle&) {});
+        solver->advanceTo(0.05);
+        ASSERT_EQ(solver->excluded().size(), 1u);
+        EXPECT_EQ(solver->excluded()[0].reason, exclusionSpeedTooHigh);
+        EXPECT_NEAR(solver->excluded()[0].time, 0.1 / 9.81, 0.01); // |u| = 2 at t = 0.0102 s
+    }
+    Case c = loneParticle({0.2, 0, 0.2}, {0.5, 0, 0}, {0, 0, 0});
+    c.particles.add({0.21, 0, 0.2}, {-0.5, 0, 0}, 1000, 0.1, kindFluid); // closing in
+    c.particles.add({0.6, 0, 0.6}, {-0.5, 0, 0}, 1000, 0.1, kindFluid);  // moving apart
+    c.particles.add({0.61, 0, 0.6}, {0.5, 0, 0}, 1000, 0.1, kindFluid);
     c.params.domainMax = {1, 0, 1};
-    c.params.speedMax = 2;
-    c.params.dtFixed = 1e-4;
+    c.params.rhoMaxFactor = 1.01;
+    c.params.rhoMinFactor = 0.99;
     auto solver = makeSolver({testBackend(), true}, c.params, c.particles);
     solver->onExclusion([](const ExcludedParticle&) {});
-    solver->step();
+    solver->advanceTo(0.01);
     std::map<std::uint32_t, int> reasons;
     for (const ExcludedParticle& e : solver->excluded())
     {
         reasons[e.id] = e.reason;
     }
-    EXPECT_EQ(reasons.size(), 3u);
+    ASSERT_EQ(reasons.size(), 4u);
     EXPECT_EQ(reasons[0], exclusionDensityTooHigh);
-    EXPECT_EQ(reasons[1], exclusionSpeedTooHigh);
+    EXPECT_EQ(reasons[1], exclusionDensityTooHigh);
     EXPECT_EQ(reasons[2], exclusionDensityTooLow);
+    EXPECT_EQ(reasons[3], exclusionDensityTooLow);
     EXPECT_EQ(solver->particles().size(), 0u);
+}
+
+// An initial state the engine would have to drop (outside the domain, or beyond the limits) is
+// refused with the particle named, not excluded silently at the first sort.
+TEST(SphEngine, InvalidInitialStateIsRefused)
+{
+    Case c = loneParticle({1.5, 0, 0.5}, {0, 0, 0}, {0, 0, 0});
+    c.params.domainMax = {1, 0, 1};
+    try
+    {
+        makeSolver({testBackend(), false}, c.params, c.particles);
+        ADD_FAILURE() << "no exception";
+    }
+    catch (const std::invalid_argument& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("particle 0"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+    }
+    c.particles.position[0] = {0.5, 0, 0.5};
+    c.particles.density[0] = 2000;
+    EXPECT_THROW(makeSolver({testBackend(), false}, c.params, c.particles), std::invalid_argument);
 }
 
 // A gate lifted at 0.5 m/s from t = 0.1 s: its particles (prescribed motion) are at

@@ -17,7 +17,28 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
       report_([](const ExcludedParticle& e) { std::cerr << "sph: " << describe(e) << '\n'; })
 {
     finaliseParameters(params_);
-    backend_->setParameters(params_, makeCellGrid(params_));
+    const CellGridView<Real> grid = makeCellGrid(params_);
+    // A particle the first sort would drop (outside the domain) or that the first step would
+    // exclude (density or speed beyond the limits) is an error of the set-up, not an exclusion:
+    // say which one, never drop it silently.
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const Vec3<double>& u = particles.velocity[i];
+        const Real4<Real> vr{Real(u.x), Real(u.y), Real(u.z), Real(particles.density[i])};
+        const int reason =
+            checkExclusion(particles.type[i], particles.position[i], vr, grid, params_);
+        if (reason != exclusionNone)
+        {
+            ExcludedParticle e;
+            e.id = particles.id[i];
+            e.position = particles.position[i];
+            e.velocity = u;
+            e.density = particles.density[i];
+            e.reason = reason;
+            throw std::invalid_argument("sph: initial state invalid: " + describe(e));
+        }
+    }
+    backend_->setParameters(params_, grid);
     backend_->uploadParticles(particles);
 }
 
@@ -85,6 +106,11 @@ template <class Real> void Simulation<Real>::advanceTo(double endTime)
     {
         takeStep(endTime - time_);
     }
+}
+
+template <class Real> Parameters<double> Simulation<Real>::parameters() const
+{
+    return convertParameters<double>(params_);
 }
 
 template <class Real> ParticleSet Simulation<Real>::particles() const

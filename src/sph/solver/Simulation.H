@@ -28,7 +28,8 @@ public:
     const std::vector<ExcludedParticle>& excluded() const override { return excluded_; }
     void onExclusion(std::function<void(const ExcludedParticle&)> report) override;
 
-    const Parameters<Real>& parameters() const { return params_; }
+    Parameters<double> parameters() const override;
+    const Parameters<Real>& parametersReal() const { return params_; }
     Backend<Real>& backend() { return *backend_; }
 
     // One force evaluation (sort, mDBC, interaction, SPS) and the maxima for the time step:

@@ -39,6 +39,9 @@ public:
     virtual std::string backendName() const = 0;
     virtual bool doublePrecision() const = 0;
 
+    // The parameters in use, finalised (derived constants filled in), in double.
+    virtual Parameters<double> parameters() const = 0;
+
     // The active particles, in the engine's current order (sorted by cell).
     virtual ParticleSet particles() const = 0;
 
