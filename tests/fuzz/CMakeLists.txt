@@ -6,3 +6,5 @@ target_compile_options(fuzz_dictionary PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_dictionary PRIVATE -fsanitize=fuzzer)
 target_link_libraries(fuzz_dictionary PRIVATE caseIO)
 scour_warnings(fuzz_dictionary)
+# Coverage feedback from the code under test, not only from the target's own file.
+target_compile_options(caseIO PRIVATE -fsanitize=fuzzer-no-link)
