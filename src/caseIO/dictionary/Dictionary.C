@@ -30,10 +30,40 @@ std::shared_ptr<const std::regex> compilePattern(const std::string& pattern, con
             --depth;
         }
     }
-    if (pattern.size() > 1000 || maxDepth > 32)
+    // Back-reference numbers and {n,m} counts are parsed by std::regex without an overflow
+    // check, and large counts expand into huge automata: allow at most 3 digits there.
+    bool badCount = false;
+    for (std::size_t i = 0; i < pattern.size(); ++i)
+    {
+        const bool counted = pattern[i] == '{' || (pattern[i] == '\\' && i + 1 < pattern.size() &&
+                                                   pattern[i + 1] >= '0' && pattern[i + 1] <= '9');
+        if (!counted)
+        {
+            continue;
+        }
+        std::size_t digits = 0;
+        for (std::size_t j = i + 1; j < pattern.size() && digits <= 3; ++j)
+        {
+            const char c = pattern[j];
+            if (c >= '0' && c <= '9')
+            {
+                ++digits;
+            }
+            else if (c == ',' && pattern[i] == '{')
+            {
+                digits = 0;
+            }
+            else
+            {
+                break;
+            }
+        }
+        badCount = badCount || digits > 3;
+    }
+    if (pattern.size() > 1000 || maxDepth > 32 || badCount)
     {
         throw FatalIOError("regular expression key \"" + pattern.substr(0, 40) +
-                               "...\" is too long or too deeply nested",
+                               "...\" is too long, too deeply nested or has a too large count",
                            pos.fileName(), pos.line, keyword);
     }
     try
@@ -104,7 +134,8 @@ bool Entry::matches(const std::string& key) const
     {
         return true;
     }
-    return pattern_ && regex_ && std::regex_match(key, *regex_);
+    // std::regex matches recursively, one level per character: no real keyword is this long.
+    return pattern_ && regex_ && key.size() <= 1000 && std::regex_match(key, *regex_);
 }
 
 // ---- TokenCursor -----------------------------------------------------------------------------
@@ -733,9 +764,11 @@ std::size_t Dictionary::remove(const std::string& key, bool patternMatch)
     }
     const std::size_t before = entries_.size();
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                  [&](const std::unique_ptr<Entry>& e) {
+                                  [&](const std::unique_ptr<Entry>& e)
+                                  {
                                       return e->keyword_ == key ||
-                                             (re && std::regex_match(e->keyword_, *re));
+                                             (re && e->keyword_.size() <= 1000 &&
+                                              std::regex_match(e->keyword_, *re));
                                   }),
                    entries_.end());
     rebuildIndex();

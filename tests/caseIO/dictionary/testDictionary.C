@@ -530,6 +530,9 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         {"a 1;\n#inputMode sometimes\n", 2, "#inputMode", "unknown input mode"},
         {"a 1;\n#remove (b\n", 2, "#remove", "unterminated #remove list"},
         {"a 1;\nb 'x';\n", 2, "", "single quote"},
+        // Found by fuzz_dictionary: std::regex overflows on long back-reference numbers.
+        {"a 1;\n\"(1)\\55555555555555555555\" 1;\n", 2, "", "huge regex back-reference"},
+        {"a 1;\n\"x{1000000}\" 1;\n", 2, "", "huge regex count"},
     };
     for (const Case& c : cases)
     {
