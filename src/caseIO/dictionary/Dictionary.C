@@ -60,10 +60,14 @@ std::shared_ptr<const std::regex> compilePattern(const std::string& pattern, con
         }
         badCount = badCount || digits > 3;
     }
-    if (pattern.size() > 1000 || maxDepth > 32 || badCount)
+    // Each quantifier multiplies std::regex's work: real keys have a few.
+    const auto quantifiers =
+        std::count_if(pattern.begin(), pattern.end(),
+                      [](char c) { return c == '?' || c == '*' || c == '+' || c == '{'; });
+    if (pattern.size() > 1000 || maxDepth > 32 || badCount || quantifiers > 32)
     {
         throw FatalIOError("regular expression key \"" + pattern.substr(0, 40) +
-                               "...\" is too long, too deeply nested or has a too large count",
+                               "...\" is too long, too complex or has a too large count",
                            pos.fileName(), pos.line, keyword);
     }
     try
