@@ -40,11 +40,6 @@ struct Source
     std::vector<Conditional> conditionals;
 };
 
-std::string dictionaryTokensText(const Dictionary& d)
-{
-    return d.toString();
-}
-
 class Reader
 {
 public:
@@ -98,7 +93,6 @@ private:
         {
             d.setPos(e->pos());
         }
-        const std::string key = e->keyword();
         d.add(std::move(e), mode());
     }
 
@@ -282,7 +276,7 @@ private:
                         return {};
                     }
                     // A dictionary inside a value: its tokens in braces.
-                    const std::string text = dictionaryTokensText(e->dict());
+                    const std::string text = e->dict().toString();
                     DictionaryLexer sub(text, tok.pos().file);
                     out.push_back(Token::makePunctuation('{', tok.pos()));
                     Token x;

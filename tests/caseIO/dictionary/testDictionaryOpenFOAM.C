@@ -251,6 +251,25 @@ TEST(DictionaryOpenFOAM, IncludeFuncExpandsTheEtcFunctionObject)
     EXPECT_EQ(f.subDict("residuals").get<std::string>("type"), "solverInfo");
 }
 
+// #includeEtc falls back to Debian's /usr/share/openfoam/etc when WM_PROJECT_DIR is unset.
+TEST(DictionaryOpenFOAM, IncludeEtcDefaultsToDebiansEtc)
+{
+    ASSERT_TRUE(fs::is_regular_file("/usr/share/openfoam/etc/caseDicts/setConstraintTypes"));
+    const std::string saved = std::getenv("WM_PROJECT_DIR") ? std::getenv("WM_PROJECT_DIR") : "";
+    unsetenv("WM_PROJECT_DIR");
+    const Dictionary d =
+        Dictionary::parse("internalField uniform 0;\nboundaryField\n{\n    #includeEtc "
+                          "\"caseDicts/setConstraintTypes\"\n}\n");
+    if (!saved.empty())
+    {
+        setenv("WM_PROJECT_DIR", saved.c_str(), 1);
+    }
+    const Dictionary& b = d.subDict("boundaryField");
+    EXPECT_EQ(b.subDict("cyclic").get<std::string>("type"), "cyclic");
+    EXPECT_EQ(b.subDict("empty").get<std::string>("type"), "empty");
+    EXPECT_EQ(b.findEntry("empty")->file(), "/usr/share/openfoam/etc/caseDicts/setConstraintTypes");
+}
+
 // The expansion of directives and macros equals foamDictionary -expand's.
 TEST(DictionaryOpenFOAM, ExpandedResultEqualsFoamDictionaryExpand)
 {
