@@ -24,7 +24,19 @@ namespace
 // Bounds that keep hostile input from exhausting the stack or the memory.
 constexpr int maxDepth = 100;                     // nested dictionaries and include levels
 constexpr std::size_t maxBracketDepth = 1000;     // nested ( [ { inside one value
-constexpr std::size_t expansionBudget = 1u << 20; // tokens created by macro copies
+constexpr std::size_t expansionBudget = 1u << 19; // tokens created by macro copies
+
+// Entries and tokens in a dictionary and all its sub-dictionaries (what copying it costs).
+std::size_t deepSize(const Dictionary& d)
+{
+    std::size_t n = d.size();
+    for (std::size_t i = 0; i < d.size(); ++i)
+    {
+        const Entry& e = d.entry(i);
+        n += e.isDict() ? deepSize(e.dict()) : e.tokens().size();
+    }
+    return n;
+}
 
 struct Conditional
 {
@@ -271,7 +283,7 @@ private:
                     const bool more = s.lexer.next(after);
                     if (isFirst && more && after.isPunctuation(';'))
                     {
-                        charge(e->dict().size() + 1, tok.pos());
+                        charge(deepSize(e->dict()) + 1, tok.pos());
                         copied = std::make_unique<Dictionary>(e->dict());
                         return {};
                     }
@@ -473,7 +485,7 @@ private:
                  variableName(d, var));
         }
         const Dictionary copy(e->dict());
-        charge(copy.size() + 1, var.pos());
+        charge(deepSize(copy) + 1, var.pos());
         for (std::size_t i = 0; i < copy.size(); ++i)
         {
             addEntry(d, std::make_unique<Entry>(copy.entry(i)));

@@ -569,6 +569,17 @@ TEST(Dictionary, DeepNestingAndMacroBombsAreBounded)
                 std::to_string(i - 1) + ");\n";
     }
     EXPECT_THROW(Dictionary::parse(bomb), FatalIOError);
+    // The same with dictionary copies, as values and as keyword macros.
+    std::string dictBomb = "d0 { a (1 2 3); }\n";
+    std::string keyBomb = "d0 { a (1 2 3); }\n";
+    for (int i = 1; i <= 60; ++i)
+    {
+        const std::string p = "d" + std::to_string(i - 1);
+        dictBomb += "d" + std::to_string(i) + " { x $" + p + "; y $" + p + "; }\n";
+        keyBomb += "d" + std::to_string(i) + " { x { $" + p + "; } y { $" + p + "; } }\n";
+    }
+    EXPECT_THROW(Dictionary::parse(dictBomb), FatalIOError);
+    EXPECT_THROW(Dictionary::parse(keyBomb), FatalIOError);
 }
 
 TEST(Dictionary, WriterRoundTripsThroughTheReader)
