@@ -530,6 +530,9 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         {"a 1;\n#inputMode sometimes\n", 2, "#inputMode", "unknown input mode"},
         {"a 1;\n#remove (b\n", 2, "#remove", "unterminated #remove list"},
         {"a 1;\nb 'x';\n", 2, "", "single quote"},
+        // Found by fuzz_dictionary: std::regex overflows on long back-reference numbers.
+        {"a 1;\n\"(1)\\55555555555555555555\" 1;\n", 2, "", "huge regex back-reference"},
+        {"a 1;\n\"x{1000000}\" 1;\n", 2, "", "huge regex count"},
     };
     for (const Case& c : cases)
     {
@@ -566,6 +569,17 @@ TEST(Dictionary, DeepNestingAndMacroBombsAreBounded)
                 std::to_string(i - 1) + ");\n";
     }
     EXPECT_THROW(Dictionary::parse(bomb), FatalIOError);
+    // The same with dictionary copies, as values and as keyword macros.
+    std::string dictBomb = "d0 { a (1 2 3); }\n";
+    std::string keyBomb = "d0 { a (1 2 3); }\n";
+    for (int i = 1; i <= 60; ++i)
+    {
+        const std::string p = "d" + std::to_string(i - 1);
+        dictBomb += "d" + std::to_string(i) + " { x $" + p + "; y $" + p + "; }\n";
+        keyBomb += "d" + std::to_string(i) + " { x { $" + p + "; } y { $" + p + "; } }\n";
+    }
+    EXPECT_THROW(Dictionary::parse(dictBomb), FatalIOError);
+    EXPECT_THROW(Dictionary::parse(keyBomb), FatalIOError);
 }
 
 TEST(Dictionary, WriterRoundTripsThroughTheReader)
