@@ -1,7 +1,7 @@
 # bench/: benchmarks that print figures (not tests), run on a GPU machine by bench/deviceCheck.
 # Each prints one line starting with BENCH per measurement; deviceCheck collects them.
-if(SCOUR_HAVE_CUDA AND TARGET sph)
+if(TARGET sphCuda)
     add_executable(benchCellSort benchCellSort.cu)
-    target_link_libraries(benchCellSort PRIVATE sph)
+    target_link_libraries(benchCellSort PRIVATE sph caseIO)
     scour_warnings(benchCellSort)
 endif()

@@ -1,5 +1,5 @@
 // benchCellSort: the CUDA backend's cell sort alone (radix sort of the cell keys on the bits they
-// need, cell begin/end table, gather of a 48-byte particle record into the sorted order), for the
+// need, and a gather of a 48-byte particle record into the sorted order), for the
 // grid of the SPHERIC #2 dam break at cell = h (h = 2 dp).  Prints one BENCH line per size.
 // Usage: benchCellSort [-reps N]
 
@@ -85,7 +85,7 @@ void benchOne(double dp, int reps)
     const double g = gatherMs[gatherMs.size() / 2];
     // Gather moves 48 bytes read + 48 written + 4 index per particle.
     const double gatherGBs = 100.0 * n / (g * 1e-3) / 1e9;
-    std::printf("BENCH cellSort  particles %9u  cells %9u  keyBits %2d  sort+table %.3f ms "
+    std::printf("BENCH cellSort  particles %9u  cells %9u  keyBits %2d  sort %.3f ms "
                 "(%.2f ns/particle)  gather48B %.3f ms (%.0f GB/s)\n",
                 n, numCells, CellSort::keyBits(numCells), s, s * 1e6 / n, g, gatherGBs);
     cudaEventDestroy(e0);

@@ -23,7 +23,7 @@ endfunction()
 
 add_subdirectory(sph)
 # CUDA-specific tests of the CUDA backend (label cuda), beside the engine's backend-generic tests.
-if(SCOUR_HAVE_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/cuda/CMakeLists.txt)
+if(TARGET sphCuda AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/cuda/CMakeLists.txt)
     add_subdirectory(sph/cuda)
 endif()
 if(SCOUR_ENGINE_ONLY)

@@ -1,6 +1,6 @@
-// The GPU cell sort (backends/cuda/CellSort) against a stable sort on the host: same sorted keys,
-// the same permutation (the radix sort is stable, so both backends keep one particle order), and
-// the begin/end table of every cell equal to the host's count.  Exact integer comparisons.
+// The GPU cell sort (backends/cuda/CellSort) against a stable sort on the host: the same sorted
+// keys, the same permutation (the radix sort is stable, so both backends keep one particle order)
+// and the count of particles inside the grid.  Exact integer comparisons.
 
 #include "backends/cuda/CellSort.H"
 
@@ -20,7 +20,7 @@ using scour::sph::gpu::DeviceBuffer;
 
 struct SortResult
 {
-    std::vector<std::uint32_t> sortedKeys, permutation, begin, end;
+    std::vector<std::uint32_t> sortedKeys, permutation;
     std::uint32_t inside = 0;
 };
 
@@ -34,8 +34,6 @@ SortResult sortOnDevice(CellSort& sorter, const std::vector<std::uint32_t>& keys
     SortResult r;
     r.sortedKeys.resize(n);
     r.permutation.resize(n);
-    r.begin.resize(numCells);
-    r.end.resize(numCells);
     auto download = [](const std::uint32_t* d, std::vector<std::uint32_t>& h)
     {
         ASSERT_EQ(cudaMemcpy(h.data(), d, h.size() * sizeof(std::uint32_t), cudaMemcpyDeviceToHost),
@@ -43,8 +41,6 @@ SortResult sortOnDevice(CellSort& sorter, const std::vector<std::uint32_t>& keys
     };
     download(sorter.sortedKeys(), r.sortedKeys);
     download(sorter.permutation(), r.permutation);
-    download(sorter.cellBegin(), r.begin);
-    download(sorter.cellEnd(), r.end);
     r.inside = sorter.insideCount(nullptr);
     return r;
 }
@@ -62,28 +58,9 @@ void expectMatchesHost(const std::vector<std::uint32_t>& keys, std::uint32_t num
     {
         ASSERT_EQ(r.sortedKeys[i], keys[order[i]]) << "at " << i;
     }
-    std::vector<std::uint32_t> count(numCells, 0);
-    std::uint32_t outside = 0;
-    for (std::uint32_t k : keys)
-    {
-        if (k < numCells)
-        {
-            ++count[k];
-        }
-        else
-        {
-            ++outside;
-        }
-    }
-    EXPECT_EQ(r.inside, n - outside);
-    for (std::uint32_t c = 0; c < numCells; ++c)
-    {
-        ASSERT_EQ(r.end[c] - r.begin[c], count[c]) << "cell " << c;
-        for (std::uint32_t i = r.begin[c]; i < r.end[c]; ++i)
-        {
-            ASSERT_EQ(r.sortedKeys[i], c);
-        }
-    }
+    const auto outside =
+        std::count_if(keys.begin(), keys.end(), [&](std::uint32_t k) { return k >= numCells; });
+    EXPECT_EQ(r.inside, n - std::uint32_t(outside));
 }
 
 std::vector<std::uint32_t> randomKeys(std::uint32_t n, std::uint32_t numCells, double outside,
@@ -110,7 +87,7 @@ TEST(CudaCellSort, SmallRandomKeysMatchAStableHostSort)
 TEST(CudaCellSort, LargeGridUsesAllKeyBitsAndReusesStorage)
 {
     // 2^22 + 5 cells: the keys need 23 bits; then a smaller sort with the same sorter (storage
-    // kept from the first, the table of the first must not leak into the second).
+    // kept from the first, nothing of the first may leak into the second).
     CellSort sorter;
     const std::uint32_t bigCells = (1u << 22) + 5u;
     const auto big = randomKeys(300000, bigCells, 0.01, 2);

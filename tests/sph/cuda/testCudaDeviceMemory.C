@@ -1,12 +1,12 @@
-// Device buffers and CUDA errors: an impossible allocation ends in a scour::FatalError that names
+// Device buffers and CUDA errors: an impossible allocation ends in a std::runtime_error that names
 // the buffer, the bytes asked for and free, and the way out (`-device cpu`); peak accounting sees
 // every buffer; upload/download round trip exactly.
 
 #include "backends/cuda/DeviceMemory.H"
-#include "errors/FatalError.H"
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,10 +23,10 @@ TEST(CudaDeviceMemory, OutOfMemoryNamesBufferBytesAndCpuFallback)
         DeviceBuffer<char> huge("the huge test buffer", onePiB);
         FAIL() << "a 1 PiB allocation succeeded";
     }
-    catch (const scour::FatalError& e)
+    catch (const std::runtime_error& e)
     {
         const std::string m = e.what();
-        EXPECT_NE(m.find("FOAM FATAL ERROR"), std::string::npos) << m;
+        EXPECT_NE(m.find("sph: CUDA: cudaMalloc"), std::string::npos) << m;
         EXPECT_NE(m.find("the huge test buffer"), std::string::npos) << m;
         EXPECT_NE(m.find(std::to_string(onePiB) + " bytes"), std::string::npos) << m;
         EXPECT_NE(m.find("free of"), std::string::npos) << m;

@@ -1,9 +1,10 @@
 #pragma once
 // CUDA error checking for the CUDA backend.  Every runtime call and every kernel launch is checked;
-// a failure becomes a scour::FatalError that names the operation (kernel, allocation or copy) and
-// the source line, so that a user sees "kernel interactForces: an illegal memory access..." rather
-// than a bare error code.  Out-of-memory names the bytes asked for, the bytes free on the device,
-// and the way out (fewer particles, or `-device cpu`).
+// a failure becomes a std::runtime_error (the engine's error type; applications print it in
+// OpenFOAM's style) whose message, "sph: CUDA: ...", names the operation (kernel, allocation or
+// copy) and the source line, so that a user sees "kernel interactForces: an illegal memory
+// access..." rather than a bare error code.  Out-of-memory names the bytes asked for, the bytes
+// free on the device, and the way out (fewer particles, or `-device cpu`).
 //
 // Kernel errors are asynchronous: a fault shows up at the next synchronising call.  Setting the
 // environment variable SCOUR_CUDA_SYNC=1 synchronises after every launch so that the failing kernel
@@ -16,10 +17,10 @@
 namespace scour::sph::gpu
 {
 
-// Throws scour::FatalError describing `error` raised by `what` at file:line.
+// Throws std::runtime_error describing `error` raised by `what` at file:line.
 [[noreturn]] void throwCudaError(cudaError_t error, const char* what, const char* file, int line);
 
-// Throws scour::FatalError for a failed allocation of `bytes` for `what`, with the device's free
+// Throws std::runtime_error for a failed allocation of `bytes` for `what`, with the device's free
 // and total memory and the advice to use fewer particles or `-device cpu`.
 [[noreturn]] void throwOutOfMemory(const char* what, std::size_t bytes);
 

@@ -1,9 +1,8 @@
 #include "backends/cuda/CudaCheck.H"
 
-#include "errors/FatalError.H"
-
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 namespace scour::sph::gpu
@@ -28,8 +27,9 @@ void throwCudaError(cudaError_t error, const char* what, const char* file, int l
 {
     // Clear a non-sticky error so that a caller that catches the exception can go on.
     cudaGetLastError();
-    std::string message = std::string("CUDA: ") + what + ": " + cudaGetErrorName(error) + " (" +
-                          cudaGetErrorString(error) + ") at " + file + ":" + std::to_string(line);
+    std::string message = std::string("sph: CUDA: ") + what + ": " + cudaGetErrorName(error) +
+                          " (" + cudaGetErrorString(error) + ") at " + file + ":" +
+                          std::to_string(line);
     if (error == cudaErrorMemoryAllocation)
     {
         message += ". The device is out of memory: run fewer particles or run on the CPU with "
@@ -39,7 +39,7 @@ void throwCudaError(cudaError_t error, const char* what, const char* file, int l
     {
         message += ". No usable CUDA device: run on the CPU with `-device cpu`";
     }
-    throw FatalError(message);
+    throw std::runtime_error(message);
 }
 
 void throwOutOfMemory(const char* what, std::size_t bytes)
@@ -57,11 +57,12 @@ void throwOutOfMemory(const char* what, std::size_t bytes)
     char asked[64];
     char freeText[64];
     char total[64];
-    throw FatalError(std::string("CUDA: cudaMalloc of ") + formatBytes(bytes, asked) + " for " +
-                     what + " failed: out of memory on device " + std::to_string(device) + " '" +
-                     prop.name + "', which has " + formatBytes(freeBytes, freeText) + " free of " +
-                     formatBytes(totalBytes, total) +
-                     ". Run fewer particles (a larger dp) or run on the CPU with `-device cpu`");
+    throw std::runtime_error(
+        std::string("sph: CUDA: cudaMalloc of ") + formatBytes(bytes, asked) + " for " + what +
+        " failed: out of memory on device " + std::to_string(device) + " '" + prop.name +
+        "', which has " + formatBytes(freeBytes, freeText) + " free of " +
+        formatBytes(totalBytes, total) +
+        ". Run fewer particles (a larger dp) or run on the CPU with `-device cpu`");
 }
 
 void checkLaunch(const char* kernel, const char* file, int line)

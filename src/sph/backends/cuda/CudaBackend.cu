@@ -1,0 +1,768 @@
+#include "backends/cuda/CudaBackend.H"
+
+#include "boundaries/ModifiedDynamicBoundary.H"
+#include "integration/IntegrateParticle.H"
+#include "interaction/ComputeInteraction.H"
+#include "neighbours/CellGrid.H"
+
+#include <cub/device/device_reduce.cuh>
+#include <thrust/iterator/counting_iterator.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+
+namespace scour::sph
+{
+
+// Registration in the engine's backend factory (backends/BackendFactory.H).
+template <class Real> std::unique_ptr<Backend<Real>> makeCudaBackend()
+{
+    return std::make_unique<gpu::CudaBackend<Real>>();
+}
+
+template std::unique_ptr<Backend<float>> makeCudaBackend<float>();
+template std::unique_ptr<Backend<double>> makeCudaBackend<double>();
+
+namespace gpu
+{
+
+namespace
+{
+
+// The interaction kernel is register-heavy (all the optional terms are run-time switches);
+// 128 threads a block leave the compiler free to use up to 255 registers while keeping 4+ blocks
+// per multiprocessor.  The light kernels use 256.
+constexpr unsigned interactionBlock = 128;
+constexpr unsigned lightBlock = 256;
+
+unsigned blocksFor(unsigned n, unsigned block)
+{
+    return (n + block - 1) / block;
+}
+
+// --- kernels: one thread per particle, each calls one SPH_HD function of the engine -------------
+
+template <class Real>
+__global__ void computeCellKeysKernel(const ParticleView<Real> v, const CellGridView<Real> g)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        computeCellKey(i, v, g);
+    }
+}
+
+template <class Real>
+__global__ void permuteKernel(const ParticleView<Real> dst, const ParticleView<Real> src,
+                              const std::uint32_t* __restrict__ permutation, unsigned n)
+{
+    const unsigned d = blockIdx.x * blockDim.x + threadIdx.x;
+    if (d < n)
+    {
+        copyParticle(dst, d, src, permutation[d]);
+    }
+}
+
+// The sorted keys go to v.cellKey (the interaction reads its own cell from there), then the cell
+// table and the cell-relative positions, in one pass over the active particles.
+template <class Real>
+__global__ void cellTableKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                                const std::uint32_t* __restrict__ sortedKeys,
+                                std::uint32_t* cellBegin, std::uint32_t* cellEnd)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        v.cellKey[i] = sortedKeys[i];
+        markCellRange(i, sortedKeys, v.n, g.numCells, cellBegin, cellEnd);
+        updateRelativePosition(i, v, g);
+    }
+}
+
+template <class Real>
+__global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                                  const Parameters<Real> p)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        computeMdbcDensity(i, v, g, p);
+    }
+}
+
+// MinBlocks caps the registers (65536 / (MinBlocks * 128) a thread): 1 lets the compiler use what
+// it wants (about 110 registers in float, 4 blocks a multiprocessor), 6 and 8 trade registers for
+// occupancy (the variants the benchmark compares; setInteractionVariant).
+template <class Real, int MinBlocks>
+__global__ void __launch_bounds__(interactionBlock, MinBlocks)
+    interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                      const Parameters<Real> p)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        computeInteraction(i, v, g, p);
+    }
+}
+
+template <class Real>
+using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>);
+
+template <class Real> InteractionKernel<Real> selectInteractionKernel(int variant)
+{
+    switch (variant)
+    {
+    case 1:
+        return interactionKernel<Real, 6>;
+    case 2:
+        return interactionKernel<Real, 8>;
+    default:
+        return interactionKernel<Real, 1>;
+    }
+}
+
+template <class Real>
+__global__ void spsStressKernel(const ParticleView<Real> v, const Parameters<Real> p)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        updateSpsStress(i, v, p);
+    }
+}
+
+template <class Real>
+__global__ void integrateKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                                const Parameters<Real> p, IntegrationStage stage, Real dt,
+                                double time)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        integrateParticle(i, v, g, p, stage, dt, time);
+    }
+}
+
+// --- reductions: CUB over the engine's reductionTerms / combineReductions
+// -------------------------
+
+// The engine's maxima plus a flag for non-finite terms (the engine's max comparisons let a NaN
+// through or drop it depending on the order; the flag does not depend on it).
+template <class Real> struct FlaggedReductions
+{
+    StepReductions<Real> r;
+    int nonFinite;
+};
+
+template <class Real> struct ParticleReductionTerms
+{
+    ParticleView<Real> v;
+    Parameters<Real> p;
+    __device__ FlaggedReductions<Real> operator()(unsigned i) const
+    {
+        const StepReductions<Real> r = reductionTerms(i, v, p);
+        const bool finite = isfinite(r.maxAcceleration) && isfinite(r.maxSoundSpeed) &&
+                            isfinite(r.maxViscousTerm) && isfinite(r.maxSpeed);
+        return {r, finite ? 0 : 1};
+    }
+};
+
+template <class Real> struct CombineFlagged
+{
+    __device__ FlaggedReductions<Real> operator()(const FlaggedReductions<Real>& a,
+                                                  const FlaggedReductions<Real>& b) const
+    {
+        return {combineReductions(a.r, b.r), a.nonFinite | b.nonFinite};
+    }
+};
+
+struct IsFlagged
+{
+    const int* exclusion;
+    __device__ std::uint32_t operator()(unsigned i) const { return exclusion[i] != 0 ? 1u : 0u; }
+};
+
+struct Sum
+{
+    template <class T> __device__ T operator()(T a, T b) const { return a + b; }
+};
+
+// The pairs computeInteraction evaluates for particle i (a diagnostic: no physics, only the
+// engine's neighbour iteration).
+template <class Real> struct PairsOfParticle
+{
+    ParticleView<Real> v;
+    CellGridView<Real> g;
+    Real support2;
+    __device__ unsigned long long operator()(unsigned i) const
+    {
+        const bool fluidI = isFluid(v.type[i]);
+        unsigned long long count = 0;
+        forEachNeighbour(i, v, g, support2,
+                         [&](unsigned j, const Vec3<Real>&, Real)
+                         {
+                             if (j != i && (fluidI || isFluid(v.type[j])))
+                             {
+                                 ++count;
+                             }
+                         });
+        return count;
+    }
+};
+
+// Runs cub::DeviceReduce::TransformReduce over the indices [0, n) into result (device), growing
+// temp as needed.
+template <class T, class Transform, class Combine>
+void transformReduce(DeviceBuffer<std::uint8_t>& temp, T* result, unsigned n,
+                     const Transform& transform, const Combine& combine, const T& init,
+                     cudaStream_t stream, const char* what)
+{
+    const thrust::counting_iterator<unsigned> first(0u);
+    std::size_t bytes = 0;
+    SCOUR_CUDA_CHECK(cub::DeviceReduce::TransformReduce(nullptr, bytes, first, result, n, combine,
+                                                        transform, init, stream),
+                     what);
+    temp.resize(bytes);
+    SCOUR_CUDA_CHECK(cub::DeviceReduce::TransformReduce(temp.data(), bytes, first, result, n,
+                                                        combine, transform, init, stream),
+                     what);
+}
+
+// Host staging for uploads and downloads.
+template <class T>
+void downloadVector(const DeviceBuffer<T>& d, std::vector<T>& h, unsigned n, cudaStream_t stream)
+{
+    h.resize(n);
+    d.download(h.data(), n, stream);
+}
+
+} // namespace
+
+// --- State
+// -----------------------------------------------------------------------------------------
+
+template <class Real> void CudaBackend<Real>::State::resize(std::size_t n, bool sps)
+{
+    pos.resize(n);
+    pos0.resize(n);
+    relPosMass.resize(n);
+    velRho.resize(n);
+    velRho0.resize(n);
+    type.resize(n);
+    id.resize(n);
+    ghostOffset.resize(n);
+    if (sps)
+    {
+        spsTau.resize(n);
+    }
+    else
+    {
+        spsTau.release();
+    }
+    exclusion.resize(n);
+}
+
+template <class Real> std::size_t CudaBackend<Real>::State::bytes() const
+{
+    return pos.capacityBytes() + pos0.capacityBytes() + relPosMass.capacityBytes() +
+           velRho.capacityBytes() + velRho0.capacityBytes() + type.capacityBytes() +
+           id.capacityBytes() + ghostOffset.capacityBytes() + spsTau.capacityBytes() +
+           exclusion.capacityBytes();
+}
+
+// --- construction
+// ------------------------------------------------------------------------------------
+
+template <class Real> CudaBackend<Real>::CudaBackend()
+{
+    if (const char* env = std::getenv("SCOUR_CUDA_INTERACTION_VARIANT"))
+    {
+        setInteractionVariant(std::atoi(env));
+    }
+    SCOUR_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking),
+                     "cudaStreamCreate for the CUDA backend");
+    SCOUR_CUDA_CHECK(cudaMallocHost(&pinned_, 64), "pinned host memory for the read-backs");
+    reduceResult_.resize(64);
+}
+
+template <class Real> CudaBackend<Real>::~CudaBackend()
+{
+    // Errors here come from a context broken earlier (already reported); a destructor must not
+    // throw, so the return codes are not checked.
+    cudaStreamSynchronize(stream_);
+    for (const PendingPhase& p : pending_)
+    {
+        cudaEventDestroy(p.start);
+        cudaEventDestroy(p.stop);
+    }
+    for (cudaEvent_t e : eventPool_)
+    {
+        cudaEventDestroy(e);
+    }
+    if (openStart_ != nullptr)
+    {
+        cudaEventDestroy(openStart_);
+    }
+    cudaFreeHost(pinned_);
+    cudaStreamDestroy(stream_);
+}
+
+template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s) const
+{
+    // The view is a bundle of device pointers; the kernels write through them, the backend's
+    // const methods do not.
+    State& m = const_cast<State&>(s);
+    CudaBackend& self = const_cast<CudaBackend&>(*this);
+    ParticleView<Real> v;
+    v.n = n_;
+    v.pos = m.pos.data();
+    v.pos0 = m.pos0.data();
+    v.relPosMass = m.relPosMass.data();
+    v.velRho = m.velRho.data();
+    v.velRho0 = m.velRho0.data();
+    v.type = m.type.data();
+    v.id = m.id.data();
+    v.ghostOffset = m.ghostOffset.data();
+    v.spsTau = useSps() ? m.spsTau.data() : nullptr;
+    v.exclusion = m.exclusion.data();
+    v.cellKey = self.cellKey_.data();
+    v.accDrho = self.accDrho_.data();
+    v.shiftDivr = self.shiftDivr_.data();
+    v.strain = useSps() ? self.strain_.data() : nullptr;
+    v.viscDt = self.viscDt_.data();
+    return v;
+}
+
+template <class Real> CellGridView<Real> CudaBackend<Real>::grid() const
+{
+    CellGridView<Real> g = grid_;
+    g.cellBegin = cellBegin_.data();
+    g.cellEnd = cellEnd_.data();
+    return g;
+}
+
+template <class Real>
+void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
+                                      const CellGridView<Real>& grid)
+{
+    const bool hadSps = useSps();
+    params_ = params;
+    grid_ = grid;
+    cellBegin_.resize(grid_.numCells);
+    cellEnd_.resize(grid_.numCells);
+    cellBegin_.fillBytes(0, stream_);
+    cellEnd_.fillBytes(0, stream_);
+    if (useSps() && !hadSps && n_ > 0)
+    {
+        // SPS switched on after the upload: stresses start at zero, as uploadParticles does.
+        state_.spsTau.resize(n_);
+        other_.spsTau.resize(n_);
+        state_.spsTau.fillBytes(0, stream_);
+        strain_.resize(n_);
+        strain_.fillBytes(0, stream_);
+    }
+}
+
+template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet& ps)
+{
+    const auto n = static_cast<unsigned>(ps.size());
+    n_ = n;
+    const bool sps = useSps();
+    state_.resize(n, sps);
+    other_.resize(n, sps);
+    cellKey_.resize(n);
+    accDrho_.resize(n);
+    shiftDivr_.resize(n);
+    viscDt_.resize(n);
+    if (sps)
+    {
+        strain_.resize(n);
+    }
+
+    // Convert on the host, as the CPU backend does, then one copy per array.
+    std::vector<Vec3<double>> pos(ps.position.begin(), ps.position.end());
+    std::vector<Real4<Real>> velRho(n), relPosMass(n);
+    std::vector<Vec3<Real>> ghost(n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const Vec3<double>& u = ps.velocity[i];
+        velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
+        relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
+        const Vec3<double>& go = ps.ghostOffset[i];
+        ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
+    }
+    state_.pos.upload(pos.data(), n, stream_);
+    state_.pos0.upload(pos.data(), n, stream_);
+    state_.velRho.upload(velRho.data(), n, stream_);
+    state_.velRho0.upload(velRho.data(), n, stream_);
+    state_.relPosMass.upload(relPosMass.data(), n, stream_);
+    state_.type.upload(ps.type.data(), n, stream_);
+    state_.id.upload(ps.id.data(), n, stream_);
+    state_.ghostOffset.upload(ghost.data(), n, stream_);
+    state_.exclusion.fillBytes(0, stream_);
+    if (sps)
+    {
+        state_.spsTau.fillBytes(0, stream_);
+        strain_.fillBytes(0, stream_);
+    }
+    accDrho_.fillBytes(0, stream_);
+    shiftDivr_.fillBytes(0, stream_);
+    viscDt_.fillBytes(0, stream_);
+    // The staging vectors die at return: wait for the copies.
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
+    excludedKnown_ = false; // particles may start outside the grid: the first sort counts
+}
+
+template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps) const
+{
+    const unsigned n = n_;
+    std::vector<Vec3<double>> pos;
+    std::vector<Real4<Real>> velRho, relPosMass;
+    std::vector<Vec3<Real>> ghost;
+    downloadVector(state_.pos, pos, n, stream_);
+    downloadVector(state_.velRho, velRho, n, stream_);
+    downloadVector(state_.relPosMass, relPosMass, n, stream_);
+    downloadVector(state_.ghostOffset, ghost, n, stream_);
+    ps.resize(n);
+    downloadVector(state_.type, ps.type, n, stream_);
+    downloadVector(state_.id, ps.id, n, stream_);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        ps.position[i] = pos[i];
+        const Real4<Real>& vr = velRho[i];
+        ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
+        ps.density[i] = double(vr.w);
+        ps.mass[i] = double(relPosMass[i].w);
+        ps.ghostOffset[i] = {double(ghost[i].x), double(ghost[i].y), double(ghost[i].z)};
+    }
+}
+
+// --- the phases
+// ------------------------------------------------------------------------------------
+
+template <class Real> void CudaBackend<Real>::sortParticles()
+{
+    const unsigned n = n_;
+    beginPhase(phaseNeighbours);
+    const ParticleView<Real> src = view();
+    const CellGridView<Real> g = grid();
+    if (n > 0)
+    {
+        computeCellKeysKernel<Real><<<blocksFor(n, lightBlock), lightBlock, 0, stream_>>>(src, g);
+        SCOUR_CUDA_LAUNCHED("computeCellKeys");
+    }
+    sorter_.sort(cellKey_.data(), n, grid_.numCells, stream_);
+
+    // Flagged and out-of-grid particles sort last and are dropped: how many remain is known from
+    // collectExcluded (every flag is set by integrate, which also flags leaving the grid), else
+    // read back from the sort.
+    const unsigned active = excludedKnown_ ? n - excludedCount_ : sorter_.insideCount(stream_);
+    if (active > 0)
+    {
+        const ParticleView<Real> dst = view(other_);
+        permuteKernel<Real><<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            dst, src, sorter_.permutation(), active);
+        SCOUR_CUDA_LAUNCHED("permute (copyParticle)");
+    }
+    std::swap(state_, other_);
+    n_ = active;
+    excludedKnown_ = true; // nobody left is flagged
+    excludedCount_ = 0;
+
+    cellBegin_.fillBytes(0, stream_);
+    cellEnd_.fillBytes(0, stream_);
+    if (active > 0)
+    {
+        cellTableKernel<Real><<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            view(), grid(), sorter_.sortedKeys(), cellBegin_.data(), cellEnd_.data());
+        SCOUR_CUDA_LAUNCHED("cellTable (markCellRange, updateRelativePosition)");
+    }
+    endPhase();
+    ++sorts_;
+}
+
+template <class Real> void CudaBackend<Real>::computeBoundaryDensity()
+{
+    if (params_.boundary != BoundaryModel::Mdbc || n_ == 0)
+    {
+        return;
+    }
+    beginPhase(phaseInteraction);
+    mdbcDensityKernel<Real>
+        <<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), grid(), params_);
+    SCOUR_CUDA_LAUNCHED("computeMdbcDensity");
+    endPhase();
+}
+
+template <class Real> void CudaBackend<Real>::computeInteraction()
+{
+    if (n_ == 0)
+    {
+        return;
+    }
+    beginPhase(phaseInteraction);
+    selectInteractionKernel<Real>(
+        variant_)<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(view(), grid(),
+                                                                                     params_);
+    SCOUR_CUDA_LAUNCHED("computeInteraction");
+    endPhase();
+    ++interactions_;
+}
+
+template <class Real> void CudaBackend<Real>::updateSpsStress()
+{
+    if (!useSps() || n_ == 0)
+    {
+        return;
+    }
+    beginPhase(phaseInteraction);
+    spsStressKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_);
+    SCOUR_CUDA_LAUNCHED("updateSpsStress");
+    endPhase();
+}
+
+template <class Real> StepReductions<Real> CudaBackend<Real>::reduce() const
+{
+    if (n_ == 0)
+    {
+        return StepReductions<Real>{};
+    }
+    beginPhase(phaseUpdate);
+    using Flagged = FlaggedReductions<Real>;
+    auto* result = reinterpret_cast<Flagged*>(reduceResult_.data());
+    transformReduce(reduceTemp_, result, n_, ParticleReductionTerms<Real>{view(), params_},
+                    CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
+                    "cub::DeviceReduce::TransformReduce (time-step maxima)");
+    SCOUR_CUDA_CHECK(
+        cudaMemcpyAsync(pinned_, result, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
+        "read back of the time-step maxima");
+    endPhase();
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "time-step maxima");
+    harvestPhases();
+    const Flagged host = *static_cast<const Flagged*>(pinned_);
+    if (host.nonFinite != 0)
+    {
+        nonFiniteSeen_ = true;
+    }
+    return host.r;
+}
+
+template <class Real>
+void CudaBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
+{
+    excludedKnown_ = false;
+    if (n_ == 0)
+    {
+        return;
+    }
+    beginPhase(phaseUpdate);
+    integrateKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(
+        view(), grid(), params_, stage, dt, time);
+    SCOUR_CUDA_LAUNCHED("integrateParticle");
+    endPhase();
+}
+
+template <class Real> std::uint32_t CudaBackend<Real>::countExcluded() const
+{
+    if (n_ == 0)
+    {
+        return 0;
+    }
+    beginPhase(phaseUpdate);
+    auto* result = reinterpret_cast<std::uint32_t*>(reduceResult_.data());
+    transformReduce(reduceTemp_, result, n_, IsFlagged{state_.exclusion.data()}, Sum{}, 0u, stream_,
+                    "cub::DeviceReduce::TransformReduce (excluded particles)");
+    SCOUR_CUDA_CHECK(
+        cudaMemcpyAsync(pinned_, result, sizeof(std::uint32_t), cudaMemcpyDeviceToHost, stream_),
+        "read back of the excluded count");
+    endPhase();
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "count of excluded particles");
+    harvestPhases();
+    return *static_cast<const std::uint32_t*>(pinned_);
+}
+
+template <class Real> std::vector<ExcludedParticle> CudaBackend<Real>::collectExcluded() const
+{
+    const std::uint32_t count = countExcluded();
+    excludedCount_ = count;
+    excludedKnown_ = true;
+    std::vector<ExcludedParticle> out;
+    if (count == 0)
+    {
+        return out;
+    }
+    // Rare (a particle leaves or blows up): download what the report needs.
+    std::vector<int> exclusion;
+    std::vector<std::uint32_t> id;
+    std::vector<Vec3<double>> pos;
+    std::vector<Real4<Real>> velRho;
+    downloadVector(state_.exclusion, exclusion, n_, stream_);
+    downloadVector(state_.id, id, n_, stream_);
+    downloadVector(state_.pos, pos, n_, stream_);
+    downloadVector(state_.velRho, velRho, n_, stream_);
+    for (unsigned i = 0; i < n_; ++i)
+    {
+        if (exclusion[i] != exclusionNone)
+        {
+            ExcludedParticle e;
+            e.id = id[i];
+            e.position = pos[i];
+            e.velocity = {double(velRho[i].x), double(velRho[i].y), double(velRho[i].z)};
+            e.density = double(velRho[i].w);
+            e.reason = exclusion[i];
+            out.push_back(e);
+        }
+    }
+    return out;
+}
+
+template <class Real>
+void CudaBackend<Real>::downloadDerivatives(std::vector<Real4<Real>>& accDrho,
+                                            std::vector<Real4<Real>>& shiftDivr) const
+{
+    downloadVector(accDrho_, accDrho, n_, stream_);
+    downloadVector(shiftDivr_, shiftDivr, n_, stream_);
+}
+
+// --- diagnostics
+// -----------------------------------------------------------------------------------
+
+template <class Real> void CudaBackend<Real>::beginPhase(Phase phase) const
+{
+    if (!profiling_)
+    {
+        return;
+    }
+    if (eventPool_.size() < 2)
+    {
+        for (int k = 0; k < 16; ++k)
+        {
+            cudaEvent_t e = nullptr;
+            SCOUR_CUDA_CHECK(cudaEventCreate(&e), "cudaEventCreate (profiling)");
+            eventPool_.push_back(e);
+        }
+    }
+    openStart_ = eventPool_.back();
+    eventPool_.pop_back();
+    openPhase_ = int(phase);
+    SCOUR_CUDA_CHECK(cudaEventRecord(openStart_, stream_), "cudaEventRecord (profiling)");
+}
+
+template <class Real> void CudaBackend<Real>::endPhase() const
+{
+    if (!profiling_ || openPhase_ < 0)
+    {
+        return;
+    }
+    cudaEvent_t stop = eventPool_.back();
+    eventPool_.pop_back();
+    SCOUR_CUDA_CHECK(cudaEventRecord(stop, stream_), "cudaEventRecord (profiling)");
+    pending_.push_back({openPhase_, openStart_, stop});
+    openPhase_ = -1;
+    openStart_ = nullptr;
+}
+
+template <class Real> void CudaBackend<Real>::harvestPhases() const
+{
+    // Called after a stream synchronisation: every recorded event has completed.
+    for (const PendingPhase& p : pending_)
+    {
+        float ms = 0;
+        SCOUR_CUDA_CHECK(cudaEventElapsedTime(&ms, p.start, p.stop), "cudaEventElapsedTime");
+        phaseMs_[std::size_t(p.phase)] += double(ms);
+        eventPool_.push_back(p.start);
+        eventPool_.push_back(p.stop);
+    }
+    pending_.clear();
+}
+
+template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
+{
+    profiling_ = on;
+}
+
+template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
+{
+    variant_ = variant >= 0 && variant <= 2 ? variant : 0;
+}
+
+template <class Real> CudaProfile CudaBackend<Real>::profile() const
+{
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "profile");
+    harvestPhases();
+    CudaProfile p;
+    p.neighbourMs = phaseMs_[phaseNeighbours];
+    p.interactionMs = phaseMs_[phaseInteraction];
+    p.updateMs = phaseMs_[phaseUpdate];
+    p.sorts = sorts_;
+    p.interactions = interactions_;
+    return p;
+}
+
+template <class Real> void CudaBackend<Real>::resetProfile()
+{
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "profile reset");
+    harvestPhases();
+    phaseMs_ = {0, 0, 0};
+    sorts_ = 0;
+    interactions_ = 0;
+}
+
+template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
+{
+    return state_.bytes() + other_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
+           cellEnd_.capacityBytes() + accDrho_.capacityBytes() + shiftDivr_.capacityBytes() +
+           strain_.capacityBytes() + viscDt_.capacityBytes() + sorter_.bytesHeld() +
+           reduceTemp_.capacityBytes() + reduceResult_.capacityBytes();
+}
+
+template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const
+{
+    if (n_ == 0)
+    {
+        return 0;
+    }
+    auto* result = reinterpret_cast<unsigned long long*>(reduceResult_.data());
+    transformReduce(reduceTemp_, result, n_,
+                    PairsOfParticle<Real>{view(), grid(), params_.support * params_.support}, Sum{},
+                    0ull, stream_, "cub::DeviceReduce::TransformReduce (pair count)");
+    SCOUR_CUDA_CHECK(cudaMemcpyAsync(pinned_, result, sizeof(unsigned long long),
+                                     cudaMemcpyDeviceToHost, stream_),
+                     "read back of the pair count");
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "pair count");
+    return *static_cast<const unsigned long long*>(pinned_);
+}
+
+template <class Real> std::string CudaBackend<Real>::kernelReport() const
+{
+    int device = 0;
+    SCOUR_CUDA_CHECK(cudaGetDevice(&device), "cudaGetDevice");
+    cudaDeviceProp prop{};
+    SCOUR_CUDA_CHECK(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
+    cudaFuncAttributes a{};
+    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_);
+    SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
+                     "cudaFuncGetAttributes (computeInteraction)");
+    int blocksPerSm = 0;
+    SCOUR_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&blocksPerSm, kernel,
+                                                                   int(interactionBlock), 0),
+                     "cudaOccupancyMaxActiveBlocksPerMultiprocessor");
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s> variant %d: %d "
+                  "registers, "
+                  "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%)",
+                  prop.name, prop.major, prop.minor, prop.multiProcessorCount,
+                  double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
+                  sizeof(Real) == 4 ? "float" : "double", variant_, a.numRegs, a.localSizeBytes,
+                  interactionBlock, blocksPerSm,
+                  100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor);
+    return text;
+}
+
+template class CudaBackend<float>;
+template class CudaBackend<double>;
+
+} // namespace gpu
+} // namespace scour::sph

@@ -1,0 +1,263 @@
+// The CUDA backend phase by phase against the CPU backend (the reference: the same SPH_HD
+// functions in OpenMP loops), on a small SPHERIC #2 dam break (bench/SphericDamBreak.H).
+//
+// What must agree, and how closely:
+//  - the sort: the same particle order (both sorts are stable) and bit-identical positions
+//    (the permutation only copies);
+//  - the interaction: both sum the same pairs in the same order; only the compilers' floating-point
+//    contraction (FMA on the GPU) differs, a few ulps per term.  The hydrostatic pressure gradient
+//    cancels gravity to about 1e-3 of each term, so differences are measured against the largest
+//    magnitude in the field: 2e-4 of max |a| and of max |drho/dt| in float (a few float ulps
+//    amplified by that cancellation), 1e-9 in double;
+//  - the reductions: 1e-5 relative (float), 1e-12 (double);
+//  - after 10 full Symplectic steps: positions within 1e-4 dp (float) or 1e-9 dp (double), far
+//    below any physical displacement (dt c0 ~ 0.2 dp a step).
+
+#include "SphericDamBreak.H"
+#include "backends/BackendFactory.H"
+#include "backends/cuda/CudaBackend.H"
+#include "core/FinaliseParameters.H"
+#include "neighbours/CellGrid.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+namespace
+{
+
+using namespace scour::sph;
+
+template <class Real> struct Tolerances;
+template <> struct Tolerances<float>
+{
+    static constexpr double derivative = 2e-4, reduction = 1e-5, position = 1e-4;
+};
+template <> struct Tolerances<double>
+{
+    static constexpr double derivative = 1e-9, reduction = 1e-12, position = 1e-9;
+};
+
+template <class Real> struct Pair
+{
+    std::unique_ptr<Backend<Real>> cpu, cuda;
+    Parameters<Real> params;
+};
+
+template <class Real> Pair<Real> makePair(double dp)
+{
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(dp);
+    Pair<Real> pair;
+    pair.params = convertParameters<Real>(c.params);
+    finaliseParameters(pair.params);
+    const CellGridView<Real> grid = makeCellGrid(pair.params);
+    pair.cpu = makeBackend<Real>("cpu");
+    pair.cuda = makeBackend<Real>("cuda");
+    for (Backend<Real>* b : {pair.cpu.get(), pair.cuda.get()})
+    {
+        b->setParameters(pair.params, grid);
+        b->uploadParticles(c.particles);
+    }
+    return pair;
+}
+
+void expectSameParticles(const ParticleSet& a, const ParticleSet& b, double tolerance)
+{
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.id[i], b.id[i]) << "order differs at " << i;
+        ASSERT_EQ(a.type[i], b.type[i]);
+        worst = std::max({worst, std::abs(a.position[i].x - b.position[i].x),
+                          std::abs(a.position[i].y - b.position[i].y),
+                          std::abs(a.position[i].z - b.position[i].z)});
+    }
+    EXPECT_LE(worst, tolerance);
+}
+
+template <class Real> void expectSameDerivatives(Backend<Real>& cpu, Backend<Real>& cuda)
+{
+    std::vector<Real4<Real>> aCpu, sCpu, aGpu, sGpu;
+    cpu.downloadDerivatives(aCpu, sCpu);
+    cuda.downloadDerivatives(aGpu, sGpu);
+    ASSERT_EQ(aCpu.size(), aGpu.size());
+    double aMax = 0, dMax = 0, aErr = 0, dErr = 0;
+    for (std::size_t i = 0; i < aCpu.size(); ++i)
+    {
+        const double ax = aCpu[i].x, ay = aCpu[i].y, az = aCpu[i].z;
+        aMax = std::max(aMax, std::sqrt(ax * ax + ay * ay + az * az));
+        dMax = std::max(dMax, std::abs(double(aCpu[i].w)));
+        aErr = std::max({aErr, std::abs(ax - double(aGpu[i].x)), std::abs(ay - double(aGpu[i].y)),
+                         std::abs(az - double(aGpu[i].z))});
+        dErr = std::max(dErr, std::abs(double(aCpu[i].w) - double(aGpu[i].w)));
+        ASSERT_TRUE(std::isfinite(double(aGpu[i].x)) && std::isfinite(double(aGpu[i].w)))
+            << "particle " << i;
+    }
+    ASSERT_GT(aMax, 1.0); // gravity at least: the comparison is not between zeros
+    EXPECT_LE(aErr, Tolerances<Real>::derivative * aMax) << "max |a| " << aMax;
+    EXPECT_LE(dErr, Tolerances<Real>::derivative * dMax) << "max |drho/dt| " << dMax;
+}
+
+template <class Real> void expectSameReductions(Backend<Real>& cpu, Backend<Real>& cuda)
+{
+    const StepReductions<Real> a = cpu.reduce();
+    const StepReductions<Real> b = cuda.reduce();
+    const double tol = Tolerances<Real>::reduction;
+    EXPECT_NEAR(double(b.maxAcceleration), double(a.maxAcceleration),
+                tol * double(a.maxAcceleration));
+    EXPECT_NEAR(double(b.maxSoundSpeed), double(a.maxSoundSpeed), tol * double(a.maxSoundSpeed));
+    EXPECT_NEAR(double(b.maxViscousTerm), double(a.maxViscousTerm),
+                tol * double(a.maxViscousTerm) + 1e-30);
+    EXPECT_NEAR(double(b.maxSpeed), double(a.maxSpeed), tol * double(a.maxSpeed) + 1e-30);
+}
+
+// One Symplectic step through the backend phases, as Simulation::takeStep runs them.
+template <class Real> void symplecticStep(Backend<Real>& b, Real dt, double time)
+{
+    b.sortParticles();
+    b.computeInteraction();
+    b.reduce();
+    b.integrate(IntegrationStage::SymplecticPredictor, dt, time);
+    EXPECT_TRUE(b.collectExcluded().empty());
+    b.sortParticles();
+    b.computeInteraction();
+    b.integrate(IntegrationStage::SymplecticCorrector, dt, time);
+    EXPECT_TRUE(b.collectExcluded().empty());
+}
+
+template <class Real> void phasesMatchCpu(double dp, int steps)
+{
+    Pair<Real> pair = makePair<Real>(dp);
+    Backend<Real>& cpu = *pair.cpu;
+    Backend<Real>& cuda = *pair.cuda;
+    EXPECT_EQ(cuda.name(), "cuda");
+
+    cpu.sortParticles();
+    cuda.sortParticles();
+    ASSERT_EQ(cpu.particleCount(), cuda.particleCount());
+    ParticleSet a, b;
+    cpu.downloadParticles(a);
+    cuda.downloadParticles(b);
+    expectSameParticles(a, b, 0.0);
+
+    cpu.computeInteraction();
+    cuda.computeInteraction();
+    expectSameDerivatives(cpu, cuda);
+    expectSameReductions(cpu, cuda);
+
+    // A fixed dt from the criteria of the first step keeps both runs on the same time levels.
+    const Real dt = timeStepFromCriteria(cpu.reduce(), pair.params);
+    double time = 0;
+    for (int s = 0; s < steps; ++s)
+    {
+        symplecticStep(cpu, dt, time);
+        symplecticStep(cuda, dt, time);
+        time += double(dt);
+    }
+    cpu.downloadParticles(a);
+    cuda.downloadParticles(b);
+    expectSameParticles(a, b, Tolerances<Real>::position * dp);
+    expectSameDerivatives(cpu, cuda);
+}
+
+TEST(CudaBackend, SmallDamBreakFloatPhasesMatchCpu)
+{
+    phasesMatchCpu<float>(0.05, 10);
+}
+
+TEST(CudaBackend, SmallDamBreakDoublePhasesMatchCpu)
+{
+    phasesMatchCpu<double>(0.05, 10);
+}
+
+TEST(CudaBackend, FinerDamBreakFloatPhasesMatchCpu)
+{
+    phasesMatchCpu<float>(0.03, 3);
+}
+
+TEST(CudaBackend, SmallExcludedParticlesAreReportedAndRemovedLikeCpu)
+{
+    // Three fluid particles shot out of the domain (one with NaN density), on both backends.
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    const std::size_t n0 = c.particles.size();
+    c.particles.add({3.0, 0.5, 1.0}, {0, 0, 500.0}, 1000.0, 0.125, kindFluid);
+    c.particles.add({0.1, 0.5, 0.9}, {-1000.0, 0, 0}, 1000.0, 0.125, kindFluid);
+    c.particles.add({1.5, 0.5, 0.5}, {0, 0, 0}, std::nan(""), 0.125, kindFluid);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    std::unique_ptr<Backend<float>> backends[2] = {makeBackend<float>("cpu"),
+                                                   makeBackend<float>("cuda")};
+    std::vector<ExcludedParticle> excluded[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        Backend<float>& b = *backends[k];
+        b.setParameters(p, grid);
+        b.uploadParticles(c.particles);
+        b.sortParticles();
+        b.computeInteraction();
+        b.integrate(IntegrationStage::SymplecticPredictor, 1e-3f, 0.0);
+        excluded[k] = b.collectExcluded();
+        b.sortParticles();
+        EXPECT_EQ(b.particleCount(), unsigned(n0)) << b.name();
+    }
+    ASSERT_EQ(excluded[0].size(), 3u);
+    ASSERT_EQ(excluded[1].size(), excluded[0].size());
+    for (std::size_t i = 0; i < excluded[0].size(); ++i)
+    {
+        EXPECT_EQ(excluded[1][i].id, excluded[0][i].id);
+        EXPECT_EQ(excluded[1][i].reason, excluded[0][i].reason);
+        EXPECT_GE(excluded[1][i].id, std::uint32_t(n0));
+    }
+}
+
+TEST(CudaBackend, SmallParticleOutsideAtUploadIsDroppedByTheFirstSort)
+{
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    const std::size_t n0 = c.particles.size();
+    c.particles.add({10.0, 0.5, 0.5}, {0, 0, 0}, 1000.0, 0.125, kindFluid);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    std::unique_ptr<Backend<float>> b = makeBackend<float>("cuda");
+    b->setParameters(p, makeCellGrid(p));
+    b->uploadParticles(c.particles);
+    EXPECT_EQ(b->particleCount(), unsigned(n0 + 1));
+    b->sortParticles();
+    EXPECT_EQ(b->particleCount(), unsigned(n0));
+}
+
+TEST(CudaBackend, SmallProfileMemoryAndPairCount)
+{
+    Pair<float> pair = makePair<float>(0.05);
+    auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
+    cuda.enableProfiling(true);
+    cuda.resetProfile();
+    symplecticStep<float>(cuda, 1e-4f, 0.0);
+    const gpu::CudaProfile prof = cuda.profile();
+    EXPECT_EQ(prof.sorts, 2u);
+    EXPECT_EQ(prof.interactions, 2u);
+    EXPECT_GT(prof.neighbourMs, 0.0);
+    EXPECT_GT(prof.interactionMs, 0.0);
+    EXPECT_GT(prof.updateMs, 0.0);
+    // Persistent arrays twice (sort target) ~ 2 x 116 B, per-step ~ 40 B, sort ~ 16 B, cell table:
+    // between 150 and 600 bytes a particle in float.
+    const double perParticle = double(cuda.deviceBytes()) / cuda.particleCount();
+    EXPECT_GT(perParticle, 150.0);
+    EXPECT_LT(perParticle, 600.0);
+    // Pairs: a fluid particle inside the lattice has about 4/3 pi 4^3 = 268 neighbours within
+    // the support 2h = 4 dp (fluid or wall), fewer at the free surface; each fluid-wall pair is
+    // also counted from the wall's side, wall-wall pairs never.  So the count per fluid particle
+    // lies between 100 (surface-heavy coarse column) and 2 x 268.
+    ParticleSet ps;
+    cuda.downloadParticles(ps);
+    const auto fluid = double(std::count(ps.type.begin(), ps.type.end(), std::uint32_t(kindFluid)));
+    const double pairsPerFluid = double(cuda.countPairs()) / fluid;
+    EXPECT_GT(pairsPerFluid, 100.0);
+    EXPECT_LT(pairsPerFluid, 536.0);
+    EXPECT_NE(cuda.kernelReport().find("registers"), std::string::npos);
+}
+
+} // namespace
