@@ -1,5 +1,9 @@
 # bench/: benchmarks that print figures (not tests), run on a GPU machine by bench/deviceCheck.
 # Each prints one line starting with BENCH per measurement; deviceCheck collects them.
+add_executable(damBreakBench damBreakBench.C)
+target_link_libraries(damBreakBench PRIVATE sph caseIO)
+scour_warnings(damBreakBench)
+
 if(TARGET sphCuda)
     add_executable(benchCellSort benchCellSort.cu)
     target_link_libraries(benchCellSort PRIVATE sph caseIO)

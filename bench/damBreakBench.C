@@ -1,0 +1,218 @@
+// damBreakBench: throughput of the engine on the SPHERIC #2 3-D dam break (SphericDamBreak.H),
+// the case of the DualSPHysics v5.4 figures in anchors.md (5.77 ms/step, 5.17 ns per
+// particle-step at 1.1 M particles on one H100).  Runs warm-up steps, then N timed steps of the
+// full time loop (Simulation::step: two force evaluations, Symplectic), and prints particles,
+// ms/step (median and mean), ns per particle-step, steps/s, pair interactions per second, peak
+// device memory and bytes per particle, and the split neighbour search / interaction / update;
+// last one line starting with BENCH for bench/deviceCheck's table.
+//
+// Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
+//                      [-real float|double] [-cell h|2h] [-variant 0|1|2]
+
+#include "SphericDamBreak.H"
+#include "core/FinaliseParameters.H"
+#include "errors/FatalError.H"
+#include "solver/Simulation.H"
+
+#if defined(SCOUR_HAVE_CUDA)
+#include "backends/cuda/CudaBackend.H"
+#endif
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using namespace scour::sph;
+
+struct Options
+{
+    std::string device = "cuda";
+    double dp = 0.01;
+    int steps = 200;
+    int warmup = 10;
+    bool doublePrecision = false;
+    CellSizeMode cell = CellSizeMode::H;
+    int variant = 0;
+};
+
+Options parse(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        if (i + 1 >= argc)
+        {
+            throw scour::FatalError("damBreakBench: option " + a + " needs a value");
+        }
+        const std::string v = argv[++i];
+        if (a == "-device")
+        {
+            o.device = v;
+        }
+        else if (a == "-dp")
+        {
+            o.dp = std::atof(v.c_str());
+        }
+        else if (a == "-steps")
+        {
+            o.steps = std::max(1, std::atoi(v.c_str()));
+        }
+        else if (a == "-warmup")
+        {
+            o.warmup = std::max(0, std::atoi(v.c_str()));
+        }
+        else if (a == "-real")
+        {
+            o.doublePrecision = v == "double";
+        }
+        else if (a == "-cell")
+        {
+            o.cell = v == "2h" ? CellSizeMode::TwoH : CellSizeMode::H;
+        }
+        else if (a == "-variant")
+        {
+            o.variant = std::atoi(v.c_str());
+        }
+        else
+        {
+            throw scour::FatalError("damBreakBench: unknown option " + a);
+        }
+    }
+    if (!(o.dp > 0.002 && o.dp < 0.2))
+    {
+        throw scour::FatalError("damBreakBench: -dp must lie in (0.002, 0.2) m");
+    }
+    return o;
+}
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+template <class Real> int run(const Options& o)
+{
+    const bench::SphericDamBreak c = bench::makeSphericDamBreak(o.dp, o.cell);
+    const double n = double(c.particles.size());
+    std::printf("damBreakBench: SPHERIC #2 3-D dam break, dp %.4f m: %zu particles (%zu fluid, "
+                "%zu wall), %s, %s, cell %s, %d threads on the host\n",
+                o.dp, c.particles.size(), c.fluid, c.walls, o.device.c_str(),
+                sizeof(Real) == 4 ? "float" : "double", o.cell == CellSizeMode::H ? "h" : "2h",
+                omp_get_max_threads());
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Simulation<Real> sim(o.device, convertParameters<Real>(c.params), c.particles);
+    const double setupS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+#if defined(SCOUR_HAVE_CUDA)
+    auto* cuda = dynamic_cast<gpu::CudaBackend<Real>*>(&sim.backend());
+    if (cuda != nullptr)
+    {
+        cuda->setInteractionVariant(o.variant);
+        cuda->enableProfiling(true);
+        std::printf("  %s\n", cuda->kernelReport().c_str());
+    }
+#endif
+
+    for (int s = 0; s < o.warmup; ++s)
+    {
+        sim.step();
+    }
+#if defined(SCOUR_HAVE_CUDA)
+    if (cuda != nullptr)
+    {
+        cuda->resetProfile();
+    }
+#endif
+    // Each step ends synchronised (the exclusion count is read back), so host clocks time it.
+    std::vector<double> ms;
+    ms.reserve(std::size_t(o.steps));
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start;
+    for (int s = 0; s < o.steps; ++s)
+    {
+        sim.step();
+        const auto now = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+    }
+    const double totalMs = std::chrono::duration<double, std::milli>(last - start).count();
+    const double med = median(ms);
+    const double mean = totalMs / o.steps;
+    const double active = double(sim.backend().particleCount());
+    const double nsPerParticleStep = med * 1e6 / active;
+
+    std::printf("  setup %.2f s; %d warm-up + %d timed steps, t = %.4f s, last dt %.3e s, "
+                "%zu excluded\n",
+                setupS, o.warmup, o.steps, sim.time(), sim.lastTimeStep(), sim.excluded().size());
+    std::printf("  ms/step: median %.3f, mean %.3f, min %.3f, max %.3f; steps/s %.1f; "
+                "ns per particle-step %.3f (DualSPHysics v5.4 on an H100: 5.17)\n",
+                med, mean, *std::min_element(ms.begin(), ms.end()),
+                *std::max_element(ms.begin(), ms.end()), 1000.0 / med, nsPerParticleStep);
+
+    double gips = 0, pairsPerParticle = 0, peakMiB = 0, bytesPerParticle = 0;
+    double splitN = 0, splitI = 0, splitU = 0;
+#if defined(SCOUR_HAVE_CUDA)
+    if (cuda != nullptr)
+    {
+        const gpu::CudaProfile p = cuda->profile();
+        const double steps = double(o.steps);
+        splitN = p.neighbourMs / steps;
+        splitI = p.interactionMs / steps;
+        splitU = p.updateMs / steps;
+        const double pairs = double(cuda->countPairs());
+        pairsPerParticle = pairs / active;
+        // Two force evaluations a step, each evaluating every pair (from both sides).
+        gips = 2.0 * pairs / (med * 1e-3) / 1e9;
+        const gpu::DeviceMemoryStats mem = gpu::deviceMemoryStats();
+        peakMiB = double(mem.peak) / (1024.0 * 1024.0);
+        bytesPerParticle = double(mem.peak) / n;
+        std::printf(
+            "  device time per step: neighbour search %.3f ms (%.0f%%), interaction %.3f ms "
+            "(%.0f%%), update %.3f ms (%.0f%%); host-side rest %.3f ms\n",
+            splitN, 100 * splitN / med, splitI, 100 * splitI / med, splitU, 100 * splitU / med,
+            med - splitN - splitI - splitU);
+        std::printf("  pairs per particle per force evaluation %.1f; %.2f G pair interactions/s "
+                    "(DualSPHysics: 59.7); %.1f ps per interaction\n",
+                    pairsPerParticle, gips, med * 1e9 / (2.0 * pairs));
+        std::printf("  device memory: peak %.1f MiB held by the backend, %.1f bytes per particle "
+                    "(DualSPHysics: 192); now %.1f MiB\n",
+                    peakMiB, bytesPerParticle, double(cuda->deviceBytes()) / (1024.0 * 1024.0));
+        if (cuda->nonFiniteSeen())
+        {
+            std::printf("  WARNING: non-finite accelerations or speeds were met\n");
+        }
+    }
+#endif
+    std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
+                "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
+                "%.3f/%.3f/%.3f  variant %d\n",
+                o.device.c_str(), sizeof(Real) == 4 ? "float" : "double", o.dp, active, med,
+                nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
+                splitU, o.variant);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    return scour::runGuarded(
+        [&]
+        {
+            const Options o = parse(argc, argv);
+            return o.doublePrecision ? run<double>(o) : run<float>(o);
+        });
+}
