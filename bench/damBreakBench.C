@@ -104,7 +104,6 @@ double median(std::vector<double> v)
 template <class Real> int run(const Options& o)
 {
     const bench::SphericDamBreak c = bench::makeSphericDamBreak(o.dp, o.cell);
-    const double n = double(c.particles.size());
     std::printf("damBreakBench: SPHERIC #2 3-D dam break, dp %.4f m: %zu particles (%zu fluid, "
                 "%zu wall), %s, %s, cell %s, %d threads on the host\n",
                 o.dp, c.particles.size(), c.fluid, c.walls, o.device.c_str(),
@@ -162,7 +161,7 @@ template <class Real> int run(const Options& o)
                 med, mean, *std::min_element(ms.begin(), ms.end()),
                 *std::max_element(ms.begin(), ms.end()), 1000.0 / med, nsPerParticleStep);
 
-    double gips = 0, pairsPerParticle = 0, peakMiB = 0, bytesPerParticle = 0;
+    double gips = 0, peakMiB = 0, bytesPerParticle = 0;
     double splitN = 0, splitI = 0, splitU = 0;
 #if defined(SCOUR_HAVE_CUDA)
     if (cuda != nullptr)
@@ -173,12 +172,12 @@ template <class Real> int run(const Options& o)
         splitI = p.interactionMs / steps;
         splitU = p.updateMs / steps;
         const double pairs = double(cuda->countPairs());
-        pairsPerParticle = pairs / active;
+        const double pairsPerParticle = pairs / active;
         // Two force evaluations a step, each evaluating every pair (from both sides).
         gips = 2.0 * pairs / (med * 1e-3) / 1e9;
         const gpu::DeviceMemoryStats mem = gpu::deviceMemoryStats();
         peakMiB = double(mem.peak) / (1024.0 * 1024.0);
-        bytesPerParticle = double(mem.peak) / n;
+        bytesPerParticle = double(mem.peak) / double(c.particles.size());
         std::printf(
             "  device time per step: neighbour search %.3f ms (%.0f%%), interaction %.3f ms "
             "(%.0f%%), update %.3f ms (%.0f%%); host-side rest %.3f ms\n",
