@@ -7,7 +7,7 @@
 // last one line starting with BENCH for bench/deviceCheck's table.
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
-//                      [-real float|double] [-cell h|2h] [-variant 0|1|2]
+//                      [-real float|double] [-cell h|2h] [-variant 0|1|2] [-prune 1|0]
 
 #include "SphericDamBreak.H"
 #include "core/FinaliseParameters.H"
@@ -42,6 +42,7 @@ struct Options
     bool doublePrecision = false;
     CellSizeMode cell = CellSizeMode::H;
     int variant = 0;
+    bool prune = true;
 };
 
 Options parse(int argc, char** argv)
@@ -83,6 +84,10 @@ Options parse(int argc, char** argv)
         {
             o.variant = std::atoi(v.c_str());
         }
+        else if (a == "-prune")
+        {
+            o.prune = std::atoi(v.c_str()) != 0;
+        }
         else
         {
             throw scour::FatalError("damBreakBench: unknown option " + a);
@@ -120,6 +125,7 @@ template <class Real> int run(const Options& o)
     if (cuda != nullptr)
     {
         cuda->setInteractionVariant(o.variant);
+        cuda->setWallPruning(o.prune);
         cuda->enableProfiling(true);
         std::printf("  %s\n", cuda->kernelReport().c_str());
     }
@@ -197,10 +203,10 @@ template <class Real> int run(const Options& o)
 #endif
     std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
                 "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
-                "%.3f/%.3f/%.3f  variant %d\n",
+                "%.3f/%.3f/%.3f  variant %d prune %d\n",
                 o.device.c_str(), sizeof(Real) == 4 ? "float" : "double", o.dp, active, med,
                 nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
-                splitU, o.variant);
+                splitU, o.variant, o.prune ? 1 : 0);
     return 0;
 }
 

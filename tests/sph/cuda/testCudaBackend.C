@@ -229,6 +229,41 @@ TEST(CudaBackend, SmallParticleOutsideAtUploadIsDroppedByTheFirstSort)
     EXPECT_EQ(b->particleCount(), unsigned(n0));
 }
 
+TEST(CudaBackend, SmallWallPruningIsBitIdentical)
+{
+    // Pruning only skips the search of wall particles that have no fluid in their search block:
+    // their sums are empty either way, so every output must be bit-identical.
+    Pair<float> on = makePair<float>(0.05);
+    Pair<float> off = makePair<float>(0.05);
+    dynamic_cast<gpu::CudaBackend<float>&>(*on.cuda).setWallPruning(true);
+    dynamic_cast<gpu::CudaBackend<float>&>(*off.cuda).setWallPruning(false);
+    for (int s = 0; s < 3; ++s)
+    {
+        symplecticStep<float>(*on.cuda, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(*off.cuda, 2e-4f, 2e-4 * s);
+    }
+    on.cuda->sortParticles();
+    off.cuda->sortParticles();
+    on.cuda->computeInteraction();
+    off.cuda->computeInteraction();
+    std::vector<Real4<float>> aOn, sOn, aOff, sOff;
+    on.cuda->downloadDerivatives(aOn, sOn);
+    off.cuda->downloadDerivatives(aOff, sOff);
+    ASSERT_EQ(aOn.size(), aOff.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < aOn.size(); ++i)
+    {
+        const bool same = aOn[i].x == aOff[i].x && aOn[i].y == aOff[i].y && aOn[i].z == aOff[i].z &&
+                          aOn[i].w == aOff[i].w && sOn[i].w == sOff[i].w;
+        differing += same ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0u);
+    ParticleSet a, b;
+    on.cuda->downloadParticles(a);
+    off.cuda->downloadParticles(b);
+    expectSameParticles(a, b, 0.0);
+}
+
 TEST(CudaBackend, SmallProfileMemoryAndPairCount)
 {
     Pair<float> pair = makePair<float>(0.05);

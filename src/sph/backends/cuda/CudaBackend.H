@@ -79,6 +79,10 @@ public:
     // environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
     void setInteractionVariant(int variant);
     int interactionVariant() const { return variant_; }
+    // Wall pruning (default on; SCOUR_CUDA_PRUNE_WALLS=0 turns it off): DBC wall particles with no
+    // fluid in the cells their search visits skip the search (bit-identical results).
+    void setWallPruning(bool on) { pruneWalls_ = on; }
+    bool wallPruning() const { return pruneWalls_; }
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -118,12 +122,14 @@ private:
 
     cudaStream_t stream_ = nullptr;
     int variant_ = 0;
+    bool pruneWalls_ = true;
     Parameters<Real> params_{};
     CellGridView<Real> grid_{};
     unsigned n_ = 0;
     State state_, other_;
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
+    DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
     DeviceBuffer<Real4<Real>> accDrho_{"accelerations and density rates"},
         shiftDivr_{"shifting gradients"};
     DeviceBuffer<SymTensor<Real>> strain_{"SPS strain rates"};

@@ -65,19 +65,87 @@ __global__ void permuteKernel(const ParticleView<Real> dst, const ParticleView<R
 }
 
 // The sorted keys go to v.cellKey (the interaction reads its own cell from there), then the cell
-// table and the cell-relative positions, in one pass over the active particles.
+// table and the cell-relative positions, in one pass over the active particles.  Each fluid
+// particle also marks its cell in fluidCell (zeroed before; every writer writes 1, so the race is
+// benign): the wall pruning of the interaction reads it.
 template <class Real>
 __global__ void cellTableKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                                 const std::uint32_t* __restrict__ sortedKeys,
-                                std::uint32_t* cellBegin, std::uint32_t* cellEnd)
+                                std::uint32_t* cellBegin, std::uint32_t* cellEnd,
+                                std::uint8_t* __restrict__ fluidCell)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
     {
-        v.cellKey[i] = sortedKeys[i];
+        const std::uint32_t key = sortedKeys[i];
+        v.cellKey[i] = key;
         markCellRange(i, sortedKeys, v.n, g.numCells, cellBegin, cellEnd);
         updateRelativePosition(i, v, g);
+        if (isFluid(v.type[i]))
+        {
+            fluidCell[key] = 1;
+        }
     }
+}
+
+// Wall pruning (neighbour search only, no physics): a DBC wall particle interacts with fluid
+// particles only (computeInteraction skips wall-wall pairs), so when none of the cells its search
+// visits holds fluid its sums are empty.  The cells are those forEachNeighbour visits: the block
+// of 2 range + 1 cells a side, periodic axes wrapped the same way.
+template <class Real>
+__device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& g,
+                                   const std::uint8_t* __restrict__ fluidCell)
+{
+    int cx, cy, cz;
+    cellCoordinates(key, g, cx, cy, cz);
+    const int R = g.range;
+    const int yLo = g.dimension == 2 ? 0 : -R;
+    const int yHi = g.dimension == 2 ? 0 : R;
+    for (int dz = -R; dz <= R; ++dz)
+    {
+        int kz = cz + dz;
+        if (g.periodicZ)
+        {
+            kz = (kz + g.nz) % g.nz;
+        }
+        else if (kz < 0 || kz >= g.nz)
+        {
+            continue;
+        }
+        for (int dy = yLo; dy <= yHi; ++dy)
+        {
+            int ky = cy + dy;
+            if (g.periodicY)
+            {
+                ky = (ky + g.ny) % g.ny;
+            }
+            else if (ky < 0 || ky >= g.ny)
+            {
+                continue;
+            }
+            for (int dx = -R; dx <= R; ++dx)
+            {
+                int kx = cx + dx;
+                if (g.periodicX)
+                {
+                    kx = (kx + g.nx) % g.nx;
+                }
+                else if (kx < 0 || kx >= g.nx)
+                {
+                    continue;
+                }
+                const std::uint32_t cell =
+                    std::uint32_t(kx) +
+                    std::uint32_t(g.nx) *
+                        (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+                if (fluidCell[cell] != 0)
+                {
+                    return true;
+                }
+            }
+        }
+    }
+    return false;
 }
 
 template <class Real>
@@ -94,20 +162,30 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
 // MinBlocks caps the registers (65536 / (MinBlocks * 128) a thread): 1 lets the compiler use what
 // it wants (about 110 registers in float, 4 blocks a multiprocessor), 6 and 8 trade registers for
 // occupancy (the variants the benchmark compares; setInteractionVariant).
+// fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
+// computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
+// candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
 template <class Real, int MinBlocks>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                      const Parameters<Real> p)
+                      const Parameters<Real> p, const std::uint8_t* __restrict__ fluidCell)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
     {
-        computeInteraction(i, v, g, p);
+        CellGridView<Real> gi = g;
+        if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
+            !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
+        {
+            gi.range = 0;
+        }
+        computeInteraction(i, v, gi, p);
     }
 }
 
 template <class Real>
-using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>);
+using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
+                                   const std::uint8_t*);
 
 template <class Real> InteractionKernel<Real> selectInteractionKernel(int variant)
 {
@@ -280,6 +358,10 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         setInteractionVariant(std::atoi(env));
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_PRUNE_WALLS"))
+    {
+        pruneWalls_ = std::atoi(env) != 0;
+    }
     SCOUR_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking),
                      "cudaStreamCreate for the CUDA backend");
     SCOUR_CUDA_CHECK(cudaMallocHost(&pinned_, 64), "pinned host memory for the read-backs");
@@ -351,8 +433,10 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     grid_ = grid;
     cellBegin_.resize(grid_.numCells);
     cellEnd_.resize(grid_.numCells);
+    fluidCell_.resize(grid_.numCells);
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
+    fluidCell_.fillBytes(0, stream_);
     if (useSps() && !hadSps && n_ > 0)
     {
         // SPS switched on after the upload: stresses start at zero, as uploadParticles does.
@@ -472,10 +556,12 @@ template <class Real> void CudaBackend<Real>::sortParticles()
 
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
+    fluidCell_.fillBytes(0, stream_);
     if (active > 0)
     {
         cellTableKernel<Real><<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
-            view(), grid(), sorter_.sortedKeys(), cellBegin_.data(), cellEnd_.data());
+            view(), grid(), sorter_.sortedKeys(), cellBegin_.data(), cellEnd_.data(),
+            fluidCell_.data());
         SCOUR_CUDA_LAUNCHED("cellTable (markCellRange, updateRelativePosition)");
     }
     endPhase();
@@ -502,9 +588,9 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         return;
     }
     beginPhase(phaseInteraction);
-    selectInteractionKernel<Real>(
-        variant_)<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(view(), grid(),
-                                                                                     params_);
+    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_);
+    kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
+        view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr);
     SCOUR_CUDA_LAUNCHED("computeInteraction");
     endPhase();
     ++interactions_;
@@ -712,9 +798,9 @@ template <class Real> void CudaBackend<Real>::resetProfile()
 template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
     return state_.bytes() + other_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
-           cellEnd_.capacityBytes() + accDrho_.capacityBytes() + shiftDivr_.capacityBytes() +
-           strain_.capacityBytes() + viscDt_.capacityBytes() + sorter_.bytesHeld() +
-           reduceTemp_.capacityBytes() + reduceResult_.capacityBytes();
+           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + accDrho_.capacityBytes() +
+           shiftDivr_.capacityBytes() + strain_.capacityBytes() + viscDt_.capacityBytes() +
+           sorter_.bytesHeld() + reduceTemp_.capacityBytes() + reduceResult_.capacityBytes();
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const
@@ -750,13 +836,13 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                      "cudaOccupancyMaxActiveBlocksPerMultiprocessor");
     char text[512];
     std::snprintf(text, sizeof text,
-                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s> variant %d: %d "
-                  "registers, "
+                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s> variant %d, wall "
+                  "pruning %s: %d registers, "
                   "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%)",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
-                  sizeof(Real) == 4 ? "float" : "double", variant_, a.numRegs, a.localSizeBytes,
-                  interactionBlock, blocksPerSm,
+                  sizeof(Real) == 4 ? "float" : "double", variant_, pruneWalls_ ? "on" : "off",
+                  a.numRegs, a.localSizeBytes, interactionBlock, blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor);
     return text;
 }
