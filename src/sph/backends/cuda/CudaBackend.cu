@@ -362,6 +362,15 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         pruneWalls_ = std::atoi(env) != 0;
     }
+    // The interaction uses no shared memory: all of the unified cache goes to L1, where the
+    // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
+    for (int v = 0; v <= 2; ++v)
+    {
+        SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v),
+                                              cudaFuncAttributePreferredSharedMemoryCarveout,
+                                              int(cudaSharedmemCarveoutMaxL1)),
+                         "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+    }
     SCOUR_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking),
                      "cudaStreamCreate for the CUDA backend");
     SCOUR_CUDA_CHECK(cudaMallocHost(&pinned_, 64), "pinned host memory for the read-backs");
