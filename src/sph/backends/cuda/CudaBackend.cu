@@ -440,6 +440,7 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     const bool hadSps = useSps();
     params_ = params;
     grid_ = grid;
+    excludedKnown_ = false; // a new grid may leave particles outside: the next sort counts
     cellBegin_.resize(grid_.numCells);
     cellEnd_.resize(grid_.numCells);
     fluidCell_.resize(grid_.numCells);
