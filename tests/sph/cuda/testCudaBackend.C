@@ -4,12 +4,16 @@
 // What must agree, and how closely:
 //  - the sort: the same particle order (both sorts are stable) and bit-identical positions
 //    (the permutation only copies);
-//  - the interaction: both sum the same pairs in the same order; only the compilers' floating-point
-//    contraction (FMA on the GPU) differs, a few ulps per term.  The hydrostatic pressure gradient
-//    cancels gravity to about 1e-3 of each term, so differences are measured against the largest
-//    magnitude in the field: 2e-4 of max |a| and of max |drho/dt| in float (a few float ulps
-//    amplified by that cancellation), 1e-9 in double;
-//  - the reductions: 1e-5 relative (float), 1e-12 (double);
+//  - the interaction: both sum the same pairs in the same order; only the floating-point
+//    contraction (FMA on the GPU) and the pow of the Fourtakas term (CUDA's powf is within 4 ulp,
+//    glibc's within 1) differ, a few ulps per term.  An ulp of the Tait pressure (B = 3e5 Pa) is
+//    0.02 Pa, i.e. 0.02 / (rho0 h) = 2e-4 m/s^2 in the pressure gradient: against a max |a| of at
+//    least g, 2e-4 of max |a| (float) leaves a factor 10.  At rest drho/dt is nothing but that
+//    round-off (u = 0, hydrostatic diffusion cancels), so its tolerance adds a floor of
+//    1e-6 rho0 c0 / h (0.47 kg/m^3/s here) to 2e-4 of max |drho/dt|: four ulps of rho0 in the
+//    Fourtakas term of each pair, summed over the support, stay below it.  Double: 1e-9 and
+//    1e-12 rho0 c0 / h;
+//  - the reductions: the maxima of those fields, the same relative tolerances;
 //  - after 10 full Symplectic steps: positions within 1e-4 dp (float) or 1e-9 dp (double), far
 //    below any physical displacement (dt c0 ~ 0.2 dp a step).
 
@@ -33,11 +37,11 @@ using namespace scour::sph;
 template <class Real> struct Tolerances;
 template <> struct Tolerances<float>
 {
-    static constexpr double derivative = 2e-4, reduction = 1e-5, position = 1e-4;
+    static constexpr double derivative = 2e-4, rateFloor = 1e-6, reduction = 2e-4, position = 1e-4;
 };
 template <> struct Tolerances<double>
 {
-    static constexpr double derivative = 1e-9, reduction = 1e-12, position = 1e-9;
+    static constexpr double derivative = 1e-9, rateFloor = 1e-12, reduction = 1e-9, position = 1e-9;
 };
 
 template <class Real> struct Pair
@@ -78,7 +82,8 @@ void expectSameParticles(const ParticleSet& a, const ParticleSet& b, double tole
     EXPECT_LE(worst, tolerance);
 }
 
-template <class Real> void expectSameDerivatives(Backend<Real>& cpu, Backend<Real>& cuda)
+template <class Real>
+void expectSameDerivatives(Backend<Real>& cpu, Backend<Real>& cuda, const Parameters<Real>& p)
 {
     std::vector<Real4<Real>> aCpu, sCpu, aGpu, sGpu;
     cpu.downloadDerivatives(aCpu, sCpu);
@@ -98,7 +103,9 @@ template <class Real> void expectSameDerivatives(Backend<Real>& cpu, Backend<Rea
     }
     ASSERT_GT(aMax, 1.0); // gravity at least: the comparison is not between zeros
     EXPECT_LE(aErr, Tolerances<Real>::derivative * aMax) << "max |a| " << aMax;
-    EXPECT_LE(dErr, Tolerances<Real>::derivative * dMax) << "max |drho/dt| " << dMax;
+    const double rateFloor =
+        Tolerances<Real>::rateFloor * double(p.rho0) * double(p.c0) / double(p.h);
+    EXPECT_LE(dErr, Tolerances<Real>::derivative * dMax + rateFloor) << "max |drho/dt| " << dMax;
 }
 
 template <class Real> void expectSameReductions(Backend<Real>& cpu, Backend<Real>& cuda)
@@ -145,7 +152,7 @@ template <class Real> void phasesMatchCpu(double dp, int steps)
 
     cpu.computeInteraction();
     cuda.computeInteraction();
-    expectSameDerivatives(cpu, cuda);
+    expectSameDerivatives(cpu, cuda, pair.params);
     expectSameReductions(cpu, cuda);
 
     // A fixed dt from the criteria of the first step keeps both runs on the same time levels.
@@ -160,7 +167,7 @@ template <class Real> void phasesMatchCpu(double dp, int steps)
     cpu.downloadParticles(a);
     cuda.downloadParticles(b);
     expectSameParticles(a, b, Tolerances<Real>::position * dp);
-    expectSameDerivatives(cpu, cuda);
+    expectSameDerivatives(cpu, cuda, pair.params);
 }
 
 TEST(CudaBackend, SmallDamBreakFloatPhasesMatchCpu)
