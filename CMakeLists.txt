@@ -14,8 +14,8 @@ option(SCOUR_ENABLE_CUDA "Build the CUDA backend when nvcc is found" ON)
 option(SCOUR_SANITIZE "Build with AddressSanitizer and UBSan (CPU backend only)" OFF)
 option(SCOUR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SCOUR_BUILD_TESTS "Build the GoogleTest suite" ON)
-# For bare GPU machines (bench/deviceCheck): only the libraries caseIO and sph, the engine's tests
-# and the benchmarks; no VTK, no applications or utilities.
+# For bare GPU machines (bench/deviceCheck): only the engine (src/sph), its tests and the
+# benchmarks, which need no VTK, Eigen or zlib; caseIO is added when Eigen and zlib are found.
 option(SCOUR_ENGINE_ONLY "Build only the SPH engine, its tests and bench/" OFF)
 set(SCOUR_CUDA_ARCHITECTURES "90" CACHE STRING "CUDA architectures to build for (semicolon list)")
 
@@ -47,8 +47,13 @@ if(SCOUR_SANITIZE)
 endif()
 
 # --- Dependencies: Debian packages (Allwmake installs them) ---------------------------------------
-find_package(ZLIB REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+if(SCOUR_ENGINE_ONLY)
+    find_package(ZLIB)
+    find_package(Eigen3 3.3 NO_MODULE)
+else()
+    find_package(ZLIB REQUIRED)
+    find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(NOT SCOUR_ENGINE_ONLY)
     find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOGeometry FiltersCore)
@@ -58,7 +63,9 @@ find_package(Threads REQUIRED)
 set(SCOUR_INSTALL_BIN ${PROJECT_SOURCE_DIR}/platforms/bin)
 
 if(SCOUR_ENGINE_ONLY)
-    add_subdirectory(src/caseIO)
+    if(ZLIB_FOUND AND Eigen3_FOUND)
+        add_subdirectory(src/caseIO)
+    endif()
     add_subdirectory(src/sph)
 else()
     add_subdirectory(src)

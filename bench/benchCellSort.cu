@@ -5,13 +5,14 @@
 
 #include "backends/cuda/CellSort.H"
 #include "backends/cuda/Gather.H"
-#include "errors/FatalError.H"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace
@@ -97,21 +98,25 @@ void benchOne(double dp, int reps)
 
 int main(int argc, char** argv)
 {
-    return scour::runGuarded(
-        [&]
+    try
+    {
+        int reps = 50;
+        for (int i = 1; i + 1 < argc; ++i)
         {
-            int reps = 50;
-            for (int i = 1; i + 1 < argc; ++i)
+            if (std::strcmp(argv[i], "-reps") == 0)
             {
-                if (std::strcmp(argv[i], "-reps") == 0)
-                {
-                    reps = std::max(1, std::atoi(argv[i + 1]));
-                }
+                reps = std::max(1, std::atoi(argv[i + 1]));
             }
-            for (double dp : {0.02, 0.0085, 0.0054})
-            {
-                benchOne(dp, reps);
-            }
-            return 0;
-        });
+        }
+        for (double dp : {0.02, 0.01, 0.0063})
+        {
+            benchOne(dp, reps);
+        }
+        return 0;
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "\n--> FOAM FATAL ERROR: %s\n\nFOAM exiting\n", e.what());
+        return 1;
+    }
 }

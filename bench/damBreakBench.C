@@ -11,7 +11,6 @@
 
 #include "SphericDamBreak.H"
 #include "core/FinaliseParameters.H"
-#include "errors/FatalError.H"
 #include "solver/Simulation.H"
 
 #if defined(SCOUR_HAVE_CUDA)
@@ -25,6 +24,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,7 @@ Options parse(int argc, char** argv)
         const std::string a = argv[i];
         if (i + 1 >= argc)
         {
-            throw scour::FatalError("damBreakBench: option " + a + " needs a value");
+            throw std::invalid_argument("damBreakBench: option " + a + " needs a value");
         }
         const std::string v = argv[++i];
         if (a == "-device")
@@ -90,12 +91,12 @@ Options parse(int argc, char** argv)
         }
         else
         {
-            throw scour::FatalError("damBreakBench: unknown option " + a);
+            throw std::invalid_argument("damBreakBench: unknown option " + a);
         }
     }
     if (!(o.dp > 0.002 && o.dp < 0.2))
     {
-        throw scour::FatalError("damBreakBench: -dp must lie in (0.002, 0.2) m");
+        throw std::invalid_argument("damBreakBench: -dp must lie in (0.002, 0.2) m");
     }
     return o;
 }
@@ -214,10 +215,14 @@ template <class Real> int run(const Options& o)
 
 int main(int argc, char** argv)
 {
-    return scour::runGuarded(
-        [&]
-        {
-            const Options o = parse(argc, argv);
-            return o.doublePrecision ? run<double>(o) : run<float>(o);
-        });
+    try
+    {
+        const Options o = parse(argc, argv);
+        return o.doublePrecision ? run<double>(o) : run<float>(o);
+    }
+    catch (const std::exception& e)
+    {
+        std::fprintf(stderr, "\n--> FOAM FATAL ERROR: %s\n\nFOAM exiting\n", e.what());
+        return 1;
+    }
 }
