@@ -1,3 +1,8 @@
+#pragma once
+// The definitions of CudaBackend<Real> (kernels, phases, diagnostics), included by
+// CudaBackendFloat.cu and CudaBackendDouble.cu, which instantiate one Real each: the two halves of
+// the CUDA build compile in parallel.
+
 #include "backends/cuda/CudaBackend.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
@@ -15,14 +20,12 @@
 namespace scour::sph
 {
 
-// Registration in the engine's backend factory (backends/BackendFactory.H).
+// Registration in the engine's backend factory (backends/BackendFactory.H); instantiated with the
+// backend in CudaBackendFloat.cu and CudaBackendDouble.cu.
 template <class Real> std::unique_ptr<Backend<Real>> makeCudaBackend()
 {
     return std::make_unique<gpu::CudaBackend<Real>>();
 }
-
-template std::unique_ptr<Backend<float>> makeCudaBackend<float>();
-template std::unique_ptr<Backend<double>> makeCudaBackend<double>();
 
 namespace gpu
 {
@@ -856,9 +859,6 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor);
     return text;
 }
-
-template class CudaBackend<float>;
-template class CudaBackend<double>;
 
 } // namespace gpu
 } // namespace scour::sph
