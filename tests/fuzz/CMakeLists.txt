@@ -8,3 +8,9 @@ target_link_libraries(fuzz_dictionary PRIVATE caseIO)
 scour_warnings(fuzz_dictionary)
 # Coverage feedback from the code under test, not only from the target's own file.
 target_compile_options(caseIO PRIVATE -fsanitize=fuzzer-no-link)
+
+add_executable(fuzz_polyMesh fuzzPolyMesh.C)
+target_compile_options(fuzz_polyMesh PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_polyMesh PRIVATE -fsanitize=fuzzer)
+target_link_libraries(fuzz_polyMesh PRIVATE caseIO)
+scour_warnings(fuzz_polyMesh)
