@@ -1,0 +1,57 @@
+#pragma once
+// The case dictionaries of an SPH run mapped onto the engine:
+//   system/sphDict          numerics: dp, kernel, time scheme, density diffusion, viscosity
+//                           model, shifting, wall treatment, CFL, limits, domain, motions,
+//                           cloud name, device, precision, output
+//   constant/sphProperties  the phases and their properties (liquid: rho0, c0 or coefSound,
+//                           nu, gamma, referenceDepth)
+//   constant/g              gravity (uniformDimensionedVectorField, case coordinates)
+// Every entry has a default (etc/caseDicts/annotated/ documents them all); the files must
+// exist (they may be empty).  Unknown keywords are FatalIOErrors naming the nearest valid one,
+// out-of-range values (dp <= 0, CFL outside (0, 1], ...) FatalIOErrors at the entry's line.
+//
+//   sphCase::SphCase c = sphCase::readSphCase(caseDir);
+//   ... read the particles (SphCloud.H), map them to engine coordinates (c.axes) ...
+//   sphCase::completeParameters(c, particles); // c0, domain; finaliseParameters
+//   auto solver = sph::makeSolver({c.settings.device, c.settings.doublePrecision},
+//                                 c.parameters, particles);
+
+#include "CaseAxes.H"
+#include "CaseSettings.H"
+#include "core/Parameters.H"
+#include "core/ParticleSet.H"
+
+#include <filesystem>
+
+namespace scour
+{
+class Dictionary;
+}
+
+namespace scour::sphCase
+{
+
+struct SphCase
+{
+    sph::Parameters<double>
+        parameters; // engine coordinates; derived members after completeParameters
+    CaseSettings settings;
+    CaseAxes axes{2, Plane::xy};
+    bool completed = false;
+};
+
+// Reads <caseDir>/system/sphDict, <caseDir>/constant/sphProperties and <caseDir>/constant/g.
+// FatalError when a file is missing, FatalIOError for a bad entry.
+SphCase readSphCase(const std::filesystem::path& caseDir);
+
+// The same from dictionaries already read (tests; any of them may be empty).
+SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
+                     const Dictionary& gravity);
+
+// The parameters that depend on the particles (engine coordinates): the speed of sound from
+// coefSound and the depth of the fluid when c0 is not given, the domain when sphDict gives none;
+// then the engine's finaliseParameters (h, B, ...).  FatalError when there is no fluid particle
+// and c0 is not given, or when a particle lies outside a given domain.
+void completeParameters(SphCase& c, const sph::ParticleSet& particles);
+
+} // namespace scour::sphCase

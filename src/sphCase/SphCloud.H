@@ -1,0 +1,80 @@
+#pragma once
+// The SPH cloud of a time directory, in the form scourSphFoam reads at its start time and
+// writes at every write time (sphCreateParticles writes 0/ with the same functions):
+//
+//   <t>/lagrangian/<cloud>/positions      (x y z) celli   case coordinates, owner cell in
+//                                                         constant/polyMesh
+//   <t>/lagrangian/<cloud>/U              vectorField     velocity [m/s]
+//   <t>/lagrangian/<cloud>/rho            scalarField     density [kg/m^3]
+//   <t>/lagrangian/<cloud>/p              scalarField     pressure (Tait) [Pa]; output only
+//   <t>/lagrangian/<cloud>/mass           scalarField     [kg] (2-D: per unit depth, kg/m)
+//   <t>/lagrangian/<cloud>/phase          labelField      index into sphProperties phases
+//   <t>/lagrangian/<cloud>/origId         labelField      particle id, unique, kept for life
+//   <t>/lagrangian/<cloud>/type           labelField      engine type code (core/ParticleType.H):
+//                                                         0 fluid, 1 fixed wall, 2 + 256 k wall
+//                                                         moving with motion k of sphDict
+//   <t>/lagrangian/<cloud>/ghostOffset    vectorField     mDBC ghost node minus position (walls;
+//                                                         0 for fluid and under DBC)
+//   <t>/uniform/lagrangian/<cloud>/cloudProperties        geometry positions; particleCount
+//   <t>/uniform/lagrangian/<cloud>/sphParticles/<field>   the same fields (not p) for EVERY
+//                                                         particle, binary (exact doubles)
+//
+// The lagrangian cloud holds only the particles inside the mesh when there is one (foamToVTK
+// aborts on a particle outside it: openfoam-interop.md section 3); typically the wall particles
+// of a tank the mesh fills.  sphParticles holds all of them, exactly, and is what a run starts
+// from when present; a hand-made 0/ with only lagrangian/<cloud>/ is read from there (U, rho,
+// mass, type, origId required; phase, ghostOffset default to 0).
+
+#include "CaseAxes.H"
+#include "core/ParticleSet.H"
+#include "output/TimeDirectoryWriter.H"
+#include "output/WriteOptions.H"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace scour::sphCase
+{
+
+// A cloud in case coordinates.
+struct SphCloudData
+{
+    std::vector<std::array<double, 3>> position;
+    std::vector<std::array<double, 3>> velocity;
+    std::vector<double> density;
+    std::vector<double> pressure; // written, never read
+    std::vector<double> mass;
+    std::vector<std::int32_t> phase;
+    std::vector<std::int32_t> origId;
+    std::vector<std::int32_t> type;
+    std::vector<std::array<double, 3>> ghostOffset;
+
+    std::size_t size() const { return position.size(); }
+    // FatalError naming the field whose length differs from position's.
+    void checkSizes(const std::string& where) const;
+};
+
+// Writes the cloud into "dir": the lagrangian cloud of the particles with cells[i] >= 0 (all
+// particles, cell -1, when "cells" is empty: a case without polyMesh) and sphParticles with
+// all of them.  Returns how many were left out of the lagrangian cloud.
+std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName,
+                          const SphCloudData& cloud, const std::vector<std::int32_t>& cells,
+                          const WriteOptions& options);
+
+// Reads the cloud of time directory "timeDir" (sphParticles when present, else the lagrangian
+// cloud).  FatalError naming the file when a field is missing or its length is wrong.
+SphCloudData readSphCloud(const std::filesystem::path& timeDir, const std::string& cloudName);
+
+// Case cloud -> engine particles.  In 2-D every position must have the same coordinate normal to
+// the plane (within 1e-9 of the cloud's extent); it is stored in "axes".
+sph::ParticleSet toEngine(const SphCloudData& cloud, CaseAxes& axes);
+
+// Engine particles -> case cloud; the pressure from the Tait equation p = B((rho/rho0)^gamma - 1);
+// phase 0 (the liquid: the single-phase engine has no other).
+SphCloudData fromEngine(const sph::ParticleSet& particles, const CaseAxes& axes, double rho0,
+                        double B, double gamma);
+
+} // namespace scour::sphCase
