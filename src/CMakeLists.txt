@@ -3,3 +3,5 @@ add_subdirectory(caseIO)      # OpenFOAM dictionaries, meshes, clouds, fields, t
 add_subdirectory(sph)         # the SPH engine: evaluators, neighbour search, integrators, CPU and CUDA backends
 add_subdirectory(application) # what every executable shares: command line, banner, clocks, stop signals
 add_subdirectory(sphCase)     # case dictionaries -> engine parameters, the SPH cloud format
+add_subdirectory(vtkIO)       # VTK XML PolyData of the particles (.vtp + .vtp.series)
+add_subdirectory(functionObjects) # controlDict functions run during a run

@@ -16,6 +16,9 @@ void writeRunState(TimeDirectoryWriter& dir, const RunState& s)
     d.set("writeOrigin", s.writeOrigin);
     d.set("normalCoordinate", s.normalCoordinate);
     d.set("excluded", static_cast<long long>(s.excluded));
+    d.set("c0", s.c0);
+    d.set("domainMin", s.domainMin);
+    d.set("domainMax", s.domainMax);
     d.set("backend", s.backend);
     d.set("precision", std::string(s.doublePrecision ? "double" : "single"));
     dir.writeFile("uniform/sphState",
@@ -37,6 +40,9 @@ std::optional<RunState> readRunState(const fs::path& timeDir)
     s.writeOrigin = d.getOrDefault<double>("writeOrigin", 0.0);
     s.normalCoordinate = d.getOrDefault<double>("normalCoordinate", 0.0);
     s.excluded = static_cast<std::uint64_t>(d.getOrDefault<long long>("excluded", 0));
+    s.c0 = d.get<double>("c0");
+    s.domainMin = d.get<std::array<double, 3>>("domainMin");
+    s.domainMax = d.get<std::array<double, 3>>("domainMax");
     s.backend = d.getOrDefault<std::string>("backend", "cpu");
     s.doublePrecision = d.getOrDefault<std::string>("precision", "single") == "double";
     return s;

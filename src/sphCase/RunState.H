@@ -7,6 +7,7 @@
 
 #include "output/TimeDirectoryWriter.H"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -23,6 +24,11 @@ struct RunState
     double writeOrigin = 0; // write times are writeOrigin + k writeInterval
     double normalCoordinate = 0;
     std::uint64_t excluded = 0; // particles excluded so far
+    // What completeParameters derived from the initial particles (engine coordinates): kept so
+    // that a restart computes with the same speed of sound and cell grid.
+    double c0 = 0;
+    std::array<double, 3> domainMin{0, 0, 0};
+    std::array<double, 3> domainMax{0, 0, 0};
     std::string backend = "cpu";
     bool doublePrecision = false;
 };

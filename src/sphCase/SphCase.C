@@ -352,7 +352,7 @@ SphCase readSphCase(const fs::path& caseDir)
     return c;
 }
 
-void completeParameters(SphCase& c, const sph::ParticleSet& particles)
+void completeParameters(SphCase& c, const sph::ParticleSet& particles, const RunState* restart)
 {
     sph::Parameters<double>& p = c.parameters;
     const CaseSettings& s = c.settings;
@@ -379,7 +379,11 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles)
         }
     }
 
-    if (liquid.c0 > 0)
+    if (restart)
+    {
+        p.c0 = restart->c0;
+    }
+    else if (liquid.c0 > 0)
     {
         p.c0 = liquid.c0;
     }
@@ -408,7 +412,12 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles)
     }
 
     const double support = 2 * p.coefh * p.dp;
-    if (s.domainGiven)
+    if (restart)
+    {
+        p.domainMin = {restart->domainMin[0], restart->domainMin[1], restart->domainMin[2]};
+        p.domainMax = {restart->domainMax[0], restart->domainMax[1], restart->domainMax[2]};
+    }
+    else if (s.domainGiven)
     {
         p.domainMin = c.axes.pointToEngine({s.domainMin.x(), s.domainMin.y(), s.domainMin.z()});
         p.domainMax = c.axes.pointToEngine({s.domainMax.x(), s.domainMax.y(), s.domainMax.z()});

@@ -18,6 +18,7 @@
 
 #include "CaseAxes.H"
 #include "CaseSettings.H"
+#include "RunState.H"
 #include "core/Parameters.H"
 #include "core/ParticleSet.H"
 
@@ -52,6 +53,9 @@ SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
 // coefSound and the depth of the fluid when c0 is not given, the domain when sphDict gives none;
 // then the engine's finaliseParameters (h, B, ...).  FatalError when there is no fluid particle
 // and c0 is not given, or when a particle lies outside a given domain.
-void completeParameters(SphCase& c, const sph::ParticleSet& particles);
+// With "restart" (the start time's uniform/sphState), its c0 and domain are used instead, so
+// that a restarted run computes exactly as the uninterrupted one.
+void completeParameters(SphCase& c, const sph::ParticleSet& particles,
+                        const RunState* restart = nullptr);
 
 } // namespace scour::sphCase

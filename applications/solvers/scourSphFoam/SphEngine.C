@@ -1,0 +1,147 @@
+#include "SphEngine.H"
+
+#include "backends/BackendFactory.H"
+#include "core/FinaliseParameters.H"
+#include "errors/FatalError.H"
+#include "neighbours/CellGrid.H"
+
+#include <stdexcept>
+#include <unordered_set>
+
+namespace scour
+{
+
+namespace
+{
+
+template <class Real> class EngineOf final : public SphEngine
+{
+public:
+    EngineOf(const std::string& backend, const sph::Parameters<double>& params,
+             const sph::ParticleSet& particles)
+        : params_(params), p_(sph::convertParameters<Real>(params))
+    {
+        try
+        {
+            backend_ = sph::makeBackend<Real>(backend);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            throw FatalError(e.what());
+        }
+        sph::finaliseParameters(p_);
+        backend_->setParameters(p_, sph::makeCellGrid(p_));
+        backend_->uploadParticles(particles);
+    }
+
+    double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
+                bool firstStep) override
+    {
+        lastExcludedIds_.clear();
+        const sph::StepReductions<Real> r = evaluateForces();
+        double dt = double(sph::timeStepFromCriteria(r, p_));
+        if (dt > dtMax)
+        {
+            dt = dtMax;
+        }
+        if (dt >= stopIn)
+        {
+            dt = stopIn;
+        }
+        else if (2 * dt > stopIn)
+        {
+            dt = 0.5 * stopIn;
+        }
+        const Real dtr = Real(dt);
+        if (p_.integrator == sph::TimeIntegrator::Symplectic)
+        {
+            backend_->integrate(sph::IntegrationStage::SymplecticPredictor, dtr, time);
+            collect();
+            evaluateForces();
+            backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dtr, time);
+        }
+        else
+        {
+            const bool euler = p_.verletEulerEvery > 0 &&
+                               (stepIndex + 1) % std::uint64_t(p_.verletEulerEvery) == 0;
+            backend_->integrate(firstStep || euler ? sph::IntegrationStage::VerletEuler
+                                                   : sph::IntegrationStage::Verlet,
+                                dtr, time);
+        }
+        collect();
+        return double(dtr);
+    }
+
+    std::vector<sph::ExcludedParticle> takeExcluded() override
+    {
+        std::vector<sph::ExcludedParticle> out;
+        out.swap(excluded_);
+        return out;
+    }
+
+    sph::ParticleSet particles() const override
+    {
+        sph::ParticleSet all;
+        backend_->downloadParticles(all);
+        if (lastExcludedIds_.empty())
+        {
+            return all;
+        }
+        // Particles excluded by the last corrector are still in the arrays until the next sort
+        // removes them: leave them out, as the next step would.
+        sph::ParticleSet ps;
+        for (std::size_t i = 0; i < all.size(); ++i)
+        {
+            if (lastExcludedIds_.count(all.id[i]) == 0)
+            {
+                ps.add(all.position[i], all.velocity[i], all.density[i], all.mass[i], all.type[i],
+                       all.ghostOffset[i]);
+                ps.id.back() = all.id[i];
+            }
+        }
+        return ps;
+    }
+    unsigned particleCount() const override { return backend_->particleCount(); }
+    std::string backendName() const override { return backend_->name(); }
+    bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
+    const sph::Parameters<double>& parameters() const override { return params_; }
+
+private:
+    sph::StepReductions<Real> evaluateForces()
+    {
+        backend_->sortParticles();
+        backend_->computeBoundaryDensity();
+        backend_->computeInteraction();
+        backend_->updateSpsStress();
+        return backend_->reduce();
+    }
+    void collect()
+    {
+        for (const sph::ExcludedParticle& e : backend_->collectExcluded())
+        {
+            excluded_.push_back(e);
+            lastExcludedIds_.insert(e.id);
+        }
+    }
+
+    sph::Parameters<double> params_;
+    sph::Parameters<Real> p_;
+    std::unique_ptr<sph::Backend<Real>> backend_;
+    std::vector<sph::ExcludedParticle> excluded_;
+    std::unordered_set<std::uint32_t> lastExcludedIds_;
+};
+
+} // namespace
+
+std::unique_ptr<SphEngine> makeSphEngine(const std::string& backend, bool doublePrecision,
+                                         const sph::Parameters<double>& params,
+                                         const sph::ParticleSet& particles)
+{
+    if (doublePrecision)
+    {
+        return std::make_unique<EngineOf<double>>(backend, params, particles);
+    }
+    return std::make_unique<EngineOf<float>>(backend, params, particles);
+}
+
+} // namespace scour

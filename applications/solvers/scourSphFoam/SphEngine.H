@@ -1,0 +1,50 @@
+#pragma once
+// The engine as scourSphFoam drives it: the phases of one time step on a Backend, with the time
+// and the step count owned by the application (not by sph::Simulation), so that a run restarted
+// from a write time continues with exactly the time, step count and time-step limit the
+// uninterrupted run had (bitwise on the CPU backend).  The phase order is Simulation::takeStep's
+// (SPH_API.md): sort, mDBC, interaction, SPS, reduce -> dt, predictor, exclusions, sort, mDBC,
+// interaction, SPS, corrector, exclusions.
+
+#include "core/Parameters.H"
+#include "core/ParticleSet.H"
+#include "diagnostics/ParticleExclusion.H"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scour
+{
+
+class SphEngine
+{
+public:
+    virtual ~SphEngine() = default;
+
+    // One step from "time" with dt = min(criteria, dtMax), shortened to land on a stop (write
+    // or end time) "stopIn" ahead: dt = stopIn when it is within reach, stopIn/2 when it is
+    // within two steps (no sliver of a step before the stop).  Returns the dt taken (in the
+    // engine's Real, as a double).  "firstStep": the first step of this run (Verlet starts with
+    // an Euler step).
+    virtual double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
+                        bool firstStep) = 0;
+
+    // Particles excluded by the last step (time filled in by the caller).
+    virtual std::vector<sph::ExcludedParticle> takeExcluded() = 0;
+
+    virtual sph::ParticleSet particles() const = 0;
+    virtual unsigned particleCount() const = 0;
+    virtual std::string backendName() const = 0;
+    virtual bool doublePrecision() const = 0;
+    // The finalised parameters, in double.
+    virtual const sph::Parameters<double>& parameters() const = 0;
+};
+
+// "params" must be finalised.  FatalError for an unknown backend.
+std::unique_ptr<SphEngine> makeSphEngine(const std::string& backend, bool doublePrecision,
+                                         const sph::Parameters<double>& params,
+                                         const sph::ParticleSet& particles);
+
+} // namespace scour

@@ -1,0 +1,73 @@
+#pragma once
+// One run of scourSphFoam on a case: everything is read and checked first (controlDict,
+// sphDict, sphProperties, g, the start time's cloud, the mesh, the functions), so that a bad
+// case stops before anything is written; then the time loop, the write times and the summary.
+
+#include "CellLocatorHandle.H"
+#include "FunctionObject.H"
+#include "SphCase.H"
+#include "SphEngine.H"
+#include "VtpSeries.H"
+#include "time/RunTime.H"
+
+#include <RunClocks.H>
+
+#include <cstdint>
+#include <filesystem>
+#include <iosfwd>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace scour
+{
+
+struct SphRunOptions
+{
+    std::optional<std::string> device; // -device
+    std::optional<long> gpu;           // -gpu
+    std::optional<long> threads;       // -threads
+    bool functionObjects = true;       // not -noFunctionObjects
+};
+
+class SphRun
+{
+public:
+    SphRun(const std::filesystem::path& caseDir, const SphRunOptions& options, std::ostream& log);
+    ~SphRun();
+
+    // The time loop; returns the exit code.
+    int run();
+
+private:
+    void writeCurrentTime();
+    void writeVtk(const sphCase::SphCloudData& cloud, double time, std::int64_t index);
+    void reportExcluded(const std::vector<sph::ExcludedParticle>& excluded, double time);
+    void applyWriteAlignment();
+    double nextStopIn() const;
+    void summary();
+
+    std::filesystem::path caseDir_;
+    std::ostream& log_;
+    RunClocks clocks_;
+    std::unique_ptr<RunTime> runTime_;
+    sphCase::SphCase case_;
+    std::unique_ptr<CellLocatorHandle> mesh_;
+    std::unique_ptr<SphEngine> engine_;
+    functionObjects::FunctionObjectList functions_;
+    std::unique_ptr<vtkIO::VtpSeries> series_;
+
+    double time_ = 0;         // the engine time, exact
+    std::uint64_t steps_ = 0; // total steps since time 0
+    std::uint64_t runSteps_ = 0;
+    double lastDeltaT_ = 0;
+    double writeOrigin_ = 0;
+    bool alignWrites_ = false; // adjustableRunTime: steps shortened to land on write times
+    double alignInterval_ = 0;
+    double maxDeltaT_ = 1e30;
+    double startTime_ = 0;
+    std::uint64_t excludedTotal_ = 0;
+    double particleSteps_ = 0;
+};
+
+} // namespace scour
