@@ -2,3 +2,4 @@
 add_subdirectory(caseIO)      # OpenFOAM dictionaries, meshes, clouds, fields, time control
 add_subdirectory(sph)         # the SPH engine: evaluators, neighbour search, integrators, CPU and CUDA backends
 add_subdirectory(application) # what every executable shares: command line, banner, clocks, stop signals
+add_subdirectory(geometry)    # shapes, closed surfaces (STL/OBJ via VTK), polyMesh wall surfaces, the particle lattice
