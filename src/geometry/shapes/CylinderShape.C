@@ -38,7 +38,7 @@ double CylinderShape::distanceToSurface(const Point& p) const
     const double s = (p - p1_).dot(axis_);
     const double r = (p - p1_ - s * axis_).norm();
     const double ds = std::max(-s, s - length_); // > 0 beyond an end plane
-    const double dr = r - radius_;                 // > 0 outside the mantle
+    const double dr = r - radius_;               // > 0 outside the mantle
     if (ds <= 0 && dr <= 0)
     {
         return std::min(-ds, -dr);

@@ -122,7 +122,7 @@ double ExtrudedPolygonShape::distanceToSurface(const Point& p) const
     const Eigen::Vector2d q = planar(p);
     const double edge = distanceToEdges(q);
     const double dPlane = insidePolygon(q) ? -edge : edge; // < 0 inside the polygon
-    const double dAxis = std::max(-s, s - length_);         // < 0 between the end planes
+    const double dAxis = std::max(-s, s - length_);        // < 0 between the end planes
     if (dPlane <= 0 && dAxis <= 0)
     {
         return std::min(-dPlane, -dAxis);

@@ -54,7 +54,8 @@ bool crossing(const TriangleSurface& surf, std::size_t t, int axis, const Projec
         const Point& v = surf.points()[std::size_t(tri[std::size_t(k)])];
         q[k] = {v[b], v[c]};
     }
-    const double area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[1].y - q[0].y) * (q[2].x - q[0].x);
+    const double area =
+        (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[1].y - q[0].y) * (q[2].x - q[0].x);
     if (area == 0)
     {
         return false; // parallel to the ray: its neighbours' edges decide
@@ -62,8 +63,7 @@ bool crossing(const TriangleSurface& surf, std::size_t t, int axis, const Projec
     for (int k = 0; k < 3; ++k)
     {
         const int k1 = (k + 1) % 3;
-        const double side =
-            edgeSide(tri[std::size_t(k)], q[k], tri[std::size_t(k1)], q[k1], s);
+        const double side = edgeSide(tri[std::size_t(k)], q[k], tri[std::size_t(k1)], q[k1], s);
         if ((side > 0) != (area > 0))
         {
             return false;
@@ -86,9 +86,9 @@ SurfaceShape::SurfaceShape(TriangleSurface surface)
 {
     if (!check_.watertight())
     {
-        throw FatalError("surface \"" + surface_.name() +
-                         "\" is not watertight, so it does not enclose a solid: " +
-                         check_.describe());
+        throw FatalError(
+            "surface \"" + surface_.name() +
+            "\" is not watertight, so it does not enclose a solid: " + check_.describe());
     }
 }
 
@@ -165,8 +165,7 @@ void SurfaceShape::scanLines(const Lattice& lattice, int axis,
                 double along = 0;
                 if (crossing(surface_, t, axis, s, along))
                 {
-                    hits.emplace_back(std::size_t(jb) + n[std::size_t(b)] * std::size_t(jc),
-                                      along);
+                    hits.emplace_back(std::size_t(jb) + n[std::size_t(b)] * std::size_t(jc), along);
                 }
             }
         }

@@ -290,9 +290,9 @@ std::string SurfaceCheck::describe() const
         for (std::size_t i = 0; i < holes.size(); ++i)
         {
             const SurfaceHole& h = holes[i];
-            s << "\n    hole " << i << ": " << h.edges << " edges around ("
-              << h.centre.transpose() << "), bounding box (" << h.bounds.min.transpose()
-              << ") (" << h.bounds.max.transpose() << ")";
+            s << "\n    hole " << i << ": " << h.edges << " edges around (" << h.centre.transpose()
+              << "), bounding box (" << h.bounds.min.transpose() << ") ("
+              << h.bounds.max.transpose() << ")";
         }
     }
     return s.str();

@@ -48,8 +48,7 @@ public:
     using Triangle = std::array<int, 3>;
 
     TriangleSurface() = default;
-    TriangleSurface(std::vector<Point> points, std::vector<Triangle> triangles,
-                    std::string name);
+    TriangleSurface(std::vector<Point> points, std::vector<Triangle> triangles, std::string name);
 
     // Reads an .stl (ascii or binary, vtkSTLReader) or .obj (vtkOBJReader) file; coincident
     // points are merged (vtkCleanPolyData, tolerance 0) and polygons triangulated
