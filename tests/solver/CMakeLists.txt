@@ -1,2 +1,11 @@
 # tests/solver: the case library (unit) and scourSphFoam end to end with the real OpenFOAM tools.
 scour_add_gtest(testSphCase LABELS unit SOURCES testSphCase.C LIBS sphCase)
+
+scour_add_gtest(testScourSphFoam LABELS openfoam physics SOURCES testScourSphFoam.C
+    LIBS sphCase VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry)
+target_compile_definitions(testScourSphFoam PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>")
+add_dependencies(testScourSphFoam scourSphFoam sphCreateParticles)
+vtk_module_autoinit(TARGETS testScourSphFoam MODULES VTK::CommonCore VTK::CommonDataModel
+    VTK::IOXML VTK::IOGeometry)

@@ -227,15 +227,16 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
     {
         const std::string& name = case_.settings.cloudName;
         series_ = std::make_unique<vtkIO::VtpSeries>(caseDir_ / "VTK" / (name + ".vtp.series"));
-        const double tol = 1e-9 * std::max(1.0, std::fabs(time_));
-        series_->truncateAfter(time_ + tol);
+        const double t0 = std::stod(startName);
+        const double tol = 1e-9 * std::max(1.0, std::fabs(t0));
+        series_->truncateAfter(t0 + tol);
         const bool have = std::any_of(series_->items().begin(), series_->items().end(),
                                       [&](const vtkIO::VtpSeries::Item& i)
-                                      { return std::fabs(i.time - time_) <= tol; });
+                                      { return std::fabs(i.time - t0) <= tol; });
         if (!have)
         {
-            writeVtk(sphCase::fromEngine(particles, case_.axes, p.rho0, p.B, p.gamma), time_,
-                     runTime_->timeIndex());
+            writeVtk(sphCase::fromEngine(particles, case_.axes, p.rho0, p.B, p.gamma),
+                     std::stod(startName), runTime_->timeIndex());
         }
         else
         {
@@ -268,9 +269,10 @@ void SphRun::applyWriteAlignment()
     }
 }
 
-double SphRun::nextStopIn() const
+double SphRun::nextStopIn(bool& atWriteTime) const
 {
     double stop = runTime_->control().endTime() - time_;
+    atWriteTime = false;
     if (alignWrites_)
     {
         const double wi = alignInterval_;
@@ -279,6 +281,8 @@ double SphRun::nextStopIn() const
         {
             w += wi;
         }
+        // The end time is also a write time when it falls on one.
+        atWriteTime = w - time_ <= stop + 1e-9 * wi;
         stop = std::min(stop, w - time_);
     }
     return stop > 0 ? stop : 1e30;
@@ -368,7 +372,9 @@ void SphRun::writeCurrentTime()
     }
     if (series_)
     {
-        writeVtk(c, time_, runTime_->timeIndex());
+        // The time of the time directory (its name), as foamToVTK and the OpenFOAM reader give
+        // it, rather than the engine's sum of (float) time steps 1e-12 away from it.
+        writeVtk(c, std::stod(runTime_->timeName()), runTime_->timeIndex());
     }
 }
 
@@ -394,8 +400,8 @@ int SphRun::run()
                                       : "?")
                  << " received: writing the next time step and stopping (stopAt writeNow)\n\n";
         }
-        const double stopIn = nextStopIn();
-        const bool writeStop = alignWrites_ && stopIn < runTime_->control().endTime() - time_;
+        bool writeStop = false;
+        const double stopIn = nextStopIn(writeStop);
         const double dt = engine_->step(time_, maxDeltaT_, stopIn, steps_, first);
         first = false;
         const double endOfStep = time_ + dt;
@@ -406,7 +412,9 @@ int SphRun::run()
         lastDeltaT_ = dt;
         const unsigned count = engine_->particleCount();
         particleSteps_ += double(count);
-        if (writeStop && dt == stopIn)
+        // The engine's dt is rounded to its Real (float by default): a step "lands" on the
+        // write time when it ends within 1e-9 write intervals of it.
+        if (writeStop && std::fabs(dt - stopIn) <= 1e-9 * alignInterval_)
         {
             runTime_->requestWriteNow();
         }

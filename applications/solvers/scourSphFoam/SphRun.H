@@ -44,7 +44,9 @@ private:
     void writeVtk(const sphCase::SphCloudData& cloud, double time, std::int64_t index);
     void reportExcluded(const std::vector<sph::ExcludedParticle>& excluded, double time);
     void applyWriteAlignment();
-    double nextStopIn() const;
+    // The time to the next stop (end time or, under adjustableRunTime, write time); atWriteTime:
+    // the stop is a write time.
+    double nextStopIn(bool& atWriteTime) const;
     void summary();
 
     std::filesystem::path caseDir_;

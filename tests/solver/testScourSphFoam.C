@@ -1,0 +1,376 @@
+// scourSphFoam end to end on the damBreak case of OpenFOAM's interFoam tutorial (its own
+// blockMeshDict and setFieldsDict, from the openfoam-examples package), with the real tools:
+// blockMesh, sphCreateParticles, scourSphFoam, foamToVTK and VTK's vtkOpenFOAMReader (the reader
+// behind ParaView's OpenFOAMReader).  Coarse (dp 0.008 m, ~1100 particles, 0.04 s) so that each
+// run takes a second or two on 2 cores.
+
+#include "RunState.H"
+#include "SphCloud.H"
+#include "dictionary/Dictionary.H"
+#include "streams/FileContents.H"
+#include "streams/FoamListReader.H"
+
+#include <gtest/gtest.h>
+
+#include <vtkCompositeDataIterator.h>
+#include <vtkDataObjectTreeIterator.h>
+#include <vtkInformation.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkOpenFOAMReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace scour;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const fs::path openfoamDamBreak =
+    "/usr/share/doc/openfoam-examples/examples/multiphase/interFoam/laminar/damBreak/damBreak";
+
+std::string slurp(const fs::path& f)
+{
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs "command" in "dir" with OpenFOAM's environment; output to dir/log.<name>.
+int runIn(const fs::path& dir, const std::string& command, const std::string& name)
+{
+    const std::string cmd = "cd '" + dir.string() +
+                            "' && WM_PROJECT_DIR=/usr/share/openfoam OMP_NUM_THREADS=1 " + command +
+                            " > log." + name + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+void setEntry(const fs::path& file, const std::string& key, const std::string& value)
+{
+    std::string t = slurp(file);
+    const std::regex re("\\n" + key + "\\s+[^;]*;");
+    ASSERT_TRUE(std::regex_search(t, re)) << key << " in " << file;
+    t = std::regex_replace(t, re, "\n" + key + " " + value + ";");
+    std::ofstream(file, std::ios::binary) << t;
+}
+
+// The base case: the tutorial's dictionaries, OpenFOAM's mesh and water column, the particles.
+class DamBreak : public ::testing::Test
+{
+protected:
+    static fs::path base() { return fs::temp_directory_path() / "scourSolverDamBreakBase"; }
+
+    static void SetUpTestSuite()
+    {
+        const fs::path b = base();
+        fs::remove_all(b);
+        fs::create_directories(b);
+        const fs::path tut = fs::path(SCOUR_SOURCE_DIR) / "tutorials" / "damBreak";
+        fs::copy(tut / "system", b / "system", fs::copy_options::recursive);
+        fs::copy(tut / "constant", b / "constant", fs::copy_options::recursive);
+        for (const char* f : {"blockMeshDict", "setFieldsDict"})
+        {
+            writeFileAtomically(b / "system" / f,
+                                readFileContents(openfoamDamBreak / "system" / f).bytes);
+        }
+        // Coarse and short: dp 0.008 (18 x 36 water particles), 0.04 s written every 0.02 s.
+        setEntry(b / "system" / "sphDict", "dp", "0.008");
+        setEntry(b / "system" / "controlDict", "endTime", "0.04");
+        setEntry(b / "system" / "controlDict", "writeInterval", "0.02");
+        ASSERT_EQ(runIn(b, "blockMesh", "blockMesh"), 0) << slurp(b / "log.blockMesh");
+        ASSERT_EQ(runIn(b, SCOUR_CREATE_PARTICLES, "sphCreateParticles"), 0)
+            << slurp(b / "log.sphCreateParticles");
+    }
+
+    // A fresh copy of the base case.
+    static fs::path copyCase(const std::string& name)
+    {
+        const fs::path d = fs::temp_directory_path() / ("scourSolver_" + name);
+        fs::remove_all(d);
+        fs::copy(base(), d, fs::copy_options::recursive);
+        return d;
+    }
+
+    static int solve(const fs::path& d, const std::string& args = "-threads 1")
+    {
+        return runIn(d, std::string(SCOUR_SOLVER) + " " + args, "scourSphFoam");
+    }
+
+    static std::int64_t cloudCount(const fs::path& timeDir)
+    {
+        const Dictionary cp =
+            Dictionary::read(timeDir / "uniform" / "lagrangian" / "sph" / "cloudProperties");
+        return cp.subDict("processor0").get<long long>("particleCount");
+    }
+};
+
+vtkPolyData* findLagrangian(vtkMultiBlockDataSet* mb)
+{
+    vtkNew<vtkDataObjectTreeIterator> it;
+    it->SetDataSet(mb);
+    it->VisitOnlyLeavesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+        if (vtkPolyData* pd = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+        {
+            const char* name = it->GetCurrentMetaData()->Get(vtkCompositeDataSet::NAME());
+            if (name && std::string(name) == "sph")
+            {
+                return pd;
+            }
+        }
+    }
+    return nullptr;
+}
+
+} // namespace
+
+TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
+{
+    const fs::path d = copyCase("run");
+    ASSERT_EQ(solve(d), 0) << slurp(d / "log.scourSphFoam");
+    const std::string log = slurp(d / "log.scourSphFoam");
+    for (const char* s : {"Create time", "Time = 0.02", "deltaT = ", "ExecutionTime = ", "ETA = ",
+                          "Writing time 0.04", "End", "particle-steps per sec", "peak memory"})
+    {
+        EXPECT_NE(log.find(s), std::string::npos) << s;
+    }
+    ASSERT_TRUE(fs::exists(d / "0.02" / "uniform" / "sphState"));
+    ASSERT_TRUE(fs::exists(d / "0.04" / "lagrangian" / "sph" / "positions"));
+
+    // Mass: every particle is still there (no exclusion) and the total is exactly the initial.
+    const sphCase::SphCloudData c0 = sphCase::readSphCloud(d / "0", "sph");
+    const sphCase::SphCloudData c1 = sphCase::readSphCloud(d / "0.04", "sph");
+    ASSERT_EQ(c0.size(), c1.size());
+    double m0 = 0, m1 = 0, front0 = 0, front1 = 0;
+    for (std::size_t i = 0; i < c0.size(); ++i)
+    {
+        m0 += c0.mass[i];
+        m1 += c1.mass[i];
+        if (c0.type[i] == 0)
+        {
+            front0 = std::max(front0, c0.position[i][0]);
+        }
+        if (c1.type[i] == 0)
+        {
+            front1 = std::max(front1, c1.position[i][0]);
+            // 2-D: every particle stays on the mesh mid-plane.
+            EXPECT_EQ(c1.position[i][2], c0.position[0][2]);
+        }
+    }
+    // Masses are stored in the engine's float: the sum agrees to float round-off.
+    EXPECT_NEAR(m1, m0, 1e-6 * m0);
+    // The column collapses: after 0.04 s the front (at 0.1461 m at rest) has moved by more than
+    // a particle spacing (shallow-water front speed 2 sqrt(g H) = 3.4 m/s would give 0.13 m;
+    // the start-up from rest makes it less, Martin & Moyce 1952).
+    EXPECT_GT(front1, front0 + 0.008);
+
+    // foamToVTK converts every particle of the lagrangian cloud.
+    ASSERT_EQ(runIn(d, "foamToVTK -no-internal -no-boundary", "foamToVTK"), 0)
+        << slurp(d / "log.foamToVTK");
+    const Dictionary ut = Dictionary::read(d / "0.04" / "uniform" / "time");
+    const fs::path vtp = d / "VTK" / "lagrangian" / "sph" /
+                         ("sph_" + std::to_string(ut.get<long long>("index")) + ".vtp");
+    ASSERT_TRUE(fs::exists(vtp)) << slurp(d / "log.foamToVTK");
+    vtkNew<vtkXMLPolyDataReader> xr;
+    xr->SetFileName(vtp.string().c_str());
+    xr->Update();
+    EXPECT_EQ(xr->GetOutput()->GetNumberOfPoints(), cloudCount(d / "0.04"));
+    EXPECT_NE(xr->GetOutput()->GetPointData()->GetArray("rho"), nullptr);
+
+    // Our own .vtp of the same time: every particle, exact doubles.
+    const std::string series = slurp(d / "VTK" / "sph.vtp.series");
+    EXPECT_NE(series.find("\"time\" : 0.04"), std::string::npos) << series;
+    EXPECT_NE(series.find("\"time\" : 0 }"), std::string::npos) << series;
+    vtkNew<vtkXMLPolyDataReader> own;
+    own->SetFileName((d / "VTK" / ("sph_" + std::to_string(ut.get<long long>("index")) + ".vtp"))
+                         .string()
+                         .c_str());
+    own->Update();
+    ASSERT_EQ(own->GetOutput()->GetNumberOfPoints(), vtkIdType(c1.size()));
+    EXPECT_EQ(own->GetOutput()->GetNumberOfVerts(), vtkIdType(c1.size()));
+
+    // ParaView's OpenFOAM reader on <case>.foam with the region lagrangian/sph.
+    std::ofstream(d / "case.foam").close();
+    vtkNew<vtkOpenFOAMReader> r;
+    r->SetFileName((d / "case.foam").string().c_str());
+    r->UpdateInformation();
+    r->SetPatchArrayStatus("lagrangian/sph", 1);
+    r->EnableAllLagrangianArrays();
+    r->UpdateTimeStep(0.04);
+    vtkPolyData* lag = findLagrangian(r->GetOutput());
+    ASSERT_NE(lag, nullptr);
+    EXPECT_EQ(lag->GetNumberOfPoints(), cloudCount(d / "0.04"));
+    EXPECT_NE(lag->GetPointData()->GetArray("U"), nullptr);
+    EXPECT_NE(lag->GetPointData()->GetArray("origId"), nullptr);
+
+    // The function object: max(rho) of the fluid at the write time 0.04, as written with
+    // writePrecision 8 (scientific, 8 digits), equals the cloud's to that precision.
+    const std::string mm = slurp(d / "postProcessing" / "minMax" / "0" / "fieldMinMax.dat");
+    EXPECT_EQ(mm.rfind("# Field minima and maxima\n# Time", 0), 0u) << mm;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(
+        mm, m, std::regex("\\n0\\.04 +\\trho +\\t([^\\t]+)\\t[^\\t]+\\t([^\\t]+)\\t")))
+        << mm;
+    double rhoMax = 0;
+    for (std::size_t i = 0; i < c1.size(); ++i)
+    {
+        if (c1.type[i] == 0)
+        {
+            rhoMax = std::max(rhoMax, c1.density[i]);
+        }
+    }
+    EXPECT_NEAR(std::stod(m[2].str()), rhoMax, 1e-8 * rhoMax);
+}
+
+TEST_F(DamBreak, RestartFromHalfTimeIsBitwiseEqualToTheUninterruptedRun)
+{
+    const fs::path full = copyCase("restartFull");
+    ASSERT_EQ(solve(full), 0) << slurp(full / "log.scourSphFoam");
+    const fs::path half = copyCase("restartHalf");
+    setEntry(half / "system" / "controlDict", "endTime", "0.02");
+    ASSERT_EQ(solve(half), 0) << slurp(half / "log.scourSphFoam");
+    ASSERT_TRUE(fs::exists(half / "0.02"));
+    ASSERT_FALSE(fs::exists(half / "0.04"));
+    setEntry(half / "system" / "controlDict", "endTime", "0.04");
+    ASSERT_EQ(solve(half), 0) << slurp(half / "log.scourSphFoam");
+    EXPECT_NE(slurp(half / "log.scourSphFoam").find("Starting from time 0.02"), std::string::npos);
+
+    // The complete state of the particles, binary doubles: byte for byte the same.
+    const fs::path rel = fs::path("0.04") / "uniform" / "lagrangian" / "sph" / "sphParticles";
+    for (const char* f : {"positions", "U", "rho", "mass", "type", "origId"})
+    {
+        const std::string a = slurp(full / rel / f);
+        ASSERT_FALSE(a.empty()) << f;
+        EXPECT_TRUE(a == slurp(half / rel / f)) << "field " << f << " differs after the restart";
+    }
+    const auto sa = sphCase::readRunState(full / "0.04");
+    const auto sb = sphCase::readRunState(half / "0.04");
+    ASSERT_TRUE(sa && sb);
+    EXPECT_EQ(sa->time, sb->time);
+    EXPECT_EQ(sa->steps, sb->steps);
+    EXPECT_EQ(sa->lastDeltaT, sb->lastDeltaT);
+    // The VTK series of the restarted run lists 0, 0.02 and 0.04 once each.
+    const std::string series = slurp(half / "VTK" / "sph.vtp.series");
+    EXPECT_EQ(std::count(series.begin(), series.end(), '{'), 4) << series;
+}
+
+TEST_F(DamBreak, SigtermWritesTheCurrentTimeAndStopsCleanly)
+{
+    const fs::path d = copyCase("sigterm");
+    setEntry(d / "system" / "controlDict", "endTime", "10");
+    setEntry(d / "system" / "controlDict", "writeInterval", "5");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+        const std::string logFile = (d / "log.scourSphFoam").string();
+        if (!freopen(logFile.c_str(), "w", stdout) || !freopen(logFile.c_str(), "a", stderr))
+        {
+            _exit(127);
+        }
+        setenv("OMP_NUM_THREADS", "1", 1);
+        execl(SCOUR_SOLVER, SCOUR_SOLVER, "-case", d.string().c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait for the time loop to run a few steps (at most 60 s).
+    for (int k = 0; k < 600; ++k)
+    {
+        const std::string log = slurp(d / "log.scourSphFoam");
+        if (log.find("step = 20 ") != std::string::npos)
+        {
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_EQ(kill(pid, SIGTERM), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    const std::string log = slurp(d / "log.scourSphFoam");
+    ASSERT_TRUE(WIFEXITED(status)) << log;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+    EXPECT_NE(log.find("SIGTERM received"), std::string::npos) << log;
+    EXPECT_NE(log.find("End"), std::string::npos);
+    // One time directory besides 0: the time it stopped at, complete.
+    std::vector<std::string> times;
+    for (const auto& e : fs::directory_iterator(d))
+    {
+        const std::string n = e.path().filename().string();
+        if (e.is_directory() && n != "0" && std::isdigit(static_cast<unsigned char>(n[0])))
+        {
+            times.push_back(n);
+        }
+    }
+    ASSERT_EQ(times.size(), 1u) << log;
+    const auto state = sphCase::readRunState(d / times[0]);
+    ASSERT_TRUE(state);
+    EXPECT_GT(state->steps, 20u);
+    EXPECT_LT(state->time, 5.0);
+    const sphCase::SphCloudData c = sphCase::readSphCloud(d / times[0], "sph");
+    EXPECT_EQ(c.size(), sphCase::readSphCloud(d / "0", "sph").size());
+    // It restarts from there.
+    setEntry(d / "system" / "controlDict", "endTime", std::to_string(state->time + 0.002));
+    EXPECT_EQ(solve(d), 0) << slurp(d / "log.scourSphFoam");
+}
+
+TEST_F(DamBreak, BadCaseFoldersFailClearlyAndLeaveEarlierOutputUntouched)
+{
+    const fs::path d = copyCase("bad");
+    setEntry(d / "system" / "controlDict", "endTime", "0.02");
+    ASSERT_EQ(solve(d), 0) << slurp(d / "log.scourSphFoam");
+    const std::string before =
+        slurp(d / "0.02" / "uniform" / "lagrangian" / "sph" / "sphParticles" / "positions");
+    setEntry(d / "system" / "controlDict", "endTime", "0.04");
+    const std::string sphDict = slurp(d / "system" / "sphDict");
+
+    struct Bad
+    {
+        std::string what;
+        std::function<void()> apply;
+        std::string expect;
+    };
+    const std::vector<Bad> bad{
+        {"negative dp", [&] { setEntry(d / "system" / "sphDict", "dp", "-0.008"); }, "dp"},
+        {"wrong type", [&] { setEntry(d / "system" / "sphDict", "CFL", "large"); }, "CFL"},
+        {"CFL > 1", [&] { setEntry(d / "system" / "sphDict", "CFL", "1.5"); }, "(0, 1]"},
+        {"unknown keyword",
+         [&] { std::ofstream(d / "system" / "sphDict", std::ios::app) << "\ntimeSchem verlet;\n"; },
+         "did you mean 'timeScheme'"},
+        {"missing sphDict", [&] { fs::remove(d / "system" / "sphDict"); }, "sphDict"},
+        {"missing g", [&] { fs::rename(d / "constant" / "g", d / "g.off"); }, "constant/g"},
+    };
+    for (const Bad& b : bad)
+    {
+        b.apply();
+        EXPECT_NE(solve(d), 0) << b.what;
+        const std::string log = slurp(d / "log.scourSphFoam");
+        EXPECT_NE(log.find("FOAM FATAL"), std::string::npos) << b.what << "\n" << log;
+        EXPECT_NE(log.find(b.expect), std::string::npos) << b.what << "\n" << log;
+        EXPECT_FALSE(fs::exists(d / "0.04")) << b.what;
+        // restore
+        std::ofstream(d / "system" / "sphDict", std::ios::binary) << sphDict;
+        if (fs::exists(d / "g.off"))
+        {
+            fs::rename(d / "g.off", d / "constant" / "g");
+        }
+    }
+    EXPECT_EQ(slurp(d / "0.02" / "uniform" / "lagrangian" / "sph" / "sphParticles" / "positions"),
+              before);
+    // -parallel is accepted and refused clearly.
+    EXPECT_NE(solve(d, "-parallel"), 0);
+    EXPECT_NE(slurp(d / "log.scourSphFoam").find("not available yet"), std::string::npos);
+}
