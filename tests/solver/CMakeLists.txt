@@ -1,7 +1,9 @@
-# tests/solver: the case library (unit) and scourSphFoam end to end with the real OpenFOAM tools.
+# tests/solver: the case library (unit) and scourSphFoam end to end with the real OpenFOAM tools
+# (label openfoam; scour_add_gtest passes one label to gtest_discover_tests: a second one would
+# be read as a property name).
 scour_add_gtest(testSphCase LABELS unit SOURCES testSphCase.C LIBS sphCase)
 
-scour_add_gtest(testScourSphFoam LABELS openfoam physics SOURCES testScourSphFoam.C
+scour_add_gtest(testScourSphFoam LABELS openfoam SOURCES testScourSphFoam.C
     LIBS sphCase VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry)
 target_compile_definitions(testScourSphFoam PRIVATE
     SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"

@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -65,14 +66,27 @@ void setEntry(const fs::path& file, const std::string& key, const std::string& v
     const std::regex re("\\n" + key + "\\s+[^;]*;");
     ASSERT_TRUE(std::regex_search(t, re)) << key << " in " << file;
     t = std::regex_replace(t, re, "\n" + key + " " + value + ";");
-    std::ofstream(file, std::ios::binary) << t;
+    writeFileAtomically(file, t); // as editors save: a running solver never reads half a file
 }
 
 // The base case: the tutorial's dictionaries, OpenFOAM's mesh and water column, the particles.
 class DamBreak : public ::testing::Test
 {
 protected:
-    static fs::path base() { return fs::temp_directory_path() / "scourSolverDamBreakBase"; }
+    // Per process: ctest may run the tests of this file in parallel.
+    static fs::path root()
+    {
+        return fs::temp_directory_path() / ("scourSolverTest_" + std::to_string(getpid()));
+    }
+    static fs::path base() { return root() / "base"; }
+
+    static void TearDownTestSuite()
+    {
+        if (!::testing::UnitTest::GetInstance()->Failed())
+        {
+            fs::remove_all(root());
+        }
+    }
 
     static void SetUpTestSuite()
     {
@@ -99,7 +113,7 @@ protected:
     // A fresh copy of the base case.
     static fs::path copyCase(const std::string& name)
     {
-        const fs::path d = fs::temp_directory_path() / ("scourSolver_" + name);
+        const fs::path d = root() / name;
         fs::remove_all(d);
         fs::copy(base(), d, fs::copy_options::recursive);
         return d;
@@ -373,4 +387,67 @@ TEST_F(DamBreak, BadCaseFoldersFailClearlyAndLeaveEarlierOutputUntouched)
     // -parallel is accepted and refused clearly.
     EXPECT_NE(solve(d, "-parallel"), 0);
     EXPECT_NE(slurp(d / "log.scourSphFoam").find("not available yet"), std::string::npos);
+}
+
+TEST_F(DamBreak, ExcludedParticlesAreReportedNeverSilently)
+{
+    // A speed limit below the collapse's speeds (|U| reaches ~0.4 m/s by 0.02 s): fluid
+    // particles are excluded, and every one is in the log with its id, time, position, reason.
+    const fs::path d = copyCase("excluded");
+    setEntry(d / "system" / "controlDict", "endTime", "0.02");
+    std::ofstream(d / "system" / "sphDict", std::ios::app) << "\nlimits { speedMax 0.3; }\n";
+    ASSERT_EQ(solve(d, "-threads 1 -noFunctionObjects"), 0) << slurp(d / "log.scourSphFoam");
+    EXPECT_FALSE(fs::exists(d / "postProcessing")); // the controlDict's minMax did not run
+    const std::string log = slurp(d / "log.scourSphFoam");
+    const std::regex line(R"(particle (\d+) excluded at t = [0-9.e-]+ s: speed above the limit; )"
+                          R"(position \([-0-9.e]+ [-0-9.e]+ 0\.0073\))");
+    std::set<long> ids;
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator();
+         ++it)
+    {
+        ids.insert(std::stol((*it)[1].str()));
+    }
+    ASSERT_GT(ids.size(), 0u) << log;
+    const sphCase::SphCloudData c0 = sphCase::readSphCloud(d / "0", "sph");
+    const sphCase::SphCloudData c1 = sphCase::readSphCloud(d / "0.02", "sph");
+    // Exactly the reported particles are gone.
+    EXPECT_EQ(c1.size() + ids.size(), c0.size());
+    for (std::int32_t id : c1.origId)
+    {
+        EXPECT_EQ(ids.count(id), 0u) << "particle " << id << " reported excluded but still there";
+    }
+    const auto state = sphCase::readRunState(d / "0.02");
+    ASSERT_TRUE(state);
+    EXPECT_EQ(state->excluded, ids.size());
+    EXPECT_NE(log.find("particles excluded     = " + std::to_string(ids.size())),
+              std::string::npos);
+}
+
+TEST_F(DamBreak, RunTimeModifiableEndTimeAndWriteIntervalArePickedUp)
+{
+    const fs::path d = copyCase("modifiable");
+    setEntry(d / "system" / "controlDict", "endTime", "10");
+    setEntry(d / "system" / "controlDict", "writeInterval", "5");
+    const std::string cmd = "cd '" + d.string() + "' && OMP_NUM_THREADS=1 exec " + SCOUR_SOLVER +
+                            " > log.scourSphFoam 2>&1";
+    std::thread solver([&] { EXPECT_EQ(std::system(cmd.c_str()), 0); });
+    for (int k = 0; k < 600; ++k)
+    {
+        if (slurp(d / "log.scourSphFoam").find("step = 5 ") != std::string::npos)
+        {
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    // While it runs: end at 0.02 instead of 10, write every 0.01 instead of 5.
+    setEntry(d / "system" / "controlDict", "endTime", "0.02");
+    setEntry(d / "system" / "controlDict", "writeInterval", "0.01");
+    solver.join();
+    const std::string log = slurp(d / "log.scourSphFoam");
+    EXPECT_TRUE(fs::exists(d / "0.01")) << log;
+    EXPECT_TRUE(fs::exists(d / "0.02")) << log;
+    EXPECT_FALSE(fs::exists(d / "5"));
+    const auto state = sphCase::readRunState(d / "0.02");
+    ASSERT_TRUE(state);
+    EXPECT_NEAR(state->time, 0.02, 1e-9);
 }

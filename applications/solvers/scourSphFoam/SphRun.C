@@ -386,7 +386,7 @@ int SphRun::run()
     bool first = true;
     int signalSeen = 0;
     StepCloud stepCloud(*engine_, case_.axes);
-    while (runTime_->running())
+    while (keepRunning())
     {
         applyWriteAlignment();
         const int sig = stopSignalReceived();
@@ -448,6 +448,23 @@ int SphRun::run()
     }
     summary();
     return 0;
+}
+
+bool SphRun::keepRunning()
+{
+    try
+    {
+        return runTime_->running();
+    }
+    catch (const FatalIOError& e)
+    {
+        // A controlDict edited while running that does not read (half saved, or a typo): the
+        // run goes on with the settings it has; the file is read again when it changes.
+        log_ << "--> ScourSPH Warning : system/controlDict changed but cannot be read; keeping "
+                "the previous settings:\n"
+             << e.what() << "\n\n";
+        return runTime_->control().running();
+    }
 }
 
 void SphRun::summary()

@@ -48,6 +48,8 @@ private:
     // the stop is a write time.
     double nextStopIn(bool& atWriteTime) const;
     void summary();
+    // RunTime::running(), re-reading controlDict when modified (a bad re-read is a warning).
+    bool keepRunning();
 
     std::filesystem::path caseDir_;
     std::ostream& log_;
