@@ -161,7 +161,7 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         throw FatalIOError("keyword domain is undefined in dictionary \"" + spec.file.string() +
                                "\" (needed when there is no constant/polyMesh and system/sphDict "
                                "gives no domain)",
-                           spec.file.string(), 0, "domain");
+                           spec.file.string(), spec.line, "domain");
     }
     if (dim == 2 && !mesh)
     {
@@ -195,7 +195,8 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         }
         catch (const FatalError& e)
         {
-            throw FatalIOError(e.message(), spec.file.string(), spec.domainLine, "domain");
+            throw FatalIOError(e.message(), spec.file.string(),
+                               spec.domainLine > 0 ? spec.domainLine : spec.line, "domain");
         }
     }();
     log << "Lattice: dp " << spec.dp << ", " << lattice.counts()[0] << " x " << lattice.counts()[1]

@@ -82,7 +82,7 @@ RegionSpec readRegion(const NamedDictionary& item, const std::filesystem::path& 
                       const sphCase::SphCase& c, std::string& log)
 {
     const Dictionary& d = item.dict;
-    const std::string type = d.get<std::string>("type");
+    const std::string type = shapeType(d);
     d.checkKeywords(joined({"type", "phase", "velocity"}, shapeKeywords(type)));
     RegionSpec r;
     r.name = item.name;
@@ -294,6 +294,7 @@ ParticlesSpec readParticlesSpec(const std::filesystem::path& caseDir, const sphC
     ParticlesSpec spec;
     spec.file = caseDir / "system" / "particlesDict";
     const Dictionary d = Dictionary::read(spec.file);
+    spec.line = d.startLine();
     d.checkKeywords({"dp", "layers", "domain", "regions", "walls", "setFields", "setFieldsPhases"});
 
     spec.dp = c.parameters.dp;

@@ -53,6 +53,7 @@ struct WallSpec
 struct ParticlesSpec
 {
     std::filesystem::path file; // system/particlesDict
+    int line = 0;               // its first entry's line
     double dp = 0;
     int layers = 3;
     bool domainGiven = false;

@@ -74,15 +74,20 @@ geometry::ShapePtr guarded(const Dictionary& d, const std::string& key, Make mak
 
 } // namespace
 
-geometry::ShapePtr makeShape(const Dictionary& d, const std::filesystem::path& caseDir,
-                             std::string& log)
+std::string shapeType(const Dictionary& d)
 {
     const std::vector<std::string>& types = shapeTypes();
-    const std::string type = d.getCheck<std::string>(
+    return d.getCheck<std::string>(
         "type",
         [&](const std::string& t)
         { return std::find(types.begin(), types.end(), t) != types.end(); },
         "box, cylinder, sphere, halfSpace, extrudedPolygon, stl or obj");
+}
+
+geometry::ShapePtr makeShape(const Dictionary& d, const std::filesystem::path& caseDir,
+                             std::string& log)
+{
+    const std::string type = shapeType(d);
     if (type == "box")
     {
         const Point lo = d.get<Eigen::Vector3d>("min"), hi = d.get<Eigen::Vector3d>("max");

@@ -24,6 +24,9 @@ namespace scour::particles
 const std::vector<std::string>& shapeTypes();
 std::vector<std::string> shapeKeywords(const std::string& type);
 
+// The "type" of dictionary "d", checked against shapeTypes() (FatalIOError at its line).
+std::string shapeType(const Dictionary& d);
+
 // The shape of dictionary "d" (its "type" must be one of shapeTypes()).  Surfaces are read
 // relative to caseDir; their check (holes, orientation) goes into "log".
 geometry::ShapePtr makeShape(const Dictionary& d, const std::filesystem::path& caseDir,

@@ -1,0 +1,349 @@
+// sphCreateParticles on case folders without a mesh: a 2-D tank built from shapes (exact counts,
+// hydrostatic state, mDBC ghost offsets, the 0/ cloud read back), STL surfaces in 3-D (an exact
+// cube region, an inverted obstacle, a surface with a hole), and the bad inputs, each of which
+// must name the file, line and keyword, exit non-zero and leave an existing 0/ untouched.
+
+#include "CaseFiles.H"
+#include "CreateParticles.H"
+
+#include "SphCloud.H"
+#include "core/ParticleType.H"
+#include "errors/FatalError.H"
+#include "streams/FoamListReader.H"
+
+#include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkIdList.h>
+#include <vtkPolyData.h>
+#include <vtkSTLWriter.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTriangleFilter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+using namespace scour;
+using namespace scour::testing;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string gravityXY = "FoamFile { version 2.0; format ascii; class "
+                              "uniformDimensionedVectorField; object g; }\n"
+                              "dimensions [0 1 -2 0 0 0 0]; value (0 -9.81 0);\n";
+const std::string gravityZ = "FoamFile { version 2.0; format ascii; class "
+                             "uniformDimensionedVectorField; object g; }\n"
+                             "dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n";
+
+const std::string tankParticlesDict = R"(
+domain { min (-0.03 -0.03 0); max (1.03 0.63 0.02); }
+walls ( tank { type box; min (0 0 -1); max (1 0.6 1); fluidSide inside; } );
+regions
+(
+    water
+    {
+        type    box;
+        min     (0 0 -1);
+        max     (0.4 0.3 1);
+        phase   water;
+    }
+);
+)";
+
+// A 2-D tank of 1 x 0.6 with a water column 0.4 x 0.3, dp 0.01, in the x-y plane.
+fs::path tankCase(const std::string& name, const std::string& particlesDict = tankParticlesDict)
+{
+    const fs::path c = freshCase(name);
+    writeText(c / "system" / "sphDict", header("sphDict") + "dimension 2; plane xy; dp 0.01;\n");
+    writeText(c / "constant" / "sphProperties",
+              header("sphProperties") + "phases (water); water { type liquid; rho0 1000; }\n");
+    writeText(c / "constant" / "g", gravityXY);
+    writeText(c / "system" / "particlesDict", header("particlesDict") + particlesDict);
+    return c;
+}
+
+void writeStl(vtkAlgorithm* source, const fs::path& file, bool removeTop = false, bool flip = false)
+{
+    auto tri = vtkSmartPointer<vtkTriangleFilter>::New();
+    tri->SetInputConnection(source->GetOutputPort());
+    tri->Update();
+    vtkPolyData* poly = tri->GetOutput();
+    auto out = vtkSmartPointer<vtkPolyData>::New();
+    out->SetPoints(poly->GetPoints());
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    vtkCellArray* polys = poly->GetPolys();
+    polys->InitTraversal();
+    while (polys->GetNextCell(ids))
+    {
+        double zc = 0;
+        for (vtkIdType k = 0; k < 3; ++k)
+        {
+            zc += poly->GetPoint(ids->GetId(k))[2] / 3;
+        }
+        if (removeTop && zc > 0.33)
+        {
+            continue;
+        }
+        const vtkIdType tri3[3] = {ids->GetId(0), ids->GetId(flip ? 2 : 1),
+                                   ids->GetId(flip ? 1 : 2)};
+        cells->InsertNextCell(3, tri3);
+    }
+    out->SetPolys(cells);
+    fs::create_directories(file.parent_path());
+    auto w = vtkSmartPointer<vtkSTLWriter>::New();
+    w->SetInputData(out);
+    w->SetFileName(file.string().c_str());
+    ASSERT_EQ(w->Write(), 1);
+}
+
+void writeCube(const fs::path& file, double x0, double x1, double y0, double y1, double z0,
+               double z1, bool flip = false)
+{
+    auto s = vtkSmartPointer<vtkCubeSource>::New();
+    s->SetBounds(x0, x1, y0, y1, z0, z1);
+    writeStl(s, file, false, flip);
+}
+
+// A 3-D case of 0.4^3 at dp 0.02 with a cube of water from an STL file (0.04..0.24)^3 and
+// an obstacle cube (0.28..0.36) x (0.04..0.12) x (0..0.08) as a wall.
+fs::path stlCase(const std::string& name, bool invertObstacle, const std::string& regionFile)
+{
+    const fs::path c = freshCase(name);
+    writeText(c / "system" / "sphDict", header("sphDict") + "dimension 3; dp 0.02;\n");
+    writeText(c / "constant" / "sphProperties",
+              header("sphProperties") + "phases (water); water { type liquid; }\n");
+    writeText(c / "constant" / "g", gravityZ);
+    writeCube(c / "constant" / "triSurface" / "water.stl", 0.04, 0.24, 0.04, 0.24, 0.04, 0.24);
+    writeCube(c / "constant" / "triSurface" / "obstacle.stl", 0.28, 0.36, 0.04, 0.12, 0, 0.08,
+              invertObstacle);
+    writeText(c / "system" / "particlesDict", header("particlesDict") +
+                                                  "domain { min (0 0 0); max (0.4 0.4 0.4); }\n"
+                                                  "walls ( obstacle { type stl; file "
+                                                  "\"constant/triSurface/obstacle.stl\"; } );\n"
+                                                  "regions ( water { type stl; file \"" +
+                                                  regionFile + "\"; phase water; } );\n");
+    return c;
+}
+
+// Runs createParticles expecting a FatalIOError; returns it.
+FatalIOError expectIOError(const fs::path& caseDir)
+{
+    std::ostringstream log;
+    try
+    {
+        particles::createParticles(caseDir, log);
+    }
+    catch (const FatalIOError& e)
+    {
+        return e;
+    }
+    catch (const std::exception& e)
+    {
+        ADD_FAILURE() << "expected a FatalIOError, got: " << e.what();
+        return FatalIOError("", "", 0);
+    }
+    ADD_FAILURE() << "expected a FatalIOError, got success:\n" << log.str();
+    return FatalIOError("", "", 0);
+}
+
+// Puts a recognisable 0/ into the case (a field and a cloud file), to check it survives.
+std::map<std::string, std::string> seedZero(const fs::path& c)
+{
+    writeText(c / "0" / "alpha.water", "an interFoam field\n");
+    writeText(c / "0" / "lagrangian" / "sph" / "positions", "an old cloud\n");
+    return snapshot(c / "0");
+}
+
+void expectUntouched(const fs::path& c, const std::map<std::string, std::string>& before)
+{
+    EXPECT_EQ(snapshot(c / "0"), before);
+    for (const auto& e : fs::directory_iterator(c))
+    {
+        EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << e.path();
+    }
+}
+
+} // namespace
+
+TEST(CreateParticles, TwoDTankFromShapes)
+{
+    const fs::path c = tankCase("tank");
+    writeText(c / "0" / "U", "kept\n");
+    std::ostringstream log;
+    const particles::CreateSummary s = particles::createParticles(c, log);
+    // Lattice 106 x 66 from -0.025; the tank interior holds 100 x 60 points.  Walls: the 996
+    // points outside the tank, less the 4 outer corner points at (25, 25) mm from the corners
+    // (distance 35 mm > 3 dp = 30 mm).  Water: 40 x 30 points, none on a wall.
+    ASSERT_EQ(s.phaseCount.size(), 1u);
+    EXPECT_EQ(s.phaseCount[0], 1200u);
+    ASSERT_EQ(s.wallCount.size(), 1u);
+    EXPECT_EQ(s.wallCount[0], 992u);
+    EXPECT_EQ(s.total, 2192u);
+    EXPECT_NE(log.str().find("phase water: 1200"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("time step at rest"), std::string::npos);
+    EXPECT_NE(log.str().find("memory"), std::string::npos);
+    EXPECT_EQ(readText(c / "0" / "U"), "kept\n");
+
+    const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
+    ASSERT_EQ(cloud.size(), 2192u);
+    // The pressure is only in the lagrangian cloud (all particles: there is no mesh).
+    const std::vector<double> pressure =
+        FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();
+    ASSERT_EQ(pressure.size(), cloud.size());
+    // Free surface half a spacing above the top centres (0.295): H = 0.3.  c0 from the summary
+    // (coefSound 10, depth 0.3: the fluid centres span 0.005 to 0.295, plus dp); the Tait inverse
+    // to round-off (1e-9 relative).
+    const double rho0 = 1000, g = 9.81, H = 0.3;
+    const double B = s.c0 * s.c0 * rho0 / 7;
+    EXPECT_NEAR(s.c0, 10 * std::sqrt(g * 0.3), 1e-9);
+    std::size_t fluid = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+    {
+        const auto& x = cloud.position[i];
+        EXPECT_DOUBLE_EQ(x[2], 0.01);
+        if (sph::isFluid(std::uint32_t(cloud.type[i])))
+        {
+            ++fluid;
+            const double p = rho0 * g * (H - x[1]);
+            EXPECT_NEAR(pressure[i], p, 1e-9 * rho0 * g * H);
+            EXPECT_NEAR(B * (std::pow(cloud.density[i] / rho0, 7) - 1), p, 1e-7 * rho0 * g * H);
+            EXPECT_NEAR(cloud.mass[i], cloud.density[i] * 1e-4, 1e-12);
+            EXPECT_EQ(cloud.ghostOffset[i][0], 0.0);
+        }
+        else
+        {
+            EXPECT_EQ(cloud.type[i], 1);
+            EXPECT_DOUBLE_EQ(cloud.density[i], rho0);
+            // mDBC ghost: the mirror image across the nearest tank face, into the tank.
+            if (x[0] < 0 && x[1] > 0.05 && x[1] < 0.55)
+            {
+                EXPECT_NEAR(cloud.ghostOffset[i][0], -2 * x[0], 1e-9);
+                EXPECT_NEAR(cloud.ghostOffset[i][1], 0, 1e-9);
+            }
+        }
+    }
+    EXPECT_EQ(fluid, 1200u);
+}
+
+TEST(CreateParticles, StlRegionAndInvertedObstacle)
+{
+    for (bool invert : {false, true})
+    {
+        const fs::path c =
+            stlCase(invert ? "stlInv" : "stl", invert, "constant/triSurface/water.stl");
+        std::ostringstream log;
+        const particles::CreateSummary s = particles::createParticles(c, log);
+        // The cube's faces lie on lattice-cube boundaries: exactly 10^3 water particles; the
+        // 4 x 4 x 4 obstacle points are all within 3 dp of its faces.
+        EXPECT_EQ(s.phaseCount[0], 1000u) << log.str();
+        EXPECT_EQ(s.wallCount[0], 64u) << log.str();
+        EXPECT_EQ(log.str().find("point inwards") != std::string::npos, invert) << log.str();
+    }
+}
+
+TEST(CreateParticles, BadInputsNameFileAndKeywordAndKeepZero)
+{
+    struct Bad
+    {
+        std::string name, particlesDict, keyword, message;
+    };
+    const std::vector<Bad> cases{
+        {"outside",
+         "domain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type box; min (2 2 -1); max (3 3 1); phase water; } );\n",
+         "water", "lies outside the domain"},
+        {"missing",
+         "domain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type box; min (0 0 -1); phase water; } );\n",
+         "max", "keyword max is undefined"},
+        {"negativeDp",
+         "dp -0.01;\ndomain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type box; min (0 0 -1); max (0.4 0.3 1); phase water; } );\n",
+         "dp", "out of range"},
+        {"unknown",
+         "layer 3;\ndomain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type box; min (0 0 -1); max (0.4 0.3 1); phase water; } );\n",
+         "layer", "did you mean 'layers'?"},
+        {"phase",
+         "domain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type box; min (0 0 -1); max (0.4 0.3 1); phase oil; } );\n",
+         "phase", "phase oil is not one of the phases"},
+        {"noDomain",
+         "regions ( water { type box; min (0 0 -1); max (0.4 0.3 1); phase water; } );\n", "domain",
+         "keyword domain is undefined"},
+        {"shapeType",
+         "domain { min (0 0 0); max (1 0.6 0.02); }\n"
+         "regions ( water { type cube; min (0 0 -1); max (0.4 0.3 1); phase water; } );\n",
+         "type", "out of range"},
+    };
+    for (const Bad& b : cases)
+    {
+        SCOPED_TRACE(b.name);
+        const fs::path c = tankCase("bad_" + b.name, b.particlesDict);
+        const auto before = seedZero(c);
+        const FatalIOError e = expectIOError(c);
+        EXPECT_EQ(e.file(), (c / "system" / "particlesDict").string());
+        EXPECT_EQ(e.keyword(), b.keyword);
+        EXPECT_GT(e.line(), 0);
+        EXPECT_NE(std::string(e.what()).find(b.message), std::string::npos) << e.what();
+        expectUntouched(c, before);
+    }
+    // A negative dp in sphDict: sphCase's error, at sphDict.
+    const fs::path c = tankCase("bad_sphDictDp");
+    writeText(c / "system" / "sphDict", header("sphDict") + "dimension 2;\ndp -0.01;\n");
+    const auto before = seedZero(c);
+    const FatalIOError e = expectIOError(c);
+    EXPECT_EQ(e.keyword(), "dp");
+    EXPECT_EQ(e.file(), (c / "system" / "sphDict").string());
+    EXPECT_EQ(e.line(), 3); // line 1: FoamFile, 2: dimension, 3: dp
+    expectUntouched(c, before);
+}
+
+TEST(CreateParticles, SurfaceWithHoleIsAnError)
+{
+    const fs::path c = stlCase("holed", false, "constant/triSurface/holed.stl");
+    auto s = vtkSmartPointer<vtkSphereSource>::New();
+    s->SetCenter(0.2, 0.2, 0.2);
+    s->SetRadius(0.15);
+    s->SetThetaResolution(24);
+    s->SetPhiResolution(24);
+    writeStl(s, c / "constant" / "triSurface" / "holed.stl", true);
+    const auto before = seedZero(c);
+    const FatalIOError e = expectIOError(c);
+    EXPECT_EQ(e.keyword(), "file");
+    EXPECT_EQ(e.file(), (c / "system" / "particlesDict").string());
+    const std::string what = e.what();
+    EXPECT_NE(what.find("holed.stl"), std::string::npos) << what;
+    EXPECT_NE(what.find("not watertight"), std::string::npos) << what;
+    EXPECT_NE(what.find("hole 0"), std::string::npos) << what;
+    expectUntouched(c, before);
+}
+
+TEST(CreateParticles, ExecutableExitsNonZeroWithAnOpenFoamStyleError)
+{
+    const fs::path c = tankCase("exe", "domain { min (0 0 0); max (1 0.6 0.02); }\n"
+                                       "regions ( water { type box; min (2 2 -1); max (3 3 1); "
+                                       "phase water; } );\n");
+    const auto before = seedZero(c);
+    const std::string cmd = std::string(SCOUR_SPHCREATEPARTICLES) + " -case " + c.string() + " > " +
+                            (c / "log").string() + " 2>&1";
+    const int rc = std::system(cmd.c_str());
+    EXPECT_NE(rc, 0);
+    const std::string log = readText(c / "log");
+    EXPECT_NE(log.find("FOAM FATAL IO ERROR"), std::string::npos) << log;
+    EXPECT_NE(log.find("particlesDict"), std::string::npos) << log;
+    expectUntouched(c, before);
+    // The good case through the executable: exit 0 and the cloud in 0/.
+    const fs::path ok = tankCase("exeOk");
+    const std::string cmdOk =
+        std::string(SCOUR_SPHCREATEPARTICLES) + " -case " + ok.string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmdOk.c_str()), 0);
+    EXPECT_TRUE(fs::exists(ok / "0" / "lagrangian" / "sph" / "positions"));
+    EXPECT_TRUE(fs::exists(ok / "0" / "uniform" / "time"));
+}
