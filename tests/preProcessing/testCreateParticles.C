@@ -305,6 +305,30 @@ TEST(CreateParticles, BadInputsNameFileAndKeywordAndKeepZero)
     expectUntouched(c, before);
 }
 
+TEST(CreateParticles, PhaseWithoutParticlesIsAnError)
+{
+    // The water region lies entirely in the tank's bottom wall band: the phase would have no
+    // particle (sphProperties allows a single phase in this version, so the region is where
+    // the phase gets its particles).
+    const fs::path c =
+        tankCase("emptyPhase", "domain { min (-0.03 -0.03 0); max (1.03 0.63 0.02); }\n"
+                               "walls ( tank { type box; min (0 0 -1); max (1 0.6 1); "
+                               "fluidSide inside; } );\n"
+                               "regions ( water { type box; min (0.1 -0.03 -1); "
+                               "max (0.5 -0.001 1); phase water; } );\n");
+    const auto before = seedZero(c);
+    const FatalIOError e = expectIOError(c);
+    EXPECT_EQ(e.keyword(), "water");
+    EXPECT_EQ(e.file(), (c / "system" / "particlesDict").string());
+    EXPECT_EQ(e.line(), 4); // the region's '{' (1: FoamFile, 2: domain, 3: walls)
+    // 40 x 3 lattice points of the region, all in the wall layers.
+    EXPECT_NE(std::string(e.what()).find("has no particle"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("120 of its lattice points lie in wall layers"),
+              std::string::npos)
+        << e.what();
+    expectUntouched(c, before);
+}
+
 TEST(CreateParticles, SurfaceWithHoleIsAnError)
 {
     const fs::path c = stlCase("holed", false, "constant/triSurface/holed.stl");

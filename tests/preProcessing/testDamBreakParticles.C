@@ -85,6 +85,10 @@ TEST(DamBreakParticles, WallLayersWaterColumnHydrostaticsAndFoamToVTK)
     EXPECT_EQ(s.phaseCount[0], 26u * 55u);
     const double a = 0.1461 - 3 * dp, b = 0.292 - 3 * dp;
     EXPECT_NEAR(double(s.phaseCount[0]), a * b / (dp * dp), (a + b) / dp + 1);
+    // The 29 x 58 lattice points of the setFields box less the 26 x 55 water particles fall on
+    // the wall layers: reported as fluid overlapping walls.
+    EXPECT_NE(log.str().find("fluid overlapping walls: " + std::to_string(29 * 58 - 26 * 55)),
+              std::string::npos);
 
     const PolyMesh mesh(c / "constant" / "polyMesh");
     const CellLocator locator(mesh);
