@@ -71,6 +71,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
                      "kernel",
                      "coefh",
                      "cellSize",
+                     "pressureGradient",
                      "timeScheme",
                      "verletEulerEvery",
                      "CFL",
@@ -109,6 +110,10 @@ void readSphDict(const Dictionary& d, SphCase& c)
     p.coefh = d.getCheckOrDefault<double>("coefh", 1.5, between(0.9, 3.0), "[0.9, 3]");
     const std::string cell = word(d, "cellSize", "twoH", {"twoH", "h"});
     p.cellSizeMode = cell == "h" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
+    const std::string grad =
+        word(d, "pressureGradient", "sumOverProduct", {"sumOverProduct", "monaghan"});
+    p.pressureGradient = grad == "monaghan" ? sph::PressureGradientForm::Monaghan
+                                            : sph::PressureGradientForm::SumOverProduct;
 
     const std::string scheme = word(d, "timeScheme", "symplectic", {"symplectic", "verlet"});
     p.integrator =
@@ -160,9 +165,10 @@ void readSphDict(const Dictionary& d, SphCase& c)
     }
     {
         const Dictionary& wd = subDictOrEmpty(d, "wallTreatment", empty);
-        wd.checkKeywords({"model"});
+        wd.checkKeywords({"model", "noSlip"});
         const std::string m = word(wd, "model", "DBC", {"DBC", "mDBC"});
         p.boundary = m == "mDBC" ? sph::BoundaryModel::Mdbc : sph::BoundaryModel::Dbc;
+        p.mdbcNoSlip = wd.getOrDefault<bool>("noSlip", false) ? 1 : 0;
     }
     {
         const Dictionary& ld = subDictOrEmpty(d, "limits", empty);

@@ -11,3 +11,8 @@ target_compile_definitions(testScourSphFoam PRIVATE
 add_dependencies(testScourSphFoam scourSphFoam sphCreateParticles)
 vtk_module_autoinit(TARGETS testScourSphFoam MODULES VTK::CommonCore VTK::CommonDataModel
     VTK::IOXML VTK::IOGeometry)
+
+scour_add_gtest(testFunctionObjects LABELS unit SOURCES testFunctionObjects.C LIBS functionObjects)
+scour_add_gtest(testVtkIO LABELS unit SOURCES testVtkIO.C
+    LIBS vtkIO VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+vtk_module_autoinit(TARGETS testVtkIO MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

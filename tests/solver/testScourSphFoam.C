@@ -193,6 +193,11 @@ TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
     // the start-up from rest makes it less, Martin & Moyce 1952).
     EXPECT_GT(front1, front0 + 0.008);
 
+    // foamListTimes lists the write times.
+    ASSERT_EQ(runIn(d, "foamListTimes -withZero", "foamListTimes"), 0);
+    EXPECT_EQ(slurp(d / "log.foamListTimes").find("0\n0.02\n0.04\n") != std::string::npos, true)
+        << slurp(d / "log.foamListTimes");
+
     // foamToVTK converts every particle of the lagrangian cloud.
     ASSERT_EQ(runIn(d, "foamToVTK -no-internal -no-boundary", "foamToVTK"), 0)
         << slurp(d / "log.foamToVTK");

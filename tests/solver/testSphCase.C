@@ -81,7 +81,8 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
 {
     const SphCase c =
         parse("dimension 3; dp 0.02; kernel cubicSpline; CFL 0.1; timeScheme verlet;"
-              "viscosity { model laminar; } wallTreatment { model mDBC; }"
+              "viscosity { model laminar; } wallTreatment { model mDBC; noSlip yes; } "
+              "pressureGradient monaghan;"
               "densityDiffusion { model MolteniColagrossi; delta 0.05; }"
               "motions { gate { velocity (0 0 1.5); tEnd 0.2; } }"
               "cloud water; precision double;",
@@ -93,6 +94,8 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
     EXPECT_EQ(c.parameters.integrator, sph::TimeIntegrator::Verlet);
     EXPECT_EQ(c.parameters.viscosity, sph::ViscosityModel::Laminar);
     EXPECT_EQ(c.parameters.boundary, sph::BoundaryModel::Mdbc);
+    EXPECT_EQ(c.parameters.mdbcNoSlip, 1);
+    EXPECT_EQ(c.parameters.pressureGradient, sph::PressureGradientForm::Monaghan);
     EXPECT_EQ(c.parameters.diffusion, sph::DensityDiffusionModel::MolteniColagrossi);
     EXPECT_DOUBLE_EQ(c.parameters.delta, 0.05);
     EXPECT_EQ(c.parameters.numMotions, 1);
