@@ -208,8 +208,21 @@ TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
     vtkNew<vtkXMLPolyDataReader> xr;
     xr->SetFileName(vtp.string().c_str());
     xr->Update();
-    EXPECT_EQ(xr->GetOutput()->GetNumberOfPoints(), cloudCount(d / "0.04"));
+    ASSERT_EQ(xr->GetOutput()->GetNumberOfPoints(), cloudCount(d / "0.04"));
     EXPECT_NE(xr->GetOutput()->GetPointData()->GetArray("rho"), nullptr);
+    // ... at our positions: foamToVTK places each particle by tracking from the owner cell we
+    // wrote, so a wrong cell in this non-convex mesh (the obstacle) would move it
+    // (openfoam-interop.md section 3).  foamToVTK writes Float32: 1e-6 m covers its rounding.
+    ASSERT_EQ(std::size_t(cloudCount(d / "0.04")), c1.size()); // every particle is in the mesh
+    for (std::size_t i = 0; i < c1.size(); ++i)
+    {
+        double x[3];
+        xr->GetOutput()->GetPoint(vtkIdType(i), x);
+        for (std::size_t k = 0; k < 3; ++k)
+        {
+            ASSERT_NEAR(x[k], c1.position[i][k], 1e-6) << "particle " << i;
+        }
+    }
 
     // Our own .vtp of the same time: every particle, exact doubles.
     const std::string series = slurp(d / "VTK" / "sph.vtp.series");
