@@ -320,7 +320,7 @@ void SphRun::writeVtk(const sphCase::SphCloudData& c, double time, std::int64_t 
     series_->write();
 }
 
-void SphRun::writeCurrentTime()
+sphCase::SphCloudData SphRun::writeCurrentTime()
 {
     const sph::Parameters<double>& p = engine_->parameters();
     const sphCase::SphCloudData c =
@@ -376,6 +376,7 @@ void SphRun::writeCurrentTime()
         // it, rather than the engine's sum of (float) time steps 1e-12 away from it.
         writeVtk(c, std::stod(runTime_->timeName()), runTime_->timeIndex());
     }
+    return c;
 }
 
 int SphRun::run()
@@ -425,7 +426,7 @@ int SphRun::run()
         stepCloud.reset();
         if (runTime_->writeTime())
         {
-            writeCurrentTime();
+            stepCloud.set(writeCurrentTime()); // the functions use the particles just written
         }
         if (functions_.size() > 0)
         {

@@ -6,6 +6,7 @@
 #include "CellLocatorHandle.H"
 #include "FunctionObject.H"
 #include "SphCase.H"
+#include "SphCloud.H"
 #include "SphEngine.H"
 #include "VtpSeries.H"
 #include "time/RunTime.H"
@@ -40,7 +41,8 @@ public:
     int run();
 
 private:
-    void writeCurrentTime();
+    // Writes the current time directory (and VTK); returns the particles written.
+    sphCase::SphCloudData writeCurrentTime();
     void writeVtk(const sphCase::SphCloudData& cloud, double time, std::int64_t index);
     void reportExcluded(const std::vector<sph::ExcludedParticle>& excluded, double time);
     void applyWriteAlignment();
