@@ -5,6 +5,7 @@
 #include "FunctionObjectTable.H"
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
+#include "time/ControlDict.H"
 
 #include <gtest/gtest.h>
 
@@ -176,4 +177,16 @@ TEST(FunctionObjects, FieldMinMaxValuesLocationsAndLayout)
     EXPECT_NE(log.str().find("max(mag(U)) = 5 of particle 7"), std::string::npos) << log.str();
     EXPECT_EQ(c.fetches, 1);
     fs::remove_all(d);
+}
+
+TEST(FunctionObjects, AnnotatedControlDictFunctionsRead)
+{
+    const Dictionary cd = Dictionary::read(fs::path(SCOUR_SOURCE_DIR) / "etc" / "caseDicts" /
+                                           "annotated" / "controlDict");
+    const FunctionObjectList list(cd, RunContext{fs::temp_directory_path(), "0", 0.0, 6});
+    ASSERT_EQ(list.size(), 1u);
+    EXPECT_EQ(list[0].type(), "sphFieldMinMax");
+    const TimeSettings t = readTimeSettings(cd);
+    EXPECT_EQ(t.writeControl, WriteControl::adjustableRunTime);
+    EXPECT_EQ(t.writeInterval, 0.05);
 }

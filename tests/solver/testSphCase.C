@@ -255,3 +255,59 @@ TEST(RunState, RoundTripIsExact)
     EXPECT_EQ(r->normalCoordinate, s.normalCoordinate);
     fs::remove_all(dir);
 }
+
+TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
+{
+    // etc/caseDicts/annotated/ documents every entry with its default: reading the files must
+    // give exactly what empty dictionaries give.
+    const fs::path dir = fs::path(SCOUR_SOURCE_DIR) / "etc" / "caseDicts" / "annotated";
+    const SphCase a =
+        parseSphCase(Dictionary::read(dir / "sphDict"), Dictionary::read(dir / "sphProperties"),
+                     Dictionary::parse("value (0 -9.81 0);", "/case/constant/g"));
+    const SphCase e = parse("");
+    const sph::Parameters<double>& p = a.parameters;
+    const sph::Parameters<double>& q = e.parameters;
+    EXPECT_EQ(p.dimension, q.dimension);
+    EXPECT_EQ(p.kernel, q.kernel);
+    EXPECT_EQ(p.dp, q.dp);
+    EXPECT_EQ(p.coefh, q.coefh);
+    EXPECT_EQ(p.cellSizeMode, q.cellSizeMode);
+    EXPECT_EQ(p.pressureGradient, q.pressureGradient);
+    EXPECT_EQ(p.integrator, q.integrator);
+    EXPECT_EQ(p.verletEulerEvery, q.verletEulerEvery);
+    EXPECT_EQ(p.cfl, q.cfl);
+    EXPECT_EQ(p.dtMin, q.dtMin);
+    EXPECT_EQ(p.dtFixed, q.dtFixed);
+    EXPECT_EQ(p.diffusion, q.diffusion);
+    EXPECT_EQ(p.delta, q.delta);
+    EXPECT_EQ(p.viscosity, q.viscosity);
+    EXPECT_EQ(p.alpha, q.alpha);
+    EXPECT_EQ(p.viscosityBoundaryFactor, q.viscosityBoundaryFactor);
+    EXPECT_EQ(p.smagorinsky, q.smagorinsky);
+    EXPECT_EQ(p.blin, q.blin);
+    EXPECT_EQ(p.shifting, q.shifting);
+    EXPECT_EQ(p.shiftingA, q.shiftingA);
+    EXPECT_EQ(p.shiftingMaxFraction, q.shiftingMaxFraction);
+    EXPECT_EQ(p.shiftingTensileR, q.shiftingTensileR);
+    EXPECT_EQ(p.shiftingTensileN, q.shiftingTensileN);
+    EXPECT_EQ(p.freeSurfaceThreshold, q.freeSurfaceThreshold);
+    EXPECT_EQ(p.boundary, q.boundary);
+    EXPECT_EQ(p.mdbcNoSlip, q.mdbcNoSlip);
+    EXPECT_EQ(p.rhoMinFactor, q.rhoMinFactor);
+    EXPECT_EQ(p.rhoMaxFactor, q.rhoMaxFactor);
+    EXPECT_EQ(p.speedMax, q.speedMax);
+    EXPECT_EQ(p.numMotions, q.numMotions);
+    EXPECT_EQ(p.rho0, q.rho0);
+    EXPECT_EQ(p.gamma, q.gamma);
+    EXPECT_EQ(p.nu, q.nu);
+    EXPECT_EQ(a.settings.plane, e.settings.plane);
+    EXPECT_EQ(a.settings.cloudName, e.settings.cloudName);
+    EXPECT_EQ(a.settings.device, e.settings.device);
+    EXPECT_EQ(a.settings.doublePrecision, e.settings.doublePrecision);
+    EXPECT_EQ(a.settings.writeVTK, e.settings.writeVTK);
+    EXPECT_EQ(a.settings.domainGiven, e.settings.domainGiven);
+    EXPECT_EQ(a.settings.domainMargin, e.settings.domainMargin);
+    EXPECT_EQ(a.settings.liquid().coefSound, e.settings.liquid().coefSound);
+    EXPECT_EQ(a.settings.liquid().c0, e.settings.liquid().c0);
+    EXPECT_EQ(a.settings.liquid().referenceDepth, e.settings.liquid().referenceDepth);
+}
