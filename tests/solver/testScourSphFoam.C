@@ -301,9 +301,10 @@ TEST_F(DamBreak, RestartFromHalfTimeIsBitwiseEqualToTheUninterruptedRun)
     EXPECT_EQ(std::count(series.begin(), series.end(), '{'), 4) << series;
 }
 
-TEST_F(DamBreak, SigtermWritesTheCurrentTimeAndStopsCleanly)
+// Starts the solver, sends "sig" after 20 steps and checks the stop: exit 0, the time it stopped
+// at written completely, and a restart from it.
+static void stopBySignal(const fs::path& d, int sig, const std::string& sigName)
 {
-    const fs::path d = copyCase("sigterm");
     setEntry(d / "system" / "controlDict", "endTime", "10");
     setEntry(d / "system" / "controlDict", "writeInterval", "5");
     const pid_t pid = fork();
@@ -329,13 +330,13 @@ TEST_F(DamBreak, SigtermWritesTheCurrentTimeAndStopsCleanly)
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
-    ASSERT_EQ(kill(pid, SIGTERM), 0);
+    ASSERT_EQ(kill(pid, sig), 0);
     int status = 0;
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     const std::string log = slurp(d / "log.scourSphFoam");
     ASSERT_TRUE(WIFEXITED(status)) << log;
     EXPECT_EQ(WEXITSTATUS(status), 0) << log;
-    EXPECT_NE(log.find("SIGTERM received"), std::string::npos) << log;
+    EXPECT_NE(log.find(sigName + " received"), std::string::npos) << log;
     EXPECT_NE(log.find("End"), std::string::npos);
     // One time directory besides 0: the time it stopped at, complete.
     std::vector<std::string> times;
@@ -356,7 +357,19 @@ TEST_F(DamBreak, SigtermWritesTheCurrentTimeAndStopsCleanly)
     EXPECT_EQ(c.size(), sphCase::readSphCloud(d / "0", "sph").size());
     // It restarts from there.
     setEntry(d / "system" / "controlDict", "endTime", std::to_string(state->time + 0.002));
-    EXPECT_EQ(solve(d), 0) << slurp(d / "log.scourSphFoam");
+    const std::string cmd =
+        "cd '" + d.string() + "' && OMP_NUM_THREADS=1 " + SCOUR_SOLVER + " > log.restart 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(d / "log.restart");
+}
+
+TEST_F(DamBreak, SigtermWritesTheCurrentTimeAndStopsCleanly)
+{
+    stopBySignal(copyCase("sigterm"), SIGTERM, "SIGTERM");
+}
+
+TEST_F(DamBreak, SigintWritesTheCurrentTimeAndStopsCleanly)
+{
+    stopBySignal(copyCase("sigint"), SIGINT, "SIGINT");
 }
 
 TEST_F(DamBreak, BadCaseFoldersFailClearlyAndLeaveEarlierOutputUntouched)
