@@ -19,7 +19,13 @@ function(scour_add_gtest name)
     endif()
     # A label list must reach the test properties as one value: escape its semicolons.
     string(REPLACE ";" "\\;" labels "${T_LABELS}")
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    # The CUDA executables are built from the same test sources as the CPU ones: prefix their test
+    # names, or ctest would see two tests of one name and keep only the last.
+    set(prefix "")
+    if("cuda" IN_LIST T_LABELS)
+        set(prefix "cuda.")
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${prefix}"
         PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
 endfunction()
 

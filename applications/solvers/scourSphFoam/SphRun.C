@@ -445,7 +445,9 @@ int SphRun::run()
         const double left = runTime_->control().endTime() - time_;
         log_ << "ExecutionTime = " << clocks_.executionTime()
              << " s  ClockTime = " << std::lround(wall)
-             << " s  ETA = " << hms(done > 0 ? left * wall / done : -1) << "\n\n";
+             << " s  ETA = " << hms(done > 0 ? left * wall / done : -1) << "\n"
+             << std::endl; // flushed every step, as OpenFOAM's Info << endl: a log being followed
+                           // (tail -f, a test) sees each Time block when it is complete
     }
     summary();
     return 0;
