@@ -7,6 +7,7 @@
 
 #include "SphCloud.H"
 #include "core/ParticleType.H"
+#include "errors/FatalError.H"
 #include "mesh/CellLocator.H"
 #include "mesh/PolyMesh.H"
 #include "streams/FoamListReader.H"
@@ -140,4 +141,38 @@ TEST(DamBreakParticles, WallLayersWaterColumnHydrostaticsAndFoamToVTK)
     std::smatch m;
     ASSERT_TRUE(std::regex_search(vtp, m, std::regex("NumberOfPoints='([0-9]+)'")));
     EXPECT_EQ(std::stoul(m[1].str()), s.total);
+}
+
+TEST(DamBreakParticles, PlaneMustMatchTheTwoDMesh)
+{
+    // The damBreak mesh is one cell thick along z (empty patch defaultFaces): plane xz (normal y)
+    // contradicts it.  Gravity along -z keeps sphDict's own gravity check (in-plane) satisfied.
+    const fs::path c = fs::temp_directory_path() / "scourParticles_damBreakPlane";
+    fs::remove_all(c);
+    fs::copy(tutorial, c, fs::copy_options::recursive);
+    ASSERT_EQ(run(c, "blockMesh"), 0) << readText(c / "log.blockMesh");
+    writeText(c / "system" / "sphDict", header("sphDict") + "dimension 2;\nplane xz;\ndp 0.005;\n");
+    writeText(c / "constant" / "sphProperties",
+              header("sphProperties") + "phases (water);\nwater { type liquid; }\n");
+    writeText(c / "constant" / "g",
+              "FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; "
+              "object g; }\ndimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n");
+    writeText(c / "system" / "particlesDict",
+              header("particlesDict") +
+                  "walls ( tank { type polyMeshPatches; } );\nsetFields yes;\n");
+    const auto before = snapshot(c / "0");
+    std::ostringstream log;
+    try
+    {
+        particles::createParticles(c, log);
+        FAIL() << "plane xz accepted on an x-y mesh";
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.keyword(), "plane");
+        EXPECT_EQ(e.file(), (c / "system" / "sphDict").string());
+        EXPECT_EQ(e.line(), 3);
+        EXPECT_NE(std::string(e.what()).find("normal to z"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(snapshot(c / "0"), before);
 }

@@ -98,6 +98,15 @@ void keepExistingTimeFiles(TimeDirectoryWriter& dir, const fs::path& caseDir,
     }
 }
 
+// The line of entry "key" of dictionary file "file" (its first entry's line when absent), for
+// errors about values sphCase has already read.
+int entryLine(const fs::path& file, const std::string& key)
+{
+    const Dictionary d = Dictionary::read(file);
+    const Entry* e = d.findEntry(key);
+    return e ? e->line() : d.startLine();
+}
+
 } // namespace
 
 CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool dryRun)
@@ -134,7 +143,8 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
                     std::string("sphDict plane ") + sphCase::planeName(c.settings.plane) +
                         " does not match the 2-D mesh, whose empty patches are normal to " +
                         geometry::axisName(meshAxis),
-                    c.settings.sphDictFile.string(), 0, "plane");
+                    c.settings.sphDictFile.string(), entryLine(c.settings.sphDictFile, "plane"),
+                    "plane");
             }
             planeCoordinate =
                 0.5 * (mesh->bounds().min[normalAxis] + mesh->bounds().max[normalAxis]);
@@ -227,7 +237,9 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
             throw FatalIOError("phase " + c.settings.phases[p].name +
                                    " of constant/sphProperties has no particle: no region of "
                                    "system/particlesDict (or setFieldsDict) fills it",
-                               c.settings.sphPropertiesFile.string(), 0, c.settings.phases[p].name);
+                               c.settings.sphPropertiesFile.string(),
+                               entryLine(c.settings.sphPropertiesFile, c.settings.phases[p].name),
+                               c.settings.phases[p].name);
         }
     }
 
