@@ -3,6 +3,7 @@
 #include "errors/FatalError.H"
 
 #include <algorithm>
+#include <iostream>
 
 namespace scour
 {
@@ -37,6 +38,12 @@ std::shared_ptr<const std::regex> compilePattern(const std::string& pattern, con
     }
     try
     {
+        // A leading "(?i)" makes the match case-insensitive, as in OpenFOAM's regExp.
+        if (pattern.rfind("(?i)", 0) == 0)
+        {
+            return std::make_shared<const std::regex>(pattern.substr(4),
+                                                      std::regex::ECMAScript | std::regex::icase);
+        }
         return std::make_shared<const std::regex>(pattern, std::regex::ECMAScript);
     }
     catch (const std::regex_error& e)
@@ -643,6 +650,10 @@ void Dictionary::add(std::unique_ptr<Entry> entry, InputMode mode)
     case InputMode::Protect:
         return;
     case InputMode::Warn:
+        std::cerr << "--> FOAM Warning : #inputMode warn: keeping the first entry '"
+                  << entry->keyword_ << "' (line " << existing->line() << " of " << existing->file()
+                  << "), ignoring the one at line " << entry->line() << " of " << entry->file()
+                  << std::endl;
         return;
     case InputMode::Error:
         throw FatalIOError("duplicate entry '" + entry->keyword_ + "' in dictionary \"" + name_ +
