@@ -4,3 +4,5 @@ add_subdirectory(sph)         # the SPH engine: evaluators, neighbour search, in
 add_subdirectory(application) # what every executable shares: command line, banner, clocks, stop signals
 add_subdirectory(sphCase)     # case dictionaries -> engine parameters, the SPH cloud format
 add_subdirectory(geometry)    # shapes, closed surfaces (STL/OBJ via VTK), polyMesh wall surfaces, the particle lattice
+add_subdirectory(vtkIO)       # VTK XML PolyData of the particles (.vtp + .vtp.series)
+add_subdirectory(functionObjects) # controlDict functions run during a run

@@ -71,6 +71,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
                      "kernel",
                      "coefh",
                      "cellSize",
+                     "pressureGradient",
                      "timeScheme",
                      "verletEulerEvery",
                      "CFL",
@@ -109,6 +110,10 @@ void readSphDict(const Dictionary& d, SphCase& c)
     p.coefh = d.getCheckOrDefault<double>("coefh", 1.5, between(0.9, 3.0), "[0.9, 3]");
     const std::string cell = word(d, "cellSize", "twoH", {"twoH", "h"});
     p.cellSizeMode = cell == "h" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
+    const std::string grad =
+        word(d, "pressureGradient", "sumOverProduct", {"sumOverProduct", "monaghan"});
+    p.pressureGradient = grad == "monaghan" ? sph::PressureGradientForm::Monaghan
+                                            : sph::PressureGradientForm::SumOverProduct;
 
     const std::string scheme = word(d, "timeScheme", "symplectic", {"symplectic", "verlet"});
     p.integrator =
@@ -160,9 +165,10 @@ void readSphDict(const Dictionary& d, SphCase& c)
     }
     {
         const Dictionary& wd = subDictOrEmpty(d, "wallTreatment", empty);
-        wd.checkKeywords({"model"});
+        wd.checkKeywords({"model", "noSlip"});
         const std::string m = word(wd, "model", "DBC", {"DBC", "mDBC"});
         p.boundary = m == "mDBC" ? sph::BoundaryModel::Mdbc : sph::BoundaryModel::Dbc;
+        p.mdbcNoSlip = wd.getOrDefault<bool>("noSlip", false) ? 1 : 0;
     }
     {
         const Dictionary& ld = subDictOrEmpty(d, "limits", empty);
@@ -352,7 +358,7 @@ SphCase readSphCase(const fs::path& caseDir)
     return c;
 }
 
-void completeParameters(SphCase& c, const sph::ParticleSet& particles)
+void completeParameters(SphCase& c, const sph::ParticleSet& particles, const RunState* restart)
 {
     sph::Parameters<double>& p = c.parameters;
     const CaseSettings& s = c.settings;
@@ -379,7 +385,11 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles)
         }
     }
 
-    if (liquid.c0 > 0)
+    if (restart)
+    {
+        p.c0 = restart->c0;
+    }
+    else if (liquid.c0 > 0)
     {
         p.c0 = liquid.c0;
     }
@@ -408,7 +418,12 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles)
     }
 
     const double support = 2 * p.coefh * p.dp;
-    if (s.domainGiven)
+    if (restart)
+    {
+        p.domainMin = {restart->domainMin[0], restart->domainMin[1], restart->domainMin[2]};
+        p.domainMax = {restart->domainMax[0], restart->domainMax[1], restart->domainMax[2]};
+    }
+    else if (s.domainGiven)
     {
         p.domainMin = c.axes.pointToEngine({s.domainMin.x(), s.domainMin.y(), s.domainMin.z()});
         p.domainMax = c.axes.pointToEngine({s.domainMax.x(), s.domainMax.y(), s.domainMax.z()});
