@@ -15,13 +15,11 @@
 namespace scour::sph
 {
 
-// Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
-// (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
-// particle is included (rr = 0): callers skip j == i.
+// Calls f(cell, dx, dy, dz) for every cell of the search block around cell (cx, cy, cz) that lies
+// in the grid, periodic axes wrapped (dx, dy, dz: the un-wrapped offset of the cell).  The walk
+// stops as soon as f returns false; the result tells whether it ran to the end.
 template <class Real, class F>
-SPH_HD void forEachNeighbourOfPoint(const Vec3<Real>& relPos, int cx, int cy, int cz,
-                                    const ParticleView<Real>& v, const CellGridView<Real>& g,
-                                    Real support2, F&& f)
+SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& g, F&& f)
 {
     const int R = g.range;
     const int yLo = g.dimension == 2 ? 0 : -R;
@@ -63,26 +61,48 @@ SPH_HD void forEachNeighbourOfPoint(const Vec3<Real>& relPos, int cx, int cy, in
                     std::uint32_t(kx) +
                     std::uint32_t(g.nx) *
                         (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
-                // Offset of the neighbour cell's origin from the point's cell origin.
-                const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
-                                       Real(dz) * g.cellSizeReal.z};
-                const std::uint32_t end = g.cellEnd[cell];
-                for (std::uint32_t j = g.cellBegin[cell]; j < end; ++j)
+                if (!f(cell, dx, dy, dz))
                 {
-                    const Real4<Real> pj = v.relPosMass[j];
-                    // (x_i - x_j) - shift: bitwise the negative of what j computes for i, so the
-                    // pair forces are exactly antisymmetric (momentum conserved to round-off).
-                    const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
-                                       (relPos.z - pj.z) - shift.z};
-                    const Real rr = norm2(r);
-                    if (rr < support2)
-                    {
-                        f(j, r, rr);
-                    }
+                    return false;
                 }
             }
         }
     }
+    return true;
+}
+
+// Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
+// (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
+// particle is included (rr = 0): callers skip j == i.
+template <class Real, class F>
+SPH_HD void forEachNeighbourOfPoint(const Vec3<Real>& relPos, int cx, int cy, int cz,
+                                    const ParticleView<Real>& v, const CellGridView<Real>& g,
+                                    Real support2, F&& f)
+{
+    forEachSearchCell(
+        cx, cy, cz, g,
+        [&](std::uint32_t cell, int dx, int dy, int dz)
+        {
+            // Offset of the neighbour cell's origin from the point's cell origin.
+            const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
+                                   Real(dz) * g.cellSizeReal.z};
+            const std::uint32_t end = g.cellEnd[cell];
+            for (std::uint32_t j = g.cellBegin[cell]; j < end; ++j)
+            {
+                const Real4<Real> pj = v.relPosMass[j];
+                // (x_i - x_j) - shift: bitwise the negative of what j computes for
+                // i, so the pair forces are exactly antisymmetric (momentum
+                // conserved to round-off).
+                const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
+                                   (relPos.z - pj.z) - shift.z};
+                const Real rr = norm2(r);
+                if (rr < support2)
+                {
+                    f(j, r, rr);
+                }
+            }
+            return true;
+        });
 }
 
 // The neighbours of particle i.

@@ -9,6 +9,7 @@
 #include "integration/IntegrateParticle.H"
 #include "interaction/ComputeInteraction.H"
 #include "neighbours/CellGrid.H"
+#include "neighbours/NeighbourIteration.H"
 
 #include <cub/device/device_reduce.cuh>
 #include <thrust/iterator/counting_iterator.h>
@@ -101,54 +102,9 @@ __device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& 
 {
     int cx, cy, cz;
     cellCoordinates(key, g, cx, cy, cz);
-    const int R = g.range;
-    const int yLo = g.dimension == 2 ? 0 : -R;
-    const int yHi = g.dimension == 2 ? 0 : R;
-    for (int dz = -R; dz <= R; ++dz)
-    {
-        int kz = cz + dz;
-        if (g.periodicZ)
-        {
-            kz = (kz + g.nz) % g.nz;
-        }
-        else if (kz < 0 || kz >= g.nz)
-        {
-            continue;
-        }
-        for (int dy = yLo; dy <= yHi; ++dy)
-        {
-            int ky = cy + dy;
-            if (g.periodicY)
-            {
-                ky = (ky + g.ny) % g.ny;
-            }
-            else if (ky < 0 || ky >= g.ny)
-            {
-                continue;
-            }
-            for (int dx = -R; dx <= R; ++dx)
-            {
-                int kx = cx + dx;
-                if (g.periodicX)
-                {
-                    kx = (kx + g.nx) % g.nx;
-                }
-                else if (kx < 0 || kx >= g.nx)
-                {
-                    continue;
-                }
-                const std::uint32_t cell =
-                    std::uint32_t(kx) +
-                    std::uint32_t(g.nx) *
-                        (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
-                if (fluidCell[cell] != 0)
-                {
-                    return true;
-                }
-            }
-        }
-    }
-    return false;
+    // The walk stops (returns false) at the first cell holding fluid.
+    return !forEachSearchCell(
+        cx, cy, cz, g, [&](std::uint32_t cell, int, int, int) { return fluidCell[cell] == 0; });
 }
 
 template <class Real>
