@@ -1,13 +1,14 @@
 # tests/solver: the case library (unit) and scourSphFoam end to end with the real OpenFOAM tools
-# (label openfoam; scour_add_gtest passes one label to gtest_discover_tests: a second one would
-# be read as a property name).
+# and Debian's ParaView (label openfoam).
 scour_add_gtest(testSphCase LABELS unit SOURCES testSphCase.C LIBS sphCase)
 
 scour_add_gtest(testScourSphFoam LABELS openfoam SOURCES testScourSphFoam.C
     LIBS sphCase VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOGeometry)
 target_compile_definitions(testScourSphFoam PRIVATE
     SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
-    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>")
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>"
+    # Debian's python3-paraview, unpacked by Allwmake (it conflicts with libvtk9-dev's python3-vtk9)
+    SCOUR_PARAVIEW_PYTHONPATH="${PROJECT_SOURCE_DIR}/platforms/paraview/usr/lib/python3/dist-packages")
 add_dependencies(testScourSphFoam scourSphFoam sphCreateParticles)
 vtk_module_autoinit(TARGETS testScourSphFoam MODULES VTK::CommonCore VTK::CommonDataModel
     VTK::IOXML VTK::IOGeometry)

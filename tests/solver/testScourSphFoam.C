@@ -250,6 +250,38 @@ TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
     EXPECT_NE(lag->GetPointData()->GetArray("U"), nullptr);
     EXPECT_NE(lag->GetPointData()->GetArray("origId"), nullptr);
 
+    // The same with Debian's ParaView itself (pvbatch, headless, no rendering): its OpenFOAMReader
+    // on case.foam with the regions internalMesh and lagrangian/sph.  Debian's python3-paraview
+    // conflicts with python3-vtk9 (which libvtk9-dev needs), so Allwmake unpacks it privately into
+    // platforms/paraview and pvbatch finds it through PYTHONPATH.
+    {
+        std::ofstream py(d / "readWithParaView.py");
+        py << "from paraview.simple import *\n"
+              "from paraview import servermanager\n"
+              "r = OpenFOAMReader(FileName='case.foam')\n"
+              "r.MeshRegions = ['internalMesh', 'lagrangian/sph']\n"
+              "r.UpdatePipelineInformation()\n"
+              "r.UpdatePipeline(0.04)\n"
+              "data = servermanager.Fetch(r)\n"
+              "it = data.NewIterator()\n"
+              "it.InitTraversal()\n"
+              "while not it.IsDoneWithTraversal():\n"
+              "    b = it.GetCurrentDataObject()\n"
+              "    pd = b.GetPointData()\n"
+              "    print('block', b.GetClassName(), b.GetNumberOfPoints(),\n"
+              "          pd.GetArray('U') is not None, pd.GetArray('origId') is not None)\n"
+              "    it.GoToNextItem()\n";
+    }
+    ASSERT_EQ(
+        runIn(d, "PYTHONPATH=" SCOUR_PARAVIEW_PYTHONPATH " timeout 120 pvbatch readWithParaView.py",
+              "pvbatch"),
+        0)
+        << slurp(d / "log.pvbatch");
+    const std::string pv = slurp(d / "log.pvbatch");
+    EXPECT_NE(pv.find("block vtkPolyData " + std::to_string(cloudCount(d / "0.04")) + " True True"),
+              std::string::npos)
+        << pv;
+
     // The function object: max(rho) of the fluid at the write time 0.04, as written with
     // writePrecision 8 (scientific, 8 digits), equals the cloud's to that precision.
     const std::string mm = slurp(d / "postProcessing" / "minMax" / "0" / "fieldMinMax.dat");
