@@ -37,7 +37,7 @@ DerivedNumbers derivedNumbers(const sph::Parameters<double>& p, bool doublePreci
     const std::size_t persistent = sizeof(sph::Vec3<double>) * 2 // pos, pos0
                                    + 4 * r * 3                   // relPosMass, velRho, velRho0
                                    + 3 * r                       // ghostOffset
-                                   + (sps ? 6 * r : 0)           // spsTau
+                                   + (sps ? 6 * r : 0)           // stress
                                    + 4 + 4 + 4;                  // type, id, exclusion
     const std::size_t perStep = 4                                // cellKey
                                 + 4 * r * 2                      // accDrho, shiftDivr

@@ -3,7 +3,8 @@
 // the SPH_HD per-particle functions over them.  Backends hold no physics; Simulation (the time
 // loop) calls the phases in order:
 //   sortParticles -> [computeBoundaryDensity (mDBC)] -> computeInteraction -> [updateSpsStress]
-//   -> reduce (time step) -> integrate(stage) -> collectExcluded
+//   -> [updateSedimentState (multiphase)] -> reduce (time step) -> integrate(stage)
+//   -> collectExcluded
 // Header-only so that the CUDA library needs nothing compiled in the CPU library.
 
 #include "core/CellGridView.H"
@@ -34,10 +35,14 @@ public:
     virtual void setParameters(const Parameters<Real>& params, const CellGridView<Real>& grid) = 0;
 
     // Copies particles in (converted to Real; replaces any earlier set; the start-of-step copies
-    // pos0/velRho0 are initialised to the same state, exclusion flags to 0, SPS stress to 0).
+    // pos0/velRho0 are initialised to the same state, or velRho0 to previousVelocity/Density when
+    // given (Verlet restart); exclusion flags to 0; the lagged stress and the pore pressure to
+    // the given ones, or 0).
     virtual void uploadParticles(const ParticleSet& particles) = 0;
 
-    // Copies the active particles out, in the current (sorted) order.
+    // Copies the active particles out, in the current (sorted) order, with the optional state
+    // of ParticleSet that is in use (Verlet's previous step, the lagged stress, the multiphase
+    // pore pressure and outputs).
     virtual void downloadParticles(ParticleSet& particles) const = 0;
 
     // Active particles (excluded ones are removed by the next sortParticles).
@@ -57,6 +62,9 @@ public:
 
     // updateSpsStress over all particles (LaminarSps only).
     virtual void updateSpsStress() = 0;
+
+    // updateSedimentState over all particles (Parameters::multiphase only).
+    virtual void updateSedimentState() = 0;
 
     // Max over particles of reductionTerms (combineReductions).
     virtual StepReductions<Real> reduce() const = 0;

@@ -1,7 +1,9 @@
 #include "core/FinaliseParameters.H"
 
 #include "kernels/SmoothingKernel.H"
+#include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
+#include "physics/SaturatedSediment.H"
 
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +11,105 @@
 
 namespace scour::sph
 {
+
+namespace
+{
+
+// The phases: one liquid from rho0/c0/gamma/nu when none are given; otherwise phase 0 is the
+// reference of the walls (rho0, c0, gamma copied from it).  Sediment phases get their saturated
+// density, the Drucker-Prager constants and the Darcy coefficient.
+template <class Real> void finalisePhases(Parameters<Real>& p)
+{
+    if (p.numPhases == 0)
+    {
+        p.numPhases = 1;
+        p.phase[0] = PhaseParameters<Real>{};
+        p.phase[0].rho0 = p.rho0;
+        p.phase[0].c0 = p.c0;
+        p.phase[0].gamma = p.gamma;
+        p.phase[0].nu = p.nu;
+    }
+    if (p.numPhases < 0 || p.numPhases > maxPhases)
+    {
+        throw std::invalid_argument("sph: between 1 and " + std::to_string(maxPhases) +
+                                    " phases, not " + std::to_string(p.numPhases));
+    }
+    p.liquidPhase = -1;
+    for (int k = 0; k < p.numPhases; ++k)
+    {
+        if (p.phase[k].kind == PhaseKind::Liquid && p.liquidPhase < 0)
+        {
+            p.liquidPhase = k;
+        }
+    }
+    bool sediment = false;
+    for (int k = 0; k < p.numPhases; ++k)
+    {
+        PhaseParameters<Real>& ph = p.phase[k];
+        if (ph.kind == PhaseKind::Sediment)
+        {
+            sediment = true;
+            if (p.liquidPhase < 0)
+            {
+                throw std::invalid_argument(
+                    "sph: a sediment phase needs a liquid phase (its pore water)");
+            }
+            if (!(ph.porosity > Real(0) && ph.porosity < Real(1)))
+            {
+                throw std::invalid_argument("sph: porosity of phase " + std::to_string(k) +
+                                            " must lie in (0, 1)");
+            }
+            if (ph.grainDensity > Real(0))
+            {
+                ph.rho0 =
+                    saturatedDensity(ph.porosity, p.phase[p.liquidPhase].rho0, ph.grainDensity);
+            }
+        }
+        if (!(ph.rho0 > Real(0)) || !(ph.c0 > Real(0)) || !(ph.gamma > Real(0)))
+        {
+            throw std::invalid_argument("sph: rho0, c0 and gamma of phase " + std::to_string(k) +
+                                        " must be positive");
+        }
+        ph.B = ph.c0 * ph.c0 * ph.rho0 / ph.gamma;
+    }
+    for (int k = 0; k < p.numPhases; ++k)
+    {
+        PhaseParameters<Real>& ph = p.phase[k];
+        if (ph.kind != PhaseKind::Sediment)
+        {
+            continue;
+        }
+        const DruckerPragerYield<Real> dp(ph.frictionAngle, ph.cohesion);
+        ph.yieldAlpha = dp.alpha;
+        ph.yieldKappa = dp.kappa;
+        const Real gmag = std::sqrt(p.gravity.x * p.gravity.x + p.gravity.y * p.gravity.y +
+                                    p.gravity.z * p.gravity.z);
+        ph.seepageCoefficient =
+            ph.permeability > Real(0)
+                ? darcyCoefficient(ph.porosity, p.phase[p.liquidPhase].rho0, gmag, ph.permeability)
+                : Real(0);
+    }
+    if (p.liquidPhase < 0)
+    {
+        p.liquidPhase = 0;
+    }
+    p.rho0 = p.phase[0].rho0;
+    p.c0 = p.phase[0].c0;
+    p.gamma = p.phase[0].gamma;
+    p.multiphase = (p.numPhases > 1 || sediment) ? 1 : 0;
+    if (p.multiphase && p.viscosity == ViscosityModel::LaminarSps)
+    {
+        throw std::invalid_argument(
+            "sph: the laminarSPS viscosity is not available with sediment or several phases "
+            "(use laminar or artificial)");
+    }
+    if (p.viscosity != ViscosityModel::Artificial)
+    {
+        p.nu = p.phase[p.liquidPhase].nu;
+    }
+}
+
+} // namespace
 
 template <class Real> void finaliseParameters(Parameters<Real>& p)
 {
@@ -27,6 +128,7 @@ template <class Real> void finaliseParameters(Parameters<Real>& p)
         throw std::invalid_argument("sph: at most " + std::to_string(maxPrescribedMotions) +
                                     " prescribed motions");
     }
+    finalisePhases(p);
     p.h = p.coefh * p.dp;
     p.support = Real(2) * p.h;
     p.B = p.c0 * p.c0 * p.rho0 / p.gamma;
@@ -56,6 +158,34 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.rho0 = To(s.rho0);
     d.c0 = To(s.c0);
     d.gamma = To(s.gamma);
+    d.numPhases = s.numPhases;
+    for (int k = 0; k < maxPhases; ++k)
+    {
+        const PhaseParameters<From>& a = s.phase[k];
+        PhaseParameters<To>& b = d.phase[k];
+        b.kind = a.kind;
+        b.rho0 = To(a.rho0);
+        b.c0 = To(a.c0);
+        b.gamma = To(a.gamma);
+        b.nu = To(a.nu);
+        b.porosity = To(a.porosity);
+        b.grainDensity = To(a.grainDensity);
+        b.frictionAngle = To(a.frictionAngle);
+        b.cohesion = To(a.cohesion);
+        b.rheology = a.rheology;
+        b.consistency = To(a.consistency);
+        b.powerIndex = To(a.powerIndex);
+        b.papanastasiouM = To(a.papanastasiouM);
+        b.muMax = To(a.muMax);
+        b.permeability = To(a.permeability);
+        b.suspension = a.suspension;
+        b.cvMax = To(a.cvMax);
+        b.B = To(a.B);
+        b.yieldAlpha = To(a.yieldAlpha);
+        b.yieldKappa = To(a.yieldKappa);
+        b.seepageCoefficient = To(a.seepageCoefficient);
+    }
+    d.porePressure = s.porePressure;
     d.pressureGradient = s.pressureGradient;
     d.viscosity = s.viscosity;
     d.alpha = To(s.alpha);
@@ -104,6 +234,8 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.kernelAlpha = To(s.kernelAlpha);
     d.wDp = To(s.wDp);
     d.freeSurfaceDivr = To(s.freeSurfaceDivr);
+    d.multiphase = s.multiphase;
+    d.liquidPhase = s.liquidPhase;
     return d;
 }
 

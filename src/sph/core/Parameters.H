@@ -65,6 +65,65 @@ enum class CellSizeMode : int
 };
 
 inline constexpr int maxPrescribedMotions = 8;
+inline constexpr int maxPhases = 4;
+
+enum class PhaseKind : int
+{
+    Liquid = 0,  // Newtonian liquid (water)
+    Sediment = 1 // saturated sediment: yield, skeleton pressure, rheology (physics/Sediment*.H)
+};
+
+enum class RheologyModel : int
+{
+    // Herschel-Bulkley-Papanastasiou, Fourtakas & Rogers (2016) eq. 20 (the default)
+    HerschelBulkleyPapanastasiou = 0,
+    Bingham = 1 // mu = tau_y / |gammaDot| + mu_d, capped (the slides' "simple Bingham")
+};
+
+enum class PorePressureModel : int
+{
+    // The water pressure continued hydrostatically into the bed (physics/PorePressure.H): exact
+    // Terzaghi effective stress at rest under any water depth.  The default.
+    Hydrostatic = 0,
+    // The slides' water EOS on the sediment density ratio, p = B_w ((rho/rho_sat0)^gamma - 1).
+    EquationOfState = 1
+};
+
+enum class SuspensionModel : int
+{
+    None = 0,
+    Vand = 1 // Vand (1948): mu = mu_w exp(2.5 c_v / (1 - 39/64 c_v)), c_v <= cvMax
+};
+
+// One phase: its equation of state and, for sediment, the soil and rheology constants.
+template <class Real> struct PhaseParameters
+{
+    PhaseKind kind = PhaseKind::Liquid;
+    Real rho0 = Real(1000); // reference density (sediment: the saturated density)
+    Real c0 = Real(20);
+    Real gamma = Real(7);
+    Real nu = Real(1e-6); // liquid: kinematic viscosity (also the suspension's base viscosity)
+
+    // --- sediment only
+    Real porosity = Real(0.4);
+    Real grainDensity = Real(0);  // > 0: rho0 = n rho_w + (1 - n) rho_grain (finaliseParameters)
+    Real frictionAngle = Real(0); // [rad]
+    Real cohesion = Real(0);      // [Pa]
+    RheologyModel rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    Real consistency = Real(0);      // K of HBP / mu_d of Bingham [Pa s^n]
+    Real powerIndex = Real(1);       // n of HBP
+    Real papanastasiouM = Real(100); // m of HBP [s]
+    Real muMax = Real(1000);         // cap of the apparent viscosity [Pa s]
+    Real permeability = Real(0);     // Darcy permeability k [m/s]; 0: no seepage force
+    SuspensionModel suspension = SuspensionModel::None;
+    Real cvMax = Real(0.3);
+
+    // --- derived by finaliseParameters()
+    Real B = Real(0);                  // Tait constant
+    Real yieldAlpha = Real(0);         // Drucker-Prager alpha_phi
+    Real yieldKappa = Real(0);         // Drucker-Prager k_c
+    Real seepageCoefficient = Real(0); // n rho_w |g| / k (Darcy), 0 without permeability
+};
 
 template <class Real> struct Parameters
 {
@@ -75,11 +134,17 @@ template <class Real> struct Parameters
     Real coefh = Real(1.5); // h = coefh * dp
     CellSizeMode cellSizeMode = CellSizeMode::TwoH;
 
-    // --- fluid and equation of state (Tait)
+    // --- fluid and equation of state (Tait).  rho0, c0 and gamma are those of phase 0 (walls use
+    // them); with numPhases > 1 finaliseParameters copies them from phase[0].
     Real rho0 = Real(1000);
     Real c0 = Real(20); // reference speed of sound, >= 10 * maximum expected speed
     Real gamma = Real(7);
     PressureGradientForm pressureGradient = PressureGradientForm::SumOverProduct;
+
+    // --- phases.  numPhases = 0: one liquid phase from rho0, c0, gamma, nu (finaliseParameters).
+    int numPhases = 0;
+    PhaseParameters<Real> phase[maxPhases];
+    PorePressureModel porePressure = PorePressureModel::Hydrostatic;
 
     // --- viscosity
     ViscosityModel viscosity = ViscosityModel::Artificial;
@@ -140,6 +205,8 @@ template <class Real> struct Parameters
     Real kernelAlpha = Real(0); // kernel normalisation for this dimension
     Real wDp = Real(0);         // W(dp), the reference of the shifting tensile term
     Real freeSurfaceDivr = Real(0);
+    int multiphase = 0;  // more than one phase or a sediment phase: the multiphase interaction
+    int liquidPhase = 0; // the first liquid phase (pore water, suspension base viscosity)
 };
 
 } // namespace scour::sph

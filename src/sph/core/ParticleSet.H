@@ -3,6 +3,7 @@
 // Backend::uploadParticles reads and Backend::downloadParticles writes.  Header-only (the CUDA
 // backend uses it without linking the CPU library).
 
+#include "core/SymTensor.H"
 #include "core/Vec3.H"
 
 #include <cstddef>
@@ -21,6 +22,19 @@ struct ParticleSet
     std::vector<std::uint32_t> type; // ParticleType code
     std::vector<std::uint32_t> id;
     std::vector<Vec3<double>> ghostOffset; // mDBC ghost node minus position (walls), else 0
+
+    // The rest of the exact state (for restarts).  Each may be empty: uploadParticles then
+    // starts it as a fresh run does.
+    std::vector<Vec3<double>> previousVelocity; // Verlet: u^{n-1} (Symplectic: unused)
+    std::vector<double> previousDensity;        // Verlet: rho^{n-1}
+    std::vector<SymTensor<double>> stress;      // lagged stress: SPS or the multiphase 2 mu D'
+    std::vector<double> porePressure;           // multiphase: pore-water pressure (sediment)
+
+    // Outputs of the multiphase model (downloadParticles fills them when it is on, else leaves
+    // them empty): per particle skeleton pressure [Pa], apparent viscosity mu [Pa s], sediment
+    // volume fraction c_v, strain-rate magnitude |gammaDot| [1/s], and the yield flag.
+    std::vector<double> skeletonPressure, apparentViscosity, volumeFraction, strainRate;
+    std::vector<std::uint8_t> yielded;
 
     std::size_t size() const { return position.size(); }
 
@@ -46,8 +60,18 @@ struct ParticleSet
         type.clear();
         id.clear();
         ghostOffset.clear();
+        previousVelocity.clear();
+        previousDensity.clear();
+        stress.clear();
+        porePressure.clear();
+        skeletonPressure.clear();
+        apparentViscosity.clear();
+        volumeFraction.clear();
+        strainRate.clear();
+        yielded.clear();
     }
 
+    // Resizes the basic arrays (position to ghostOffset); the optional ones are left to the caller.
     void resize(std::size_t n)
     {
         position.resize(n);

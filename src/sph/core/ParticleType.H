@@ -1,7 +1,8 @@
 #pragma once
 // Particle type code, one 32-bit word per particle: the low byte is the kind (fluid, fixed
 // boundary, boundary with prescribed motion), the next byte the index of its prescribed motion
-// (Parameters::motion[]).
+// (Parameters::motion[]), the third byte the index of its phase (Parameters::phase[]; walls keep
+// phase 0).
 
 #include "core/HostDevice.H"
 
@@ -36,6 +37,15 @@ SPH_HD std::uint32_t motionIndex(std::uint32_t code)
 SPH_HD std::uint32_t movingBoundaryCode(std::uint32_t motion)
 {
     return kindMovingBoundary | (motion << 8);
+}
+SPH_HD std::uint32_t phaseIndex(std::uint32_t code)
+{
+    return (code >> 16) & 0xffu;
+}
+// The code of a fluid particle of phase `phase`.
+SPH_HD std::uint32_t fluidCode(std::uint32_t phase)
+{
+    return kindFluid | (phase << 16);
 }
 
 } // namespace scour::sph

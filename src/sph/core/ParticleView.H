@@ -30,15 +30,23 @@ template <class Real> struct ParticleView
     Vec3<double>* pos0 = nullptr;      // Symplectic: start of step; Verlet: unused
     Real4<Real>* velRho0 = nullptr;    // Symplectic: start of step; Verlet: previous step (n-1)
     Vec3<Real>* ghostOffset = nullptr; // mDBC: ghost node minus particle position (walls only)
-    SymTensor<Real>* spsTau = nullptr; // SPS stress (LaminarSps only; may stay null otherwise)
-    int* exclusion = nullptr;          // ExclusionReason, 0 while the particle is in
+    // The stress of the previous force evaluation: the SPS stress (laminarSPS) or the viscous
+    // stress 2 mu D' of the multiphase model (null when neither is on).
+    SymTensor<Real>* stress = nullptr;
+    Real* porePressure = nullptr; // multiphase: pore-water pressure of sediment (PorePressure.H)
+    int* exclusion = nullptr;     // ExclusionReason, 0 while the particle is in
 
     // --- per step
     std::uint32_t* cellKey = nullptr;  // cell of the particle (numCells: excluded)
     Real4<Real>* accDrho = nullptr;    // xyz: acceleration; w: drho/dt
     Real4<Real>* shiftDivr = nullptr;  // xyz: shifting concentration gradient; w: div(r)
-    SymTensor<Real>* strain = nullptr; // strain rate for SPS (LaminarSps only)
+    SymTensor<Real>* strain = nullptr; // strain rate (laminarSPS and multiphase only)
     Real* viscDt = nullptr;            // max_j |u_ij . r_ij| / (r_ij^2 + eta^2) (time step)
+    // multiphase only: computeInteraction writes {next pore pressure, 0, c_v, 0};
+    // updateSedimentState turns it into {skeleton pressure, apparent viscosity mu, c_v,
+    // strain-rate magnitude |gammaDot|} and sets yielded (1: yielded sediment).
+    Real4<Real>* sediment = nullptr;
+    std::uint8_t* yielded = nullptr;
 };
 
 // Copies the persistent state of particle s of view src to slot d of view dst (the permutation
@@ -55,9 +63,13 @@ SPH_HD void copyParticle(const ParticleView<Real>& dst, unsigned d, const Partic
     dst.pos0[d] = src.pos0[s];
     dst.velRho0[d] = src.velRho0[s];
     dst.ghostOffset[d] = src.ghostOffset[s];
-    if (src.spsTau != nullptr)
+    if (src.stress != nullptr)
     {
-        dst.spsTau[d] = src.spsTau[s];
+        dst.stress[d] = src.stress[s];
+    }
+    if (src.porePressure != nullptr)
+    {
+        dst.porePressure[d] = src.porePressure[s];
     }
     dst.exclusion[d] = src.exclusion[s];
 }

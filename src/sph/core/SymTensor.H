@@ -16,4 +16,9 @@ template <class Real> SPH_HD SymTensor<Real> zeroSymTensor()
     return {0, 0, 0, 0, 0, 0};
 }
 
+template <class To, class From> SPH_HD SymTensor<To> convertSymTensor(const SymTensor<From>& t)
+{
+    return {To(t.xx), To(t.xy), To(t.xz), To(t.yy), To(t.yz), To(t.zz)};
+}
+
 } // namespace scour::sph

@@ -74,11 +74,14 @@ SPH_HD int checkExclusion(std::uint32_t type, const Vec3<double>& x, const Real4
     {
         return exclusionNone;
     }
-    if (vr.w < p.rhoMinFactor * p.rho0)
+    // Limits relative to the particle's own phase (after finaliseParameters, phase[0] is the
+    // single phase of a one-phase run).
+    const Real rho0 = p.phase[phaseIndex(type)].rho0;
+    if (vr.w < p.rhoMinFactor * rho0)
     {
         return exclusionDensityTooLow;
     }
-    if (vr.w > p.rhoMaxFactor * p.rho0)
+    if (vr.w > p.rhoMaxFactor * rho0)
     {
         return exclusionDensityTooHigh;
     }

@@ -39,6 +39,13 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
                             stage == IntegrationStage::SymplecticCorrector;
     const bool lastStage = stage != IntegrationStage::SymplecticPredictor;
 
+    // Unyielded sediment stays where it is (the seed slides: "below a critical level of sediment
+    // deformation sediment particles remain still"): its velocity and density evolve, so the
+    // viscous stress of its slow creep builds up and decides the yield, but it does not move.
+    const bool heldStill = p.multiphase && isFluid(type) &&
+                           p.phase[phaseIndex(type)].kind == PhaseKind::Sediment &&
+                           v.yielded[i] == 0;
+    const Vec3<double> xStart = x;
     if (isFluid(type))
     {
         if (stage == IntegrationStage::SymplecticPredictor)
@@ -67,6 +74,10 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
             x.x += double(dr.x);
             x.y += double(dr.y);
             x.z += double(dr.z);
+        }
+        if (heldStill)
+        {
+            x = stage == IntegrationStage::SymplecticCorrector ? v.pos0[i] : xStart;
         }
     }
     else

@@ -10,6 +10,18 @@
 // rate for SPS and the viscous time-step term.  Wall particles (DBC) get drho/dt from the fluid
 // only and no acceleration (Crespo et al. 2007); with mDBC their density comes from
 // computeMdbcDensity instead and they get nothing here.
+//
+// Multiphase = true (Parameters::multiphase: several phases or a sediment phase) adds, as
+// compile-time code so that the single-phase kernel keeps its registers:
+// - each phase's own EOS, density diffusion between particles of the same phase only;
+// - pairs with a sediment particle: the stress divergence of tau = 2 mu D' (StressDivergence.H,
+//   tau lagged by one force evaluation as the SPS stress is); the artificial viscosity, when
+//   selected, stays on every pair as a stabiliser, and liquid-liquid pairs keep the sphDict model;
+// - the strain rate D of every fluid particle (all neighbours, walls included: no slip);
+// - water-sediment pairs: the Darcy seepage force (SeepageForce.H);
+// - sediment: the hydrostatic pore-pressure sweep (PorePressure.H); every fluid particle: the
+//   sediment volume fraction c_v (SuspensionViscosity.H).
+// updateSedimentState (below) then turns these into the yield state, viscosity and stress.
 
 #include "core/CellGridView.H"
 #include "core/HostDevice.H"
@@ -21,10 +33,16 @@
 #include "physics/ArtificialViscosity.H"
 #include "physics/BodyForce.H"
 #include "physics/DensityDiffusion.H"
+#include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
 #include "physics/LaminarViscosity.H"
 #include "physics/ParticleShifting.H"
+#include "physics/PorePressure.H"
+#include "physics/SedimentRheology.H"
+#include "physics/SeepageForce.H"
 #include "physics/SpsTurbulence.H"
+#include "physics/StressDivergence.H"
+#include "physics/SuspensionViscosity.H"
 #include "physics/TaitEquationOfState.H"
 
 #include <cmath>
@@ -32,7 +50,7 @@
 namespace scour::sph
 {
 
-template <class Real>
+template <bool Multiphase, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p)
 {
@@ -44,12 +62,22 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         v.accDrho[i] = {0, 0, 0, 0};
         v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
         v.viscDt[i] = 0;
+        if constexpr (Multiphase)
+        {
+            v.strain[i] = zeroSymTensor<Real>();
+            v.sediment[i] = {0, 0, 0, 0};
+        }
         return;
     }
 
     const SmoothingKernel<Real> kernel(p);
-    const TaitEquationOfState<Real> eos(p);
-    const DensityDiffusion<Real> diffusion(p);
+    const std::uint32_t phaseI = Multiphase ? phaseIndex(ti) : 0u;
+    const PhaseParameters<Real>& phI = p.phase[phaseI];
+    const TaitEquationOfState<Real> eos =
+        Multiphase ? TaitEquationOfState<Real>(phI) : TaitEquationOfState<Real>(p);
+    const DensityDiffusion<Real> diffusion =
+        Multiphase ? DensityDiffusion<Real>(p, phI) : DensityDiffusion<Real>(p);
+    const bool sedimentI = Multiphase && fluidI && phI.kind == PhaseKind::Sediment;
     const ArtificialViscosity<Real> artificial{p.alpha, p.h, p.eta2};
     const LaminarViscosity<Real> laminar{p.nu, p.eta2};
     const ParticleShifting<Real> shifting(p);
@@ -63,7 +91,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real rhoi = vri.w;
     const Real Pi = eos.pressure(rhoi);
     const Real ci = eos.soundSpeed(rhoi);
-    const SymTensor<Real> taui = useSps ? v.spsTau[i] : zeroSymTensor<Real>();
+    const SymTensor<Real> taui = (useSps || Multiphase) ? v.stress[i] : zeroSymTensor<Real>();
 
     Vec3<Real> acc{0, 0, 0};
     Real continuity = 0; // sum_j V_j u_ij . grad_i W_ij
@@ -72,6 +100,16 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Real divr = 0;
     Real viscMax = 0;
     SymTensor<Real> strain = zeroSymTensor<Real>();
+    // Multiphase sums: c_v (sediment and all fluid kernel volumes) and the pore-pressure sweep,
+    // both starting with particle i itself (W(0)).
+    const Real selfVolumeKernel = Multiphase ? v.relPosMass[i].w / rhoi * kernel.value(Real(0)) : 0;
+    Real fluidVolume = selfVolumeKernel;
+    Real sedimentVolume = sedimentI ? selfVolumeKernel : Real(0);
+    HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
+    if (sedimentI)
+    {
+        pore.add(v.porePressure[i], selfVolumeKernel, Vec3<Real>{0, 0, 0});
+    }
 
     forEachNeighbour(
         i, v, g, p.support * p.support,
@@ -102,26 +140,77 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             }
             const Real vdt = std::fabs(uDotR) / (rr + p.eta2);
             viscMax = vdt > viscMax ? vdt : viscMax;
-            if (useDiffusion && fluidJ)
+            std::uint32_t phaseJ = 0;
+            bool sedimentJ = false;
+            Real Pj, cj;
+            if constexpr (Multiphase)
+            {
+                phaseJ = phaseIndex(tj);
+                const PhaseParameters<Real>& phJ = p.phase[phaseJ];
+                sedimentJ = fluidJ && phJ.kind == PhaseKind::Sediment;
+                const TaitEquationOfState<Real> eosJ(phJ);
+                Pj = eosJ.pressure(rhoj);
+                cj = eosJ.soundSpeed(rhoj);
+            }
+            else
+            {
+                Pj = eos.pressure(rhoj);
+                cj = useArtificial ? eos.soundSpeed(rhoj) : Real(0);
+            }
+            if (useDiffusion && fluidJ && phaseJ == phaseI)
             {
                 diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
             }
-            const Real Pj = eos.pressure(rhoj);
             const Real pressureTerm =
                 monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
             acc += rij * (-massj * pressureTerm * F);
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
-                const Real piij = artificial.pi(uDotR, rr, ci, eos.soundSpeed(rhoj), rhoi, rhoj);
+                const Real piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
                 acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
             }
-            else
+            if constexpr (Multiphase)
+            {
+                SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
+                if (sedimentI || sedimentJ)
+                {
+                    const SymTensor<Real> tauj = fluidJ ? v.stress[j] : taui;
+                    acc += stressDivergenceTerm(massj, taui, rhoi, tauj, rhoj, F, rij);
+                }
+                else if (!useArtificial)
+                {
+                    acc += laminar.acceleration(massj, rhoi, rhoj, F, rr, uij) * viscFactor;
+                }
+                if (fluidJ)
+                {
+                    const Real volumeKernel = volumej * kernel.value(r);
+                    fluidVolume += volumeKernel;
+                    if (sedimentJ)
+                    {
+                        sedimentVolume += volumeKernel;
+                    }
+                    if (sedimentI)
+                    {
+                        pore.add(sedimentJ ? v.porePressure[j] : Pj, volumeKernel, rij);
+                    }
+                    if (sedimentI != sedimentJ)
+                    {
+                        const Real K =
+                            sedimentI ? phI.seepageCoefficient : p.phase[phaseJ].seepageCoefficient;
+                        if (K > Real(0))
+                        {
+                            acc += seepageTerm(massj, rhoi, rhoj, K, kernel.value(r), uij);
+                        }
+                    }
+                }
+            }
+            else if (!useArtificial)
             {
                 acc += laminar.acceleration(massj, rhoi, rhoj, F, rr, uij) * viscFactor;
                 if (useSps)
                 {
-                    const SymTensor<Real> tauj = fluidJ ? v.spsTau[j] : zeroSymTensor<Real>();
+                    const SymTensor<Real> tauj = fluidJ ? v.stress[j] : zeroSymTensor<Real>();
                     acc += SpsTurbulence<Real>::acceleration(massj, taui, rhoi, tauj, rhoj, F, rij);
                     SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
                 }
@@ -139,9 +228,14 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
         v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
         v.viscDt[i] = viscMax;
-        if (useSps)
+        if (useSps || Multiphase)
         {
             v.strain[i] = strain;
+        }
+        if constexpr (Multiphase)
+        {
+            const Real porePressure = sedimentI ? pore.value(v.porePressure[i]) : Real(0);
+            v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, 0};
         }
     }
     else
@@ -149,9 +243,13 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         v.accDrho[i] = {0, 0, 0, rhoi * continuity};
         v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
         v.viscDt[i] = 0;
-        if (useSps)
+        if (useSps || Multiphase)
         {
             v.strain[i] = zeroSymTensor<Real>();
+        }
+        if constexpr (Multiphase)
+        {
+            v.sediment[i] = {0, 0, 0, 0};
         }
     }
 }
@@ -162,11 +260,60 @@ SPH_HD void updateSpsStress(unsigned i, const ParticleView<Real>& v, const Param
 {
     if (!isFluid(v.type[i]))
     {
-        v.spsTau[i] = zeroSymTensor<Real>();
+        v.stress[i] = zeroSymTensor<Real>();
         return;
     }
     const SpsTurbulence<Real> sps(p.smagorinsky, p.blin, p.dp);
-    v.spsTau[i] = sps.stress(v.strain[i], v.velRho[i].w);
+    v.stress[i] = sps.stress(v.strain[i], v.velRho[i].w);
+}
+
+// After computeInteraction (multiphase only): per fluid particle, from its strain rate D, the
+// deviatoric D' and |gammaDot|; for sediment the total pressure (its phase's EOS), the pore
+// pressure (PorePressure.H), the skeleton pressure, the Drucker-Prager yield stress, the apparent
+// viscosity (SedimentRheology.H; Vand for entrained yielded sediment), the yield flag; for the
+// liquid its Newtonian viscosity rho0 nu.  The stress tau = 2 mu D' is used by the next force
+// evaluation.
+template <class Real>
+SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const Parameters<Real>& p)
+{
+    const std::uint32_t type = v.type[i];
+    if (!isFluid(type))
+    {
+        v.stress[i] = zeroSymTensor<Real>();
+        v.sediment[i] = {0, 0, 0, 0};
+        v.yielded[i] = 0;
+        return;
+    }
+    const PhaseParameters<Real>& ph = p.phase[phaseIndex(type)];
+    const PhaseParameters<Real>& water = p.phase[p.liquidPhase];
+    const SymTensor<Real> d = deviatoric(v.strain[i], p.dimension);
+    const Real gammaDot = strainRateMagnitude(d);
+    const Real4<Real> s = v.sediment[i];
+    const Real cv = s.z;
+    const Real rho = v.velRho[i].w;
+    Real mu = ph.rho0 * ph.nu;
+    Real skeleton = 0;
+    std::uint8_t yielded = 0;
+    if (ph.kind == PhaseKind::Sediment)
+    {
+        const Real total = TaitEquationOfState<Real>(ph).pressure(rho);
+        const Real pore = p.porePressure == PorePressureModel::Hydrostatic
+                              ? s.x
+                              : equationOfStatePorePressure(rho, ph.rho0, ph.gamma, water.B);
+        v.porePressure[i] = pore;
+        skeleton = total - pore;
+        const Real tauY =
+            DruckerPragerYield<Real>::yieldStress(ph.yieldAlpha, ph.yieldKappa, skeleton);
+        mu = apparentViscosity(ph, gammaDot, tauY);
+        yielded = mu * gammaDot > tauY ? 1 : 0;
+        if (yielded && ph.suspension == SuspensionModel::Vand && cv <= ph.cvMax)
+        {
+            mu = vandViscosity(water.rho0 * water.nu, cv);
+        }
+    }
+    v.stress[i] = scaled(d, Real(2) * mu);
+    v.sediment[i] = {skeleton, mu, cv, gammaDot};
+    v.yielded[i] = yielded;
 }
 
 } // namespace scour::sph

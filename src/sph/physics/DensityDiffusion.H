@@ -31,6 +31,15 @@ template <class Real> struct DensityDiffusion
     {
     }
 
+    // Between particles of phase ph (the multiphase interaction diffuses density only between
+    // particles of the same phase: across the water-sediment interface the density jumps by the
+    // density ratio, which the term would smear).
+    SPH_HD DensityDiffusion(const Parameters<Real>& p, const PhaseParameters<Real>& ph)
+        : model(p.diffusion), coefficient(p.delta * p.h * ph.c0), rho0(ph.rho0),
+          rho0OverB(ph.rho0 / ph.B), invGamma(Real(1) / ph.gamma), gravity(p.gravity)
+    {
+    }
+
     // rho_j^H - rho_i^H for r_ij = x_i - x_j.  Hydrostatic pressure P^H(x) = rho0 g.(x - x_s)
     // (g points down, so P grows with depth); P_j^H - P_i^H = rho0 g.(x_j - x_i) = -rho0 g.r_ij,
     // converted to a density difference by the Tait EOS linearised about the pair as in

@@ -23,6 +23,13 @@ template <class Real> struct TaitEquationOfState
     {
     }
 
+    // The EOS of one phase (each phase has its own rho0, c0 and gamma).
+    SPH_HD explicit TaitEquationOfState(const PhaseParameters<Real>& ph)
+        : rho0(ph.rho0), invRho0(Real(1) / ph.rho0), B(ph.B), gamma(ph.gamma), c0(ph.c0),
+          gamma7(ph.gamma == Real(7))
+    {
+    }
+
     SPH_HD Real pressure(Real rho) const
     {
         const Real x = rho * invRho0;

@@ -48,6 +48,7 @@ template <class Real> StepReductions<Real> Simulation<Real>::evaluateForces()
     backend_->computeBoundaryDensity();
     backend_->computeInteraction();
     backend_->updateSpsStress();
+    backend_->updateSedimentState();
     return backend_->reduce();
 }
 

@@ -1,5 +1,7 @@
 #include "backends/cpu/CpuBackend.H"
 
+#include "backends/OptionalState.H"
+
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
 #include "interaction/ComputeInteraction.H"
@@ -30,7 +32,8 @@ template <class Real> void CpuBackend<Real>::State::resize(std::size_t n)
     type.resize(n);
     id.resize(n);
     ghostOffset.resize(n);
-    spsTau.resize(n);
+    stress.resize(n);
+    porePressure.resize(n);
     exclusion.resize(n);
 }
 
@@ -46,13 +49,16 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.type = s.type.data();
     v.id = s.id.data();
     v.ghostOffset = s.ghostOffset.data();
-    v.spsTau = s.spsTau.data();
+    v.stress = s.stress.data();
+    v.porePressure = s.porePressure.data();
     v.exclusion = s.exclusion.data();
     v.cellKey = cellKey_.data();
     v.accDrho = accDrho_.data();
     v.shiftDivr = shiftDivr_.data();
     v.strain = strain_.data();
     v.viscDt = viscDt_.data();
+    v.sediment = sediment_.data();
+    v.yielded = yielded_.data();
     return v;
 }
 
@@ -87,19 +93,33 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     shiftDivr_.assign(n, Real4<Real>{0, 0, 0, 0});
     strain_.assign(n, zeroSymTensor<Real>());
     viscDt_.assign(n, Real(0));
+    sediment_.assign(n, Real4<Real>{0, 0, 0, 0});
+    yielded_.assign(n, 0);
+    const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
+    const bool hasStress = ps.stress.size() == n;
+    const bool hasPore = ps.porePressure.size() == n;
     for (std::size_t i = 0; i < n; ++i)
     {
         state_.pos[i] = ps.position[i];
         state_.pos0[i] = ps.position[i];
         const Vec3<double>& u = ps.velocity[i];
         state_.velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
-        state_.velRho0[i] = state_.velRho[i];
+        if (hasPrevious)
+        {
+            const Vec3<double>& u0 = ps.previousVelocity[i];
+            state_.velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+        }
+        else
+        {
+            state_.velRho0[i] = state_.velRho[i];
+        }
         state_.relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
         state_.type[i] = ps.type[i];
         state_.id[i] = ps.id[i];
         const Vec3<double>& go = ps.ghostOffset[i];
         state_.ghostOffset[i] = {Real(go.x), Real(go.y), Real(go.z)};
-        state_.spsTau[i] = zeroSymTensor<Real>();
+        state_.stress[i] = hasStress ? convertSymTensor<Real>(ps.stress[i]) : zeroSymTensor<Real>();
+        state_.porePressure[i] = hasPore ? Real(ps.porePressure[i]) : Real(0);
         state_.exclusion[i] = 0;
     }
 }
@@ -119,6 +139,8 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
         const Vec3<Real>& go = state_.ghostOffset[i];
         ps.ghostOffset[i] = {double(go.x), double(go.y), double(go.z)};
     }
+    fillOptionalState(ps, params_, n_, state_.velRho0.data(), state_.stress.data(),
+                      state_.porePressure.data(), sediment_.data(), yielded_.data());
 }
 
 template <class Real> void CpuBackend<Real>::sortParticles()
@@ -204,10 +226,19 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
+    if (p.multiphase)
+    {
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
+        for (unsigned i = 0; i < n; ++i)
+        {
+            scour::sph::computeInteraction<true>(i, v, g, p);
+        }
+        return;
+    }
 #pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
-        scour::sph::computeInteraction(i, v, g, p);
+        scour::sph::computeInteraction<false>(i, v, g, p);
     }
 }
 
@@ -224,6 +255,22 @@ template <class Real> void CpuBackend<Real>::updateSpsStress()
     for (unsigned i = 0; i < n; ++i)
     {
         scour::sph::updateSpsStress(i, v, p);
+    }
+}
+
+template <class Real> void CpuBackend<Real>::updateSedimentState()
+{
+    if (!params_.multiphase)
+    {
+        return;
+    }
+    const ParticleView<Real> v = view();
+    const Parameters<Real> p = params_;
+    const unsigned n = n_;
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
+    for (unsigned i = 0; i < n; ++i)
+    {
+        scour::sph::updateSedimentState(i, v, p);
     }
 }
 

@@ -23,6 +23,7 @@ public:
     void computeBoundaryDensity() override;
     void computeInteraction() override;
     void updateSpsStress() override;
+    void updateSedimentState() override;
     StepReductions<Real> reduce() const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
@@ -37,7 +38,8 @@ private:
         std::vector<Real4<Real>> relPosMass, velRho, velRho0;
         std::vector<std::uint32_t> type, id;
         std::vector<Vec3<Real>> ghostOffset;
-        std::vector<SymTensor<Real>> spsTau;
+        std::vector<SymTensor<Real>> stress;
+        std::vector<Real> porePressure;
         std::vector<int> exclusion;
         void resize(std::size_t n);
     };
@@ -56,6 +58,8 @@ private:
     std::vector<Real4<Real>> accDrho_, shiftDivr_;
     std::vector<SymTensor<Real>> strain_;
     std::vector<Real> viscDt_;
+    std::vector<Real4<Real>> sediment_;
+    std::vector<std::uint8_t> yielded_;
 };
 
 } // namespace scour::sph

@@ -61,6 +61,7 @@ public:
     void computeBoundaryDensity() override;
     void computeInteraction() override;
     void updateSpsStress() override;
+    void updateSedimentState() override;
     StepReductions<Real> reduce() const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
@@ -97,9 +98,10 @@ private:
             velRho{"velocities and densities"}, velRho0{"start-of-step velocities and densities"};
         DeviceBuffer<std::uint32_t> type{"particle types"}, id{"particle ids"};
         DeviceBuffer<Vec3<Real>> ghostOffset{"mDBC ghost offsets"};
-        DeviceBuffer<SymTensor<Real>> spsTau{"SPS stresses"};
+        DeviceBuffer<SymTensor<Real>> stress{"lagged stresses (SPS or multiphase)"};
+        DeviceBuffer<Real> porePressure{"pore pressures (multiphase)"};
         DeviceBuffer<int> exclusion{"exclusion flags"};
-        void resize(std::size_t n, bool sps);
+        void resize(std::size_t n, bool stressNeeded, bool multiphase);
         std::size_t bytes() const;
     };
 
@@ -118,6 +120,9 @@ private:
     ParticleView<Real> view() const { return view(state_); }
     CellGridView<Real> grid() const;
     bool useSps() const { return params_.viscosity == ViscosityModel::LaminarSps; }
+    bool multiphase() const { return params_.multiphase != 0; }
+    // The lagged stress and the strain rate: SPS or the multiphase rheology.
+    bool useStress() const { return useSps() || multiphase(); }
     std::uint32_t countExcluded() const; // flagged among the n_ particles; synchronises
 
     cudaStream_t stream_ = nullptr;
@@ -132,7 +137,9 @@ private:
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
     DeviceBuffer<Real4<Real>> accDrho_{"accelerations and density rates"},
         shiftDivr_{"shifting gradients"};
-    DeviceBuffer<SymTensor<Real>> strain_{"SPS strain rates"};
+    DeviceBuffer<SymTensor<Real>> strain_{"strain rates (SPS or multiphase)"};
+    DeviceBuffer<Real4<Real>> sediment_{"multiphase sediment state"};
+    DeviceBuffer<std::uint8_t> yielded_{"multiphase yield flags"};
     DeviceBuffer<Real> viscDt_{"viscous time-step terms"};
     CellSort sorter_;
 

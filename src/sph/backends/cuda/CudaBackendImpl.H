@@ -3,6 +3,7 @@
 // CudaBackendFloat.cu and CudaBackendDouble.cu, which instantiate one Real each: the two halves of
 // the CUDA build compile in parallel.
 
+#include "backends/OptionalState.H"
 #include "backends/cuda/CudaBackend.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
@@ -124,7 +125,7 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
 // fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
 // computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
 // candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
-template <class Real, int MinBlocks>
+template <class Real, int MinBlocks, bool Multiphase>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const Parameters<Real> p, const std::uint8_t* __restrict__ fluidCell)
@@ -138,7 +139,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
         {
             gi.range = 0;
         }
-        computeInteraction(i, v, gi, p);
+        computeInteraction<Multiphase>(i, v, gi, p);
     }
 }
 
@@ -146,16 +147,22 @@ template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
                                    const std::uint8_t*);
 
-template <class Real> InteractionKernel<Real> selectInteractionKernel(int variant)
+// The multiphase interaction (more registers) is compiled once, without a register cap.
+template <class Real>
+InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase = false)
 {
+    if (multiphase)
+    {
+        return interactionKernel<Real, 1, true>;
+    }
     switch (variant)
     {
     case 1:
-        return interactionKernel<Real, 6>;
+        return interactionKernel<Real, 6, false>;
     case 2:
-        return interactionKernel<Real, 8>;
+        return interactionKernel<Real, 8, false>;
     default:
-        return interactionKernel<Real, 1>;
+        return interactionKernel<Real, 1, false>;
     }
 }
 
@@ -166,6 +173,16 @@ __global__ void spsStressKernel(const ParticleView<Real> v, const Parameters<Rea
     if (i < v.n)
     {
         updateSpsStress(i, v, p);
+    }
+}
+
+template <class Real>
+__global__ void sedimentStateKernel(const ParticleView<Real> v, const Parameters<Real> p)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        updateSedimentState(i, v, p);
     }
 }
 
@@ -279,7 +296,8 @@ void downloadVector(const DeviceBuffer<T>& d, std::vector<T>& h, unsigned n, cud
 // --- State
 // -----------------------------------------------------------------------------------------
 
-template <class Real> void CudaBackend<Real>::State::resize(std::size_t n, bool sps)
+template <class Real>
+void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool multiphase)
 {
     pos.resize(n);
     pos0.resize(n);
@@ -289,13 +307,21 @@ template <class Real> void CudaBackend<Real>::State::resize(std::size_t n, bool 
     type.resize(n);
     id.resize(n);
     ghostOffset.resize(n);
-    if (sps)
+    if (stressNeeded)
     {
-        spsTau.resize(n);
+        stress.resize(n);
     }
     else
     {
-        spsTau.release();
+        stress.release();
+    }
+    if (multiphase)
+    {
+        porePressure.resize(n);
+    }
+    else
+    {
+        porePressure.release();
     }
     exclusion.resize(n);
 }
@@ -304,8 +330,8 @@ template <class Real> std::size_t CudaBackend<Real>::State::bytes() const
 {
     return pos.capacityBytes() + pos0.capacityBytes() + relPosMass.capacityBytes() +
            velRho.capacityBytes() + velRho0.capacityBytes() + type.capacityBytes() +
-           id.capacityBytes() + ghostOffset.capacityBytes() + spsTau.capacityBytes() +
-           exclusion.capacityBytes();
+           id.capacityBytes() + ghostOffset.capacityBytes() + stress.capacityBytes() +
+           porePressure.capacityBytes() + exclusion.capacityBytes();
 }
 
 // --- construction
@@ -323,9 +349,9 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     // The interaction uses no shared memory: all of the unified cache goes to L1, where the
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
-    for (int v = 0; v <= 2; ++v)
+    for (int v = 0; v <= 3; ++v)
     {
-        SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v),
+        SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v, v == 3),
                                               cudaFuncAttributePreferredSharedMemoryCarveout,
                                               int(cudaSharedmemCarveoutMaxL1)),
                          "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
@@ -374,13 +400,16 @@ template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s)
     v.type = m.type.data();
     v.id = m.id.data();
     v.ghostOffset = m.ghostOffset.data();
-    v.spsTau = useSps() ? m.spsTau.data() : nullptr;
+    v.stress = useStress() ? m.stress.data() : nullptr;
+    v.porePressure = multiphase() ? m.porePressure.data() : nullptr;
     v.exclusion = m.exclusion.data();
     v.cellKey = self.cellKey_.data();
     v.accDrho = self.accDrho_.data();
     v.shiftDivr = self.shiftDivr_.data();
-    v.strain = useSps() ? self.strain_.data() : nullptr;
+    v.strain = useStress() ? self.strain_.data() : nullptr;
     v.viscDt = self.viscDt_.data();
+    v.sediment = multiphase() ? self.sediment_.data() : nullptr;
+    v.yielded = multiphase() ? self.yielded_.data() : nullptr;
     return v;
 }
 
@@ -396,7 +425,8 @@ template <class Real>
 void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
                                       const CellGridView<Real>& grid)
 {
-    const bool hadSps = useSps();
+    const bool hadStress = useStress();
+    const bool hadMultiphase = multiphase();
     params_ = params;
     grid_ = grid;
     excludedKnown_ = false; // a new grid may leave particles outside: the next sort counts
@@ -406,14 +436,25 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
     fluidCell_.fillBytes(0, stream_);
-    if (useSps() && !hadSps && n_ > 0)
+    if (useStress() && !hadStress && n_ > 0)
     {
-        // SPS switched on after the upload: stresses start at zero, as uploadParticles does.
-        state_.spsTau.resize(n_);
-        other_.spsTau.resize(n_);
-        state_.spsTau.fillBytes(0, stream_);
+        // SPS or multiphase switched on after the upload: stresses start at zero, as
+        // uploadParticles does.
+        state_.stress.resize(n_);
+        other_.stress.resize(n_);
+        state_.stress.fillBytes(0, stream_);
         strain_.resize(n_);
         strain_.fillBytes(0, stream_);
+    }
+    if (multiphase() && !hadMultiphase && n_ > 0)
+    {
+        state_.porePressure.resize(n_);
+        other_.porePressure.resize(n_);
+        state_.porePressure.fillBytes(0, stream_);
+        sediment_.resize(n_);
+        sediment_.fillBytes(0, stream_);
+        yielded_.resize(n_);
+        yielded_.fillBytes(0, stream_);
     }
 }
 
@@ -421,26 +462,39 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
 {
     const auto n = static_cast<unsigned>(ps.size());
     n_ = n;
-    const bool sps = useSps();
-    state_.resize(n, sps);
-    other_.resize(n, sps);
+    const bool stressNeeded = useStress();
+    const bool multi = multiphase();
+    state_.resize(n, stressNeeded, multi);
+    other_.resize(n, stressNeeded, multi);
     cellKey_.resize(n);
     accDrho_.resize(n);
     shiftDivr_.resize(n);
     viscDt_.resize(n);
-    if (sps)
+    if (stressNeeded)
     {
         strain_.resize(n);
+    }
+    if (multi)
+    {
+        sediment_.resize(n);
+        yielded_.resize(n);
     }
 
     // Convert on the host, as the CPU backend does, then one copy per array.
     std::vector<Vec3<double>> pos(ps.position.begin(), ps.position.end());
     std::vector<Real4<Real>> velRho(n), relPosMass(n);
     std::vector<Vec3<Real>> ghost(n);
+    const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
+    std::vector<Real4<Real>> velRho0(hasPrevious ? n : 0);
     for (unsigned i = 0; i < n; ++i)
     {
         const Vec3<double>& u = ps.velocity[i];
         velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
+        if (hasPrevious)
+        {
+            const Vec3<double>& u0 = ps.previousVelocity[i];
+            velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+        }
         relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
         const Vec3<double>& go = ps.ghostOffset[i];
         ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
@@ -448,16 +502,44 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     state_.pos.upload(pos.data(), n, stream_);
     state_.pos0.upload(pos.data(), n, stream_);
     state_.velRho.upload(velRho.data(), n, stream_);
-    state_.velRho0.upload(velRho.data(), n, stream_);
+    state_.velRho0.upload(hasPrevious ? velRho0.data() : velRho.data(), n, stream_);
     state_.relPosMass.upload(relPosMass.data(), n, stream_);
     state_.type.upload(ps.type.data(), n, stream_);
     state_.id.upload(ps.id.data(), n, stream_);
     state_.ghostOffset.upload(ghost.data(), n, stream_);
     state_.exclusion.fillBytes(0, stream_);
-    if (sps)
+    std::vector<SymTensor<Real>> stress;
+    std::vector<Real> pore;
+    if (stressNeeded)
     {
-        state_.spsTau.fillBytes(0, stream_);
+        if (ps.stress.size() == n)
+        {
+            stress.resize(n);
+            for (unsigned i = 0; i < n; ++i)
+            {
+                stress[i] = convertSymTensor<Real>(ps.stress[i]);
+            }
+            state_.stress.upload(stress.data(), n, stream_);
+        }
+        else
+        {
+            state_.stress.fillBytes(0, stream_);
+        }
         strain_.fillBytes(0, stream_);
+    }
+    if (multi)
+    {
+        if (ps.porePressure.size() == n)
+        {
+            pore.assign(ps.porePressure.begin(), ps.porePressure.end());
+            state_.porePressure.upload(pore.data(), n, stream_);
+        }
+        else
+        {
+            state_.porePressure.fillBytes(0, stream_);
+        }
+        sediment_.fillBytes(0, stream_);
+        yielded_.fillBytes(0, stream_);
     }
     accDrho_.fillBytes(0, stream_);
     shiftDivr_.fillBytes(0, stream_);
@@ -489,6 +571,28 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
         ps.mass[i] = double(relPosMass[i].w);
         ps.ghostOffset[i] = {double(ghost[i].x), double(ghost[i].y), double(ghost[i].z)};
     }
+    std::vector<Real4<Real>> velRho0, sediment;
+    std::vector<SymTensor<Real>> stress;
+    std::vector<Real> pore;
+    std::vector<std::uint8_t> yielded;
+    if (params_.integrator == TimeIntegrator::Verlet)
+    {
+        downloadVector(state_.velRho0, velRho0, n, stream_);
+    }
+    if (useStress())
+    {
+        downloadVector(state_.stress, stress, n, stream_);
+    }
+    if (multiphase())
+    {
+        downloadVector(state_.porePressure, pore, n, stream_);
+        downloadVector(sediment_, sediment, n, stream_);
+        downloadVector(yielded_, yielded, n, stream_);
+    }
+    fillOptionalState(
+        ps, params_, n, velRho0.empty() ? nullptr : velRho0.data(),
+        stress.empty() ? nullptr : stress.data(), pore.empty() ? nullptr : pore.data(),
+        sediment.empty() ? nullptr : sediment.data(), yielded.empty() ? nullptr : yielded.data());
 }
 
 // --- the phases
@@ -557,7 +661,7 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         return;
     }
     beginPhase(phaseInteraction);
-    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_);
+    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_, multiphase());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
         view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr);
     SCOUR_CUDA_LAUNCHED("computeInteraction");
@@ -574,6 +678,19 @@ template <class Real> void CudaBackend<Real>::updateSpsStress()
     beginPhase(phaseInteraction);
     spsStressKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_);
     SCOUR_CUDA_LAUNCHED("updateSpsStress");
+    endPhase();
+}
+
+template <class Real> void CudaBackend<Real>::updateSedimentState()
+{
+    if (!multiphase() || n_ == 0)
+    {
+        return;
+    }
+    beginPhase(phaseInteraction);
+    sedimentStateKernel<Real>
+        <<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_);
+    SCOUR_CUDA_LAUNCHED("updateSedimentState");
     endPhase();
 }
 
@@ -796,7 +913,7 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
     cudaDeviceProp prop{};
     SCOUR_CUDA_CHECK(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
     cudaFuncAttributes a{};
-    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_);
+    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_, multiphase());
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
     int blocksPerSm = 0;
