@@ -6,3 +6,4 @@ add_subdirectory(sphCase)     # case dictionaries -> engine parameters, the SPH 
 add_subdirectory(geometry)    # shapes, closed surfaces (STL/OBJ via VTK), polyMesh wall surfaces, the particle lattice
 add_subdirectory(vtkIO)       # VTK XML PolyData of the particles (.vtp + .vtp.series)
 add_subdirectory(functionObjects) # controlDict functions run during a run
+add_subdirectory(sampling)    # particle data at points: Shepard interpolation, phase fractions, interface heights
