@@ -40,7 +40,11 @@ double referenceKernelSum(const SamplingKernel& kernel)
 
 double phaseFraction(double phaseSum, double fluidSum, double boundarySum, double reference)
 {
-    const double den = std::max({fluidSum, reference - boundarySum, 0.5 * reference});
+    if (boundarySum >= 0.5 * reference)
+    {
+        return 0;
+    }
+    const double den = std::max(fluidSum, reference - boundarySum);
     if (!(den > 0))
     {
         return 0;

@@ -7,26 +7,30 @@
 // ParticleSampler and the reference S_ref = referenceKernelSum(kernel), the kernel sum of a
 // complete support filled with an unperturbed lattice of spacing dp (the bulk value),
 //
-//   alpha_k(x) = clip( S_k / max(S_water + S_sediment, S_ref - S_boundary, S_ref / 2), 0, 1 ).
+//   alpha_k(x) = 0                                                  where S_boundary >= S_ref/2,
+//   alpha_k(x) = clip( S_k / max(S_water + S_sediment, S_ref - S_boundary), 0, 1 )  elsewhere.
 //
 // Why:
 //  * In the bulk of phase k the support is full: S_k = S_water + S_sediment ~ S_ref and
-//    alpha_k = 1 (clipped where compression makes the sum exceed S_ref: V_j = m_j/rho_j keeps
-//    it at S_ref to first order anyway).
+//    alpha_k = 1 (V_j = m_j/rho_j keeps the sum at S_ref under compression to first order; the
+//    lattice ripple above S_ref is clipped).
 //  * At a free surface half the support is empty: S_k ~ S_ref/2 and alpha_k ~ 0.5, going
 //    smoothly from 1 to 0 over 2h across it; cells cut by the surface get a fractional alpha
 //    as interFoam's do, and alpha = 0.5 is the surface (the kernel sum of a half-space is half
-//    the full one).  A point of the empty half of the mesh gets 0.
-//  * At a wall the missing part of the support is filled by the boundary particles (DBC/mDBC
-//    layers): S_ref - S_boundary is what the fluid can at most fill there, so a wetted wall
-//    cell stays at alpha = 1 instead of dropping to ~0.5 as a free surface would.  Without
-//    wall particles near a mesh wall alpha does drop towards 0.5 there, as at a surface.
-//  * The S_ref/2 floor of the denominator: inside a wall, beyond its surface, both S_fluid and
-//    S_ref - S_boundary go to 0 and their ratio would be ~1 within 2h of the fluid; with the
-//    floor, alpha there is at most 2 S_fluid / S_ref < 1 and falls to 0 within ~h, and at a
-//    concave corner or a wall-surface contact line (S_fluid ~ S_ref/4, S_boundary ~ S_ref/2 or
-//    more) alpha ~ 0.5.  It only acts where S_boundary > S_ref / 2: beyond a wall surface
-//    or in a concave corner.
+//    the full one).  A point of the empty part of the mesh gets 0.
+//  * At a wall the part of the support the fluid cannot fill is filled by the boundary particles
+//    (DBC/mDBC layers): S_ref - S_boundary is what the fluid can at most fill there, so a wetted
+//    wall cell stays at alpha = 1 instead of dropping to ~0.5 as at a free surface, and at the
+//    contact line of a free surface with a wall (S_fluid ~ S_ref/4, S_boundary ~ S_ref/2)
+//    alpha ~ 0.5.
+//  * S_boundary >= S_ref/2 means the point lies beyond the wall surface (halfway between the
+//    wall particles and the fluid, where the boundary sum is half the bulk one): inside the
+//    solid, so no fluid.  Without this cut both terms of the ratio go to 0 there and alpha
+//    would stay ~1 up to 2h into the wall, adding ~h of water along every wetted wall when
+//    the wall layers lie inside the mesh.  The cut also removes alpha from mesh cells within
+//    ~0.3 h of both walls of a concave corner (where S_boundary ~ 3/4 S_ref): a corner cell or
+//    none.  Without wall particles near a mesh wall alpha drops towards 0.5 there, as at a
+//    surface.
 //  * Where two phases meet (the bed under water) the denominator is the sum of both, so
 //    alpha_water + alpha_sediment = 1 across the interface and each is ~0.5 on it.
 // alpha_water + alpha_sediment <= 1 everywhere; isolated particles (splashes) give small

@@ -1,4 +1,14 @@
 # tests/utilities: the post-processing utilities (issue 6).
 # --- sampling library, sphToFoam, sphBedProfile -------------------------------------------------
 scour_add_gtest(testSampling LABELS unit SOURCES testSampling.C LIBS sampling)
+scour_add_gtest(testSphToFoam LABELS openfoam SOURCES testSphToFoam.C TIMEOUT 120
+    LIBS sampling sphCase caseIO VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry)
+target_include_directories(testSphToFoam PRIVATE ${PROJECT_SOURCE_DIR}/tests/preProcessing)
+target_compile_definitions(testSphToFoam PRIVATE
+    SCOUR_SPHTOFOAM="$<TARGET_FILE:sphToFoam>"
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>")
+add_dependencies(testSphToFoam sphToFoam scourSphFoam sphCreateParticles)
+vtk_module_autoinit(TARGETS testSphToFoam MODULES VTK::CommonCore VTK::CommonDataModel
+    VTK::IOGeometry)
 # --- end of sampling library, sphToFoam, sphBedProfile ------------------------------------------

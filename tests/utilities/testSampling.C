@@ -181,9 +181,9 @@ TEST(PhaseFraction, bulkSurfaceAndWall)
     {
         pts.emplace_back(0.05 + 0.5 * u(rng), 0.03 + 0.13 * u(rng), 0);
     }
-    for (int i = 0; i < 50; ++i) // at the wall surface y = 0 and just above it
+    for (int i = 0; i < 50; ++i) // just above the wall surface y = 0
     {
-        pts.emplace_back(0.05 + 0.5 * u(rng), 0.003 * u(rng), 0);
+        pts.emplace_back(0.05 + 0.5 * u(rng), 0.0005 + 0.003 * u(rng), 0);
     }
     for (int i = 0; i < 50; ++i) // the free surface y = 20 dp (half a spacing above the top row)
     {
@@ -215,16 +215,17 @@ TEST(PhaseFraction, bulkSurfaceAndWall)
         // the cut (measured 0.5000 to 0.5012 at h = 1.5 dp, at most 0.512 for coefh 1 to 2).
         EXPECT_NEAR(alpha(p), 0.5, 0.01) << pts[p].transpose();
     }
-    // Well inside the wall (4h below its surface the fluid's kernel is out of reach): 0; just
-    // beyond its surface alpha falls (the S_ref/2 floor, PhaseFraction.H).
+    // Beyond the wall surface (S_boundary >= S_ref/2): no fluid, however close the fluid's
+    // particles are (PhaseFraction.H).
     const Interpolation rw = sampler.interpolate(
-        {Eigen::Vector3d(0.3, -0.025, 0), Eigen::Vector3d(0.3, -0.6 * kernel.h(), 0)}, {});
-    EXPECT_EQ(phaseFraction(rw.kernelSum(0, waterGroup), rw.kernelSum(0, waterGroup),
-                            rw.kernelSum(0, boundaryGroup), ref),
-              0.0);
-    EXPECT_LT(phaseFraction(rw.kernelSum(1, waterGroup), rw.kernelSum(1, waterGroup),
-                            rw.kernelSum(1, boundaryGroup), ref),
-              0.5);
+        {Eigen::Vector3d(0.3, -0.02, 0), Eigen::Vector3d(0.3, -0.1 * dp, 0)}, {});
+    for (std::size_t p = 0; p < 2; ++p)
+    {
+        EXPECT_GT(rw.kernelSum(p, waterGroup), 0.0);
+        EXPECT_EQ(phaseFraction(rw.kernelSum(p, waterGroup), rw.kernelSum(p, waterGroup),
+                                rw.kernelSum(p, boundaryGroup), ref),
+                  0.0);
+    }
 }
 
 TEST(InterfaceHeight, crossingAndIntegralOfProfiles)

@@ -1,0 +1,235 @@
+#include "SphToFoam.H"
+
+#include "CloudFields.H"
+#include "ParticleSampler.H"
+#include "PhaseFraction.H"
+#include "SamplingCase.H"
+#include "SphCloud.H"
+#include "dictionary/Dictionary.H"
+#include "errors/FatalError.H"
+#include "mesh/PolyMesh.H"
+#include "output/FoamFileHeader.H"
+#include "output/VolFieldWriter.H"
+#include "streams/FileContents.H"
+#include "time/ControlDict.H"
+
+#include <algorithm>
+#include <chrono>
+#include <iomanip>
+#include <memory>
+#include <ostream>
+#include <set>
+
+namespace scour::sphToFoam
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+// SI exponents [kg m s K mol A cd] of the fields ScourSPH's cloud carries; others are
+// written dimensionless.
+std::array<double, 7> dimensionsOf(const std::string& field)
+{
+    if (field == "U")
+    {
+        return {0, 1, -1, 0, 0, 0, 0};
+    }
+    if (field == "p")
+    {
+        return {1, -1, -2, 0, 0, 0, 0};
+    }
+    if (field == "rho")
+    {
+        return {1, -3, 0, 0, 0, 0, 0};
+    }
+    if (field == "mass")
+    {
+        return {1, 0, 0, 0, 0, 0, 0};
+    }
+    if (field == "ghostOffset")
+    {
+        return {0, 1, 0, 0, 0, 0, 0};
+    }
+    return {};
+}
+
+std::vector<PatchInfo> patchesOf(const PolyMesh& mesh)
+{
+    std::vector<PatchInfo> patches;
+    for (const PolyPatch& p : mesh.patches())
+    {
+        // Constraint types VolFieldWriter cannot give a consistent patch field.
+        if (p.type == "cyclicAMI" || p.type == "cyclicACMI" || p.type == "cyclicSlip")
+        {
+            throw FatalError("patch " + p.name + " of " + mesh.name() + " is of type " + p.type +
+                             ", which sphToFoam does not support");
+        }
+        patches.push_back({p.name, p.type});
+    }
+    return patches;
+}
+
+double seconds(std::chrono::steady_clock::time_point since)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+} // namespace
+
+std::vector<std::string> parseFieldList(const std::string& text)
+{
+    std::string value = text;
+    if (value.find('(') == std::string::npos)
+    {
+        value = "(" + value + ")";
+    }
+    const Dictionary d = Dictionary::parse("fields " + value + ";\n", "-fields");
+    return d.get<std::vector<std::string>>("fields");
+}
+
+int run(const Options& o, std::ostream& log)
+{
+    const sampling::SamplingCase sc = sampling::readSamplingCase(o.caseDir);
+    const sampling::SamplingKernel kernel = sc.kernel();
+    const double reference = sampling::referenceKernelSum(kernel);
+    const WriteOptions write = readTimeSettings(o.targetDir).write;
+
+    std::vector<std::string> fields{"U", "p"};
+    for (const std::string& f : o.fields)
+    {
+        if (std::find(fields.begin(), fields.end(), f) == fields.end())
+        {
+            fields.push_back(f);
+        }
+    }
+    const std::string alphaWater = "alpha.water" + o.alphaSuffix;
+    const std::string alphaSediment = "alpha.sediment" + o.alphaSuffix;
+    for (const std::string& name : {alphaWater, alphaSediment})
+    {
+        if (!isValidFoamWord(name))
+        {
+            throw FatalError("-suffix: the field name " + name + " is not a valid word");
+        }
+    }
+
+    const std::vector<TimeInstant> times = sampling::selectTimes(listTimes(o.caseDir), o.times);
+    if (times.empty())
+    {
+        throw FatalError("no time directory of case \"" + o.caseDir.string() +
+                         "\" matches the time selection");
+    }
+    const bool otherTarget =
+        fs::absolute(o.targetDir).lexically_normal() != fs::absolute(o.caseDir).lexically_normal();
+    if (otherTarget && !o.overwrite)
+    {
+        // Never replace a target case's own alpha fields (an interFoam case's alpha.water)
+        // behind the user's back; checked for every time before anything is written.
+        for (const TimeInstant& t : times)
+        {
+            for (const std::string& name : {alphaWater, alphaSediment})
+            {
+                const fs::path f = o.targetDir / t.name / name;
+                if (fileOrGzExists(f))
+                {
+                    throw FatalError("the target case already has \"" + f.string() +
+                                     "\": use -suffix to write the SPH fields beside it (e.g. "
+                                     "-suffix .sph) or -overwrite to replace it");
+                }
+            }
+        }
+    }
+
+    log << "Kernel "
+        << (kernel.type() == sph::KernelType::WendlandC2 ? "WendlandC2" : "cubicSpline") << ", "
+        << sc.dimension << "-D, dp " << kernel.dp() << ", h " << kernel.h()
+        << ", kernel sum of the bulk " << reference << "\n";
+
+    std::unique_ptr<PolyMesh> mesh;
+    fs::path meshDir;
+    std::vector<PatchInfo> patches;
+    int written = 0;
+    for (const TimeInstant& t : times)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        log << "\nTime = " << t.name << "\n";
+        const fs::path timeDir = o.caseDir / t.name;
+        const sphCase::SphCloudData cloud = sphCase::readSphCloud(timeDir, sc.cloudName);
+
+        const fs::path dir = PolyMesh::polyMeshDir(o.targetDir, t.name);
+        if (!mesh || dir != meshDir)
+        {
+            mesh = std::make_unique<PolyMesh>(dir);
+            meshDir = dir;
+            patches = patchesOf(*mesh);
+            log << "    Mesh " << dir.string() << ": " << mesh->nCells() << " cells, "
+                << patches.size() << " patches\n";
+        }
+
+        const std::vector<int> groups = sampling::particleGroups(cloud, sc);
+        std::size_t count[sampling::nPhaseGroups] = {0, 0, 0};
+        for (int g : groups)
+        {
+            ++count[g];
+        }
+        log << "    Cloud " << sc.cloudName << ": " << cloud.size() << " particles ("
+            << count[sampling::waterGroup] << " water, " << count[sampling::sedimentGroup]
+            << " sediment, " << count[sampling::boundaryGroup] << " boundary)\n";
+
+        std::vector<sampling::ParticleField> values;
+        values.reserve(fields.size());
+        for (const std::string& f : fields)
+        {
+            values.push_back(sampling::readParticleField(timeDir, sc.cloudName, cloud, f));
+        }
+        std::vector<const sampling::ParticleField*> pointers;
+        for (const sampling::ParticleField& f : values)
+        {
+            pointers.push_back(&f);
+        }
+        const sampling::ParticleSampler sampler(cloud.position, sampling::particleVolumes(cloud),
+                                                kernel, groups, sampling::nPhaseGroups);
+        const sampling::Interpolation r =
+            sampler.interpolate(mesh->cellCentres(), pointers, sampling::fluidGroupsMask);
+
+        const std::size_t nCells = std::size_t(mesh->nCells());
+        std::vector<double> aw(nCells), as(nCells);
+        for (std::size_t c = 0; c < nCells; ++c)
+        {
+            const double sw = r.kernelSum(c, sampling::waterGroup);
+            const double ss = r.kernelSum(c, sampling::sedimentGroup);
+            const double sb = r.kernelSum(c, sampling::boundaryGroup);
+            aw[c] = sampling::phaseFraction(sw, sw + ss, sb, reference);
+            as[c] = sampling::phaseFraction(ss, sw + ss, sb, reference);
+        }
+
+        const fs::path target = o.targetDir / t.name;
+        fs::create_directories(target);
+        VolFieldOptions vo;
+        vo.write = write;
+        vo.nCells = nCells;
+        const auto writeField = [&](const std::string& name, int nComp, const double* data)
+        {
+            const std::string text =
+                volFieldText(name, t.name, nComp, patches, data, nCells, false, vo);
+            writeFileAtomically(target / name, text, write.compress);
+        };
+        writeField(alphaWater, 1, aw.data());
+        writeField(alphaSediment, 1, as.data());
+        log << "    Writing " << alphaWater << " " << alphaSediment;
+        for (std::size_t f = 0; f < fields.size(); ++f)
+        {
+            vo.dimensions = dimensionsOf(fields[f]);
+            writeField(fields[f] + ".sph", r.nComponents[f], r.fields[f].data());
+            log << " " << fields[f] << ".sph";
+        }
+        vo.dimensions = {};
+        log << "\n    " << std::fixed << std::setprecision(2) << seconds(start) << " s\n"
+            << std::defaultfloat << std::setprecision(6);
+        ++written;
+    }
+    return written;
+}
+
+} // namespace scour::sphToFoam
