@@ -4,6 +4,7 @@
 #include "streams/FileContents.H"
 #include "streams/FoamListReader.H"
 
+#include <algorithm>
 #include <limits>
 #include <unordered_map>
 
@@ -107,13 +108,17 @@ ParticleField readParticleField(const fs::path& timeDir, const std::string& clou
                          std::to_string(part.size()) + " values but " + (lag / "origId").string() +
                          " " + std::to_string(ids.size()));
     }
+    const std::size_t nc = std::size_t(part.nComponents);
+    if (std::equal(ids.begin(), ids.end(), cloud.origId.begin(), cloud.origId.end()))
+    {
+        return part; // every particle in the lagrangian cloud, in the same order
+    }
     std::unordered_map<std::int32_t, std::size_t> slot;
     slot.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         slot.emplace(cloud.origId[i], i);
     }
-    const std::size_t nc = std::size_t(part.nComponents);
     ParticleField f;
     f.name = name;
     f.nComponents = part.nComponents;
@@ -129,6 +134,20 @@ ParticleField readParticleField(const fs::path& timeDir, const std::string& clou
         std::copy_n(part.values.data() + k * nc, nc, f.values.data() + it->second * nc);
     }
     return f;
+}
+
+bool particleFieldExists(const fs::path& timeDir, const std::string& cloudName,
+                         const std::string& name)
+{
+    for (const char* own : {"U", "rho", "mass", "ghostOffset", "phase", "origId", "type"})
+    {
+        if (name == own)
+        {
+            return true;
+        }
+    }
+    return fileOrGzExists(timeDir / "uniform" / "lagrangian" / cloudName / "sphParticles" / name) ||
+           fileOrGzExists(timeDir / "lagrangian" / cloudName / name);
 }
 
 } // namespace scour::sampling

@@ -27,4 +27,8 @@ namespace scour::sampling
 ParticleField readParticleField(const std::filesystem::path& timeDir, const std::string& cloudName,
                                 const sphCase::SphCloudData& cloud, const std::string& name);
 
+// True when readParticleField would find the field (the cloud's own fields always exist).
+bool particleFieldExists(const std::filesystem::path& timeDir, const std::string& cloudName,
+                         const std::string& name);
+
 } // namespace scour::sampling

@@ -11,4 +11,11 @@ target_compile_definitions(testSphToFoam PRIVATE
 add_dependencies(testSphToFoam sphToFoam scourSphFoam sphCreateParticles)
 vtk_module_autoinit(TARGETS testSphToFoam MODULES VTK::CommonCore VTK::CommonDataModel
     VTK::IOGeometry)
+scour_add_gtest(testSphBedProfile LABELS openfoam SOURCES testSphBedProfile.C TIMEOUT 120
+    LIBS sphCase caseIO)
+target_include_directories(testSphBedProfile PRIVATE ${PROJECT_SOURCE_DIR}/tests/preProcessing)
+target_compile_definitions(testSphBedProfile PRIVATE
+    SCOUR_SPHBEDPROFILE="$<TARGET_FILE:sphBedProfile>"
+    SCOUR_SPHTOFOAM="$<TARGET_FILE:sphToFoam>")
+add_dependencies(testSphBedProfile sphBedProfile sphToFoam)
 # --- end of sampling library, sphToFoam, sphBedProfile ------------------------------------------

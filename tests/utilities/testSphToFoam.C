@@ -318,3 +318,66 @@ TEST_F(SphToFoamDamBreak, FieldsOfEveryTimeRunThroughProbesSingleGraphVolIntegra
         }
     }
 }
+
+TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSelect)
+{
+    const fs::path d = copyCase("source");
+    // An interFoam-like target: the same mesh, its own 0/alpha.water (the tutorial's).
+    const fs::path target = root() / "target";
+    fs::remove_all(target);
+    fs::create_directories(target / "0");
+    fs::create_directories(target / "constant");
+    fs::copy(d / "system", target / "system", fs::copy_options::recursive);
+    fs::copy(d / "constant" / "polyMesh", target / "constant" / "polyMesh",
+             fs::copy_options::recursive);
+    const std::string interFoamAlpha =
+        readFileContents(openfoamDamBreak / "0" / "alpha.water.orig").bytes;
+    writeText(target / "0" / "alpha.water", interFoamAlpha);
+    const auto sourceBefore = scour::testing::snapshot(d);
+
+    const std::string exe = std::string(SCOUR_SPHTOFOAM) + " -case '" + d.string() +
+                            "' -targetCase '" + target.string() + "'";
+    // Refused: it would replace the target's alpha.water; nothing is written.
+    ASSERT_EQ(runIn(target, exe + " -time 0", "refused"), 1);
+    EXPECT_NE(readText(target / "log.refused").find("FOAM FATAL ERROR"), std::string::npos);
+    EXPECT_NE(readText(target / "log.refused").find("-suffix"), std::string::npos);
+    EXPECT_FALSE(fs::exists(target / "0" / "U.sph"));
+
+    // With -suffix: beside it.
+    ASSERT_EQ(runIn(target, exe + " -time 0 -suffix .sph", "suffix"), 0)
+        << readText(target / "log.suffix");
+    EXPECT_EQ(readText(target / "0" / "alpha.water"), interFoamAlpha);
+    for (const char* f : {"alpha.water.sph", "alpha.sediment.sph", "U.sph", "p.sph"})
+    {
+        EXPECT_TRUE(fs::exists(target / "0" / f)) << f;
+    }
+    EXPECT_FALSE(fs::exists(target / "0.02"));
+
+    // -latestTime: only 0.02, created in the target; the source case is untouched.
+    ASSERT_EQ(runIn(target, exe + " -latestTime", "latest"), 0) << readText(target / "log.latest");
+    EXPECT_TRUE(fs::exists(target / "0.02" / "alpha.water"));
+    EXPECT_TRUE(fs::exists(target / "0.02" / "p.sph"));
+    EXPECT_EQ(scour::testing::snapshot(d), sourceBefore);
+    // OpenFOAM reads the target's new time (the fields of both kinds side by side).
+    writeText(target / "system" / "probes",
+              "FoamFile { version 2.0; format ascii; class dictionary; object probes; }\n"
+              "type probes;\nlibs (\"libsampling.so\");\nfields (alpha.water alpha.water.sph);\n"
+              "probeLocations ((0.08 0.1 0.0073));\n");
+    ASSERT_EQ(runIn(target, "postProcess -func probes -time 0", "probes"), 0)
+        << readText(target / "log.probes");
+    const std::vector<double> a = lastProbeRow(target / "postProcessing/probes/0/alpha.water");
+    const std::vector<double> b = lastProbeRow(target / "postProcessing/probes/0/alpha.water.sph");
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    EXPECT_EQ(a[0], 0.0);         // the tutorial's alpha.water.orig: uniform 0 before setFields
+    EXPECT_NEAR(b[0], 1.0, 1e-3); // in the SPH water column
+
+    // OpenFOAM-style errors: a malformed -time, an unknown field.
+    EXPECT_EQ(runIn(d, std::string(SCOUR_SPHTOFOAM) + " -time 0.1:x", "badTime"), 1);
+    EXPECT_NE(readText(d / "log.badTime").find("--> FOAM FATAL ERROR: -time: cannot read '0.1:x'"),
+              std::string::npos)
+        << readText(d / "log.badTime");
+    EXPECT_EQ(runIn(d, std::string(SCOUR_SPHTOFOAM) + " -fields '(vorticity)'", "badField"), 1);
+    EXPECT_NE(readText(d / "log.badField").find("particle field vorticity"), std::string::npos)
+        << readText(d / "log.badField");
+}

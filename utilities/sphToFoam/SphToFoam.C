@@ -97,6 +97,7 @@ int run(const Options& o, std::ostream& log)
     const WriteOptions write = readTimeSettings(o.targetDir).write;
 
     std::vector<std::string> fields{"U", "p"};
+    const bool pRequested = std::find(o.fields.begin(), o.fields.end(), "p") != o.fields.end();
     for (const std::string& f : o.fields)
     {
         if (std::find(fields.begin(), fields.end(), f) == fields.end())
@@ -157,6 +158,7 @@ int run(const Options& o, std::ostream& log)
         const fs::path timeDir = o.caseDir / t.name;
         const sphCase::SphCloudData cloud = sphCase::readSphCloud(timeDir, sc.cloudName);
 
+        double tRead = seconds(start), tMesh = 0;
         const fs::path dir = PolyMesh::polyMeshDir(o.targetDir, t.name);
         if (!mesh || dir != meshDir)
         {
@@ -165,6 +167,7 @@ int run(const Options& o, std::ostream& log)
             patches = patchesOf(*mesh);
             log << "    Mesh " << dir.string() << ": " << mesh->nCells() << " cells, "
                 << patches.size() << " patches\n";
+            tMesh = seconds(start) - tRead;
         }
 
         const std::vector<int> groups = sampling::particleGroups(cloud, sc);
@@ -177,12 +180,27 @@ int run(const Options& o, std::ostream& log)
             << count[sampling::waterGroup] << " water, " << count[sampling::sedimentGroup]
             << " sediment, " << count[sampling::boundaryGroup] << " boundary)\n";
 
-        std::vector<sampling::ParticleField> values;
-        values.reserve(fields.size());
+        // p is written by the solver and sphCreateParticles, but a hand-made cloud may lack it:
+        // then p.sph is not written (a warning); a field asked for with -fields must exist.
+        std::vector<std::string> mapped;
         for (const std::string& f : fields)
+        {
+            if (f == "p" && !pRequested && !sampling::particleFieldExists(timeDir, sc.cloudName, f))
+            {
+                log << "--> FOAM Warning : the cloud of time " << t.name
+                    << " has no particle field p: p.sph is not written\n";
+                continue;
+            }
+            mapped.push_back(f);
+        }
+        std::vector<sampling::ParticleField> values;
+        values.reserve(mapped.size());
+        for (const std::string& f : mapped)
         {
             values.push_back(sampling::readParticleField(timeDir, sc.cloudName, cloud, f));
         }
+        tRead = seconds(start) - tMesh;
+        const double tSample0 = seconds(start);
         std::vector<const sampling::ParticleField*> pointers;
         for (const sampling::ParticleField& f : values)
         {
@@ -204,6 +222,8 @@ int run(const Options& o, std::ostream& log)
             as[c] = sampling::phaseFraction(ss, sw + ss, sb, reference);
         }
 
+        const double tSample = seconds(start) - tSample0;
+        const double tWrite0 = seconds(start);
         const fs::path target = o.targetDir / t.name;
         fs::create_directories(target);
         VolFieldOptions vo;
@@ -218,14 +238,16 @@ int run(const Options& o, std::ostream& log)
         writeField(alphaWater, 1, aw.data());
         writeField(alphaSediment, 1, as.data());
         log << "    Writing " << alphaWater << " " << alphaSediment;
-        for (std::size_t f = 0; f < fields.size(); ++f)
+        for (std::size_t f = 0; f < mapped.size(); ++f)
         {
-            vo.dimensions = dimensionsOf(fields[f]);
-            writeField(fields[f] + ".sph", r.nComponents[f], r.fields[f].data());
-            log << " " << fields[f] << ".sph";
+            vo.dimensions = dimensionsOf(mapped[f]);
+            writeField(mapped[f] + ".sph", r.nComponents[f], r.fields[f].data());
+            log << " " << mapped[f] << ".sph";
         }
         vo.dimensions = {};
-        log << "\n    " << std::fixed << std::setprecision(2) << seconds(start) << " s\n"
+        log << "\n    " << std::fixed << std::setprecision(2) << seconds(start) << " s (cloud "
+            << tRead << " s, mesh " << tMesh << " s, interpolation " << tSample << " s, writing "
+            << seconds(start) - tWrite0 << " s)\n"
             << std::defaultfloat << std::setprecision(6);
         ++written;
     }
