@@ -124,10 +124,10 @@ protected:
         writeText(d / "system" / "sphDict",
                   header("sphDict") + "dimension 2; plane xy; dp 0.01; coefh 1.5;\n");
         // The minimal fvSchemes/fvSolution postProcess needs to create the mesh.
-        writeText(d / "system" / "fvSchemes",
-                  header("fvSchemes") + "ddtSchemes {} gradSchemes {} divSchemes {} "
-                                        "laplacianSchemes {} interpolationSchemes {} "
-                                        "snGradSchemes {}\n");
+        writeText(d / "system" / "fvSchemes", header("fvSchemes") +
+                                                  "ddtSchemes {} gradSchemes {} divSchemes {} "
+                                                  "laplacianSchemes {} interpolationSchemes {} "
+                                                  "snGradSchemes {}\n");
         writeText(d / "system" / "fvSolution", header("fvSolution"));
         writeText(d / "constant" / "g",
                   header("g") + "dimensions [0 1 -2 0 0 0 0]; value (0 -9.81 0);\n");
@@ -254,7 +254,9 @@ TEST_F(BedProfile, RawLayoutIsOpenFOAMsAndTheBedAgreesWithOpenFOAMsSampleOfAlpha
                                         (rows[k + 1][0] - rows[k][0]);
         }
     }
-    const auto ours = readRows(readText(d / "postProcessing/crossing/1/"
+    ASSERT_EQ(runIn(d, std::string(SCOUR_SPHBEDPROFILE) + " -time 1", "sphBedProfile"), 0)
+        << readText(d / "log.sphBedProfile");
+    const auto ours = readRows(readText(d / "postProcessing/sphBedProfile/1/"
                                             "line_bedElevation_waterDepth_waterSurface.xy"),
                                '\t');
     double bed = -1;
