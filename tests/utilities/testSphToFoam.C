@@ -262,6 +262,30 @@ TEST_F(SphToFoamDamBreak, FieldsOfEveryTimeRunThroughProbesSingleGraphVolIntegra
     EXPECT_NEAR(crossing, H, 0.5 * 0.0128);
     EXPECT_LT(worstP, 1.0);
 
+    // surfaces: the alpha.water = 0.5 iso-surface (isoSurfaceCell).  Its points over the
+    // middle of the column are the free surface: within half a cell height of H, as the
+    // singleGraph crossing.  (It also follows the wetted walls, where alpha drops from 1 to 0 at
+    // the wall surface inside this mesh.)
+    writeText(d / "system" / "alphaIso",
+              "FoamFile { version 2.0; format ascii; class dictionary; object alphaIso; }\n"
+              "type surfaces;\nlibs (\"libsampling.so\");\nsurfaceFormat raw;\n"
+              "interpolationScheme cellPoint;\nfields (alpha.water);\nsurfaces\n(\n"
+              "    freeSurface { type isoSurfaceCell; isoField alpha.water; isoValue 0.5; "
+              "interpolate true; }\n);\n");
+    ASSERT_EQ(runIn(d, "postProcess -func alphaIso -time 0", "alphaIso"), 0)
+        << readText(d / "log.alphaIso");
+    int onTop = 0;
+    for (const auto& p : readXy(d / "postProcessing/alphaIso/0/alpha.water_freeSurface.raw"))
+    {
+        ASSERT_EQ(p.size(), 4u);
+        if (p[0] > 0.05 && p[0] < 0.12 && p[1] > 0.1)
+        {
+            ++onTop;
+            EXPECT_NEAR(p[1], H, 0.5 * 0.0128) << "x " << p[0];
+        }
+    }
+    EXPECT_GT(onTop, 5);
+
     // volFieldValue: the integral of alpha.water over the mesh, at both times, against the
     // particles' volume (area times the mesh thickness).
     writeText(d / "system" / "waterVolume",
