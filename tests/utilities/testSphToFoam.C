@@ -376,6 +376,12 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
         EXPECT_TRUE(fs::exists(target / "0" / f)) << f;
     }
     EXPECT_FALSE(fs::exists(target / "0.02"));
+    // A rerun replaces sphToFoam's own files (their header note marks them).
+    EXPECT_NE(
+        readText(target / "0" / "alpha.water.sph").find("note        \"written by sphToFoam\";"),
+        std::string::npos);
+    ASSERT_EQ(runIn(target, exe + " -time 0 -suffix .sph", "rerun"), 0)
+        << readText(target / "log.rerun");
 
     // -latestTime: only 0.02, created in the target; the source case is untouched.
     ASSERT_EQ(runIn(target, exe + " -latestTime", "latest"), 0) << readText(target / "log.latest");
@@ -395,6 +401,17 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
     ASSERT_EQ(b.size(), 1u);
     EXPECT_EQ(a[0], 0.0);         // the tutorial's alpha.water.orig: uniform 0 before setFields
     EXPECT_NEAR(b[0], 1.0, 1e-3); // in the SPH water column
+
+    // The SPH case's own 0/ may hold interFoam's alpha.water too (sphCreateParticles keeps it):
+    // refused as well, replaced with -overwrite.
+    writeText(d / "0" / "alpha.water", interFoamAlpha);
+    ASSERT_EQ(runIn(d, std::string(SCOUR_SPHTOFOAM) + " -time 0", "ownZero"), 1);
+    EXPECT_NE(readText(d / "log.ownZero").find("was not written by sphToFoam"), std::string::npos)
+        << readText(d / "log.ownZero");
+    EXPECT_EQ(readText(d / "0" / "alpha.water"), interFoamAlpha);
+    ASSERT_EQ(runIn(d, std::string(SCOUR_SPHTOFOAM) + " -time 0 -overwrite", "overwrite"), 0)
+        << readText(d / "log.overwrite");
+    EXPECT_NE(readText(d / "0" / "alpha.water"), interFoamAlpha);
 
     // OpenFOAM-style errors: a malformed -time, an unknown field.
     EXPECT_EQ(runIn(d, std::string(SCOUR_SPHTOFOAM) + " -time 0.1:x", "badTime"), 1);

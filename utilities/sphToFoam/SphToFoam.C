@@ -71,6 +71,28 @@ std::vector<PatchInfo> patchesOf(const PolyMesh& mesh)
     return patches;
 }
 
+// The FoamFile header note that marks the files sphToFoam writes.
+const char* const headerNote = "note        \"written by sphToFoam\";";
+
+bool writtenBySphToFoam(const fs::path& file)
+{
+    const std::string bytes = readFileContents(file).bytes;
+    const std::size_t end = bytes.find('}');
+    return bytes.substr(0, end).find(headerNote) != std::string::npos;
+}
+
+// The header of a field file with the note added as its last entry.
+std::string withNote(const std::string& text)
+{
+    const std::size_t header = text.find("FoamFile");
+    const std::size_t close = text.find("\n}", header);
+    if (header == std::string::npos || close == std::string::npos)
+    {
+        throw FatalError("sphToFoam: unexpected field file layout");
+    }
+    return text.substr(0, close + 1) + "    " + headerNote + text.substr(close);
+}
+
 double seconds(std::chrono::steady_clock::time_point since)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -121,22 +143,22 @@ int run(const Options& o, std::ostream& log)
         throw FatalError("no time directory of case \"" + o.caseDir.string() +
                          "\" matches the time selection");
     }
-    const bool otherTarget =
-        fs::absolute(o.targetDir).lexically_normal() != fs::absolute(o.caseDir).lexically_normal();
-    if (otherTarget && !o.overwrite)
+    // Never replace an alpha field sphToFoam did not write (an interFoam case's alpha.water, in
+    // -targetCase or in the SPH case's own 0/) behind the user's back; checked for every time
+    // before anything is written.
+    if (!o.overwrite)
     {
-        // Never replace a target case's own alpha fields (an interFoam case's alpha.water)
-        // behind the user's back; checked for every time before anything is written.
         for (const TimeInstant& t : times)
         {
             for (const std::string& name : {alphaWater, alphaSediment})
             {
                 const fs::path f = o.targetDir / t.name / name;
-                if (fileOrGzExists(f))
+                if (fileOrGzExists(f) && !writtenBySphToFoam(f))
                 {
-                    throw FatalError("the target case already has \"" + f.string() +
-                                     "\": use -suffix to write the SPH fields beside it (e.g. "
-                                     "-suffix .sph) or -overwrite to replace it");
+                    throw FatalError("\"" + f.string() +
+                                     "\" exists and was not written by sphToFoam: use -suffix "
+                                     "to write the SPH fields beside it (e.g. -suffix .sph) or "
+                                     "-overwrite to replace it");
                 }
             }
         }
@@ -232,7 +254,7 @@ int run(const Options& o, std::ostream& log)
         const auto writeField = [&](const std::string& name, int nComp, const double* data)
         {
             const std::string text =
-                volFieldText(name, t.name, nComp, patches, data, nCells, false, vo);
+                withNote(volFieldText(name, t.name, nComp, patches, data, nCells, false, vo));
             writeFileAtomically(target / name, text, write.compress);
         };
         writeField(alphaWater, 1, aw.data());

@@ -29,7 +29,7 @@ struct Options
     sampling::TimeSelection times;
     std::vector<std::string> fields; // particle fields besides U and p
     std::string alphaSuffix;         // appended to alpha.water and alpha.sediment
-    bool overwrite = false;          // -targetCase: replace existing alpha fields
+    bool overwrite = false;          // replace alpha fields sphToFoam did not write
 };
 
 // The particle field names of a -fields value, "(rho mass)" (an OpenFOAM word list; a single
@@ -37,8 +37,8 @@ struct Options
 std::vector<std::string> parseFieldList(const std::string& text);
 
 // Runs the mapping; the log goes to "log".  Returns the number of time directories written.
-// FatalError for a missing mesh, cloud or field, or an alpha field of -targetCase that would be
-// overwritten without "overwrite".
+// FatalError for a missing mesh, cloud or field, or an existing alpha field that sphToFoam did
+// not write (its FoamFile header has no note "written by sphToFoam") without "overwrite".
 int run(const Options& options, std::ostream& log);
 
 } // namespace scour::sphToFoam

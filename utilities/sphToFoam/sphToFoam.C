@@ -27,8 +27,9 @@ int main(int argc, char* argv[])
                            "as <field>.sph");
             args.addOption("suffix", "word",
                            "Append to the alpha field names (e.g. .sph: alpha.water.sph)");
-            args.addBoolOption("overwrite",
-                               "With -targetCase: replace the target's existing alpha fields");
+            args.addBoolOption(
+                "overwrite",
+                "Replace existing alpha fields that sphToFoam did not write (interFoam's)");
             args.addNote("Reads system/sphDict, constant/sphProperties, constant/g and the SPH "
                          "cloud of each time; the target's constant/polyMesh and system/"
                          "controlDict (writeFormat, writePrecision, writeCompression).");
