@@ -2,6 +2,7 @@
 // values, the phase fraction in the bulk, at a free surface and at a wall, interface heights of a
 // flat layer, the time selection and the case reader.
 
+#include "CloudFields.H"
 #include "InterfaceHeight.H"
 #include "ParticleSampler.H"
 #include "PhaseFraction.H"
@@ -9,6 +10,7 @@
 #include "TimeSelector.H"
 #include "VerticalProfile.H"
 #include "errors/FatalError.H"
+#include "output/TimeDirectoryWriter.H"
 #include "streams/FileContents.H"
 
 #include <gtest/gtest.h>
@@ -358,5 +360,62 @@ TEST(SamplingCase, readsKernelPlaneGravityAndPhaseTypes)
         EXPECT_EQ(e.keyword(), "type");
         EXPECT_EQ(e.line(), 4);
     }
+    fs::remove_all(dir);
+}
+
+TEST(CloudFields, ownFieldsSphParticlesAndLagrangianFieldsMatchedByOrigId)
+{
+    const fs::path dir =
+        fs::temp_directory_path() / ("scourCloudFields_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    sphCase::SphCloudData c;
+    for (int i = 0; i < 5; ++i)
+    {
+        c.position.push_back({0.1 * i, 0, 0});
+        c.velocity.push_back({double(i), 0, -1});
+        c.density.push_back(1000 + i);
+        c.pressure.push_back(100.0 * i);
+        c.mass.push_back(1);
+        c.phase.push_back(0);
+        c.origId.push_back(40 - 3 * i); // ids need not be positions in the list
+        c.type.push_back(i == 4 ? 1 : 0);
+        c.ghostOffset.push_back({0, 0, 0});
+    }
+    {
+        TimeDirectoryWriter w(dir, "0");
+        // Particles 1 and 4 outside the mesh (cell -1): not in the lagrangian cloud, so the
+        // lagrangian p knows only particles 0, 2 and 3.
+        sphCase::writeSphCloud(w, "sph", c, {7, -1, 3, 5, -1}, WriteOptions{});
+        w.commit();
+    }
+    const sphCase::SphCloudData r = sphCase::readSphCloud(dir / "0", "sph");
+    const ParticleField U = readParticleField(dir / "0", "sph", r, "U");
+    ASSERT_EQ(U.nComponents, 3);
+    EXPECT_EQ(U.values[3 * 2], 2.0);
+    const ParticleField type = readParticleField(dir / "0", "sph", r, "type");
+    EXPECT_EQ(type.values[4], 1.0);
+    const ParticleField p = readParticleField(dir / "0", "sph", r, "p");
+    ASSERT_EQ(p.values.size(), 5u);
+    EXPECT_EQ(p.values[0], 0.0);
+    EXPECT_TRUE(std::isnan(p.values[1]));
+    EXPECT_EQ(p.values[2], 200.0);
+    EXPECT_EQ(p.values[3], 300.0);
+    EXPECT_TRUE(std::isnan(p.values[4]));
+    EXPECT_TRUE(particleFieldExists(dir / "0", "sph", "p"));
+    EXPECT_FALSE(particleFieldExists(dir / "0", "sph", "vorticity"));
+    EXPECT_THROW(readParticleField(dir / "0", "sph", r, "vorticity"), FatalError);
+
+    // The sampler leaves the NaN particles out of p's Shepard sums only: at x = 0.1 (particle 1,
+    // no p) with a support reaching particles 0 to 2 (2h = 0.18 m), p is the mean of particles 0
+    // and 2 weighted by V W, while rho's mean counts particle 1.
+    const SamplingKernel kernel(3, sph::KernelType::WendlandC2, 0.1, 0.9);
+    const ParticleSampler sampler(r.position, particleVolumes(r), kernel);
+    const ParticleField rho = readParticleField(dir / "0", "sph", r, "rho");
+    const Interpolation s = sampler.interpolate({Eigen::Vector3d(0.1, 0, 0)}, {&p, &rho});
+    const double w0 = kernel.value(0.1) / 1000, w1 = kernel.value(0) / 1001,
+                 w2 = kernel.value(0.1) / 1002;
+    EXPECT_NEAR(s.value(0, 0), 200 * w2 / (w0 + w2), 1e-9);
+    EXPECT_NEAR(s.value(1, 0), (1000 * w0 + 1001 * w1 + 1002 * w2) / (w0 + w1 + w2), 1e-9);
     fs::remove_all(dir);
 }
