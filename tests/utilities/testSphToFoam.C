@@ -387,6 +387,8 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
     ASSERT_EQ(runIn(target, exe + " -latestTime", "latest"), 0) << readText(target / "log.latest");
     EXPECT_TRUE(fs::exists(target / "0.02" / "alpha.water"));
     EXPECT_TRUE(fs::exists(target / "0.02" / "p.sph"));
+    EXPECT_EQ(readText(target / "0.02" / "uniform" / "time"),
+              readText(d / "0.02" / "uniform" / "time"));
     EXPECT_EQ(scour::testing::snapshot(d), sourceBefore);
     // OpenFOAM reads the target's new time (the fields of both kinds side by side).
     writeText(target / "system" / "probes",

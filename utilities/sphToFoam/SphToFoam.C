@@ -248,6 +248,15 @@ int run(const Options& o, std::ostream& log)
         const double tWrite0 = seconds(start);
         const fs::path target = o.targetDir / t.name;
         fs::create_directories(target);
+        // A time directory made in the target gets the source's uniform/time: foamToVTK numbers
+        // its files by the time index found there (openfoam-interop.md section 2).
+        const fs::path uniformTime = fs::path("uniform") / "time";
+        if (!fs::exists(target / uniformTime) && fs::exists(timeDir / uniformTime))
+        {
+            fs::create_directories(target / "uniform");
+            writeFileAtomically(target / uniformTime,
+                                readFileContents(timeDir / uniformTime).bytes);
+        }
         VolFieldOptions vo;
         vo.write = write;
         vo.nCells = nCells;
