@@ -404,6 +404,27 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
     EXPECT_EQ(a[0], 0.0);         // the tutorial's alpha.water.orig: uniform 0 before setFields
     EXPECT_NEAR(b[0], 1.0, 1e-3); // in the SPH water column
 
+    // ParaView's reader shows both side by side: interFoam's alpha.water and the SPH one.
+    std::ofstream(target / "target.foam").close();
+    vtkNew<vtkOpenFOAMReader> reader;
+    reader->SetFileName((target / "target.foam").string().c_str());
+    reader->UpdateInformation();
+    reader->EnableAllCellArrays();
+    reader->UpdateTimeStep(0);
+    auto* internal = vtkUnstructuredGrid::SafeDownCast(reader->GetOutput()->GetBlock(0));
+    ASSERT_NE(internal, nullptr);
+    vtkDataArray* foamAlpha = internal->GetCellData()->GetArray("alpha.water");
+    vtkDataArray* sphAlpha = internal->GetCellData()->GetArray("alpha.water.sph");
+    ASSERT_NE(foamAlpha, nullptr);
+    ASSERT_NE(sphAlpha, nullptr);
+    double sphMax = 0;
+    for (vtkIdType c = 0; c < internal->GetNumberOfCells(); ++c)
+    {
+        EXPECT_EQ(foamAlpha->GetTuple1(c), 0.0);
+        sphMax = std::max(sphMax, sphAlpha->GetTuple1(c));
+    }
+    EXPECT_EQ(sphMax, 1.0);
+
     // The SPH case's own 0/ may hold interFoam's alpha.water too (sphCreateParticles keeps it):
     // refused as well, replaced with -overwrite.
     writeText(d / "0" / "alpha.water", interFoamAlpha);
