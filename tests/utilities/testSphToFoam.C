@@ -387,6 +387,8 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
     ASSERT_EQ(runIn(target, exe + " -latestTime", "latest"), 0) << readText(target / "log.latest");
     EXPECT_TRUE(fs::exists(target / "0.02" / "alpha.water"));
     EXPECT_TRUE(fs::exists(target / "0.02" / "p.sph"));
+    EXPECT_EQ(readText(target / "0.02" / "uniform" / "time"),
+              readText(d / "0.02" / "uniform" / "time"));
     EXPECT_EQ(scour::testing::snapshot(d), sourceBefore);
     // OpenFOAM reads the target's new time (the fields of both kinds side by side).
     writeText(target / "system" / "probes",
@@ -401,6 +403,27 @@ TEST_F(SphToFoamDamBreak, TargetCaseKeepsItsOwnAlphaUnlessToldAndTimeOptionsSele
     ASSERT_EQ(b.size(), 1u);
     EXPECT_EQ(a[0], 0.0);         // the tutorial's alpha.water.orig: uniform 0 before setFields
     EXPECT_NEAR(b[0], 1.0, 1e-3); // in the SPH water column
+
+    // ParaView's reader shows both side by side: interFoam's alpha.water and the SPH one.
+    std::ofstream(target / "target.foam").close();
+    vtkNew<vtkOpenFOAMReader> reader;
+    reader->SetFileName((target / "target.foam").string().c_str());
+    reader->UpdateInformation();
+    reader->EnableAllCellArrays();
+    reader->UpdateTimeStep(0);
+    auto* internal = vtkUnstructuredGrid::SafeDownCast(reader->GetOutput()->GetBlock(0));
+    ASSERT_NE(internal, nullptr);
+    vtkDataArray* foamAlpha = internal->GetCellData()->GetArray("alpha.water");
+    vtkDataArray* sphAlpha = internal->GetCellData()->GetArray("alpha.water.sph");
+    ASSERT_NE(foamAlpha, nullptr);
+    ASSERT_NE(sphAlpha, nullptr);
+    double sphMax = 0;
+    for (vtkIdType c = 0; c < internal->GetNumberOfCells(); ++c)
+    {
+        EXPECT_EQ(foamAlpha->GetTuple1(c), 0.0);
+        sphMax = std::max(sphMax, sphAlpha->GetTuple1(c));
+    }
+    EXPECT_EQ(sphMax, 1.0);
 
     // The SPH case's own 0/ may hold interFoam's alpha.water too (sphCreateParticles keeps it):
     // refused as well, replaced with -overwrite.
