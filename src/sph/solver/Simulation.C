@@ -40,6 +40,14 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
     }
     backend_->setParameters(params_, grid);
     backend_->uploadParticles(particles);
+    eulerStart_ = particles.previousVelocity.size() != particles.size() ||
+                  particles.previousDensity.size() != particles.size();
+}
+
+template <class Real> void Simulation<Real>::setClock(double time, std::uint64_t stepCount)
+{
+    time_ = time;
+    steps_ = stepCount;
 }
 
 template <class Real> StepReductions<Real> Simulation<Real>::evaluateForces()
@@ -85,9 +93,10 @@ template <class Real> void Simulation<Real>::takeStep(double dtLimit)
     {
         const bool euler = params_.verletEulerEvery > 0 &&
                            (steps_ + 1) % std::uint64_t(params_.verletEulerEvery) == 0;
-        backend_->integrate(steps_ == 0 || euler ? IntegrationStage::VerletEuler
-                                                 : IntegrationStage::Verlet,
+        backend_->integrate(steps_ == 0 || eulerStart_ || euler ? IntegrationStage::VerletEuler
+                                                                : IntegrationStage::Verlet,
                             dtr, time_);
+        eulerStart_ = false;
     }
     time_ += double(dtr);
     dt_ = double(dtr);

@@ -22,6 +22,7 @@ public:
     double time() const override { return time_; }
     double lastTimeStep() const override { return dt_; }
     std::uint64_t stepCount() const override { return steps_; }
+    void setClock(double time, std::uint64_t stepCount) override;
     std::string backendName() const override { return backend_->name(); }
     bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
     ParticleSet particles() const override;
@@ -45,6 +46,7 @@ private:
     double time_ = 0;
     double dt_ = 0;
     std::uint64_t steps_ = 0;
+    bool eulerStart_ = true; // Verlet: the next step is an Euler step (no u^{n-1} yet)
     std::vector<ExcludedParticle> excluded_;
     std::function<void(const ExcludedParticle&)> report_;
 };

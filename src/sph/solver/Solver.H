@@ -36,6 +36,12 @@ public:
     virtual double time() const = 0;
     virtual double lastTimeStep() const = 0;
     virtual std::uint64_t stepCount() const = 0;
+
+    // Restart: continues the clock of the run whose particles() this solver was built from (the
+    // time of a moving wall's motion, and the step count that decides Verlet's Euler steps: the
+    // first step is an Euler step only when stepCount() is 0, or when the particle set had no
+    // previousVelocity/previousDensity).
+    virtual void setClock(double time, std::uint64_t stepCount) = 0;
     virtual std::string backendName() const = 0;
     virtual bool doublePrecision() const = 0;
 
