@@ -7,6 +7,8 @@
 #include "streams/FileContents.H"
 #include "streams/FoamListReader.H"
 
+#include "core/ParticleType.H"
+
 #include <algorithm>
 #include <cmath>
 
@@ -33,9 +35,30 @@ void SphCloudData::checkSizes(const std::string& where) const
     check(origId.size(), "origId");
     check(type.size(), "type");
     check(ghostOffset.size(), "ghostOffset");
-    if (!pressure.empty())
+    const auto optional = [&](std::size_t m, const char* name)
     {
-        check(pressure.size(), "p");
+        if (m != 0)
+        {
+            check(m, name);
+        }
+    };
+    optional(pressure.size(), "p");
+    optional(previousVelocity.size(), "previousU");
+    optional(previousDensity.size(), "previousRho");
+    optional(stress.size(), "stress");
+    optional(porePressure.size(), "porePressure");
+    optional(skeletonPressure.size(), "pSkeleton");
+    optional(apparentViscosity.size(), "muApparent");
+    optional(volumeFraction.size(), "cv");
+    optional(strainRate.size(), "strainRate");
+    optional(yielded.size(), "yielded");
+    if (previousVelocity.size() != previousDensity.size())
+    {
+        throw FatalError(where +
+                         ": previousU and previousRho go together (Verlet's previous "
+                         "step): " +
+                         std::to_string(previousVelocity.size()) + " and " +
+                         std::to_string(previousDensity.size()) + " values");
     }
 }
 
@@ -107,6 +130,68 @@ std::vector<std::int32_t> readLabels(const fs::path& f)
     FoamListReader r(f);
     return r.readLabelList();
 }
+std::vector<std::array<double, 6>> readSymmTensors(const fs::path& f)
+{
+    FoamListReader r(f);
+    return r.readSymmTensorList();
+}
+
+// The symmetric-tensor slot (xx xy xz yy yz zz) of components a, b.
+std::size_t symmSlot(std::size_t a, std::size_t b)
+{
+    static const std::size_t slot[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
+    return slot[a][b];
+}
+
+// The case axis of each engine axis: the identity in 3-D; in 2-D the engine's x and z are the
+// plane's axes and the engine's y (normal to its x-z plane) is the case's normal axis, so that a
+// tensor with all its components (the SPS stress has an isotropic part in yy) maps exactly.
+std::array<std::size_t, 3> caseAxisOfEngineAxis(const CaseAxes& axes)
+{
+    if (axes.dimension() == 3)
+    {
+        return {0, 1, 2};
+    }
+    std::array<std::size_t, 3> m{0, 0, 0};
+    const auto axisOf = [&](const sph::Vec3<double>& e)
+    {
+        const std::array<double, 3> c = axes.vectorToCase(e);
+        return std::size_t(c[0] != 0 ? 0 : c[1] != 0 ? 1 : 2);
+    };
+    m[0] = axisOf({1, 0, 0});
+    m[1] = std::size_t(axes.normalAxis());
+    m[2] = axisOf({0, 0, 1});
+    return m;
+}
+
+std::array<double, 6> tensorToCase(const sph::SymTensor<double>& t,
+                                   const std::array<std::size_t, 3>& m)
+{
+    const double e[6] = {t.xx, t.xy, t.xz, t.yy, t.yz, t.zz};
+    std::array<double, 6> c{};
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+        for (std::size_t b = a; b < 3; ++b)
+        {
+            c[symmSlot(m[a], m[b])] = e[symmSlot(a, b)];
+        }
+    }
+    return c;
+}
+
+sph::SymTensor<double> tensorToEngine(const std::array<double, 6>& c,
+                                      const std::array<std::size_t, 3>& m)
+{
+    double e[6];
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+        for (std::size_t b = a; b < 3; ++b)
+        {
+            e[symmSlot(a, b)] = c[symmSlot(m[a], m[b])];
+        }
+    }
+    return {e[0], e[1], e[2], e[3], e[4], e[5]};
+}
 
 } // namespace
 
@@ -140,6 +225,22 @@ std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName
     lc.addLabelField("origId", pick(cloud.origId, keep));
     lc.addLabelField("type", pick(cloud.type, keep));
     lc.addVectorField("ghostOffset", pick(cloud.ghostOffset, keep));
+    if (!cloud.yielded.empty())
+    {
+        lc.addLabelField("yielded", pick(cloud.yielded, keep));
+    }
+    const auto addScalars = [&](const char* name, const std::vector<double>& v)
+    {
+        if (!v.empty())
+        {
+            lc.addScalarField(name, pick(v, keep));
+        }
+    };
+    addScalars("pSkeleton", cloud.skeletonPressure);
+    addScalars("pPore", cloud.porePressure);
+    addScalars("muApparent", cloud.apparentViscosity);
+    addScalars("cv", cloud.volumeFraction);
+    addScalars("strainRate", cloud.strainRate);
     lc.write(dir, options);
 
     // The complete, exact set.
@@ -155,6 +256,23 @@ std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName
     writeBinaryLabels(dir, base / "phase", location, cloud.phase);
     writeBinaryLabels(dir, base / "origId", location, cloud.origId);
     writeBinaryLabels(dir, base / "type", location, cloud.type);
+    if (!cloud.previousVelocity.empty())
+    {
+        writeBinaryList(dir, base / "previousU", "vectorField", location,
+                        cloud.previousVelocity.data()->data(), n, 3);
+        writeBinaryList(dir, base / "previousRho", "scalarField", location,
+                        cloud.previousDensity.data(), n, 1);
+    }
+    if (!cloud.stress.empty())
+    {
+        writeBinaryList(dir, base / "stress", "symmTensorField", location,
+                        cloud.stress.data()->data(), n, 6);
+    }
+    if (!cloud.porePressure.empty())
+    {
+        writeBinaryList(dir, base / "porePressure", "scalarField", location,
+                        cloud.porePressure.data(), n, 1);
+    }
     return n - keep.size();
 }
 
@@ -181,6 +299,19 @@ SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName)
         c.phase = readLabels(need(full / "phase"));
         c.origId = readLabels(need(full / "origId"));
         c.type = readLabels(need(full / "type"));
+        if (!existing(full / "previousU").empty())
+        {
+            c.previousVelocity = readVectors(full / "previousU");
+            c.previousDensity = readScalars(need(full / "previousRho"));
+        }
+        if (!existing(full / "stress").empty())
+        {
+            c.stress = readSymmTensors(full / "stress");
+        }
+        if (!existing(full / "porePressure").empty())
+        {
+            c.porePressure = readScalars(full / "porePressure");
+        }
         c.checkSizes(full.string());
         return c;
     }
@@ -247,6 +378,7 @@ sph::ParticleSet toEngine(const SphCloudData& cloud, CaseAxes& axes)
     }
     sph::ParticleSet ps;
     ps.resize(n);
+    const std::array<std::size_t, 3> m = caseAxisOfEngineAxis(axes);
     for (std::size_t i = 0; i < n; ++i)
     {
         ps.position[i] = axes.pointToEngine(cloud.position[i]);
@@ -258,15 +390,51 @@ sph::ParticleSet toEngine(const SphCloudData& cloud, CaseAxes& axes)
             throw FatalError("cloud: particle " + std::to_string(i) +
                              " has a negative type or origId");
         }
-        ps.type[i] = std::uint32_t(cloud.type[i]);
+        const std::uint32_t type = std::uint32_t(cloud.type[i]);
+        const bool fluid = sph::isFluid(type);
+        if (cloud.phase[i] < 0 || cloud.phase[i] >= sph::maxPhases ||
+            (sph::phaseIndex(type) != 0 &&
+             (!fluid || sph::phaseIndex(type) != std::uint32_t(cloud.phase[i]))))
+        {
+            throw FatalError("cloud: particle " + std::to_string(i) + " (origId " +
+                             std::to_string(cloud.origId[i]) + ") has phase " +
+                             std::to_string(cloud.phase[i]) + " and type " +
+                             std::to_string(cloud.type[i]) + ": the phase must be in [0, " +
+                             std::to_string(sph::maxPhases) +
+                             ") and a type's phase bits (16-23) must be the phase of a fluid "
+                             "particle");
+        }
+        ps.type[i] = fluid ? type | sph::fluidCode(std::uint32_t(cloud.phase[i])) : type;
         ps.id[i] = std::uint32_t(cloud.origId[i]);
         ps.ghostOffset[i] = axes.vectorToEngine(cloud.ghostOffset[i]);
     }
+    if (!cloud.previousVelocity.empty())
+    {
+        ps.previousVelocity.resize(n);
+        ps.previousDensity = cloud.previousDensity;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            ps.previousVelocity[i] = axes.vectorToEngine(cloud.previousVelocity[i]);
+        }
+    }
+    if (!cloud.stress.empty())
+    {
+        ps.stress.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            ps.stress[i] = tensorToEngine(cloud.stress[i], m);
+        }
+    }
+    ps.porePressure = cloud.porePressure;
     return ps;
 }
 
-SphCloudData fromEngine(const sph::ParticleSet& ps, const CaseAxes& axes, double rho0, double B,
-                        double gamma)
+namespace
+{
+
+// fromEngine with the pressure of particle i from eos(i, rho).
+template <class Eos>
+SphCloudData cloudFromEngine(const sph::ParticleSet& ps, const CaseAxes& axes, const Eos& eos)
 {
     SphCloudData c;
     const std::size_t n = ps.size();
@@ -275,7 +443,7 @@ SphCloudData fromEngine(const sph::ParticleSet& ps, const CaseAxes& axes, double
     c.density = ps.density;
     c.pressure.resize(n);
     c.mass = ps.mass;
-    c.phase.assign(n, 0);
+    c.phase.resize(n);
     c.origId.resize(n);
     c.type.resize(n);
     c.ghostOffset.resize(n);
@@ -283,12 +451,74 @@ SphCloudData fromEngine(const sph::ParticleSet& ps, const CaseAxes& axes, double
     {
         c.position[i] = axes.pointToCase(ps.position[i]);
         c.velocity[i] = axes.vectorToCase(ps.velocity[i]);
-        c.pressure[i] = B * (std::pow(ps.density[i] / rho0, gamma) - 1.0);
+        c.pressure[i] = eos(ps.type[i], ps.density[i]);
         c.origId[i] = std::int32_t(ps.id[i]);
-        c.type[i] = std::int32_t(ps.type[i]);
+        // The phase apart from the type (toEngine combines them again).
+        c.phase[i] = std::int32_t(sph::phaseIndex(ps.type[i]));
+        c.type[i] = std::int32_t(ps.type[i] & 0xffffu);
         c.ghostOffset[i] = axes.vectorToCase(ps.ghostOffset[i]);
     }
+    const auto sized = [n](const auto& v) { return v.size() == n; };
+    if (sized(ps.previousVelocity) && sized(ps.previousDensity))
+    {
+        c.previousVelocity.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            c.previousVelocity[i] = axes.vectorToCase(ps.previousVelocity[i]);
+        }
+        c.previousDensity = ps.previousDensity;
+    }
+    if (sized(ps.stress))
+    {
+        const std::array<std::size_t, 3> m = caseAxisOfEngineAxis(axes);
+        c.stress.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            c.stress[i] = tensorToCase(ps.stress[i], m);
+        }
+    }
+    if (sized(ps.porePressure))
+    {
+        c.porePressure = ps.porePressure;
+    }
+    if (sized(ps.skeletonPressure) && sized(ps.apparentViscosity) && sized(ps.volumeFraction) &&
+        sized(ps.strainRate) && sized(ps.yielded))
+    {
+        c.skeletonPressure = ps.skeletonPressure;
+        c.apparentViscosity = ps.apparentViscosity;
+        c.volumeFraction = ps.volumeFraction;
+        c.strainRate = ps.strainRate;
+        c.yielded.assign(ps.yielded.begin(), ps.yielded.end());
+    }
     return c;
+}
+
+} // namespace
+
+SphCloudData fromEngine(const sph::ParticleSet& ps, const CaseAxes& axes, double rho0, double B,
+                        double gamma)
+{
+    return cloudFromEngine(ps, axes,
+                           [&](std::uint32_t, double rho)
+                           { return B * (std::pow(rho / rho0, gamma) - 1.0); });
+}
+
+SphCloudData fromEngine(const sph::ParticleSet& ps, const CaseAxes& axes,
+                        const sph::Parameters<double>& p)
+{
+    const int phases = std::max(p.numPhases, 1);
+    return cloudFromEngine(ps, axes,
+                           [&](std::uint32_t type, double rho)
+                           {
+                               // Walls use phase 0's equation of state (Parameters.H).
+                               const int k = sph::isFluid(type) ? int(sph::phaseIndex(type)) : 0;
+                               if (k >= phases || p.phase[k].B <= 0)
+                               {
+                                   return p.B * (std::pow(rho / p.rho0, p.gamma) - 1.0);
+                               }
+                               const sph::PhaseParameters<double>& ph = p.phase[k];
+                               return ph.B * (std::pow(rho / ph.rho0, ph.gamma) - 1.0);
+                           });
 }
 
 } // namespace scour::sphCase

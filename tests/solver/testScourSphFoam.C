@@ -301,22 +301,31 @@ TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
     EXPECT_NEAR(std::stod(m[2].str()), rhoMax, 1e-8 * rhoMax);
 }
 
-TEST_F(DamBreak, RestartFromHalfTimeIsBitwiseEqualToTheUninterruptedRun)
+// Runs the case "name" (set up by "configure") to 0.04 s, and again to 0.02 s and from there on
+// (startFrom latestTime) to 0.04 s: the complete state at 0.04 s must be byte for byte the same,
+// including the state of the scheme ("extra": Verlet's previous step, the SPS stress).
+static void checkBitwiseRestart(const fs::path& full, const fs::path& half,
+                                const std::vector<std::string>& extra)
 {
-    const fs::path full = copyCase("restartFull");
-    ASSERT_EQ(solve(full), 0) << slurp(full / "log.scourSphFoam");
-    const fs::path half = copyCase("restartHalf");
+    ASSERT_EQ(runIn(full, std::string(SCOUR_SOLVER) + " -threads 1", "scourSphFoam"), 0)
+        << slurp(full / "log.scourSphFoam");
     setEntry(half / "system" / "controlDict", "endTime", "0.02");
-    ASSERT_EQ(solve(half), 0) << slurp(half / "log.scourSphFoam");
+    ASSERT_EQ(runIn(half, std::string(SCOUR_SOLVER) + " -threads 1", "scourSphFoam"), 0)
+        << slurp(half / "log.scourSphFoam");
     ASSERT_TRUE(fs::exists(half / "0.02"));
     ASSERT_FALSE(fs::exists(half / "0.04"));
     setEntry(half / "system" / "controlDict", "endTime", "0.04");
-    ASSERT_EQ(solve(half), 0) << slurp(half / "log.scourSphFoam");
-    EXPECT_NE(slurp(half / "log.scourSphFoam").find("Starting from time 0.02"), std::string::npos);
+    ASSERT_EQ(runIn(half, std::string(SCOUR_SOLVER) + " -threads 1", "scourSphFoam"), 0)
+        << slurp(half / "log.scourSphFoam");
+    const std::string log = slurp(half / "log.scourSphFoam");
+    EXPECT_NE(log.find("Starting from time 0.02"), std::string::npos);
+    EXPECT_EQ(log.find("Warning"), std::string::npos) << log; // nothing missing for the restart
 
     // The complete state of the particles, binary doubles: byte for byte the same.
     const fs::path rel = fs::path("0.04") / "uniform" / "lagrangian" / "sph" / "sphParticles";
-    for (const char* f : {"positions", "U", "rho", "mass", "type", "origId"})
+    std::vector<std::string> files{"positions", "U", "rho", "mass", "type", "origId"};
+    files.insert(files.end(), extra.begin(), extra.end());
+    for (const std::string& f : files)
     {
         const std::string a = slurp(full / rel / f);
         ASSERT_FALSE(a.empty()) << f;
@@ -326,11 +335,63 @@ TEST_F(DamBreak, RestartFromHalfTimeIsBitwiseEqualToTheUninterruptedRun)
     const auto sb = sphCase::readRunState(half / "0.04");
     ASSERT_TRUE(sa && sb);
     EXPECT_EQ(sa->time, sb->time);
-    EXPECT_EQ(sa->steps, sb->steps);
+    EXPECT_EQ(sa->steps, sb->steps); // the step count (Verlet's Euler steps) carried over
     EXPECT_EQ(sa->lastDeltaT, sb->lastDeltaT);
+}
+
+TEST_F(DamBreak, RestartFromHalfTimeIsBitwiseEqualToTheUninterruptedRun)
+{
+    const fs::path half = copyCase("restartHalf");
+    checkBitwiseRestart(copyCase("restartFull"), half, {});
     // The VTK series of the restarted run lists 0, 0.02 and 0.04 once each.
     const std::string series = slurp(half / "VTK" / "sph.vtp.series");
     EXPECT_EQ(std::count(series.begin(), series.end(), '{'), 4) << series;
+}
+
+TEST_F(DamBreak, VerletAndLaminarSpsRestartsAreBitwiseEqualToTheUninterruptedRuns)
+{
+    // Verlet with an Euler step every 9 steps (the 0.02 s restart falls between two of them, so
+    // the step count decides which restarted steps are Euler steps), and Symplectic with
+    // laminarSPS (its stress lags one force evaluation).
+    const auto verlet = [](const fs::path& d)
+    {
+        setEntry(d / "system" / "sphDict", "timeScheme", "verlet");
+        std::ofstream(d / "system" / "sphDict", std::ios::app) << "\nverletEulerEvery 9;\n";
+    };
+    const auto sps = [](const fs::path& d)
+    {
+        std::string t = slurp(d / "system" / "sphDict");
+        const std::regex re("viscosity\\s*\\{[^}]*\\}");
+        ASSERT_TRUE(std::regex_search(t, re));
+        t = std::regex_replace(t, re, "viscosity { model laminarSPS; }");
+        writeFileAtomically(d / "system" / "sphDict", t);
+    };
+    {
+        const fs::path full = copyCase("verletFull"), half = copyCase("verletHalf");
+        verlet(full);
+        verlet(half);
+        checkBitwiseRestart(full, half, {"previousU", "previousRho"});
+        const auto s = sphCase::readRunState(half / "0.02");
+        ASSERT_TRUE(s);
+        EXPECT_NE((s->steps + 1) % 9, 0u) << "the restart should not fall on an Euler step";
+    }
+    {
+        const fs::path full = copyCase("spsFull"), half = copyCase("spsHalf");
+        sps(full);
+        sps(half);
+        checkBitwiseRestart(full, half, {"stress"});
+        // laminarSPS is on: the stress it stores is not zero.
+        const sphCase::SphCloudData c = sphCase::readSphCloud(half / "0.02", "sph");
+        double tauMax = 0;
+        for (const auto& t : c.stress)
+        {
+            for (double v : t)
+            {
+                tauMax = std::max(tauMax, std::fabs(v));
+            }
+        }
+        EXPECT_GT(tauMax, 0);
+    }
 }
 
 // Starts the solver, sends "sig" after 20 steps and checks the stop: exit 0, the time it stopped

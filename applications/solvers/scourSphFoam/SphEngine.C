@@ -32,6 +32,8 @@ public:
         sph::finaliseParameters(p_);
         backend_->setParameters(p_, sph::makeCellGrid(p_));
         backend_->uploadParticles(particles);
+        hasPrevious_ = particles.previousVelocity.size() == particles.size() &&
+                       particles.previousDensity.size() == particles.size();
     }
 
     double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
@@ -64,8 +66,9 @@ public:
         {
             const bool euler = p_.verletEulerEvery > 0 &&
                                (stepIndex + 1) % std::uint64_t(p_.verletEulerEvery) == 0;
-            backend_->integrate(firstStep || euler ? sph::IntegrationStage::VerletEuler
-                                                   : sph::IntegrationStage::Verlet,
+            backend_->integrate((firstStep && !hasPrevious_) || euler
+                                    ? sph::IntegrationStage::VerletEuler
+                                    : sph::IntegrationStage::Verlet,
                                 dtr, time);
         }
         collect();
@@ -88,17 +91,46 @@ public:
             return all;
         }
         // Particles excluded by the last corrector are still in the arrays until the next sort
-        // removes them: leave them out, as the next step would.
-        sph::ParticleSet ps;
+        // removes them: leave them out, as the next step would (with all their state).
+        std::vector<std::size_t> keep;
         for (std::size_t i = 0; i < all.size(); ++i)
         {
             if (lastExcludedIds_.count(all.id[i]) == 0)
             {
-                ps.add(all.position[i], all.velocity[i], all.density[i], all.mass[i], all.type[i],
-                       all.ghostOffset[i]);
-                ps.id.back() = all.id[i];
+                keep.push_back(i);
             }
         }
+        const auto pick = [&](auto& v)
+        {
+            if (v.size() != all.size())
+            {
+                return;
+            }
+            auto out = v;
+            out.resize(keep.size());
+            for (std::size_t k = 0; k < keep.size(); ++k)
+            {
+                out[k] = v[keep[k]];
+            }
+            v.swap(out);
+        };
+        sph::ParticleSet& ps = all;
+        pick(ps.previousVelocity);
+        pick(ps.previousDensity);
+        pick(ps.stress);
+        pick(ps.porePressure);
+        pick(ps.skeletonPressure);
+        pick(ps.apparentViscosity);
+        pick(ps.volumeFraction);
+        pick(ps.strainRate);
+        pick(ps.yielded);
+        pick(ps.velocity);
+        pick(ps.density);
+        pick(ps.mass);
+        pick(ps.type);
+        pick(ps.id);
+        pick(ps.ghostOffset);
+        pick(ps.position); // last: the others compare their size with position's
         return ps;
     }
     unsigned particleCount() const override { return backend_->particleCount(); }
@@ -113,6 +145,7 @@ private:
         backend_->computeBoundaryDensity();
         backend_->computeInteraction();
         backend_->updateSpsStress();
+        backend_->updateSedimentState();
         return backend_->reduce();
     }
     void collect()
@@ -129,6 +162,7 @@ private:
     std::unique_ptr<sph::Backend<Real>> backend_;
     std::vector<sph::ExcludedParticle> excluded_;
     std::unordered_set<std::uint32_t> lastExcludedIds_;
+    bool hasPrevious_ = false; // uploaded with Verlet's previous step
 };
 
 } // namespace

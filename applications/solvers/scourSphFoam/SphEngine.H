@@ -26,8 +26,9 @@ public:
     // One step from "time" with dt = min(criteria, dtMax), shortened to land on a stop (write
     // or end time) "stopIn" ahead: dt = stopIn when it is within reach, stopIn/2 when it is
     // within two steps (no sliver of a step before the stop).  Returns the dt taken (in the
-    // engine's Real, as a double).  "firstStep": the first step of this run (Verlet starts with
-    // an Euler step).
+    // engine's Real, as a double).  "firstStep": the first step of this run: Verlet starts with
+    // an Euler step unless the particles came with their previous step (previousVelocity and
+    // previousDensity: a restart continues as the uninterrupted run).
     virtual double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
                         bool firstStep) = 0;
 

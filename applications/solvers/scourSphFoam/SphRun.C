@@ -4,6 +4,7 @@
 #include "PointCloudVtp.H"
 #include "RunState.H"
 #include "SphCloud.H"
+#include "SphCloudVtp.H"
 #include "core/ParticleType.H"
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
@@ -39,7 +40,7 @@ public:
         if (!cloud_)
         {
             const sph::Parameters<double>& p = engine_.parameters();
-            cloud_ = sphCase::fromEngine(engine_.particles(), axes_, p.rho0, p.B, p.gamma);
+            cloud_ = sphCase::fromEngine(engine_.particles(), axes_, p);
         }
         return *cloud_;
     }
@@ -181,15 +182,18 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
                  << " precision; this run continues with " << device << " in "
                  << (case_.settings.doublePrecision ? "double" : "single") << "\n";
         }
-        if (case_.parameters.integrator == sph::TimeIntegrator::Verlet)
+        // uniform/lagrangian/<cloud>/sphParticles carries the whole engine state (SphCloud.H):
+        // the restart is exact unless it was written without it.
+        if (case_.parameters.integrator == sph::TimeIntegrator::Verlet &&
+            initial.previousVelocity.empty())
         {
-            log_ << "--> ScourSPH Warning : timeScheme verlet restarts with an Euler step (the "
-                    "previous velocities are not stored): not identical to an uninterrupted run\n";
+            log_ << "--> ScourSPH Warning : timeScheme verlet: time " << startName
+                 << " has no previousU/previousRho; the run restarts with an Euler step\n";
         }
-        if (case_.parameters.viscosity == sph::ViscosityModel::LaminarSps)
+        if (case_.parameters.viscosity == sph::ViscosityModel::LaminarSps && initial.stress.empty())
         {
-            log_ << "--> ScourSPH Warning : laminarSPS restarts with zero SPS stress: not "
-                    "identical to an uninterrupted run\n";
+            log_ << "--> ScourSPH Warning : laminarSPS: time " << startName
+                 << " has no stress; the run restarts with zero SPS stress\n";
         }
     }
     else
@@ -235,8 +239,8 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
                                       { return std::fabs(i.time - t0) <= tol; });
         if (!have)
         {
-            writeVtk(sphCase::fromEngine(particles, case_.axes, p.rho0, p.B, p.gamma),
-                     std::stod(startName), runTime_->timeIndex());
+            writeVtk(sphCase::fromEngine(particles, case_.axes, p), std::stod(startName),
+                     runTime_->timeIndex());
         }
         else
         {
@@ -303,17 +307,7 @@ void SphRun::reportExcluded(const std::vector<sph::ExcludedParticle>& excluded, 
 void SphRun::writeVtk(const sphCase::SphCloudData& c, double time, std::int64_t index)
 {
     const std::string& name = case_.settings.cloudName;
-    vtkIO::PointCloud pc;
-    pc.points = c.position;
-    pc.time = time;
-    pc.addVector("U", c.velocity);
-    pc.addScalar("rho", c.density);
-    pc.addScalar("p", c.pressure);
-    pc.addScalar("mass", c.mass);
-    pc.addLabel("phase", c.phase);
-    pc.addLabel("origId", c.origId);
-    pc.addLabel("type", c.type);
-    pc.addVector("ghostOffset", c.ghostOffset);
+    const vtkIO::PointCloud pc = vtkIO::sphCloudPoints(c, time);
     const std::string file = name + "_" + std::to_string(index) + ".vtp";
     vtkIO::writeVtp(caseDir_ / "VTK" / file, pc);
     series_->add(file, time);
@@ -323,8 +317,7 @@ void SphRun::writeVtk(const sphCase::SphCloudData& c, double time, std::int64_t 
 sphCase::SphCloudData SphRun::writeCurrentTime()
 {
     const sph::Parameters<double>& p = engine_->parameters();
-    const sphCase::SphCloudData c =
-        sphCase::fromEngine(engine_->particles(), case_.axes, p.rho0, p.B, p.gamma);
+    const sphCase::SphCloudData c = sphCase::fromEngine(engine_->particles(), case_.axes, p);
     std::vector<std::int32_t> cells;
     if (mesh_)
     {

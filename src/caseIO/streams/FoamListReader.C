@@ -643,6 +643,22 @@ std::vector<FoamVector> FoamListReader::readVectorList()
     return readContiguousList<FoamVector>("vector", [&]() { return readVectorAscii(); });
 }
 
+std::vector<FoamSymmTensor> FoamListReader::readSymmTensorList()
+{
+    return readContiguousList<FoamSymmTensor>("symmTensor",
+                                              [&]()
+                                              {
+                                                  expect('(');
+                                                  FoamSymmTensor t;
+                                                  for (double& c : t)
+                                                  {
+                                                      c = readScalar();
+                                                  }
+                                                  expect(')');
+                                                  return t;
+                                              });
+}
+
 CompactFaceList FoamListReader::readFaceList(FoamLabel maxPointLabel)
 {
     CompactFaceList faces;

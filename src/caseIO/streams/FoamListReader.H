@@ -32,6 +32,7 @@ namespace scour
 using FoamLabel = std::int32_t;
 // An OpenFOAM vector (x y z) of a "scalar=64" file.
 using FoamVector = std::array<double, 3>;
+using FoamSymmTensor = std::array<double, 6>; // xx xy xz yy yz zz
 
 // The entries of a FoamFile header that the readers need.
 struct FoamFileHeader
@@ -82,6 +83,7 @@ public:
                                          FoamLabel maxLabel = INT32_MAX);
     std::vector<double> readScalarList();
     std::vector<FoamVector> readVectorList();
+    std::vector<FoamSymmTensor> readSymmTensorList(); // symmTensorField entries
     // A faceList (`N(a b c ...)` entries) or, when the header's class is faceCompactList, the two
     // lists offsets and labels.  Point labels are checked against [0, maxPointLabel].
     CompactFaceList readFaceList(FoamLabel maxPointLabel = INT32_MAX);
