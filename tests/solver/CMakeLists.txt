@@ -16,4 +16,11 @@ vtk_module_autoinit(TARGETS testScourSphFoam MODULES VTK::CommonCore VTK::Common
 scour_add_gtest(testFunctionObjects LABELS unit SOURCES testFunctionObjects.C LIBS functionObjects)
 scour_add_gtest(testVtkIO LABELS unit SOURCES testVtkIO.C
     LIBS vtkIO VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(testVtkIO PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
 vtk_module_autoinit(TARGETS testVtkIO MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+scour_add_gtest(testSphCloudFoamToVTK LABELS openfoam SOURCES testSphCloudFoamToVTK.C
+    LIBS sphCase VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_include_directories(testSphCloudFoamToVTK PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph
+    ${PROJECT_SOURCE_DIR}/tests/caseIO/output)
+vtk_module_autoinit(TARGETS testSphCloudFoamToVTK MODULES VTK::CommonCore VTK::CommonDataModel
+    VTK::IOXML)
