@@ -9,3 +9,5 @@ target_compile_definitions(testCreateParticles PRIVATE
 add_dependencies(testCreateParticles sphCreateParticles)
 scour_add_gtest(testDamBreakParticles LABELS openfoam SOURCES testDamBreakParticles.C
     LIBS particleCreation TIMEOUT 120)
+scour_add_gtest(testSnappyHexMeshWalls LABELS openfoam SOURCES testSnappyHexMeshWalls.C
+    LIBS particleCreation TIMEOUT 120)
