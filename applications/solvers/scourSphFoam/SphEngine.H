@@ -3,8 +3,8 @@
 // and the step count owned by the application (not by sph::Simulation), so that a run restarted
 // from a write time continues with exactly the time, step count and time-step limit the
 // uninterrupted run had (bitwise on the CPU backend).  The phase order is Simulation::takeStep's
-// (SPH_API.md): sort, mDBC, interaction, SPS, reduce -> dt, predictor, exclusions, sort, mDBC,
-// interaction, SPS, corrector, exclusions.
+// (SPH_API.md): sort, mDBC, interaction, SPS, sediment state, reduce -> dt, predictor,
+// exclusions, sort, mDBC, interaction, SPS, sediment state, corrector, exclusions.
 
 #include "core/Parameters.H"
 #include "core/ParticleSet.H"
