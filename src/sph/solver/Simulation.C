@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <stdexcept>
+#include <string>
 
 namespace scour::sph
 {
@@ -25,6 +26,13 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
     {
         const Vec3<double>& u = particles.velocity[i];
         const Real4<Real> vr{Real(u.x), Real(u.y), Real(u.z), Real(particles.density[i])};
+        if (isFluid(particles.type[i]) && int(phaseIndex(particles.type[i])) >= params_.numPhases)
+        {
+            throw std::invalid_argument("sph: particle " + std::to_string(particles.id[i]) +
+                                        " has phase " +
+                                        std::to_string(phaseIndex(particles.type[i])) + " but " +
+                                        std::to_string(params_.numPhases) + " phases are defined");
+        }
         const int reason =
             checkExclusion(particles.type[i], particles.position[i], vr, grid, params_);
         if (reason != exclusionNone)
