@@ -26,20 +26,40 @@ enum class Plane
 
 const char* planeName(Plane plane);
 
-// One phase of constant/sphProperties.  Only "liquid" exists for now; the sediment phase adds
-// its own type (the reader refuses types it does not know, naming the valid ones).
+// One phase of constant/sphProperties (etc/caseDicts/annotated/sphProperties documents every
+// entry).  "liquid": a Newtonian liquid (water); "sediment": saturated sediment, the second phase
+// of the liquid-sediment model (src/sph/physics/SaturatedSediment.H and the headers named below).
 struct PhaseProperties
 {
     std::string name = "liquid";
-    std::string type = "liquid";
-    double rho0 = 1000; // reference density [kg/m^3]
-    double gamma = 7;   // Tait exponent
+    std::string type = "liquid"; // liquid | sediment
+    // Reference density [kg/m^3].  Sediment: the saturated density, given as rho0 or computed
+    // from grainDensity and porosity, rho_sat = n rho_w + (1 - n) rho_s (SaturatedSediment.H)
+    // with rho_w the rho0 of the first liquid phase (the pore water).
+    double rho0 = 1000;
+    double gamma = 7; // Tait exponent
     // Speed of sound: c0 when given (> 0), else coefSound * sqrt(|g| referenceDepth)
-    // (Monaghan 1994: c0 >= 10 u_max with u_max ~ sqrt(2 g H)).
+    // (Monaghan 1994: c0 >= 10 u_max with u_max ~ sqrt(2 g H)).  A sediment phase with neither
+    // takes the c0 of the first liquid phase (followLiquidC0).
     double c0 = 0;
     double coefSound = 10;
+    bool followLiquidC0 = false;
     double referenceDepth = 0; // [m]; 0: the vertical extent of the fluid particles
-    double nu = 1e-6;          // kinematic viscosity [m^2/s] (laminar and laminar+SPS models)
+    double nu = 1e-6;          // liquid: kinematic viscosity [m^2/s] (laminar, laminarSPS)
+
+    // --- sediment only
+    double porosity = 0.4;           // n, in (0, 1)
+    double grainDensity = 0;         // rho_s [kg/m^3]; 0 when rho0 was given instead
+    double frictionAngle = 30;       // phi [degrees], in [0, 90) (DruckerPragerYield.H)
+    double cohesion = 0;             // c [Pa], >= 0
+    std::string rheology = "HBP";    // HBP (HerschelBulkleyPapanastasiou) | Bingham
+    double consistency = 0;          // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
+    double powerIndex = 1;           // n of HBP
+    double papanastasiouM = 100;     // m of HBP [s]
+    double muMax = 1000;             // cap of the apparent viscosity [Pa s]
+    double permeability = 0;         // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
+    std::string suspension = "none"; // none | Vand (SuspensionViscosity.H)
+    double cvMax = 0.3;              // Vand viscosity for c_v <= cvMax
 };
 
 struct CaseSettings
@@ -69,10 +89,13 @@ struct CaseSettings
     std::array<bool, 3> periodic{false, false, false}; // case axes
 
     std::vector<PhaseProperties> phases{PhaseProperties{}};
-    std::vector<std::string> motionNames; // order = motion index of moving boundary particles
+    std::string porePressure = "hydrostatic"; // hydrostatic | equationOfState (PorePressure.H)
+    std::vector<std::string> motionNames;     // order = motion index of moving boundary particles
 
-    // The liquid phase (the first phase of type liquid).
+    // The liquid phase (the first phase of type liquid: the pore water of the sediment).
     const PhaseProperties& liquid() const;
+    // Index of the phase called "name" in phases, -1 when there is none.
+    int phaseIndex(const std::string& name) const;
 };
 
 } // namespace scour::sphCase

@@ -5,9 +5,11 @@
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
 #include "output/FoamFileHeader.H"
+#include "physics/SaturatedSediment.H"
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace scour::sphCase
@@ -25,6 +27,18 @@ const PhaseProperties& CaseSettings::liquid() const
         }
     }
     throw FatalError("constant/sphProperties defines no phase of type liquid");
+}
+
+int CaseSettings::phaseIndex(const std::string& name) const
+{
+    for (std::size_t i = 0; i < phases.size(); ++i)
+    {
+        if (phases[i].name == name)
+        {
+            return int(i);
+        }
+    }
+    return -1;
 }
 
 namespace
@@ -262,6 +276,84 @@ void readSphDict(const Dictionary& d, SphCase& c)
     s.writeVTK = d.getOrDefault<bool>("writeVTK", true);
 }
 
+std::string number(double v)
+{
+    std::ostringstream os;
+    os << v;
+    return os.str();
+}
+
+// An open interval check (lo, hi) for getCheckOrDefault.
+auto openInterval(double lo, double hi)
+{
+    return [lo, hi](double v) { return v > lo && v < hi; };
+}
+
+// The speed of sound of a phase: c0, or coefSound with referenceDepth; a sediment phase with
+// neither follows the liquid's c0.
+void readSoundSpeed(const Dictionary& pd, PhaseProperties& ph)
+{
+    if (pd.found("c0") && pd.found("coefSound"))
+    {
+        failAt(pd, "coefSound", "give either c0 or coefSound, not both");
+    }
+    ph.c0 = pd.getCheckOrDefault<double>("c0", 0.0, positive(), "> 0");
+    ph.coefSound = pd.getCheckOrDefault<double>("coefSound", 10.0, positive(), "> 0");
+    ph.referenceDepth = pd.getCheckOrDefault<double>("referenceDepth", 0.0, nonNegative(), ">= 0");
+    ph.followLiquidC0 = ph.type == "sediment" && !pd.found("c0") && !pd.found("coefSound");
+    if (ph.followLiquidC0 && pd.found("referenceDepth"))
+    {
+        failAt(pd, "referenceDepth",
+               "referenceDepth of a sediment phase needs coefSound (without c0 or coefSound the "
+               "sediment takes the speed of sound of the liquid)");
+    }
+}
+
+// The sediment entries (etc/caseDicts/annotated/sphProperties), rho0 left to the caller (it
+// needs the pore water's density).
+void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& empty)
+{
+    // The porosity of a granular bed: 0 (no pores) and 1 (no grains) are not sediments.
+    ph.porosity = pd.getCheckOrDefault<double>("porosity", 0.4, openInterval(0, 1), "(0, 1)");
+    // Drucker-Prager with phi in degrees: tan(phi) is unbounded at 90; phi = 0 is a purely
+    // cohesive (Bingham) material whose yield stress is the cohesion (k_c = c).
+    ph.frictionAngle = pd.getCheckOrDefault<double>(
+        "frictionAngle", 30.0, [](double v) { return v >= 0 && v < 90; }, "[0, 90) degrees");
+    ph.cohesion = pd.getCheckOrDefault<double>("cohesion", 0.0, nonNegative(), ">= 0 Pa");
+    ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
+    {
+        const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
+        const std::string m =
+            word(rd, "model", "HBP", {"HBP", "HerschelBulkleyPapanastasiou", "Bingham"});
+        ph.rheology = m == "Bingham" ? "Bingham" : "HBP";
+        if (ph.rheology == "Bingham")
+        {
+            // The Bingham law has no power index nor regularisation (SedimentRheology.H).
+            for (const char* unused : {"m", "n"})
+            {
+                if (rd.found(unused))
+                {
+                    failAt(rd, unused,
+                           std::string("keyword ") + unused +
+                               " is not used by the Bingham rheology (only by HBP)");
+                }
+            }
+        }
+        rd.checkKeywords({"model", "m", "n", "mu", "muMax"});
+        ph.papanastasiouM = rd.getCheckOrDefault<double>("m", 100.0, positive(), "> 0 s");
+        ph.powerIndex = rd.getCheckOrDefault<double>("n", 1.0, positive(), "> 0");
+        ph.consistency = rd.getCheckOrDefault<double>("mu", 0.0, nonNegative(), ">= 0 Pa s^n");
+        ph.muMax = rd.getCheckOrDefault<double>("muMax", 1000.0, positive(), "> 0 Pa s");
+    }
+    {
+        const Dictionary& sd = subDictOrEmpty(pd, "suspension", empty);
+        sd.checkKeywords({"model", "cvMax"});
+        ph.suspension = word(sd, "model", "none", {"none", "Vand"});
+        // Vand's law holds for dilute suspensions; c_v = 1 is the packed bed itself.
+        ph.cvMax = sd.getCheckOrDefault<double>("cvMax", 0.3, openInterval(0, 1), "(0, 1)");
+    }
+}
+
 void readPhases(const Dictionary& d, SphCase& c)
 {
     std::vector<std::string> names{"liquid"};
@@ -270,40 +362,145 @@ void readPhases(const Dictionary& d, SphCase& c)
     {
         failAt(d, "phases", "phases must name at least one phase");
     }
+    if (names.size() > std::size_t(sph::maxPhases))
+    {
+        failAt(d, "phases",
+               "phases names " + std::to_string(names.size()) + " phases: at most " +
+                   std::to_string(sph::maxPhases) + " (the engine's maxPhases)");
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+        if (names[i] == "phases" || names[i] == "porePressure")
+        {
+            failAt(d, "phases", "phase name " + names[i] + " is a keyword of sphProperties");
+        }
+        for (std::size_t j = 0; j < i; ++j)
+        {
+            if (names[i] == names[j])
+            {
+                failAt(d, "phases", "phase " + names[i] + " is listed twice");
+            }
+        }
+    }
     std::vector<std::string> allowed = names;
     allowed.push_back("phases");
+    allowed.push_back("porePressure");
     d.checkKeywords(allowed);
-    c.settings.phases.clear();
+    CaseSettings& s = c.settings;
+    s.porePressure = word(d, "porePressure", "hydrostatic", {"hydrostatic", "equationOfState"});
+    s.phases.clear();
     const Dictionary empty = Dictionary::parse("", d.name() + ".<none>");
+    const std::vector<std::string> liquidKeys{"type",      "rho0",           "gamma", "c0",
+                                              "coefSound", "referenceDepth", "nu"};
+    const std::vector<std::string> sedimentKeys{
+        "type",     "rho0",         "grainDensity",   "porosity",      "gamma",
+        "c0",       "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
+        "rheology", "permeability", "suspension"};
+    std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
         PhaseProperties ph;
         ph.name = name;
         const Dictionary& pd = subDictOrEmpty(d, name, empty);
-        pd.checkKeywords({"type", "rho0", "gamma", "c0", "coefSound", "referenceDepth", "nu"});
-        // Only the liquid for now; the sediment phase of the multiphase engine adds its type here.
-        ph.type = word(pd, "type", "liquid", {"liquid"});
-        ph.rho0 = pd.getCheckOrDefault<double>("rho0", 1000.0, positive(), "> 0");
+        dicts.push_back(&pd);
+        ph.type = word(pd, "type", "liquid", {"liquid", "sediment"});
+        pd.checkKeywords(ph.type == "liquid" ? liquidKeys : sedimentKeys);
         ph.gamma = pd.getCheckOrDefault<double>("gamma", 7.0, positive(), "> 0");
-        if (pd.found("c0") && pd.found("coefSound"))
+        readSoundSpeed(pd, ph);
+        if (ph.type == "liquid")
         {
-            failAt(pd, "coefSound", "give either c0 or coefSound, not both");
+            ph.rho0 = pd.getCheckOrDefault<double>("rho0", 1000.0, positive(), "> 0");
+            ph.nu = pd.getCheckOrDefault<double>("nu", 1e-6, nonNegative(), ">= 0");
         }
-        ph.c0 = pd.getCheckOrDefault<double>("c0", 0.0, positive(), "> 0");
-        ph.coefSound = pd.getCheckOrDefault<double>("coefSound", 10.0, positive(), "> 0");
-        ph.referenceDepth =
-            pd.getCheckOrDefault<double>("referenceDepth", 0.0, nonNegative(), ">= 0");
-        ph.nu = pd.getCheckOrDefault<double>("nu", 1e-6, nonNegative(), ">= 0");
-        c.settings.phases.push_back(ph);
+        else
+        {
+            readSediment(pd, ph, empty);
+        }
+        s.phases.push_back(ph);
     }
-    if (c.settings.phases.size() > 1)
+    // Phase 0 is the reference of the wall particles (core/Parameters.H: walls use the equation
+    // of state of phase 0), and a wall at the sediment's density would push the water away.
+    if (s.phases.front().type != "liquid")
     {
-        failAt(d, "phases", "only one phase (the liquid) is available in this version");
+        failAt(d, "phases",
+               "the first phase (" + names.front() +
+                   ") must be of type liquid: the wall particles take the equation of state of "
+                   "the first phase");
     }
-    const PhaseProperties& l = c.settings.liquid();
-    c.parameters.rho0 = l.rho0;
-    c.parameters.gamma = l.gamma;
-    c.parameters.nu = l.nu;
+    const PhaseProperties& water = s.liquid();
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+    {
+        PhaseProperties& ph = s.phases[k];
+        if (ph.type != "sediment")
+        {
+            continue;
+        }
+        const Dictionary& pd = *dicts[k];
+        // rho0 or grainDensity, not both: a given rho0 is the saturated density, and a second
+        // way to state it could only agree by accident of rounding.
+        if (pd.found("rho0") && pd.found("grainDensity"))
+        {
+            failAt(pd, "grainDensity",
+                   "give either rho0 (the saturated density) or grainDensity (with porosity), "
+                   "not both");
+        }
+        // The sediment must be heavier than its pore water, or it would float (negative
+        // skeleton pressure everywhere).
+        const std::string heavier =
+            "> " + number(water.rho0) + " (the rho0 of " + water.name + ", the pore water)";
+        if (pd.found("rho0"))
+        {
+            ph.rho0 = pd.getCheck<double>(
+                "rho0", [&](double v) { return v > water.rho0; }, heavier);
+            ph.grainDensity = 0;
+        }
+        else
+        {
+            ph.grainDensity = pd.getCheckOrDefault<double>(
+                "grainDensity", 2650.0, [&](double v) { return v > water.rho0; }, heavier);
+            ph.rho0 = sph::saturatedDensity(ph.porosity, water.rho0, ph.grainDensity);
+        }
+    }
+
+    sph::Parameters<double>& p = c.parameters;
+    p.rho0 = s.phases.front().rho0;
+    p.gamma = s.phases.front().gamma;
+    p.nu = water.nu;
+    p.porePressure = s.porePressure == "equationOfState" ? sph::PorePressureModel::EquationOfState
+                                                         : sph::PorePressureModel::Hydrostatic;
+    p.numPhases = int(s.phases.size());
+    const double degree = std::acos(-1.0) / 180;
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+    {
+        const PhaseProperties& ph = s.phases[k];
+        sph::PhaseParameters<double>& e = p.phase[k];
+        e = sph::PhaseParameters<double>{};
+        e.rho0 = ph.rho0;
+        e.gamma = ph.gamma;
+        e.c0 = 0; // completeParameters
+        if (ph.type == "liquid")
+        {
+            e.kind = sph::PhaseKind::Liquid;
+            e.nu = ph.nu;
+            continue;
+        }
+        e.kind = sph::PhaseKind::Sediment;
+        e.nu = water.nu;
+        e.porosity = ph.porosity;
+        e.grainDensity = ph.grainDensity;
+        e.frictionAngle = ph.frictionAngle * degree;
+        e.cohesion = ph.cohesion;
+        e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
+                                              : sph::RheologyModel::HerschelBulkleyPapanastasiou;
+        e.consistency = ph.consistency;
+        e.powerIndex = ph.powerIndex;
+        e.papanastasiouM = ph.papanastasiouM;
+        e.muMax = ph.muMax;
+        e.permeability = ph.permeability;
+        e.suspension =
+            ph.suspension == "Vand" ? sph::SuspensionModel::Vand : sph::SuspensionModel::None;
+        e.cvMax = ph.cvMax;
+    }
 }
 
 void readGravity(const Dictionary& g, SphCase& c)
@@ -385,37 +582,76 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles, const Run
         }
     }
 
-    if (restart)
+    // The speed of sound of every phase (sphProperties: c0, or coefSound sqrt(|g| H) with H the
+    // phase's referenceDepth or the depth of the fluid, or, for a sediment without either, the
+    // c0 of the liquid).  A restart keeps phase 0's c0 (RunState); the fluid depth H is then
+    // recovered from it when phase 0 used it, so that the other phases get theirs back (to
+    // round-off); otherwise a phase that needs H takes it from the restart's particles.
+    const auto needsFluidDepth = [](const PhaseProperties& ph)
+    { return !ph.followLiquidC0 && ph.c0 <= 0 && ph.referenceDepth <= 0; };
+    double fluidDepth = -1;
+    const PhaseProperties& first = s.phases.front();
+    if (restart && needsFluidDepth(first) && g > 0)
     {
-        p.c0 = restart->c0;
+        const double r = restart->c0 / first.coefSound;
+        fluidDepth = r * r / g;
     }
-    else if (liquid.c0 > 0)
+    const auto depthOf = [&](const PhaseProperties& ph)
     {
-        p.c0 = liquid.c0;
-    }
-    else
-    {
-        double depth = liquid.referenceDepth;
-        if (depth <= 0)
+        if (ph.referenceDepth > 0)
+        {
+            return ph.referenceDepth;
+        }
+        if (fluidDepth < 0)
         {
             if (fluidHi < fluidLo)
             {
-                throw FatalError("constant/sphProperties: the speed of sound of phase " +
-                                 liquid.name +
+                throw FatalError("constant/sphProperties: the speed of sound of phase " + ph.name +
                                  " needs c0 or referenceDepth: there is no fluid particle");
             }
             // The column of particle centres plus half a spacing at each end.
-            depth = fluidHi - fluidLo + p.dp;
+            fluidDepth = fluidHi - fluidLo + p.dp;
         }
-        if (!(g > 0))
+        return fluidDepth;
+    };
+    std::vector<double> c0(s.phases.size(), 0.0);
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+    {
+        const PhaseProperties& ph = s.phases[k];
+        if (ph.followLiquidC0)
         {
-            throw FatalError(
-                "constant/sphProperties: coefSound needs gravity (constant/g is zero); "
-                "give c0 for phase " +
-                liquid.name);
+            continue;
         }
-        p.c0 = liquid.coefSound * std::sqrt(g * depth);
+        if (k == 0 && restart)
+        {
+            c0[k] = restart->c0;
+        }
+        else if (ph.c0 > 0)
+        {
+            c0[k] = ph.c0;
+        }
+        else
+        {
+            if (!(g > 0))
+            {
+                throw FatalError(
+                    "constant/sphProperties: coefSound needs gravity (constant/g is zero); "
+                    "give c0 for phase " +
+                    ph.name);
+            }
+            c0[k] = ph.coefSound * std::sqrt(g * depthOf(ph));
+        }
     }
+    const int liquidIndex = s.phaseIndex(liquid.name);
+    for (std::size_t k = 0; k < s.phases.size(); ++k)
+    {
+        if (s.phases[k].followLiquidC0)
+        {
+            c0[k] = c0[std::size_t(liquidIndex)];
+        }
+        p.phase[k].c0 = c0[k];
+    }
+    p.c0 = c0[0];
 
     const double support = 2 * p.coefh * p.dp;
     if (restart)

@@ -246,9 +246,10 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
     // Case cloud with rest density, to complete the engine parameters (c0 from the depth).
     sphCase::SphCloudData cloud;
     const std::size_t n = g.size();
-    const double rho0 = c.settings.phases.front().rho0;
+    const double volume = std::pow(spec.dp, dim); // dp^d: per unit depth in 2-D
     for (std::size_t i = 0; i < n; ++i)
     {
+        const double rho0 = c.settings.phases[std::size_t(g.phase[i])].rho0;
         cloud.position.push_back({g.position[i].x(), g.position[i].y(), g.position[i].z()});
         cloud.velocity.push_back({g.velocity[i].x(), g.velocity[i].y(), g.velocity[i].z()});
         cloud.ghostOffset.push_back(
@@ -258,7 +259,7 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         cloud.origId.push_back(std::int32_t(i));
         cloud.density.push_back(rho0);
         cloud.pressure.push_back(0);
-        cloud.mass.push_back(rho0 * std::pow(spec.dp, dim));
+        cloud.mass.push_back(rho0 * volume);
     }
     {
         sphCase::CaseAxes axes = c.axes;
@@ -269,31 +270,39 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
     const sph::Parameters<double>& p = c.parameters;
 
     std::vector<PhaseEos> eos;
-    for (const auto& ph : c.settings.phases)
+    for (int k = 0; k < p.numPhases; ++k)
     {
-        eos.push_back({ph.rho0, ph.gamma});
+        eos.push_back({p.phase[k].rho0, p.phase[k].gamma, p.phase[k].B});
     }
-    const HydrostaticState hs = hydrostaticState(g, lattice, c.settings.gravity, eos, p.c0);
+    const HydrostaticState hs = hydrostaticState(g, lattice, c.settings.gravity, eos);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (sph::isFluid(g.type[i]))
         {
             cloud.density[i] = hs.density[i];
             cloud.pressure[i] = hs.pressure[i];
-            // Mass from the density (SPHCASE_API mass convention), so that the SPH density
-            // sum of the lattice reproduces the hydrostatic density.
-            cloud.mass[i] = hs.density[i] * std::pow(spec.dp, dim);
+            // Mass from the density of the particle's phase (SPHCASE_API mass convention), so
+            // that the SPH density sum of the lattice reproduces the hydrostatic density.
+            cloud.mass[i] = hs.density[i] * volume;
         }
     }
 
     // Summary.
     CreateSummary sum;
-    const sphCase::DerivedNumbers dn = sphCase::derivedNumbers(p, c.settings.doublePrecision);
+    std::vector<std::string> names;
+    for (const auto& ph : c.settings.phases)
+    {
+        names.push_back(ph.name);
+    }
+    const sphCase::DerivedNumbers dn =
+        sphCase::derivedNumbers(p, c.settings.doublePrecision, names);
     log << "\nParticles\n";
     for (std::size_t ph = 0; ph < perPhase.size(); ++ph)
     {
         sum.phaseNames.push_back(c.settings.phases[ph].name);
         sum.phaseCount.push_back(perPhase[ph]);
+        sum.phaseC0.push_back(p.phase[ph].c0);
+        sum.phaseRho0.push_back(p.phase[ph].rho0);
         log << "    phase " << c.settings.phases[ph].name << ": " << perPhase[ph] << "\n";
     }
     for (std::size_t r = 0; r < spec.regions.size(); ++r)
@@ -323,6 +332,11 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         log << "    connected fluid region " << r << ": free surface at elevation " << hs.surface[r]
             << " m\n";
     }
+    log << "    initial pressure: the weight of the fluid above each particle, "
+        << (hs.columns ? "integrated down the lattice columns through the phases"
+                       : "rho0 |g| (H - elevation) of its own phase (gravity not along a lattice "
+                         "axis)")
+        << "; density from each phase's Tait equation\n";
     log << "    total: " << n << "\n\n" << sphCase::describe(dn, n) << "\n";
     sum.total = n;
     sum.h = dn.h;

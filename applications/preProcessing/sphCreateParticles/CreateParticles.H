@@ -23,11 +23,13 @@ struct CreateSummary
 {
     std::vector<std::string> phaseNames;
     std::vector<std::size_t> phaseCount; // fluid particles per phase
+    std::vector<double> phaseC0;         // speed of sound per phase
+    std::vector<double> phaseRho0;       // reference density per phase (sediment: saturated)
     std::vector<std::string> wallNames;
     std::vector<std::size_t> wallCount;
     std::size_t total = 0;
-    std::size_t inCloud = 0; // in lagrangian/<cloud> (inside the mesh)
-    double h = 0, c0 = 0, dtEstimate = 0;
+    std::size_t inCloud = 0;              // in lagrangian/<cloud> (inside the mesh)
+    double h = 0, c0 = 0, dtEstimate = 0; // c0: phase 0's
     std::size_t bytes = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "ParticleGenerator.H"
 
+#include "core/ParticleType.H"
 #include "errors/FatalError.H"
 #include "surface/PatchSurface.H"
 #include "surface/SurfaceDistance.H"
@@ -278,7 +279,10 @@ GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::
         if (region[i] >= 0)
         {
             const RegionSpec& reg = spec.regions[std::size_t(region[i])];
-            add(i, 0u, reg.phase, reg.velocity, Point::Zero(), region[i]);
+            // The phase index rides in the type code (core/ParticleType.H): the engine reads it
+            // from there, the cloud's phase field repeats it.
+            add(i, sph::fluidCode(std::uint32_t(reg.phase)), reg.phase, reg.velocity, Point::Zero(),
+                region[i]);
         }
     }
     return out;

@@ -37,7 +37,7 @@ struct GeneratedParticles
     std::vector<geometry::Point> velocity;
     std::vector<geometry::Point> ghostOffset;
     std::vector<std::int32_t> phase;  // fluid: phase index; walls: 0
-    std::vector<std::uint32_t> type;  // engine type code
+    std::vector<std::uint32_t> type;  // engine type code (fluid: sph::fluidCode(phase))
     std::vector<std::int32_t> cell;   // owner cell, -1 outside the mesh or without one
     std::vector<std::size_t> lattice; // lattice index
     std::vector<int> source;          // region index (fluid) or wall index (walls)

@@ -45,9 +45,15 @@ std::string phaseList(const sphCase::SphCase& c)
 
 int phaseIndex(const sphCase::SphCase& c, const std::string& name)
 {
+    return c.settings.phaseIndex(name);
+}
+
+// The first phase of the given type, -1 when there is none.
+int firstPhaseOfType(const sphCase::SphCase& c, const std::string& type)
+{
     for (std::size_t i = 0; i < c.settings.phases.size(); ++i)
     {
-        if (c.settings.phases[i].name == name)
+        if (c.settings.phases[i].type == type)
         {
             return int(i);
         }
@@ -89,7 +95,9 @@ RegionSpec readRegion(const NamedDictionary& item, const std::filesystem::path& 
     r.file = d.file();
     r.line = d.startLine();
     r.shape = makeShape(d, caseDir, log);
-    const std::string phase = d.get<std::string>("phase");
+    // Default: the first liquid phase (sphCase makes it the first phase).
+    const std::string phase = d.getOrDefault<std::string>(
+        "phase", c.settings.phases[std::size_t(firstPhaseOfType(c, "liquid"))].name);
     r.phase = phaseIndex(c, phase);
     if (r.phase < 0)
     {
@@ -144,21 +152,31 @@ void readSetFields(const std::filesystem::path& caseDir, const Dictionary& parti
 {
     const Dictionary sf = Dictionary::read(caseDir / "system" / "setFieldsDict");
     const Dictionary* phaseMap = particlesDict.findDict("setFieldsPhases");
+    // The phase a phase-fraction field fills: setFieldsPhases { <field> <phase>; } first; else
+    // alpha.<name> fills the phase called <name>; else interFoam's alpha.water fills the first
+    // liquid phase and alpha.sediment the first sediment phase (whatever their names).  Other
+    // fields (U, p_rgh, T...) fill nothing.
     auto phaseOfField = [&](const std::string& field, const Token& at) -> int
     {
         std::string phase;
+        int index = -1;
         if (phaseMap && phaseMap->readIfPresent(field, phase))
         {
+            index = phaseIndex(c, phase);
         }
         else if (field.rfind("alpha.", 0) == 0)
         {
             phase = field.substr(6);
+            index = phaseIndex(c, phase);
+            if (index < 0 && (phase == "water" || phase == "sediment"))
+            {
+                index = firstPhaseOfType(c, phase == "water" ? "liquid" : "sediment");
+            }
         }
         else
         {
             return -1;
         }
-        const int index = phaseIndex(c, phase);
         if (index < 0)
         {
             throw FatalIOError("field " + field + " of setFieldsDict maps to phase " + phase +
@@ -267,6 +285,15 @@ void readSetFields(const std::filesystem::path& caseDir, const Dictionary& parti
                 }
                 if (alpha == 1)
                 {
+                    if (r.phase >= 0 && r.phase != ph)
+                    {
+                        throw FatalIOError("setFieldsDict region " + item.name +
+                                               " sets the fractions of two phases (" +
+                                               c.settings.phases[std::size_t(r.phase)].name + ", " +
+                                               c.settings.phases[std::size_t(ph)].name +
+                                               ") to 1: a particle has one phase",
+                                           fv[i + 1].file(), fv[i + 1].line(), fv[i + 1].text());
+                    }
                     r.phase = ph;
                 }
             }
