@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 using namespace scour;
 using namespace scour::sphCase;
@@ -43,6 +44,33 @@ std::string ioError(const std::string& sphDict, const std::string& props = "")
         return e.what();
     }
     return "no error";
+}
+
+// The FatalIOError of a bad sphProperties (an empty FatalIOError when there is none).
+FatalIOError propsError(const std::string& props)
+{
+    try
+    {
+        parse("", props);
+    }
+    catch (const FatalIOError& e)
+    {
+        return e;
+    }
+    return FatalIOError("no error", "", 0);
+}
+
+// A water column over a sediment layer on one vertical line (engine coordinates), dp 0.01:
+// sediment centres 0.005..0.095, water 0.105..0.295 (fluid depth 0.3 m).
+sph::ParticleSet waterOverSediment()
+{
+    sph::ParticleSet ps;
+    for (int k = 0; k < 30; ++k)
+    {
+        ps.add({0.005, 0, 0.005 + 0.01 * k}, {0, 0, 0}, 1000, 0.1, sph::fluidCode(k < 10 ? 1 : 0));
+    }
+    ps.add({-0.005, 0, -0.005}, {0, 0, 0}, 1000, 0.1, sph::kindFixedBoundary);
+    return ps;
 }
 
 fs::path freshDir(const std::string& name)
@@ -259,12 +287,13 @@ TEST(RunState, RoundTripIsExact)
 TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
 {
     // etc/caseDicts/annotated/ documents every entry with its default: reading the files must
-    // give exactly what empty dictionaries give.
+    // give exactly what empty dictionaries give, except sphProperties' phases, which names the
+    // two phases of its water + sediment example (each with every default).
     const fs::path dir = fs::path(SCOUR_SOURCE_DIR) / "etc" / "caseDicts" / "annotated";
     const SphCase a =
         parseSphCase(Dictionary::read(dir / "sphDict"), Dictionary::read(dir / "sphProperties"),
                      Dictionary::parse("value (0 -9.81 0);", "/case/constant/g"));
-    const SphCase e = parse("");
+    const SphCase e = parse("", "phases (water sediment); sediment { type sediment; }");
     const sph::Parameters<double>& p = a.parameters;
     const sph::Parameters<double>& q = e.parameters;
     EXPECT_EQ(p.dimension, q.dimension);
@@ -300,6 +329,39 @@ TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
     EXPECT_EQ(p.rho0, q.rho0);
     EXPECT_EQ(p.gamma, q.gamma);
     EXPECT_EQ(p.nu, q.nu);
+    EXPECT_EQ(p.porePressure, q.porePressure);
+    ASSERT_EQ(p.numPhases, 2);
+    ASSERT_EQ(q.numPhases, 2);
+    for (int k = 0; k < 2; ++k)
+    {
+        SCOPED_TRACE(k);
+        const sph::PhaseParameters<double>& x = p.phase[k];
+        const sph::PhaseParameters<double>& y = q.phase[k];
+        EXPECT_EQ(x.kind, y.kind);
+        EXPECT_EQ(x.rho0, y.rho0);
+        EXPECT_EQ(x.gamma, y.gamma);
+        EXPECT_EQ(x.nu, y.nu);
+        EXPECT_EQ(x.porosity, y.porosity);
+        EXPECT_EQ(x.grainDensity, y.grainDensity);
+        EXPECT_EQ(x.frictionAngle, y.frictionAngle);
+        EXPECT_EQ(x.cohesion, y.cohesion);
+        EXPECT_EQ(x.rheology, y.rheology);
+        EXPECT_EQ(x.consistency, y.consistency);
+        EXPECT_EQ(x.powerIndex, y.powerIndex);
+        EXPECT_EQ(x.papanastasiouM, y.papanastasiouM);
+        EXPECT_EQ(x.muMax, y.muMax);
+        EXPECT_EQ(x.permeability, y.permeability);
+        EXPECT_EQ(x.suspension, y.suspension);
+        EXPECT_EQ(x.cvMax, y.cvMax);
+        const PhaseProperties& u = a.settings.phases[std::size_t(k)];
+        const PhaseProperties& v = e.settings.phases[std::size_t(k)];
+        EXPECT_EQ(u.name, v.name);
+        EXPECT_EQ(u.type, v.type);
+        EXPECT_EQ(u.coefSound, v.coefSound);
+        EXPECT_EQ(u.c0, v.c0);
+        EXPECT_EQ(u.followLiquidC0, v.followLiquidC0);
+        EXPECT_EQ(u.referenceDepth, v.referenceDepth);
+    }
     EXPECT_EQ(a.settings.plane, e.settings.plane);
     EXPECT_EQ(a.settings.cloudName, e.settings.cloudName);
     EXPECT_EQ(a.settings.device, e.settings.device);
@@ -307,7 +369,148 @@ TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
     EXPECT_EQ(a.settings.writeVTK, e.settings.writeVTK);
     EXPECT_EQ(a.settings.domainGiven, e.settings.domainGiven);
     EXPECT_EQ(a.settings.domainMargin, e.settings.domainMargin);
-    EXPECT_EQ(a.settings.liquid().coefSound, e.settings.liquid().coefSound);
-    EXPECT_EQ(a.settings.liquid().c0, e.settings.liquid().c0);
-    EXPECT_EQ(a.settings.liquid().referenceDepth, e.settings.liquid().referenceDepth);
+    // The single-phase default is one liquid called "liquid" with the same liquid entries.
+    const SphCase one = parse("");
+    ASSERT_EQ(one.settings.phases.size(), 1u);
+    EXPECT_EQ(one.settings.phases[0].name, "liquid");
+    EXPECT_EQ(one.parameters.numPhases, 1);
+    EXPECT_EQ(one.parameters.phase[0].rho0, q.phase[0].rho0);
+    EXPECT_EQ(one.settings.liquid().coefSound, e.settings.liquid().coefSound);
+}
+
+TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
+{
+    SphCase c = parse("dp 0.01; viscosity { model laminar; }",
+                      "phases (water sand);\n"
+                      "porePressure equationOfState;\n"
+                      "water { rho0 1000; coefSound 10; nu 1e-6; }\n"
+                      "sand\n"
+                      "{\n"
+                      "    type sediment; porosity 0.42; grainDensity 2630;\n"
+                      "    frictionAngle 35; cohesion 100; permeability 0.001;\n"
+                      "    rheology { model HerschelBulkleyPapanastasiou; m 90; n 1.8; mu 150; "
+                      "muMax 800; }\n"
+                      "    suspension { model Vand; cvMax 0.25; }\n"
+                      "}\n");
+    const sph::Parameters<double>& p = c.parameters;
+    ASSERT_EQ(p.numPhases, 2);
+    EXPECT_EQ(p.porePressure, sph::PorePressureModel::EquationOfState);
+    EXPECT_EQ(p.phase[0].kind, sph::PhaseKind::Liquid);
+    const sph::PhaseParameters<double>& s = p.phase[1];
+    EXPECT_EQ(s.kind, sph::PhaseKind::Sediment);
+    // rho_sat = n rho_w + (1 - n) rho_s (analytic_formulas.md section 1), the same arithmetic:
+    // exactly (1945.4 kg/m^3).
+    EXPECT_EQ(s.rho0, 0.42 * 1000 + (1 - 0.42) * 2630);
+    EXPECT_EQ(c.settings.phases[1].rho0, s.rho0);
+    EXPECT_EQ(s.porosity, 0.42);
+    EXPECT_EQ(s.cohesion, 100);
+    EXPECT_EQ(s.rheology, sph::RheologyModel::HerschelBulkleyPapanastasiou);
+    EXPECT_EQ(s.papanastasiouM, 90);
+    EXPECT_EQ(s.powerIndex, 1.8);
+    EXPECT_EQ(s.consistency, 150);
+    EXPECT_EQ(s.muMax, 800);
+    EXPECT_EQ(s.permeability, 0.001);
+    EXPECT_EQ(s.suspension, sph::SuspensionModel::Vand);
+    EXPECT_EQ(s.cvMax, 0.25);
+    const double phi = 35 * std::acos(-1.0) / 180;
+    EXPECT_NEAR(s.frictionAngle, phi, 1e-15);
+
+    completeParameters(c, waterOverSediment());
+    // Drucker-Prager (analytic_formulas.md section 6, Bui et al. 2008):
+    // alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi), k_c = 3c/sqrt(9 + 12 tan^2 phi); to round-off
+    // of a few operations (1e-14 relative).
+    const double t = std::tan(phi), root = std::sqrt(9 + 12 * t * t);
+    EXPECT_NEAR(p.phase[1].yieldAlpha, t / root, 1e-14 * t / root);
+    EXPECT_NEAR(p.phase[1].yieldKappa, 3 * 100 / root, 1e-14 * 300 / root);
+    // Hand values of the same formulas for phi = 35 deg (tan = 0.70021), c = 100 Pa:
+    // sqrt(9 + 12 tan^2) = 3.8579, alpha_phi = 0.18150, k_c = 77.762 Pa.
+    EXPECT_NEAR(p.phase[1].yieldAlpha, 0.18150, 5e-5);
+    EXPECT_NEAR(p.phase[1].yieldKappa, 77.762, 5e-3);
+    // Darcy: K = n rho_w |g| / k.
+    EXPECT_NEAR(p.phase[1].seepageCoefficient, 0.42 * 1000 * 9.81 / 0.001, 1e-9);
+    // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
+    // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
+    const double c0 = 10 * std::sqrt(9.81 * 0.3);
+    EXPECT_NEAR(p.phase[0].c0, c0, 1e-12);
+    EXPECT_EQ(p.phase[1].c0, p.phase[0].c0);
+    EXPECT_NEAR(p.phase[1].B, c0 * c0 * p.phase[1].rho0 / 7, 1e-9);
+    EXPECT_EQ(p.multiphase, 1);
+    EXPECT_EQ(p.liquidPhase, 0);
+    EXPECT_EQ(p.rho0, 1000); // walls: phase 0
+
+    // The time step at rest includes the sediment's viscous limit 0.125 h^2 rho_sat / muMax
+    // (6.8e-5 s), below the acoustic CFL h / c0 (1.7e-4 s) here.
+    const DerivedNumbers d = derivedNumbers(p, false, {"water", "sand"});
+    const double dtMu = 0.125 * 0.015 * 0.015 * p.phase[1].rho0 / 800;
+    EXPECT_LT(dtMu, 0.2 * 0.015 / c0);
+    EXPECT_NEAR(d.dtEstimate, dtMu, 1e-18);
+    ASSERT_EQ(d.phases.size(), 2u);
+    EXPECT_NEAR(d.phases[1].dtViscous, dtMu, 1e-18);
+    const std::string text = describe(d, 100);
+    EXPECT_NE(text.find("sand (sediment)"), std::string::npos) << text;
+    // Multiphase arrays: the lagged stress, pore pressure and the sediment state.
+    const DerivedNumbers one =
+        derivedNumbers(parse("viscosity { model laminar; }").parameters, false);
+    EXPECT_GT(d.bytesPerParticle, one.bytesPerParticle);
+
+    // A sediment with its own coefSound: coefSound sqrt(g H) with the same fluid depth.
+    SphCase own = parse("dp 0.01;", "phases (water sand); sand { type sediment; coefSound 14; "
+                                    "rho0 1900; rheology { model Bingham; mu 50; } }");
+    completeParameters(own, waterOverSediment());
+    EXPECT_NEAR(own.parameters.phase[1].c0, 14 * std::sqrt(9.81 * 0.3), 1e-12);
+    EXPECT_EQ(own.parameters.phase[1].rho0, 1900);
+    EXPECT_EQ(own.parameters.phase[1].grainDensity, 0);
+    EXPECT_EQ(own.parameters.phase[1].rheology, sph::RheologyModel::Bingham);
+    EXPECT_EQ(own.parameters.porePressure, sph::PorePressureModel::Hydrostatic);
+}
+
+TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
+{
+    struct Bad
+    {
+        std::string sediment; // the sand sub-dictionary's body, on line 3 of the file
+        std::string keyword, message;
+    };
+    const std::vector<Bad> cases{
+        {"porosity 1.2;", "porosity", "(0, 1)"},
+        {"frictionAngle 95;", "frictionAngle", "[0, 90) degrees"},
+        {"cohesion -1;", "cohesion", ">= 0 Pa"},
+        {"rheology { model Carreau; }", "model",
+         "one of (HBP HerschelBulkleyPapanastasiou Bingham)"},
+        {"porosty 0.4;", "porosty", "did you mean 'porosity'?"},
+        {"rho0 1900; grainDensity 2650;", "grainDensity", "not both"},
+        {"grainDensity 900;", "grainDensity", "> 1000 (the rho0 of water, the pore water)"},
+        {"rheology { model Bingham; n 1.5; }", "n", "not used by the Bingham rheology"},
+        {"suspension { model Vand; cvMax 1; }", "cvMax", "(0, 1)"},
+        {"permeability -0.1;", "permeability", ">= 0 m/s"},
+    };
+    for (const Bad& b : cases)
+    {
+        SCOPED_TRACE(b.sediment);
+        const FatalIOError e = propsError("phases (water sand);\nwater { rho0 1000; }\nsand { type "
+                                          "sediment; " +
+                                          b.sediment + " }\n");
+        EXPECT_EQ(e.file(), "/case/constant/sphProperties");
+        EXPECT_EQ(e.line(), 3);
+        EXPECT_EQ(e.keyword(), b.keyword);
+        EXPECT_NE(std::string(e.what()).find(b.message), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+    }
+    // The list of phases: the first must be a liquid; at most maxPhases; type misspelt.
+    const FatalIOError first = propsError("phases (sand water);\nsand { type sediment; }\n");
+    EXPECT_EQ(first.keyword(), "phases");
+    EXPECT_NE(std::string(first.what()).find("must be of type liquid"), std::string::npos);
+    const FatalIOError five = propsError("\nphases (a b c d e);\n");
+    EXPECT_EQ(five.line(), 2);
+    EXPECT_NE(std::string(five.what()).find("at most 4"), std::string::npos) << five.what();
+    const FatalIOError type = propsError("phases (water sand);\nsand { type sand; }\n");
+    EXPECT_EQ(type.keyword(), "type");
+    EXPECT_NE(std::string(type.what()).find("one of (liquid sediment)"), std::string::npos);
+    const FatalIOError pore = propsError("porePressure terzaghi;\n");
+    EXPECT_NE(std::string(pore.what()).find("one of (hydrostatic equationOfState)"),
+              std::string::npos);
+    // A liquid has no sediment keyword: the nearest liquid keyword is named.
+    const FatalIOError liquidKey = propsError("phases (water);\nwater { porosity 0.4; }\n");
+    EXPECT_EQ(liquidKey.keyword(), "porosity");
+    EXPECT_NE(std::string(liquidKey.what()).find("unknown keyword"), std::string::npos);
 }
