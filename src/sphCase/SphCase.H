@@ -3,8 +3,11 @@
 //   system/sphDict          numerics: dp, kernel, time scheme, density diffusion, viscosity
 //                           model, shifting, wall treatment, CFL, limits, domain, motions,
 //                           cloud name, device, precision, output
-//   constant/sphProperties  the phases and their properties (liquid: rho0, c0 or coefSound,
-//                           nu, gamma, referenceDepth)
+//   constant/sphProperties  the phases (1 to sph::maxPhases, the first a liquid) and their
+//                           properties (liquid: rho0, c0 or coefSound, nu, gamma,
+//                           referenceDepth; sediment: porosity, grainDensity or rho0,
+//                           frictionAngle, cohesion, rheology, permeability, suspension, its
+//                           own EOS), and porePressure
 //   constant/g              gravity (uniformDimensionedVectorField, case coordinates)
 // Every entry has a default (etc/caseDicts/annotated/ documents them all); the files must
 // exist (they may be empty).  Unknown keywords are FatalIOErrors naming the nearest valid one,
@@ -49,8 +52,9 @@ SphCase readSphCase(const std::filesystem::path& caseDir);
 SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
                      const Dictionary& gravity);
 
-// The parameters that depend on the particles (engine coordinates): the speed of sound from
-// coefSound and the depth of the fluid when c0 is not given, the domain when sphDict gives none;
+// The parameters that depend on the particles (engine coordinates): the speed of sound of every
+// phase from coefSound and the depth of the fluid when c0 is not given (a sediment phase with
+// neither takes the liquid's), the domain when sphDict gives none;
 // then the engine's finaliseParameters (h, B, ...).  FatalError when there is no fluid particle
 // and c0 is not given, or when a particle lies outside a given domain.
 // With "restart" (the start time's uniform/sphState), its c0 and domain are used instead, so

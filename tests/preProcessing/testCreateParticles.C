@@ -1,7 +1,9 @@
 // sphCreateParticles on case folders without a mesh: a 2-D tank built from shapes (exact counts,
 // hydrostatic state, mDBC ghost offsets, the 0/ cloud read back), STL surfaces in 3-D (an exact
 // cube region, an inverted obstacle, a surface with a hole), and the bad inputs, each of which
-// must name the file, line and keyword, exit non-zero and leave an existing 0/ untouched.
+// must name the file, line and keyword, exit non-zero and leave an existing 0/ untouched; a
+// layered water-over-sediment tank (particlesDict and setFieldsDict routes) with the hydrostatic
+// total stress of each layer, run a few steps by scourSphFoam.
 
 #include "CaseFiles.H"
 #include "CreateParticles.H"
@@ -308,8 +310,7 @@ TEST(CreateParticles, BadInputsNameFileAndKeywordAndKeepZero)
 TEST(CreateParticles, PhaseWithoutParticlesIsAnError)
 {
     // The water region lies entirely in the tank's bottom wall band: the phase would have no
-    // particle (sphProperties allows a single phase in this version, so the region is where
-    // the phase gets its particles).
+    // particle (the only region of the only phase).
     const fs::path c =
         tankCase("emptyPhase", "domain { min (-0.03 -0.03 0); max (1.03 0.63 0.02); }\n"
                                "walls ( tank { type box; min (0 0 -1); max (1 0.6 1); "
@@ -370,4 +371,169 @@ TEST(CreateParticles, ExecutableExitsNonZeroWithAnOpenFoamStyleError)
     EXPECT_EQ(std::system(cmdOk.c_str()), 0);
     EXPECT_TRUE(fs::exists(ok / "0" / "lagrangian" / "sph" / "positions"));
     EXPECT_TRUE(fs::exists(ok / "0" / "uniform" / "time"));
+}
+
+namespace
+{
+
+// A 2-D tank 0.2 x 0.3 (x-y plane, dp 0.01): water to y = 0.25 over a sediment bed to y = 0.1
+// (rho_sat = 0.4 1000 + 0.6 2650 = 1990 kg/m^3).  The bed region comes after the water region and
+// takes its points, as a later setFields region does.
+const std::string layeredProperties = R"(
+phases (water sand);
+water { type liquid; rho0 1000; }
+sand
+{
+    type sediment; porosity 0.4; grainDensity 2650; frictionAngle 30; cohesion 0;
+    rheology { model HBP; m 100; n 1; mu 10; muMax 50; }
+}
+)";
+const std::string layeredWalls =
+    "domain { min (-0.03 -0.03 0); max (0.23 0.33 0.02); }\n"
+    "walls ( tank { type box; min (0 0 -1); max (0.2 0.3 1); fluidSide inside; } );\n";
+
+fs::path layeredCase(const std::string& name, bool setFields)
+{
+    const fs::path c = freshCase(name);
+    writeText(c / "system" / "sphDict", header("sphDict") + "dimension 2; plane xy; dp 0.01;\n"
+                                                            "viscosity { model laminar; }\n");
+    writeText(c / "constant" / "sphProperties", header("sphProperties") + layeredProperties);
+    writeText(c / "constant" / "g", gravityXY);
+    if (setFields)
+    {
+        // interFoam's field names: alpha.water fills the phase called water, alpha.sediment the
+        // first sediment phase (sand: no phase is called sediment).
+        writeText(c / "system" / "setFieldsDict",
+                  header("setFieldsDict") +
+                      "defaultFieldValues ( volScalarFieldValue alpha.water 0 );\n"
+                      "regions\n(\n"
+                      "    boxToCell { box (0 0 -1) (0.2 0.25 1); fieldValues ( "
+                      "volScalarFieldValue alpha.water 1 ); }\n"
+                      "    boxToCell { box (0 0 -1) (0.2 0.1 1); fieldValues ( "
+                      "volScalarFieldValue alpha.sediment 1 volScalarFieldValue alpha.water 0 ); "
+                      "}\n);\n");
+        writeText(c / "system" / "particlesDict",
+                  header("particlesDict") + layeredWalls + "setFields yes;\n");
+    }
+    else
+    {
+        // No phase entry in the water region: the first liquid phase.
+        writeText(c / "system" / "particlesDict",
+                  header("particlesDict") + layeredWalls +
+                      "regions\n(\n"
+                      "    water { type box; min (0 0 -1); max (0.2 0.25 1); }\n"
+                      "    bed { type box; min (0 0 -1); max (0.2 0.1 1); phase sand; }\n);\n");
+    }
+    return c;
+}
+
+} // namespace
+
+TEST(CreateParticles, LayeredWaterOverSedimentHasTheHydrostaticTotalStress)
+{
+    std::vector<sphCase::SphCloudData> clouds;
+    for (bool setFields : {false, true})
+    {
+        SCOPED_TRACE(setFields ? "setFieldsDict" : "particlesDict");
+        const fs::path c = layeredCase(setFields ? "layeredSetFields" : "layered", setFields);
+        std::ostringstream log;
+        const particles::CreateSummary s = particles::createParticles(c, log);
+        // 20 x 25 water points, of which the 20 x 10 of the bed are sand.
+        ASSERT_EQ(s.phaseCount.size(), 2u);
+        EXPECT_EQ(s.phaseCount[0], 300u) << log.str();
+        EXPECT_EQ(s.phaseCount[1], 200u) << log.str();
+        const std::string text = log.str();
+        EXPECT_NE(text.find("phase sand: 200"), std::string::npos) << text;
+        EXPECT_NE(text.find("sand (sediment): rho0 = 1990"), std::string::npos) << text;
+        EXPECT_NE(text.find("0.125 h^2 rho0/muMax"), std::string::npos) << text;
+        EXPECT_NE(text.find("integrated down the lattice columns"), std::string::npos) << text;
+        // The sediment takes the water's c0 (no c0 or coefSound of its own).
+        ASSERT_EQ(s.phaseC0.size(), 2u);
+        EXPECT_EQ(s.phaseC0[1], s.phaseC0[0]);
+        const double rhoW = 1000, rhoSat = 0.4 * 1000 + 0.6 * 2650, g = 9.81;
+        EXPECT_EQ(s.phaseRho0[1], rhoSat);
+        // The viscous limit 0.125 h^2 rho_sat / muMax = 8.9e-4 s is above the acoustic CFL
+        // h / c0 here; the laminar limit h^2/(8 nu) is far above both.
+        EXPECT_NEAR(s.dtEstimate, 0.2 * 0.015 / s.phaseC0[0], 1e-15);
+
+        const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
+        const std::vector<double> pressure =
+            FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();
+        ASSERT_EQ(pressure.size(), cloud.size());
+        // Total vertical stress p = rho_w g h_w + rho_sat g d (analytic_formulas.md section 1)
+        // with h_w = 0.15 m of water over the bed top y = 0.1 and d = 0.1 - y in the bed.  The
+        // phase interfaces and the free surface lie on lattice cell faces (0, 0.1, 0.25 are
+        // -0.03 + k dp), so the column sums are exact: round-off of <= 25 terms, 1e-9 of
+        // p_max.  (An interface inside a cell row would be off by (rho_sat - rho_w) g dp / 2.)
+        const double pMax = rhoW * g * 0.15 + rhoSat * g * 0.1;
+        std::size_t sand = 0;
+        for (std::size_t i = 0; i < cloud.size(); ++i)
+        {
+            const std::uint32_t type = std::uint32_t(cloud.type[i]);
+            if (!sph::isFluid(type))
+            {
+                continue;
+            }
+            const double y = cloud.position[i][1];
+            const bool bed = y < 0.1;
+            EXPECT_EQ(sph::phaseIndex(type), bed ? 1u : 0u);
+            EXPECT_EQ(cloud.phase[i], bed ? 1 : 0);
+            sand += bed ? 1 : 0;
+            const double p = bed ? rhoW * g * 0.15 + rhoSat * g * (0.1 - y) : rhoW * g * (0.25 - y);
+            EXPECT_NEAR(pressure[i], p, 1e-9 * pMax) << y;
+            // Each phase's own Tait equation, B_k = c0_k^2 rho0_k / 7, inverted to round-off.
+            const double rho0 = bed ? rhoSat : rhoW;
+            const double c0 = s.phaseC0[bed ? 1 : 0];
+            const double B = c0 * c0 * rho0 / 7;
+            EXPECT_NEAR(B * (std::pow(cloud.density[i] / rho0, 7) - 1), p, 1e-7 * pMax);
+            // Mass rho dp^2 (per unit depth) with the phase's hydrostatic density.
+            EXPECT_NEAR(cloud.mass[i], cloud.density[i] * 1e-4, 1e-12);
+            EXPECT_GT(cloud.mass[i], (bed ? 0.199 : 0.0999));
+        }
+        EXPECT_EQ(sand, 200u);
+        clouds.push_back(cloud);
+    }
+    // Both routes give the same particles.
+    ASSERT_EQ(clouds[0].size(), clouds[1].size());
+    for (std::size_t i = 0; i < clouds[0].size(); ++i)
+    {
+        EXPECT_EQ(clouds[0].type[i], clouds[1].type[i]);
+        EXPECT_EQ(clouds[0].density[i], clouds[1].density[i]);
+    }
+}
+
+TEST(CreateParticles, LayeredCaseRunsInScourSphFoam)
+{
+    const fs::path c = layeredCase("layeredRun", false);
+    writeText(c / "system" / "controlDict",
+              header("controlDict") +
+                  "application scourSphFoam; startFrom latestTime; startTime 0; stopAt endTime;\n"
+                  "endTime 0.002; deltaT 1e-4; writeControl adjustableRunTime;\n"
+                  "writeInterval 0.002; writeFormat ascii; writePrecision 10;\n");
+    // Double precision: in single precision the engine's float time step misses the 1e-9
+    // writeInterval tolerance of SphRun's write alignment at writeInterval 0.002, and nothing
+    // would be written (a solver issue, reported).
+    writeText(c / "system" / "sphDict", readText(c / "system" / "sphDict") + "precision double;\n");
+    std::ostringstream log;
+    particles::createParticles(c, log);
+    const std::string cmd =
+        "cd '" + c.string() + "' && OMP_NUM_THREADS=1 " + SCOUR_SOLVER + " > log.scourSphFoam 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(c / "log.scourSphFoam");
+    // About 10 steps (dt ~ CFL h / c0 = 1.9e-4 s); the phases survive in the type codes.
+    const sphCase::SphCloudData end = sphCase::readSphCloud(c / "0.002", "sph");
+    std::size_t sand = 0, water = 0;
+    for (std::size_t i = 0; i < end.size(); ++i)
+    {
+        const std::uint32_t type = std::uint32_t(end.type[i]);
+        if (sph::isFluid(type))
+        {
+            (sph::phaseIndex(type) == 1 ? sand : water) += 1;
+        }
+    }
+    EXPECT_EQ(sand, 200u);
+    EXPECT_EQ(water, 300u);
+    const std::string text = readText(c / "log.scourSphFoam");
+    // The solver's summary: the sediment phase with its saturated density.
+    EXPECT_NE(text.find("(sediment): rho0 = 1990"), std::string::npos) << text;
+    EXPECT_EQ(text.find("excluded at t ="), std::string::npos) << text;
 }

@@ -462,6 +462,24 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_EQ(own.parameters.phase[1].grainDensity, 0);
     EXPECT_EQ(own.parameters.phase[1].rheology, sph::RheologyModel::Bingham);
     EXPECT_EQ(own.parameters.porePressure, sph::PorePressureModel::Hydrostatic);
+
+    // A restart keeps phase 0's c0 (uniform/sphState) and recovers the fluid depth from it: the
+    // sediment's c0 comes back although the particles have moved (here: half the column left).
+    RunState state;
+    state.c0 = own.parameters.phase[0].c0;
+    sph::ParticleSet moved;
+    for (int k = 0; k < 15; ++k)
+    {
+        moved.add({0.005, 0, 0.005 + 0.01 * k}, {0, 0, 0}, 1000, 0.1,
+                  sph::fluidCode(k < 10 ? 1 : 0));
+    }
+    SphCase again = parse("dp 0.01;", "phases (water sand); sand { type sediment; coefSound 14; "
+                                      "rho0 1900; rheology { model Bingham; mu 50; } }");
+    completeParameters(again, moved, &state);
+    EXPECT_EQ(again.parameters.phase[0].c0, state.c0);
+    // sqrt and a square: a few ulps.
+    EXPECT_NEAR(again.parameters.phase[1].c0, own.parameters.phase[1].c0,
+                1e-14 * own.parameters.phase[1].c0);
 }
 
 TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
