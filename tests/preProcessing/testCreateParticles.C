@@ -537,3 +537,34 @@ TEST(CreateParticles, LayeredCaseRunsInScourSphFoam)
     EXPECT_NE(text.find("(sediment): rho0 = 1990"), std::string::npos) << text;
     EXPECT_EQ(text.find("excluded at t ="), std::string::npos) << text;
 }
+
+TEST(CreateParticles, WaterUnderALidHasThePressureOfItsFreeSurface)
+{
+    // A lid 0.1 wide and 3 dp thick (y 0.2 to 0.23) in water to y = 0.25: the columns under it
+    // are capped by wall particles and continue the pressure of the connected free surface,
+    // p = rho g (H - y) with H = 0.25 everywhere (to round-off, 1e-9 of rho g H).
+    const fs::path c = tankCase(
+        "lid", "domain { min (-0.03 -0.03 0); max (0.23 0.33 0.02); }\n"
+               "walls ( tank { type box; min (0 0 -1); max (0.2 0.3 1); fluidSide inside; }\n"
+               "        lid { type box; min (0 0.2 -1); max (0.1 0.23 1); } );\n"
+               "regions ( water { type box; min (0 0 -1); max (0.2 0.25 1); } );\n");
+    std::ostringstream log;
+    const particles::CreateSummary s = particles::createParticles(c, log);
+    // 20 x 25 points less the 10 x 3 of the lid.
+    EXPECT_EQ(s.phaseCount[0], 470u) << log.str();
+    const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
+    const std::vector<double> pressure =
+        FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();
+    std::size_t under = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+    {
+        if (sph::isFluid(std::uint32_t(cloud.type[i])))
+        {
+            const auto& x = cloud.position[i];
+            under += (x[0] < 0.1 && x[1] < 0.2) ? 1 : 0;
+            EXPECT_NEAR(pressure[i], 1000 * 9.81 * (0.25 - x[1]), 1e-9 * 1000 * 9.81 * 0.25)
+                << x[0] << " " << x[1];
+        }
+    }
+    EXPECT_EQ(under, 200u);
+}
