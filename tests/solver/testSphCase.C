@@ -449,8 +449,14 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     const std::string text = describe(d, 100);
     EXPECT_NE(text.find("sand (sediment)"), std::string::npos) << text;
     // Multiphase arrays: the lagged stress, pore pressure and the sediment state.
-    const DerivedNumbers one =
-        derivedNumbers(parse("viscosity { model laminar; }").parameters, false);
+    SphCase water = parse("dp 0.01; viscosity { model laminar; }");
+    sph::ParticleSet column = waterOverSediment();
+    for (std::uint32_t& code : column.type)
+    {
+        code = sph::isFluid(code) ? sph::fluidCode(0) : code;
+    }
+    completeParameters(water, column);
+    const DerivedNumbers one = derivedNumbers(water.parameters, false);
     EXPECT_GT(d.bytesPerParticle, one.bytesPerParticle);
 
     // A sediment with its own coefSound: coefSound sqrt(g H) with the same fluid depth.
