@@ -493,6 +493,21 @@ TEST(CreateParticles, LayeredWaterOverSedimentHasTheHydrostaticTotalStress)
         EXPECT_EQ(sand, 200u);
         clouds.push_back(cloud);
     }
+    // A setFieldsDict region that sets two phase fractions to 1 is an error at that field.
+    const fs::path bad = layeredCase("layeredTwoPhasesInOneRegion", true);
+    writeText(bad / "system" / "setFieldsDict",
+              header("setFieldsDict") +
+                  "regions\n(\n    boxToCell { box (0 0 -1) (0.2 0.1 1); fieldValues (\n"
+                  "        volScalarFieldValue alpha.water 1\n"
+                  "        volScalarFieldValue alpha.sediment 1 ); }\n);\n");
+    const auto before = seedZero(bad);
+    const FatalIOError e = expectIOError(bad);
+    EXPECT_EQ(e.file(), (bad / "system" / "setFieldsDict").string());
+    EXPECT_EQ(e.keyword(), "alpha.sediment");
+    EXPECT_EQ(e.line(), 6); // 1: FoamFile, 2: regions, 3: (, 4: boxToCell, 5: alpha.water
+    EXPECT_NE(std::string(e.what()).find("two phases (water, sand)"), std::string::npos)
+        << e.what();
+    expectUntouched(bad, before);
     // Both routes give the same particles.
     ASSERT_EQ(clouds[0].size(), clouds[1].size());
     for (std::size_t i = 0; i < clouds[0].size(); ++i)
