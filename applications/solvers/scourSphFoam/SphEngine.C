@@ -72,7 +72,9 @@ public:
                                 dtr, time);
         }
         collect();
-        return double(dtr);
+        // A step cut to reach the stop (a write time, the end) lands on it exactly: in float the
+        // rounded dt would miss a small write interval by more than the run's tolerance.
+        return dt == stopIn ? stopIn : double(dtr);
     }
 
     std::vector<sph::ExcludedParticle> takeExcluded() override

@@ -85,7 +85,8 @@ template <class Real> void Simulation<Real>::takeStep(double dtLimit)
 {
     const StepReductions<Real> r = evaluateForces();
     double dt = double(timeStepFromCriteria(r, params_));
-    if (dt > dtLimit)
+    const bool limited = dt >= dtLimit;
+    if (limited)
     {
         dt = dtLimit;
     }
@@ -106,7 +107,9 @@ template <class Real> void Simulation<Real>::takeStep(double dtLimit)
                             dtr, time_);
         eulerStart_ = false;
     }
-    time_ += double(dtr);
+    // A step cut to reach a target time (a write time, the end) lands on it exactly: in float
+    // the rounded dt would miss it by more than the caller's tolerance for small intervals.
+    time_ = limited ? time_ + dtLimit : time_ + double(dtr);
     dt_ = double(dtr);
     ++steps_;
     collectExcluded();
