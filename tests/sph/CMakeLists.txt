@@ -5,6 +5,8 @@
 scour_add_gtest(testSphKernels LABELS unit SOURCES testSphKernels.C LIBS sph)
 scour_add_gtest(testSphEngine LABELS unit SOURCES testSphEngine.C LIBS sph)
 scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)
+# The sediment skeleton at rest, on slopes and in granular collapses (issue 5).
+scour_add_gtest(testSedimentBed LABELS physics SOURCES testSedimentBed.C LIBS sph)
 
 if(TARGET sphCuda)
     scour_add_gtest(testSphEngineCuda LABELS cuda SOURCES testSphEngine.C LIBS sph)

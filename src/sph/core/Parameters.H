@@ -119,9 +119,9 @@ template <class Real> struct PhaseParameters
     Real cvMax = Real(0.3);
 
     // --- derived by finaliseParameters()
-    Real B = Real(0);                  // Tait constant
-    Real yieldAlpha = Real(0);         // Drucker-Prager alpha_phi
-    Real yieldKappa = Real(0);         // Drucker-Prager k_c
+    Real B = Real(0);          // Tait constant
+    Real yieldAlpha = Real(0); // yield cone slope alpha_phi = tan(phi) (DruckerPragerYield.H)
+    Real yieldKappa = Real(0); // yield cone intercept k_c = c
     Real seepageCoefficient = Real(0); // n rho_w |g| / k (Darcy), 0 without permeability
 };
 

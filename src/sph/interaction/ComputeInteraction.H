@@ -108,7 +108,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
     if (sedimentI)
     {
-        pore.add(v.porePressure[i], selfVolumeKernel, Vec3<Real>{0, 0, 0});
+        pore.addSelf(v.porePressure[i], selfVolumeKernel);
     }
 
     forEachNeighbour(
@@ -192,7 +192,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     }
                     if (sedimentI)
                     {
-                        pore.add(sedimentJ ? v.porePressure[j] : Pj, volumeKernel, rij);
+                        pore.add(sedimentJ ? v.porePressure[j] : Pj, volumeKernel, rij, !sedimentJ);
                     }
                     if (sedimentI != sedimentJ)
                     {
@@ -234,7 +234,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         }
         if constexpr (Multiphase)
         {
-            const Real porePressure = sedimentI ? pore.value(v.porePressure[i]) : Real(0);
+            const Real porePressure = sedimentI ? pore.value() : Real(0);
             v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, 0};
         }
     }

@@ -18,6 +18,16 @@
 //   slides give as P_total = h_w gamma_w + h_s gamma'_sat.  Transient excess pore pressure
 //   (consolidation) is not modelled: the pore water drains instantly (the sand beds of the
 //   validation cases have permeabilities of mm/s and more).
+//   Dry sediment (above the water, or a bed in air): the continuation is anchored only by water.
+//   A sediment neighbour enters the average only where its own pore pressure is positive (its
+//   pores are connected to the water), and the result is never negative (no suction: capillary
+//   pressure is not modelled).  Without this a bed with no water neighbours, starting from 0,
+//   relaxes to some p = C - rho_w g z (every such field is a fixed point, and the truncated
+//   kernel at the bed's top and bottom picks C ~ rho_w g H/2): the sweep then invents a pore
+//   pressure of the order of rho_w g H/2 in a dry column (measured: 600 Pa in a dry sand heap
+//   0.1 m high, 40% of its skeleton pressure at the base), and with it a wrong strength.  With the
+//   rule a dry bed keeps p_pw = 0, and the hydrostatic field of a submerged bed is still an exact
+//   fixed point (every term of the average equals it, whichever neighbours take part).
 
 #include "core/HostDevice.H"
 #include "core/Vec3.H"
@@ -32,17 +42,38 @@ template <class Real> struct HydrostaticPorePressure
     Real rhoWater;
     Vec3<Real> gravity;
     Real weightedSum = 0, weight = 0;
+    bool connected = false; // a neighbour carried water pressure (see add)
 
-    // Neighbour j (x_i - x_j = rij) with pressure pj and weight V_j W_ij.
-    SPH_HD void add(Real pj, Real volumeKernel, const Vec3<Real>& rij)
+    // Neighbour j (x_i - x_j = rij) with weight V_j W_ij: a water particle with its EOS
+    // pressure pj, or a sediment particle with its pore pressure pj, which counts only where it
+    // is positive, i.e. where that particle's pores are connected to the water (see below).
+    SPH_HD void add(Real pj, Real volumeKernel, const Vec3<Real>& rij, bool water)
     {
+        if (!water && !(pj > Real(0)))
+        {
+            return;
+        }
         weightedSum += volumeKernel * (pj + rhoWater * dot(gravity, rij));
+        weight += volumeKernel;
+        connected = true;
+    }
+
+    // Particle i's own previous value p_i, weight V_i W(0) (the relaxation of the sweep).
+    SPH_HD void addSelf(Real pi, Real volumeKernel)
+    {
+        weightedSum += volumeKernel * pi;
         weight += volumeKernel;
     }
 
-    SPH_HD Real value(Real fallback) const
+    // The new pore pressure: 0 where no neighbour is connected to the water, never negative.
+    SPH_HD Real value() const
     {
-        return weight > Real(0) ? weightedSum / weight : fallback;
+        if (!connected || !(weight > Real(0)))
+        {
+            return Real(0);
+        }
+        const Real p = weightedSum / weight;
+        return p > Real(0) ? p : Real(0);
     }
 };
 

@@ -1,0 +1,382 @@
+// Engine-level physics tests of the sediment skeleton (issue 5; label physics).
+#include "SphTestCases.H"
+
+#include "setup/LayeredHydrostatic.H"
+#include "solver/Solver.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+using namespace scour::sph;
+using namespace scour::sph::test;
+
+namespace
+{
+
+constexpr double g = 9.81;
+constexpr double pi = 3.14159265358979323846;
+
+double radians(double deg)
+{
+    return deg * pi / 180.0;
+}
+
+// Water (phase 0) and the saturated sand of the 3-D mobile-bed case of model.md (phase 1):
+// porosity 0.42, grain density 2.63 rho_w, cohesion 100 Pa, HBP m = 100 s, n = 1.8, K = 150 Pa s^n.
+Parameters<double> waterAndSand(double dp, double c0)
+{
+    Parameters<double> p;
+    p.dimension = 2;
+    p.dp = dp;
+    p.coefh = 1.5;
+    p.numPhases = 2;
+    p.phase[0].kind = PhaseKind::Liquid;
+    p.phase[0].rho0 = 1000;
+    p.phase[0].c0 = c0;
+    p.phase[0].nu = 1e-6;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.porosity = 0.42;
+    s.grainDensity = 2630;
+    s.c0 = c0;
+    s.frictionAngle = radians(30);
+    s.cohesion = 100;
+    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    s.papanastasiouM = 100;
+    s.powerIndex = 1.8;
+    s.consistency = 150;
+    s.muMax = 150;
+    p.viscosity = ViscosityModel::Artificial;
+    p.alpha = 0.1;
+    p.diffusion = DensityDiffusionModel::Fourtakas;
+    p.boundary = BoundaryModel::Dbc;
+    return p;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+namespace
+{
+
+// A bed of depth d under still water of depth hw, periodic along x over width W, a bottom wall of
+// 3 layers; the layered hydrostatic initial state (setup/LayeredHydrostatic.H) with the pore
+// pressure initialised to the water pressure continued into the bed.
+Case submergedBed(double W, double d, double hw, double dp)
+{
+    Case c;
+    const double H = d + hw;
+    c.params = waterAndSand(dp, 10 * std::sqrt(g * H));
+    Parameters<double>& p = c.params;
+    const int layers = 3;
+    p.periodic[0] = 1;
+    p.domainMin = {0, 0, -(layers + 1) * dp};
+    p.domainMax = {W, 0, 2 * H};
+    HydrostaticLayers col;
+    col.bedTop = d;
+    col.waterSurface = H;
+    fillBox(c.particles, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, col, p); });
+    const std::size_t nSed = c.particles.size();
+    fillBox(c.particles, {0, 0, d}, {W, 0, H}, dp, 2, 1000, fluidCode(0),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 0, col, p); });
+    const std::size_t nFluid = c.particles.size();
+    TankWalls bottom;
+    bottom.xMin = bottom.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {W, 0, H}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
+    for (std::size_t i = nFluid; i < c.particles.size(); ++i)
+    {
+        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, col, p);
+    }
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    c.particles.porePressure.assign(c.particles.size(), 0.0);
+    for (std::size_t i = 0; i < nSed; ++i)
+    {
+        c.particles.porePressure[i] = layeredPorePressure(c.particles.position[i].z, col, p);
+    }
+    return c;
+}
+
+} // namespace
+
+// The 3-D mobile-bed sand of model.md as a 2-D bed 84 mm deep (10 particles, dp = 8.4 mm) under
+// 50 mm of still water, periodic along x (18 dp), at rest for 5 s.  Time step: the sound-speed
+// limit 0.2 h / c0 = 2.2e-4 s (c0 = 10 sqrt(g H) = 11.5 m/s) and the viscous limit
+// 0.125 h^2 rho_sat / muMax = 2.6e-4 s at muMax = 150 Pa s, the sediment viscosity of the
+// model.md table: a bed at rest is entirely at the cap (mu = tau_y m > muMax), so muMax sets the
+// step; at the engine's default 1000 Pa s the step would be 6.7 times smaller (23 000 steps
+// instead of 3 400 a second) for the same statics, since the yield check compares the stress the
+// creeping skeleton carries, mu |gammaDot|, whose equilibrium value does not depend on mu.
+// Tolerances (the issue's): at every 0.25 s fewer than 1% of the sediment particles yielded; the
+// top row of the bed settles by less than 1 dp (mean over the row); at t = 5 s the skeleton
+// pressure of every sediment particle deeper than one kernel support (d > 2h: above it the
+// kernel straddles the density jump of the interface) within 5% of (1 - n)(rho_s - rho_w) g d.
+// Measured: no particle yielded, no settlement (unyielded sediment does not move), skeleton
+// pressure error 15% at 0.25 s (the water column and the SPH pressure at the density jump settle
+// from the linear hydrostatic start) decreasing to 5.5% at 2 s and 1.4% at 5 s.
+TEST(SedimentBed, SubmergedBedAtRest)
+{
+    const double d = 0.084, hw = 0.05, dp = d / 10, W = 18 * dp;
+    Case c = submergedBed(W, d, hw, dp);
+    const Parameters<double>& p = c.params;
+    const double h = p.coefh * dp;
+    auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+    const double rhoSat = solver->parameters().phase[1].rho0;
+    const double skeletonWeight = (1 - 0.42) * (2630 - 1000) * g; // (1 - n)(rho_s - rho_w) g
+    EXPECT_NEAR(rhoSat - 1000, (1 - 0.42) * (2630 - 1000), 1e-3); // float parameters
+    const auto t0 = std::chrono::steady_clock::now();
+    double settle = 0, skeletonError = 0;
+    std::size_t maxYielded = 0, sediment = 0;
+    for (double t = 0.25; t <= 5.0 + 1e-9; t += 0.25)
+    {
+        solver->advanceTo(t);
+        const ParticleSet ps = solver->particles();
+        std::size_t yielded = 0, top = 0;
+        double topDz = 0;
+        sediment = 0;
+        skeletonError = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (!isFluid(ps.type[i]) || phaseIndex(ps.type[i]) != 1)
+            {
+                continue;
+            }
+            ++sediment;
+            yielded += ps.yielded[i];
+            const Vec3<double>& x0 = c.particles.position[ps.id[i]];
+            if (x0.z > d - dp)
+            {
+                topDz += x0.z - ps.position[i].z;
+                ++top;
+            }
+            const double depth = d - ps.position[i].z;
+            if (depth > 2 * h)
+            {
+                const double exact = skeletonWeight * depth;
+                skeletonError =
+                    std::max(skeletonError, std::fabs(ps.skeletonPressure[i] - exact) / exact);
+            }
+        }
+        maxYielded = std::max(maxYielded, yielded);
+        settle = topDz / double(top);
+        EXPECT_LT(double(yielded), 0.01 * double(sediment)) << "t = " << t;
+        EXPECT_LT(settle, dp) << "t = " << t;
+    }
+    EXPECT_EQ(sediment, 180u);
+    EXPECT_LT(skeletonError, 0.05);
+    EXPECT_TRUE(solver->excluded().empty());
+    std::cout << "bed at rest: yielded at most " << maxYielded << "/" << sediment << ", settled "
+              << settle / dp << " dp, skeleton pressure error " << skeletonError << " at t = 5 s ("
+              << seconds(t0) << " s)\n";
+}
+
+namespace
+{
+
+// Dry sand as a single sediment phase in air: the engine needs a liquid phase (the pore fluid of
+// the sediment, the EOS of the walls), phase 0, here water without particles; the sand, phase 1,
+// has the dry bulk density (1 - n) rho_s = 0.6 x 2650 = 1590 kg/m^3 set directly (grainDensity
+// 0), friction angle phi, no cohesion.  Rheology: HBP with m = 100 s, n = 1, K = 1 Pa s (a small
+// plastic viscosity: the yielded sand is close to a Coulomb-plastic material).
+Parameters<double> drySand(double dp, double c0, double phiDegrees, double muMax)
+{
+    Parameters<double> p;
+    p.dimension = 2;
+    p.dp = dp;
+    p.coefh = 1.5;
+    p.numPhases = 2;
+    p.phase[0].kind = PhaseKind::Liquid;
+    p.phase[0].rho0 = 1000;
+    p.phase[0].c0 = c0;
+    p.phase[0].nu = 1e-6;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.porosity = 0.4;
+    s.grainDensity = 0;
+    s.rho0 = 0.6 * 2650;
+    s.c0 = c0;
+    s.frictionAngle = radians(phiDegrees);
+    s.cohesion = 0;
+    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    s.papanastasiouM = 100;
+    s.powerIndex = 1;
+    s.consistency = 1;
+    s.muMax = muMax;
+    p.viscosity = ViscosityModel::Artificial;
+    p.alpha = 0.1;
+    p.diffusion = DensityDiffusionModel::Fourtakas;
+    p.boundary = BoundaryModel::Dbc;
+    return p;
+}
+
+} // namespace
+
+// Dry pore pressure (a bed in air: the liquid phase exists without particles): the
+// hydrostatic sweep must give p_pw = 0 when no water is in reach (PorePressure.H; before the
+// rule that only water-connected neighbours count, the sweep relaxed to p = C - rho_w g z and
+// reached 600 Pa in a dry heap 0.1 m high).  A dry sand layer 84 mm deep (10 particles),
+// periodic along x, at rest for 0.5 s: every sand particle's pore pressure exactly 0 at each
+// 0.1 s, its skeleton pressure equal to its total pressure, and, deeper than 2h, within 5% of the
+// lithostatic rho_d g d (the same tolerance as the submerged bed; measured below).
+TEST(SedimentBed, DryBedHasNoPorePressure)
+{
+    const double d = 0.084, dp = d / 10, W = 18 * dp;
+    Case c;
+    c.params = drySand(dp, 10 * std::sqrt(g * d), 32, 100);
+    Parameters<double>& p = c.params;
+    const int layers = 3;
+    p.periodic[0] = 1;
+    p.domainMin = {0, 0, -(layers + 1) * dp};
+    p.domainMax = {W, 0, 2 * d};
+    HydrostaticLayers dry;
+    dry.dry = true;
+    dry.bedTop = d;
+    fillBox(c.particles, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, p); });
+    const std::size_t nSand = c.particles.size();
+    TankWalls bottom;
+    bottom.xMin = bottom.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {W, 0, d}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
+    for (std::size_t i = nSand; i < c.particles.size(); ++i)
+    {
+        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, dry, p);
+    }
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+    const Parameters<double> f = solver->parameters();
+    const double h = p.coefh * dp, rhoDry = f.phase[1].rho0, B = f.phase[1].B;
+    double maxPore = 0, skeletonError = 0;
+    for (double t = 0.1; t <= 0.5 + 1e-9; t += 0.1)
+    {
+        solver->advanceTo(t);
+        const ParticleSet ps = solver->particles();
+        skeletonError = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (!isFluid(ps.type[i]))
+            {
+                continue;
+            }
+            maxPore = std::max(maxPore, std::fabs(ps.porePressure[i]));
+            const double total = B * (std::pow(ps.density[i] / rhoDry, 7) - 1);
+            EXPECT_NEAR(ps.skeletonPressure[i], total, 1e-3 * total + 1e-3);
+            const double depth = d - ps.position[i].z;
+            if (depth > 2 * h)
+            {
+                const double exact = rhoDry * g * depth;
+                skeletonError =
+                    std::max(skeletonError, std::fabs(ps.skeletonPressure[i] - exact) / exact);
+            }
+        }
+        EXPECT_EQ(maxPore, 0.0) << "t = " << t;
+    }
+    EXPECT_LT(skeletonError, 0.05);
+    EXPECT_TRUE(solver->excluded().empty());
+    std::cout << "dry bed: max |pore pressure| " << maxPore << " Pa, skeleton pressure error "
+              << skeletonError << " at t = 0.5 s\n";
+}
+
+namespace
+{
+
+struct LayerState
+{
+    double yieldedFraction = 0, maxYieldedFraction = 0; // at the end, largest over the samples
+    double meanSpeed =
+        0; // mean |u_x| of the sand at the end (unyielded sand counts 0: it is still)
+};
+
+// Dry sand layer 84 mm deep (10 particles) on a bottom wall, periodic along x (an infinite
+// slope), gravity tilted by theta; lithostatic start with the slope-normal gravity g cos(theta).
+LayerState tiltedLayer(double thetaDegrees, double phiDegrees, double endTime)
+{
+    const double d = 0.084, dp = d / 10, W = 18 * dp, th = radians(thetaDegrees);
+    Case c;
+    c.params = drySand(dp, 10 * std::sqrt(g * d), phiDegrees, 100);
+    Parameters<double>& p = c.params;
+    const int layers = 3;
+    p.periodic[0] = 1;
+    p.domainMin = {0, 0, -(layers + 1) * dp};
+    p.domainMax = {W, 0, 2 * d};
+    Parameters<double> normal = p; // the slope-normal part of gravity sets the initial pressure
+    normal.gravity = {0, 0, -g * std::cos(th)};
+    p.gravity = {g * std::sin(th), 0, -g * std::cos(th)};
+    HydrostaticLayers dry;
+    dry.dry = true;
+    dry.bedTop = d;
+    fillBox(c.particles, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, normal); });
+    const std::size_t nSand = c.particles.size();
+    TankWalls bottom;
+    bottom.xMin = bottom.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {W, 0, d}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
+    for (std::size_t i = nSand; i < c.particles.size(); ++i)
+    {
+        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, dry, normal);
+    }
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+    LayerState s;
+    for (double t = 0.1; t <= endTime + 1e-9; t += 0.1)
+    {
+        solver->advanceTo(t);
+        const ParticleSet ps = solver->particles();
+        std::size_t n = 0, y = 0;
+        double sum = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (isFluid(ps.type[i]))
+            {
+                ++n;
+                y += ps.yielded[i];
+                sum += ps.yielded[i] ? std::fabs(ps.velocity[i].x) : 0.0;
+            }
+        }
+        s.yieldedFraction = double(y) / double(n);
+        s.meanSpeed = sum / double(n);
+        s.maxYieldedFraction = std::max(s.maxYieldedFraction, s.yieldedFraction);
+    }
+    EXPECT_TRUE(solver->excluded().empty()) << "theta = " << thetaDegrees;
+    return s;
+}
+
+} // namespace
+
+// Slopes: a dry sand layer (phi = 32 degrees, no cohesion) on an infinite incline (periodic
+// along the slope, gravity tilted by theta), 0.5 s from the lithostatic start.  The stress of an
+// infinite slope is known exactly, tau = rho g (H - z) sin(theta) and P = rho g (H - z)
+// cos(theta): the layer must stand below theta = phi and fail above it (the angle of repose is
+// what phi means; DruckerPragerYield.H).  Tolerances: 2 degrees below phi no particle yields at
+// any sample (every 0.1 s); 2 and 10 degrees above phi (the issue's "10 degrees steeper") more
+// than 90% of the sand has yielded at 0.5 s and moves at a mean speed above 0.1 m/s (a Coulomb
+// layer accelerates at g (sin(theta) - tan(phi) cos(theta)) = 0.40 and 2.0 m/s^2).  Measured:
+// none yielded at 30 degrees; at 34 degrees 96% yielded, mean speed 0.47 m/s; at 42 degrees
+// 99%, 1.04 m/s, accelerating at 1.7 m/s^2 over the last 0.2 s (Coulomb: 2.0).  With the
+// slides' cone constants (alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi) applied to P) the
+// failure angle would be atan(alpha_phi) = 9.6 degrees: before the change (and the dry pore
+// pressure rule of PorePressure.H) a finite 27-degree slope of this sand flattened to 3 degrees
+// within 0.5 s.
+TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
+{
+    const double phi = 32;
+    const LayerState below = tiltedLayer(phi - 2, phi, 0.5);
+    EXPECT_EQ(below.maxYieldedFraction, 0.0);
+    EXPECT_EQ(below.meanSpeed, 0.0);
+    for (double theta : {phi + 2, phi + 10})
+    {
+        const LayerState above = tiltedLayer(theta, phi, 0.5);
+        EXPECT_GT(above.yieldedFraction, 0.9) << "theta = " << theta;
+        EXPECT_GT(above.meanSpeed, 0.1) << "theta = " << theta;
+        std::cout << "infinite slope at " << theta << " degrees: " << above.yieldedFraction
+                  << " yielded, mean speed " << above.meanSpeed << " m/s at 0.5 s\n";
+    }
+}
