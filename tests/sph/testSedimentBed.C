@@ -227,12 +227,16 @@ Parameters<double> drySand(double dp, double c0, double phiDegrees, double muMax
 // periodic along x, at rest for 0.5 s: every sand particle's pore pressure exactly 0 at each
 // 0.1 s, its skeleton pressure equal to its total pressure, and, deeper than 2h, within 5% of the
 // lithostatic rho_d g d (the same tolerance as the submerged bed; measured below).
-TEST(SedimentBed, DryBedHasNoPorePressure)
+namespace
+{
+
+void runDryBed(BoundaryModel boundary)
 {
     const double d = 0.084, dp = d / 10, W = 18 * dp;
     Case c;
     c.params = drySand(dp, 10 * std::sqrt(g * d), 32, 100);
     Parameters<double>& p = c.params;
+    p.boundary = boundary;
     const int layers = 3;
     p.periodic[0] = 1;
     p.domainMin = {0, 0, -(layers + 1) * dp};
@@ -281,8 +285,26 @@ TEST(SedimentBed, DryBedHasNoPorePressure)
     }
     EXPECT_LT(skeletonError, 0.05);
     EXPECT_TRUE(solver->excluded().empty());
-    std::cout << "dry bed: max |pore pressure| " << maxPore << " Pa, skeleton pressure error "
+    std::cout << "dry bed (" << (boundary == BoundaryModel::Mdbc ? "mDBC" : "DBC")
+              << "): max |pore pressure| " << maxPore << " Pa, skeleton pressure error "
               << skeletonError << " at t = 0.5 s\n";
+}
+
+} // namespace
+
+TEST(SedimentBed, DryBedHasNoPorePressure)
+{
+    runDryBed(BoundaryModel::Dbc);
+}
+
+// The same dry bed on mDBC walls (English et al. 2022), same tolerances.  The walls extrapolate
+// the pressure of each phase's own EOS and take the density of the walls' (water) EOS at it
+// (ModifiedDynamicBoundary.H); extrapolating the sand density itself and reading it through the
+// water EOS gave the wall a pressure B_w ((1590/1000)^7 - 1), 25 B_w, and blew the bed apart
+// (the first sand row was excluded for density above the limit within 2 ms).
+TEST(SedimentBed, DryBedOnMdbcWalls)
+{
+    runDryBed(BoundaryModel::Mdbc);
 }
 
 namespace

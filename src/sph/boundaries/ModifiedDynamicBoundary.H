@@ -24,6 +24,7 @@
 #include "core/SmallLinearSolve.H"
 #include "kernels/SmoothingKernel.H"
 #include "neighbours/NeighbourIteration.H"
+#include "physics/TaitEquationOfState.H"
 
 #include <cmath>
 
@@ -72,43 +73,51 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
     // in 3-D.  Right-hand sides (columns): density, then u_x, u_y, u_z when no-slip.
     Real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
     Real B[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-    forEachNeighbourOfPoint(gp, cx, cy, cz, v, g, p.support * p.support,
-                            [&](unsigned j, const Vec3<Real>& r, Real rr)
-                            {
-                                if (!isFluid(v.type[j]))
-                                {
-                                    return;
-                                }
-                                const Real4<Real> vrj = v.velRho[j];
-                                const Real massj = v.relPosMass[j].w;
-                                const Real volumej = massj / vrj.w;
-                                const Real d = std::sqrt(rr);
-                                const Real W = kernel.value(d);
-                                const Real F = kernel.gradF(d);
-                                // Test functions W_gj and grad_g W_gj = F r; Taylor offsets x_j -
-                                // x_g = -r.
-                                Real t[4] = {W, F * r.x, threeD ? F * r.y : F * r.z, F * r.z};
-                                Real e[4] = {1, -r.x, threeD ? -r.y : -r.z, -r.z};
-                                const int n = threeD ? 4 : 3;
-                                const Real f[4] = {vrj.w, vrj.x, vrj.y, vrj.z};
-                                for (int row = 0; row < n; ++row)
-                                {
-                                    const Real w = volumej * t[row];
-                                    for (int c = 0; c < n; ++c)
-                                    {
-                                        A[row][c] += w * e[c];
-                                    }
-                                    for (int k = 0; k < 4; ++k)
-                                    {
-                                        B[row][k] += w * f[k];
-                                    }
-                                }
-                            });
+    forEachNeighbourOfPoint(
+        gp, cx, cy, cz, v, g, p.support * p.support,
+        [&](unsigned j, const Vec3<Real>& r, Real rr)
+        {
+            if (!isFluid(v.type[j]))
+            {
+                return;
+            }
+            const Real4<Real> vrj = v.velRho[j];
+            const Real massj = v.relPosMass[j].w;
+            const Real volumej = massj / vrj.w;
+            const Real d = std::sqrt(rr);
+            const Real W = kernel.value(d);
+            const Real F = kernel.gradF(d);
+            // Test functions W_gj and grad_g W_gj = F r; Taylor offsets x_j -
+            // x_g = -r.
+            Real t[4] = {W, F * r.x, threeD ? F * r.y : F * r.z, F * r.z};
+            Real e[4] = {1, -r.x, threeD ? -r.y : -r.z, -r.z};
+            const int n = threeD ? 4 : 3;
+            // Multiphase: the pressure of each phase's own EOS is
+            // extrapolated (the density jumps between phases, the pressure
+            // does not); single phase: the density, as English et al.
+            const Real q =
+                p.multiphase
+                    ? TaitEquationOfState<Real>(p.phase[phaseIndex(v.type[j])]).pressure(vrj.w)
+                    : vrj.w;
+            const Real f[4] = {q, vrj.x, vrj.y, vrj.z};
+            for (int row = 0; row < n; ++row)
+            {
+                const Real w = volumej * t[row];
+                for (int c = 0; c < n; ++c)
+                {
+                    A[row][c] += w * e[c];
+                }
+                for (int k = 0; k < 4; ++k)
+                {
+                    B[row][k] += w * f[k];
+                }
+            }
+        });
 
     const int n = threeD ? 4 : 3;
     const int nrhs = noSlip ? 4 : 1;
     const Real shepardSum = A[0][0];
-    Real rho = p.rho0;
+    Real rho = p.multiphase ? Real(0) : p.rho0; // multiphase: a pressure until converted below
     Vec3<Real> ug{0, 0, 0};
     Real Ac[4][4], Bc[4][4], X[4][4];
     for (int r = 0; r < 4; ++r)
@@ -135,6 +144,11 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
     {
         rho = B[0][0] / shepardSum;
         ug = {B[0][1] / shepardSum, B[0][2] / shepardSum, B[0][3] / shepardSum};
+    }
+    if (p.multiphase)
+    {
+        // The wall's density is that of the walls' EOS (phase 0) at the extrapolated pressure.
+        rho = rho > Real(0) ? TaitEquationOfState<Real>(p).density(rho) : p.rho0;
     }
     Real4<Real> vr = v.velRho[i];
     vr.w = clampWallDensity(rho, p.rho0);
