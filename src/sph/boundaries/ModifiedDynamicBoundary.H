@@ -14,6 +14,11 @@
 // Parameters::mdbcNoSlip the wall particle gets u_b = 2 u_wall - u_g (u_g interpolated at the ghost
 // node the same way), the no-slip variant of DualSPHysics 5.2, which puts the no-slip point on
 // the wall surface instead of on the first layer of wall particles.
+// Several phases (Parameters::multiphase): the density jumps between phases (water 1000, sand
+// 1600-2000 kg/m^3) but the pressure is continuous, so the pressure of each fluid neighbour's own
+// EOS is extrapolated in place of the density, and the wall takes the density of the walls' EOS
+// (phase 0) at that pressure (never below rho0).  Extrapolating the density would read the sand
+// density through the water EOS (25 B_w for sand of 1590 kg/m^3: the bed blows apart).
 
 #include "boundaries/DynamicBoundary.H"
 #include "core/CellGridView.H"
