@@ -1,4 +1,7 @@
-// Engine-level physics tests of the sediment skeleton (issue 5; label physics).
+// Engine-level physics tests of the sediment skeleton (issue 5; label physics): a submerged bed
+// at rest (Terzaghi skeleton pressure), a dry bed (no pore pressure without water, DBC and mDBC
+// walls), an infinite slope below and above the friction angle.  Coarse 2-D, each test a few to
+// 35 s on one core.
 #include "SphTestCases.H"
 
 #include "setup/LayeredHydrostatic.H"
@@ -9,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 
 using namespace scour::sph;
