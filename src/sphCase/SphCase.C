@@ -320,6 +320,8 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     ph.frictionAngle = pd.getCheckOrDefault<double>(
         "frictionAngle", 30.0, [](double v) { return v >= 0 && v < 90; }, "[0, 90) degrees");
     ph.cohesion = pd.getCheckOrDefault<double>("cohesion", 0.0, nonNegative(), ">= 0 Pa");
+    // The match of the Drucker-Prager cone to Mohr-Coulomb (physics/DruckerPragerYield.H).
+    ph.yieldMatch = word(pd, "yieldMatch", "shearPlane", {"shearPlane", "planeStrain"});
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -395,7 +397,7 @@ void readPhases(const Dictionary& d, SphCase& c)
     const std::vector<std::string> sedimentKeys{
         "type",     "rho0",         "grainDensity",   "porosity",      "gamma",
         "c0",       "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
-        "rheology", "permeability", "suspension"};
+        "rheology", "permeability", "suspension", "yieldMatch"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -490,6 +492,8 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.grainDensity = ph.grainDensity;
         e.frictionAngle = ph.frictionAngle * degree;
         e.cohesion = ph.cohesion;
+        e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
+                                                      : sph::YieldMatch::ShearPlane;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
                                               : sph::RheologyModel::HerschelBulkleyPapanastasiou;
         e.consistency = ph.consistency;

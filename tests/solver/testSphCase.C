@@ -388,11 +388,13 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
                       "{\n"
                       "    type sediment; porosity 0.42; grainDensity 2630;\n"
                       "    frictionAngle 35; cohesion 100; permeability 0.001;\n"
+                      "    yieldMatch planeStrain;\n"
                       "    rheology { model HerschelBulkleyPapanastasiou; m 90; n 1.8; mu 150; "
                       "muMax 800; }\n"
                       "    suspension { model Vand; cvMax 0.25; }\n"
                       "}\n");
     const sph::Parameters<double>& p = c.parameters;
+    EXPECT_EQ(p.phase[1].yieldMatch, sph::YieldMatch::PlaneStrain);
     ASSERT_EQ(p.numPhases, 2);
     EXPECT_EQ(p.porePressure, sph::PorePressureModel::EquationOfState);
     EXPECT_EQ(p.phase[0].kind, sph::PhaseKind::Liquid);
@@ -416,7 +418,7 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_NEAR(s.frictionAngle, phi, 1e-15);
 
     completeParameters(c, waterOverSediment());
-    // Drucker-Prager (analytic_formulas.md section 6, Bui et al. 2008):
+    // Drucker-Prager with yieldMatch planeStrain (analytic_formulas.md section 6, Bui et al. 2008):
     // alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi), k_c = 3c/sqrt(9 + 12 tan^2 phi); to round-off
     // of a few operations (1e-14 relative).
     const double t = std::tan(phi), root = std::sqrt(9 + 12 * t * t);
@@ -428,6 +430,14 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_NEAR(p.phase[1].yieldKappa, 77.762, 5e-3);
     // Darcy: K = n rho_w |g| / k.
     EXPECT_NEAR(p.phase[1].seepageCoefficient, 0.42 * 1000 * 9.81 / 0.001, 1e-9);
+    // The default match, shearPlane: Coulomb on the plane of shear, alpha_phi = tan(phi), k_c = c.
+    SphCase shear = parse("dp 0.01;", "phases (water sand);\n"
+                                  "water { rho0 1000; coefSound 10; }\n"
+                                  "sand { type sediment; frictionAngle 35; cohesion 100; }\n");
+    completeParameters(shear, waterOverSediment());
+    EXPECT_EQ(shear.parameters.phase[1].yieldMatch, sph::YieldMatch::ShearPlane);
+    EXPECT_NEAR(shear.parameters.phase[1].yieldAlpha, t, 1e-14 * t);
+    EXPECT_EQ(shear.parameters.phase[1].yieldKappa, 100);
     // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
     // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
     const double c0 = 10 * std::sqrt(9.81 * 0.3);

@@ -79,7 +79,7 @@ template <class Real> void finalisePhases(Parameters<Real>& p)
         {
             continue;
         }
-        const DruckerPragerYield<Real> dp(ph.frictionAngle, ph.cohesion);
+        const DruckerPragerYield<Real> dp(ph.frictionAngle, ph.cohesion, ph.yieldMatch);
         ph.yieldAlpha = dp.alpha;
         ph.yieldKappa = dp.kappa;
         const Real gmag = std::sqrt(p.gravity.x * p.gravity.x + p.gravity.y * p.gravity.y +
@@ -172,6 +172,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.grainDensity = To(a.grainDensity);
         b.frictionAngle = To(a.frictionAngle);
         b.cohesion = To(a.cohesion);
+        b.yieldMatch = a.yieldMatch;
         b.rheology = a.rheology;
         b.consistency = To(a.consistency);
         b.powerIndex = To(a.powerIndex);

@@ -89,6 +89,13 @@ enum class PorePressureModel : int
     EquationOfState = 1
 };
 
+// How the Drucker-Prager cone constants follow from phi and c (physics/DruckerPragerYield.H).
+enum class YieldMatch : int
+{
+    ShearPlane = 0, // alpha_phi = tan(phi), k_c = c: Coulomb on the plane of shear (the default)
+    PlaneStrain = 1 // alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi), k_c = 3c/sqrt(...): the slides
+};
+
 enum class SuspensionModel : int
 {
     None = 0,
@@ -109,6 +116,7 @@ template <class Real> struct PhaseParameters
     Real grainDensity = Real(0);  // > 0: rho0 = n rho_w + (1 - n) rho_grain (finaliseParameters)
     Real frictionAngle = Real(0); // [rad]
     Real cohesion = Real(0);      // [Pa]
+    YieldMatch yieldMatch = YieldMatch::ShearPlane;
     RheologyModel rheology = RheologyModel::HerschelBulkleyPapanastasiou;
     Real consistency = Real(0);      // K of HBP / mu_d of Bingham [Pa s^n]
     Real powerIndex = Real(1);       // n of HBP
