@@ -119,3 +119,144 @@ TEST(SphBackendAgreement, DamBreakFrontAfter1000StepsFloat)
 {
     checkDamBreakFront(production);
 }
+
+// --- 2-D erodible dam break (the multiphase engine) ------------------------------------------
+
+namespace
+{
+
+// Spinewine & Zech (2007) flat-bed dam break (spinewine_zech_2007_setup_parameters.csv: sand of
+// grain density 2683 kg/m3, porosity 0.47, friction angle 30 deg), scaled down to a tank 0.4 m
+// long at dp = 5 mm: a saturated sand bed 40 mm thick over the whole tank and a water column
+// 0.1 m wide and 0.1 m high on it at the left wall, released at t = 0.  Sediment with the HBP
+// rheology, Darcy seepage and the Vand suspension on, DBC walls, artificial viscosity 0.1: every
+// multiphase term is exercised.  Both phases start hydrostatic (water: its Tait EOS; bed: the
+// total pressure of the water above and the saturated bed, in the sediment's EOS).
+Case erodibleDamBreak()
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    const double L = 0.4, bed = 0.04, a = 0.1, H = 0.1, dp = 0.005, g = 9.81;
+    p.dimension = 2;
+    p.dp = dp;
+    p.coefh = 1.5;
+    p.numPhases = 2;
+    const double c0 = 10 * std::sqrt(g * (bed + H));
+    p.phase[0].rho0 = 1000;
+    p.phase[0].c0 = c0;
+    p.phase[0].nu = 1e-6;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.porosity = 0.47;
+    s.grainDensity = 2683;
+    s.c0 = c0;
+    s.frictionAngle = 30 * 3.14159265358979323846 / 180;
+    s.cohesion = 0;
+    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    s.consistency = 0.1;
+    s.powerIndex = 1;
+    s.papanastasiouM = 100;
+    s.muMax = 50;
+    s.permeability = 0.01;
+    s.suspension = SuspensionModel::Vand;
+    s.cvMax = 0.3;
+    p.viscosity = ViscosityModel::Artificial;
+    p.alpha = 0.1;
+    p.diffusion = DensityDiffusionModel::Fourtakas;
+    p.boundary = BoundaryModel::Dbc;
+    const int layers = 3;
+    p.domainMin = {-(layers + 1) * dp, 0, -(layers + 1) * dp};
+    p.domainMax = {L + (layers + 1) * dp, 0, 3 * (bed + H)};
+    const double rhoSat = 0.47 * 1000 + 0.53 * 2683;
+    const double Bw = c0 * c0 * 1000 / 7, Bs = c0 * c0 * rhoSat / 7;
+    // Water: hydrostatic below its surface z = bed + H.
+    fillBox(c.particles, {0, 0, bed}, {a, 0, bed + H}, dp, 2, 1000, fluidCode(0),
+            [&](const Vec3<double>& x)
+            { return 1000 * std::pow(1 + 1000 * g * (bed + H - x.z) / Bw, 1.0 / 7); });
+    // Bed: total pressure rho_w g H (under the column only) + rho_sat g (bed - z).
+    fillBox(c.particles, {0, 0, 0}, {L, 0, bed}, dp, 2, rhoSat, fluidCode(1),
+            [&](const Vec3<double>& x)
+            {
+                const double P = (x.x < a ? 1000 * g * H : 0.0) + rhoSat * g * (bed - x.z);
+                return rhoSat * std::pow(1 + P / Bs, 1.0 / 7);
+            });
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    addTankWalls(c.particles, {0, 0, 0}, {L, 0, 2 * (bed + H)}, dp, layers, 2, 1000,
+                 kindFixedBoundary);
+    return c;
+}
+
+struct Deviation
+{
+    double position = 0, velocity = 0, density = 0; // largest per-particle differences
+};
+
+// Largest differences between two runs, particles matched by id: |dx| [m], |du| [m/s],
+// |drho| / rho.
+Deviation deviation(const ParticleSet& a, const ParticleSet& b)
+{
+    std::map<std::uint32_t, std::size_t> index;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        index[a.id[i]] = i;
+    }
+    Deviation d;
+    for (std::size_t k = 0; k < b.size(); ++k)
+    {
+        const std::size_t i = index.at(b.id[k]);
+        const Vec3<double> dx = b.position[k] - a.position[i];
+        const Vec3<double> du = b.velocity[k] - a.velocity[i];
+        d.position = std::max(d.position, std::sqrt(dot(dx, dx)));
+        d.velocity = std::max(d.velocity, std::sqrt(dot(du, du)));
+        d.density = std::max(d.density, std::fabs(b.density[k] - a.density[i]) / a.density[i]);
+    }
+    return d;
+}
+
+} // namespace
+
+// The erodible dam break after 0.1 s (816 steps; the surge front has run from x = 0.1 to 0.17 m
+// over the bed, the largest speed is 1.16 m/s, 384 of the 640 bed particles have yielded): every
+// particle's position, velocity and density on the backend under test against the CPU's, in float
+// on both, particles matched by id. Tolerances: the round-off growth of this flow, measured on the
+// CPU as float against double (2026-12-13, the largest differences over all particles): 9.7e-7 m
+// (2e-4 dp) in position, 6.8e-5 m/s in velocity (6e-5 of the largest speed), 1.8e-5 in relative
+// density, growing from 4.5e-6 m/s at 0.02 s.  Two float runs on different hardware start from
+// differences of the same size (the last ulp of a few operations, FMA contraction on the GPU) and
+// grow alike, so the tolerances are 10 times those deviations: 1e-5 m, 7e-4 m/s, 2e-4.  A term that
+// differs between the backends changes more: the Darcy force alone, n rho_w g / k = 4.6e5 kg m^-3
+// s^-1 on a relative velocity of 0.1 m/s, accelerates the bed by 24 m/s^2, 3e-3 m/s in one step
+// of 1.2e-4 s.
+TEST(SphBackendAgreement, ErodibleDamBreakAfter0p1sFloat)
+{
+    const Case c = erodibleDamBreak();
+    auto ref = makeSolver({"cpu", false}, c.params, c.particles);
+    auto test = makeSolver({testBackend(), false}, c.params, c.particles);
+    ref->advanceTo(0.1);
+    test->advanceTo(0.1);
+    EXPECT_TRUE(ref->excluded().empty());
+    EXPECT_EQ(test->excluded().size(), ref->excluded().size());
+    const ParticleSet a = ref->particles(), b = test->particles();
+    ASSERT_EQ(a.size(), b.size());
+    // Not a flow at rest: the surge front (foremost water particle, from x = 0.1 m) is past
+    // 0.15 m and sediment is moving (measured 0.168 m and 0.67 m/s).
+    double front = 0, sedimentSpeed = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        if (isFluid(a.type[i]) && phaseIndex(a.type[i]) == 0)
+        {
+            front = std::max(front, a.position[i].x);
+        }
+        if (isFluid(a.type[i]) && phaseIndex(a.type[i]) == 1)
+        {
+            sedimentSpeed = std::max(sedimentSpeed, std::sqrt(dot(a.velocity[i], a.velocity[i])));
+        }
+    }
+    EXPECT_GT(front, 0.15);
+    EXPECT_GT(sedimentSpeed, 0.3);
+    const Deviation d = deviation(a, b);
+    EXPECT_LT(d.position, 1e-5);
+    EXPECT_LT(d.velocity, 7e-4);
+    EXPECT_LT(d.density, 2e-4);
+    EXPECT_NEAR(test->time(), ref->time(), 1e-9);
+}

@@ -180,6 +180,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.permeability = To(a.permeability);
         b.suspension = a.suspension;
         b.cvMax = To(a.cvMax);
+        b.holdUnyielded = a.holdUnyielded;
         b.B = To(a.B);
         b.yieldAlpha = To(a.yieldAlpha);
         b.yieldKappa = To(a.yieldKappa);

@@ -117,6 +117,12 @@ template <class Real> struct PhaseParameters
     Real permeability = Real(0);     // Darcy permeability k [m/s]; 0: no seepage force
     SuspensionModel suspension = SuspensionModel::None;
     Real cvMax = Real(0.3);
+    // 1: unyielded particles of this phase keep their positions (the seed slides' bed: "below a
+    // critical level of deformation sediment particles remain still", IntegrateParticle.H);
+    // 0: they move with their velocity, the regularised rheology alone keeping them near-rigid,
+    // as a viscoplastic fluid whose unyielded plug translates (Bingham or Herschel-Bulkley flow
+    // in a channel: held still, the plug would stay behind while the sheared layers slide past).
+    int holdUnyielded = 1;
 
     // --- derived by finaliseParameters()
     Real B = Real(0);                  // Tait constant

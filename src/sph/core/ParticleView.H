@@ -34,7 +34,10 @@ template <class Real> struct ParticleView
     // stress 2 mu D' of the multiphase model (null when neither is on).
     SymTensor<Real>* stress = nullptr;
     Real* porePressure = nullptr; // multiphase: pore-water pressure of sediment (PorePressure.H)
-    int* exclusion = nullptr;     // ExclusionReason, 0 while the particle is in
+    // multiphase: the apparent viscosity mu [Pa s] of the previous force evaluation (liquid: rho0
+    // nu), read by the neighbours in the viscous term of the next one (ComputeInteraction.H).
+    Real* viscosity = nullptr;
+    int* exclusion = nullptr; // ExclusionReason, 0 while the particle is in
 
     // --- per step
     std::uint32_t* cellKey = nullptr;  // cell of the particle (numCells: excluded)
@@ -70,6 +73,10 @@ SPH_HD void copyParticle(const ParticleView<Real>& dst, unsigned d, const Partic
     if (src.porePressure != nullptr)
     {
         dst.porePressure[d] = src.porePressure[s];
+    }
+    if (src.viscosity != nullptr)
+    {
+        dst.viscosity[d] = src.viscosity[s];
     }
     dst.exclusion[d] = src.exclusion[s];
 }

@@ -42,9 +42,12 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
     // Unyielded sediment stays where it is (the seed slides: "below a critical level of sediment
     // deformation sediment particles remain still"): its velocity and density evolve, so the
     // viscous stress of its slow creep builds up and decides the yield, but it does not move.
+    // Only where the phase asks for it (PhaseParameters::holdUnyielded, the default): an
+    // unyielded region is rigid, which for a bed on a fixed bottom means still, but the plug of a
+    // viscoplastic channel flow translates rigidly and must move with its velocity.
     const bool heldStill = p.multiphase && isFluid(type) &&
                            p.phase[phaseIndex(type)].kind == PhaseKind::Sediment &&
-                           v.yielded[i] == 0;
+                           p.phase[phaseIndex(type)].holdUnyielded != 0 && v.yielded[i] == 0;
     const Vec3<double> xStart = x;
     if (isFluid(type))
     {

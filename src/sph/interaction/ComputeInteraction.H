@@ -14,9 +14,10 @@
 // Multiphase = true (Parameters::multiphase: several phases or a sediment phase) adds, as
 // compile-time code so that the single-phase kernel keeps its registers:
 // - each phase's own EOS, density diffusion between particles of the same phase only;
-// - pairs with a sediment particle: the stress divergence of tau = 2 mu D' (StressDivergence.H,
-//   tau lagged by one force evaluation as the SPS stress is); the artificial viscosity, when
-//   selected, stays on every pair as a stabiliser, and liquid-liquid pairs keep the sphDict model;
+// - pairs with a sediment particle: the viscous term of the apparent viscosities mu_i, mu_j
+//   (ApparentViscosityTerm.H: the Morris et al. 1997 operator with the pair viscosity, mu lagged
+//   by one force evaluation as the SPS stress is); the artificial viscosity, when selected, stays
+//   on every pair as a stabiliser, and liquid-liquid pairs keep the sphDict model;
 // - the strain rate D of every fluid particle (all neighbours, walls included: no slip);
 // - water-sediment pairs: the Darcy seepage force (SeepageForce.H);
 // - sediment: the hydrostatic pore-pressure sweep (PorePressure.H); every fluid particle: the
@@ -30,6 +31,7 @@
 #include "core/ParticleView.H"
 #include "kernels/SmoothingKernel.H"
 #include "neighbours/NeighbourIteration.H"
+#include "physics/ApparentViscosityTerm.H"
 #include "physics/ArtificialViscosity.H"
 #include "physics/BodyForce.H"
 #include "physics/DensityDiffusion.H"
@@ -41,7 +43,6 @@
 #include "physics/SedimentRheology.H"
 #include "physics/SeepageForce.H"
 #include "physics/SpsTurbulence.H"
-#include "physics/StressDivergence.H"
 #include "physics/SuspensionViscosity.H"
 #include "physics/TaitEquationOfState.H"
 
@@ -91,7 +92,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real rhoi = vri.w;
     const Real Pi = eos.pressure(rhoi);
     const Real ci = eos.soundSpeed(rhoi);
-    const SymTensor<Real> taui = (useSps || Multiphase) ? v.stress[i] : zeroSymTensor<Real>();
+    const SymTensor<Real> taui = useSps ? v.stress[i] : zeroSymTensor<Real>();
+    const Real muI = Multiphase ? v.viscosity[i] : Real(0);
 
     Vec3<Real> acc{0, 0, 0};
     Real continuity = 0; // sum_j V_j u_ij . grad_i W_ij
@@ -175,8 +177,9 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
                 if (sedimentI || sedimentJ)
                 {
-                    const SymTensor<Real> tauj = fluidJ ? v.stress[j] : taui;
-                    acc += stressDivergenceTerm(massj, taui, rhoi, tauj, rhoj, F, rij);
+                    // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H).
+                    const Real muj = fluidJ ? v.viscosity[j] : muI;
+                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij);
                 }
                 else if (!useArtificial)
                 {
@@ -271,8 +274,8 @@ SPH_HD void updateSpsStress(unsigned i, const ParticleView<Real>& v, const Param
 // deviatoric D' and |gammaDot|; for sediment the total pressure (its phase's EOS), the pore
 // pressure (PorePressure.H), the skeleton pressure, the Drucker-Prager yield stress, the apparent
 // viscosity (SedimentRheology.H; Vand for entrained yielded sediment), the yield flag; for the
-// liquid its Newtonian viscosity rho0 nu.  The stress tau = 2 mu D' is used by the next force
-// evaluation.
+// liquid its Newtonian viscosity rho0 nu.  The viscosity mu is used by the next force evaluation;
+// the stress tau = 2 mu D' is an output (and restart state).
 template <class Real>
 SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const Parameters<Real>& p)
 {
@@ -280,6 +283,7 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
     if (!isFluid(type))
     {
         v.stress[i] = zeroSymTensor<Real>();
+        v.viscosity[i] = 0;
         v.sediment[i] = {0, 0, 0, 0};
         v.yielded[i] = 0;
         return;
@@ -312,6 +316,7 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
         }
     }
     v.stress[i] = scaled(d, Real(2) * mu);
+    v.viscosity[i] = mu;
     v.sediment[i] = {skeleton, mu, cv, gammaDot};
     v.yielded[i] = yielded;
 }

@@ -34,6 +34,7 @@ template <class Real> void CpuBackend<Real>::State::resize(std::size_t n)
     ghostOffset.resize(n);
     stress.resize(n);
     porePressure.resize(n);
+    viscosity.resize(n);
     exclusion.resize(n);
 }
 
@@ -51,6 +52,7 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.ghostOffset = s.ghostOffset.data();
     v.stress = s.stress.data();
     v.porePressure = s.porePressure.data();
+    v.viscosity = s.viscosity.data();
     v.exclusion = s.exclusion.data();
     v.cellKey = cellKey_.data();
     v.accDrho = accDrho_.data();
@@ -98,6 +100,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     const bool hasStress = ps.stress.size() == n;
     const bool hasPore = ps.porePressure.size() == n;
+    const bool hasViscosity = ps.apparentViscosity.size() == n;
     for (std::size_t i = 0; i < n; ++i)
     {
         state_.pos[i] = ps.position[i];
@@ -120,6 +123,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
         state_.ghostOffset[i] = {Real(go.x), Real(go.y), Real(go.z)};
         state_.stress[i] = hasStress ? convertSymTensor<Real>(ps.stress[i]) : zeroSymTensor<Real>();
         state_.porePressure[i] = hasPore ? Real(ps.porePressure[i]) : Real(0);
+        state_.viscosity[i] = hasViscosity ? Real(ps.apparentViscosity[i]) : Real(0);
         state_.exclusion[i] = 0;
     }
 }

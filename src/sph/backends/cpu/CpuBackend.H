@@ -40,6 +40,7 @@ private:
         std::vector<Vec3<Real>> ghostOffset;
         std::vector<SymTensor<Real>> stress;
         std::vector<Real> porePressure;
+        std::vector<Real> viscosity;
         std::vector<int> exclusion;
         void resize(std::size_t n);
     };

@@ -100,6 +100,7 @@ private:
         DeviceBuffer<Vec3<Real>> ghostOffset{"mDBC ghost offsets"};
         DeviceBuffer<SymTensor<Real>> stress{"lagged stresses (SPS or multiphase)"};
         DeviceBuffer<Real> porePressure{"pore pressures (multiphase)"};
+        DeviceBuffer<Real> viscosity{"lagged apparent viscosities (multiphase)"};
         DeviceBuffer<int> exclusion{"exclusion flags"};
         void resize(std::size_t n, bool stressNeeded, bool multiphase);
         std::size_t bytes() const;

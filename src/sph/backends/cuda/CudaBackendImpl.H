@@ -318,10 +318,12 @@ void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool mul
     if (multiphase)
     {
         porePressure.resize(n);
+        viscosity.resize(n);
     }
     else
     {
         porePressure.release();
+        viscosity.release();
     }
     exclusion.resize(n);
 }
@@ -331,7 +333,7 @@ template <class Real> std::size_t CudaBackend<Real>::State::bytes() const
     return pos.capacityBytes() + pos0.capacityBytes() + relPosMass.capacityBytes() +
            velRho.capacityBytes() + velRho0.capacityBytes() + type.capacityBytes() +
            id.capacityBytes() + ghostOffset.capacityBytes() + stress.capacityBytes() +
-           porePressure.capacityBytes() + exclusion.capacityBytes();
+           porePressure.capacityBytes() + viscosity.capacityBytes() + exclusion.capacityBytes();
 }
 
 // --- construction
@@ -402,6 +404,7 @@ template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s)
     v.ghostOffset = m.ghostOffset.data();
     v.stress = useStress() ? m.stress.data() : nullptr;
     v.porePressure = multiphase() ? m.porePressure.data() : nullptr;
+    v.viscosity = multiphase() ? m.viscosity.data() : nullptr;
     v.exclusion = m.exclusion.data();
     v.cellKey = self.cellKey_.data();
     v.accDrho = self.accDrho_.data();
@@ -451,6 +454,9 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
         state_.porePressure.resize(n_);
         other_.porePressure.resize(n_);
         state_.porePressure.fillBytes(0, stream_);
+        state_.viscosity.resize(n_);
+        other_.viscosity.resize(n_);
+        state_.viscosity.fillBytes(0, stream_);
         sediment_.resize(n_);
         sediment_.fillBytes(0, stream_);
         yielded_.resize(n_);
@@ -509,7 +515,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     state_.ghostOffset.upload(ghost.data(), n, stream_);
     state_.exclusion.fillBytes(0, stream_);
     std::vector<SymTensor<Real>> stress;
-    std::vector<Real> pore;
+    std::vector<Real> pore, viscosity;
     if (stressNeeded)
     {
         if (ps.stress.size() == n)
@@ -537,6 +543,15 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         else
         {
             state_.porePressure.fillBytes(0, stream_);
+        }
+        if (ps.apparentViscosity.size() == n)
+        {
+            viscosity.assign(ps.apparentViscosity.begin(), ps.apparentViscosity.end());
+            state_.viscosity.upload(viscosity.data(), n, stream_);
+        }
+        else
+        {
+            state_.viscosity.fillBytes(0, stream_);
         }
         sediment_.fillBytes(0, stream_);
         yielded_.fillBytes(0, stream_);
