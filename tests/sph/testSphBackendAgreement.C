@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 using namespace scour::sph;
 using namespace scour::sph::test;
@@ -255,6 +256,16 @@ TEST(SphBackendAgreement, ErodibleDamBreakAfter0p1sFloat)
     EXPECT_GT(front, 0.15);
     EXPECT_GT(sedimentSpeed, 0.3);
     const Deviation d = deviation(a, b);
+    // The measured deviations, for the test report (--gtest_output=xml|json).
+    auto record = [](const char* key, double value)
+    {
+        std::ostringstream os;
+        os << std::scientific << value;
+        ::testing::Test::RecordProperty(key, os.str());
+    };
+    record("positionDeviation", d.position);
+    record("velocityDeviation", d.velocity);
+    record("densityDeviation", d.density);
     EXPECT_LT(d.position, 1e-5);
     EXPECT_LT(d.velocity, 7e-4);
     EXPECT_LT(d.density, 2e-4);
