@@ -271,3 +271,50 @@ TEST(SedimentRheology, HerschelBulkleyChannelN1p5Xi0p25)
     EXPECT_LT(r.profileError, 0.03);
     EXPECT_NEAR(r.plugHalfWidth, 0.25 * halfWidth, 0.03 * 0.25 * halfWidth);
 }
+
+// PhaseParameters::holdUnyielded in the Bingham channel (xi = 0.5, 30 across, from the closed
+// form) over 2 ms: with the default (1, the seed slides' bed) the unyielded plug keeps its
+// positions although it carries the plug velocity, while with 0 it translates with it.  Plug
+// particles: |y| <= y0 - 2h (their kernel support inside the plug).  Tolerances: velocity and
+// displacement of a moving plug particle within 5% of u_plug and u_plug t (the plug runs 3% fast
+// at this resolution, see above), a held one displaced by less than 1e-9 m (round-off).
+TEST(SedimentRheology, UnyieldedPlugMovesUnlessHeld)
+{
+    const ChannelFlow f{RheologyModel::Bingham, 0.5, 1, 0, 100};
+    const double t = 0.002, uPlug = exactVelocity(0, f.xi, f.n);
+    for (const int hold : {0, 1})
+    {
+        Case c = viscoplasticChannel(f, 30, 10);
+        c.params.phase[1].holdUnyielded = hold;
+        auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+        solver->advanceTo(t);
+        const ParticleSet ps = solver->particles();
+        const double h = c.params.coefh * c.params.dp;
+        int plug = 0;
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            const Vec3<double>& x0 = c.particles.position[ps.id[i]];
+            if (!isFluid(ps.type[i]) ||
+                std::fabs(x0.z - halfWidth) > f.xi * halfWidth - 2 * h + 0.25 * c.params.dp)
+            {
+                continue;
+            }
+            // The periodic wrap along x: the displacement modulo the period is below half of it.
+            const double Lx = c.params.domainMax.x - c.params.domainMin.x;
+            double dx = ps.position[i].x - x0.x;
+            dx -= Lx * std::round(dx / Lx);
+            if (hold)
+            {
+                EXPECT_EQ(ps.yielded[i], 0) << ps.id[i];
+                EXPECT_LT(std::fabs(dx), 1e-9) << ps.id[i];
+            }
+            else
+            {
+                EXPECT_NEAR(dx, uPlug * t, 0.05 * uPlug * t) << ps.id[i];
+            }
+            EXPECT_NEAR(ps.velocity[i].x, uPlug, 0.05 * uPlug) << ps.id[i];
+            ++plug;
+        }
+        EXPECT_EQ(plug, 10 * 10); // the 10 rows with |y| <= y0 - 2h = 4.5 dp
+    }
+}
