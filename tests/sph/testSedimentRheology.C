@@ -222,9 +222,11 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // relaxation time 4 h^2 rho / (pi^2 mu_p) = 0.04 s to settle, 80000 steps at the viscous step
 // limit 0.125 h_sph^2 rho / mu_max of the stiff plug: a minute per case.  The steady state is
 // unique, so the run starts on the answer and must stay there: a model whose steady state differs
-// (the plug held still, the stress-divergence form of the first multiphase engine with its
-// row-to-row oscillation, a wrong yield stress or viscosity) leaves it on the local time scales
-// of the rows (dp^2 rho / mu, a few ms) and the profile is compared after t2 = 2 t1 = 0.02 s.
+// (the plug held still, a wrong yield stress or viscosity) leaves it on the local viscous time
+// scale (n dp)^2 rho / mu_p of a disturbance n rows wide, 4 ms for n = 3, and the profile is
+// compared after t2 = 2 t1 = 0.02 s.  (The stress-divergence form of the first multiphase engine,
+// see ApparentViscosityTerm.H, fails both xi = 0.25 cases so: drift 1.6% and 1.2%, profile 5.0%
+// and 3.3%, y0 -5.2% and -5.6%.)
 // Steadiness: the profile changes by less than 0.5% of u_max between t1 and t2 (measured
 // 0.12-0.22%, the last of the relaxation from the closed form to the SPH steady state).
 //
