@@ -7,7 +7,8 @@
 // arithmetic throughout), where that round-off starts at 1e-16.  In float (the production mode)
 // the same comparison is made at 1e-3: the round-off starts at 6e-8 and was measured at 1.5e-4 of
 // rho g H after 1000 steps on an H100 (2026-12-13), so 1e-3 still catches any real difference
-// (a wrong term changes the pressure by far more than 0.1%).
+// (a wrong term changes the pressure by far more than 0.1%).  The multiphase engine is compared
+// particle by particle on an erodible dam break (water over a sand bed) after 0.1 s, below.
 #include "SphTestCases.H"
 
 #include "solver/Solver.H"
