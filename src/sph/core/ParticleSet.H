@@ -32,7 +32,9 @@ struct ParticleSet
 
     // Outputs of the multiphase model (downloadParticles fills them when it is on, else leaves
     // them empty): per particle skeleton pressure [Pa], apparent viscosity mu [Pa s], sediment
-    // volume fraction c_v, strain-rate magnitude |gammaDot| [1/s], and the yield flag.
+    // volume fraction c_v, strain-rate magnitude |gammaDot| [1/s], and the yield flag.  The
+    // apparent viscosity is also restart state: the next force evaluation's viscous term uses it
+    // (uploadParticles takes it when it has one value per particle).
     std::vector<double> skeletonPressure, apparentViscosity, volumeFraction, strainRate;
     std::vector<std::uint8_t> yielded;
 

@@ -275,7 +275,7 @@ SPH_HD void updateSpsStress(unsigned i, const ParticleView<Real>& v, const Param
 // pressure (PorePressure.H), the skeleton pressure, the Drucker-Prager yield stress, the apparent
 // viscosity (SedimentRheology.H; Vand for entrained yielded sediment), the yield flag; for the
 // liquid its Newtonian viscosity rho0 nu.  The viscosity mu is used by the next force evaluation;
-// the stress tau = 2 mu D' is an output (and restart state).
+// the stress tau = 2 mu D' is an output.
 template <class Real>
 SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const Parameters<Real>& p)
 {
