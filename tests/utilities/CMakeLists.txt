@@ -1,0 +1,6 @@
+# tests/utilities: the post-processing utilities (issue 6).
+
+# --- water levels, probes and comparisons (probes branch) ---------------------------------------
+scour_add_gtest(testSphCompare LABELS unit SOURCES testSphCompare.C LIBS seriesComparison)
+target_compile_definitions(testSphCompare PRIVATE SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>")
+add_dependencies(testSphCompare sphCompare)
