@@ -1,4 +1,5 @@
 # Post-processing utilities (issue 6).
 # Water levels, probes and comparisons (probes branch).
+add_subdirectory(sphProbes)           # probes and water levels of the SPH particles
 add_subdirectory(foamInterfaceHeight) # the interfaceHeight of an interFoam case
 add_subdirectory(sphCompare)          # SPH vs Eulerian vs measured: differences and plots

@@ -1,6 +1,7 @@
 #include "FunctionObjectTable.H"
 
 #include "SphFieldMinMax.H"
+#include "SphProbes.H"
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
 
@@ -15,6 +16,10 @@ std::map<std::string, FunctionObjectConstructor>& FunctionObjectTable::table()
          [](const std::string& name, const Dictionary& dict,
             const RunContext& context) -> std::unique_ptr<FunctionObject>
          { return std::make_unique<SphFieldMinMax>(name, dict, context); }},
+        {"sphProbes",
+         [](const std::string& name, const Dictionary& dict,
+            const RunContext& context) -> std::unique_ptr<FunctionObject>
+         { return std::make_unique<SphProbes>(name, dict, context); }},
     };
     return t;
 }

@@ -7,6 +7,6 @@ target_link_libraries(eulerianInterfaceHeight PUBLIC functionObjects caseIO)
 scour_warnings(eulerianInterfaceHeight)
 
 add_executable(foamInterfaceHeight foamInterfaceHeight.C)
-target_link_libraries(foamInterfaceHeight PRIVATE eulerianInterfaceHeight application)
+target_link_libraries(foamInterfaceHeight PRIVATE eulerianInterfaceHeight sampling application)
 scour_warnings(foamInterfaceHeight)
 scour_install_binary(foamInterfaceHeight)

@@ -4,7 +4,7 @@
 // README.md.
 
 #include "FoamInterfaceHeight.H"
-#include "TimeSelection.H"
+#include "TimeSelector.H"
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
 #include "streams/FileContents.H"
@@ -24,10 +24,7 @@ int main(int argc, char* argv[])
                          "Interface height (water level) above the bed along gravity at given "
                          "locations, from the alpha field of an Eulerian case");
             args.addOption("dict", "file", "The dictionary (default system/foamInterfaceHeight)");
-            args.addOption("time", "ranges",
-                           "Select times: comma-separated times and ranges, e.g. '0.1,0.2:0.4'");
-            args.addBoolOption("latestTime", "Select the latest time only");
-            args.addBoolOption("noZero", "Exclude time 0");
+            sampling::addTimeSelectionOptions(args);
             args.addBoolOption("writeSets",
                                "Write system/<name>Sets, the sets function of the lines, for "
                                "postProcess -func <name>Sets (source sets), and stop");
@@ -61,12 +58,9 @@ int main(int argc, char* argv[])
                 return 0;
             }
 
-            functionObjects::TimeSelectionOptions select;
-            select.time = args.value("time");
-            select.latestTime = args.found("latestTime");
-            select.noZero = args.found("noZero");
             interfaceHeight::RunOptions options;
-            for (const TimeInstant& t : functionObjects::selectTimes(listTimes(caseDir), select))
+            for (const TimeInstant& t :
+                 sampling::selectTimes(listTimes(caseDir), sampling::timeSelection(args)))
             {
                 options.times.push_back(t.name);
             }
