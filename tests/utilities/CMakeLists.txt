@@ -7,7 +7,8 @@ scour_add_gtest(testSampling LABELS unit SOURCES testSampling.C LIBS sampling)
 scour_add_gtest(testSphCompare LABELS unit SOURCES testSphCompare.C LIBS seriesComparison)
 target_compile_definitions(testSphCompare PRIVATE SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>")
 add_dependencies(testSphCompare sphCompare)
-scour_add_gtest(testDamBreakWaterLevels LABELS openfoam physics SOURCES testDamBreakWaterLevels.C
+scour_add_gtest(testSphProbes LABELS unit SOURCES testSphProbes.C LIBS functionObjects)
+scour_add_gtest(testDamBreakWaterLevels LABELS openfoam SOURCES testDamBreakWaterLevels.C
     LIBS eulerianInterfaceHeight seriesComparison TIMEOUT 300)
 target_compile_definitions(testDamBreakWaterLevels PRIVATE
     SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
