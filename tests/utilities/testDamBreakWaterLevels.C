@@ -338,6 +338,42 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
     EXPECT_EQ(rows, 3);
     const std::string png = readText(pp / "sphCompare" / "sphCompare.png");
     EXPECT_GT(png.size(), 10000u);
+
+    // Pressure at the gauges: OpenFOAM's probes on interFoam's p (v1912's layout, read by
+    // sphCompare's probes reader) against sphProbes' p.  interFoam writes no p at time 0, so
+    // postProcess writes into postProcessing/probes/0.02, the first time with p, and the 15
+    // later write times are compared.  (Not asserted beyond that: weakly compressible SPH
+    // carries acoustic pressure waves, period 4 H0 / c0 = 0.07 s, that the write times alias.)
+    writeText(c / "system" / "probes", header("probes") +
+                                           "type probes;\nlibs (\"libsampling.so\");\n"
+                                           "fields (p);\nprobeLocations " +
+                                           locationList(gauges) + ";\n");
+    ASSERT_EQ(runIn(c, "postProcess -func probes", "probes"), 0) << readText(c / "log.probes");
+    writeText(c / "system" / "sphComparePressure",
+              header("sphComparePressure") +
+                  "series\n{\n"
+                  "    interFoam { file \"postProcessing/probes/0.02/p\"; }\n"
+                  "    scourSphFoam { file \"postProcessing/sphProbes/0/p\"; }\n"
+                  "}\nylabel \"p [Pa]\";\n");
+    ASSERT_EQ(runIn(c, SCOUR_SPHCOMPARE " -dict system/sphComparePressure", "sphComparePressure"),
+              0)
+        << readText(c / "log.sphComparePressure");
+    const auto pRows = dataRows(pp / "sphComparePressure" / "differences.dat");
+    ASSERT_EQ(pRows.size(), 3u);
+    for (const std::string& r : pRows)
+    {
+        std::istringstream ls(r);
+        std::vector<std::string> f;
+        std::string s;
+        while (std::getline(ls, s, '\t'))
+        {
+            f.push_back(s);
+        }
+        ASSERT_EQ(f.size(), 8u) << r;
+        // Gauge 0 is wet throughout; the surge gauges are dry (no SPH value) before it arrives.
+        EXPECT_LE(std::stoi(f[4]), 15) << r;
+        EXPECT_GE(std::stoi(f[4]), f[1] == "0" ? 15 : 5) << r;
+    }
     std::cout << log.substr(log.find("group")) << std::flush;
     if (!HasFailure())
     {

@@ -309,3 +309,43 @@ TEST(SphCompare, UtilityWritesDifferencesAndPng)
     ASSERT_GT(png.size(), 10000u); // two panels with curves, not an empty canvas
     EXPECT_EQ(png.substr(1, 3), "PNG");
 }
+
+TEST(SeriesComparison, ProfilesFromRawSetsAndCsv)
+{
+    // Bed profiles z(x): an Eulerian raw set (x z, OpenFOAM's " \t" separator) sampled every
+    // 0.1 m, an SPH one every 0.05 m offset by 2 mm, and measured points in mm; a profile group
+    // is compared along x at the reference's abscissae, as series are in time.
+    const fs::path d = scratch("profiles");
+    std::string euler, sph;
+    for (int k = 0; k <= 10; ++k)
+    {
+        euler += std::to_string(0.1 * k) + " \t" + std::to_string(0.05 + 0.01 * k) + "\n";
+    }
+    for (int k = 0; k <= 20; ++k)
+    {
+        sph += std::to_string(0.05 * k) + " \t" + std::to_string(0.052 + 0.005 * k) + "\n";
+    }
+    writeText(d / "euler" / "bed.xy", euler);
+    writeText(d / "sph" / "bed.xy", sph);
+    writeText(d / "bed.csv", "x [m],z [mm]\n0.25,75\n0.75,125\n");
+    writeText(d / "system" / "sphCompare", header("sphCompare") +
+                                               "profiles\n{\n    bed\n    {\n"
+                                               "        reference euler;\n"
+                                               "        euler { file \"euler/bed.xy\"; }\n"
+                                               "        sph { file \"sph/bed.xy\"; }\n"
+                                               "        data { file \"bed.csv\"; scale 0.001; }\n"
+                                               "    }\n}\nplots no;\n");
+    const compare::Comparison c = compare::readComparison(d / "system" / "sphCompare", d);
+    ASSERT_EQ(c.profiles.size(), 1u);
+    EXPECT_FALSE(c.plots);
+    const std::vector<compare::TableRow> rows = compare::differences(c);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].group, "bed");
+    EXPECT_EQ(rows[0].source, "sph");
+    EXPECT_EQ(rows[0].d.samples, 11u);
+    EXPECT_NEAR(rows[0].d.rms, 0.002, 1e-9);
+    // The data lie on the Eulerian line z = 0.05 + 0.1 x at x = 0.3 .. 0.7 (the reference's
+    // abscissae inside the data's range): no difference.
+    EXPECT_EQ(rows[1].d.samples, 5u);
+    EXPECT_NEAR(rows[1].d.max, 0.0, 1e-9);
+}

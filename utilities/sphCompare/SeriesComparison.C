@@ -513,6 +513,7 @@ std::string plotScript(const Comparison& c, const fs::path& png)
           "import matplotlib\n"
           "matplotlib.use(\"Agg\")\n"
           "import matplotlib.pyplot as plt\n\n"
+          "nan = float(\"nan\")  # missing values: gaps in the curves\n"
           "panels = []  # (title, xlabel, ylabel, [(label, x, y, style)])\n";
     const char* styles[] = {"\"-\"", "\"--\"", "\"o\"", "\"-.\"", "\":\""};
     const auto addPanels = [&](const std::vector<Source>& sources, std::size_t ref,
