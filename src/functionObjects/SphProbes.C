@@ -216,26 +216,16 @@ void SphProbes::sample(double time, const std::string& timeName, const sphCase::
                 bed = *top;
             }
         }
-        // alpha from the bed up: the bed's own (interpolated) value, then the samples above.
+        // alpha from the bed up.  At the bed itself alpha is cut to 0 (the wall particles fill
+        // half the support there: sampling/PhaseFraction.H), its limit from above is that of the
+        // fluid next to the wall: the value of the first sample above the bed is taken for it.
         std::vector<double> sUp{bed}, aUp;
         std::size_t k0 = 0;
         while (k0 < s.size() && s[k0] <= bed)
         {
             ++k0;
         }
-        if (k0 == 0)
-        {
-            aUp.push_back(alpha.front());
-        }
-        else if (k0 == s.size())
-        {
-            aUp.push_back(alpha.back());
-        }
-        else
-        {
-            const double w = (bed - s[k0 - 1]) / (s[k0] - s[k0 - 1]);
-            aUp.push_back((1 - w) * alpha[k0 - 1] + w * alpha[k0]);
-        }
+        aUp.push_back(k0 < s.size() ? alpha[k0] : 0.0);
         for (std::size_t k = k0; k < s.size(); ++k)
         {
             if (s[k] > bed)

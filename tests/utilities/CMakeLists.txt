@@ -32,7 +32,8 @@ target_compile_definitions(testDamBreakWaterLevels PRIVATE
     SCOUR_SPHCREATEPARTICLES="$<TARGET_FILE:sphCreateParticles>"
     SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>"
     SCOUR_FOAMINTERFACEHEIGHT="$<TARGET_FILE:foamInterfaceHeight>"
-    SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>")
+    SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>"
+    SCOUR_SPHTOFOAM="$<TARGET_FILE:sphToFoam>")
 add_dependencies(testDamBreakWaterLevels scourSphFoam sphCreateParticles sphProbes
-    foamInterfaceHeight sphCompare)
+    foamInterfaceHeight sphCompare sphToFoam)
 # --- end of water levels, probes and comparisons ------------------------------------------------

@@ -4,7 +4,8 @@
 // Eulerian water level comes from OpenFOAM's own sampling (postProcess -func with the sets
 // dictionary foamInterfaceHeight writes, cellPoint interpolation) integrated by
 // foamInterfaceHeight; the SPH one from sphProbes, as a function object inside scourSphFoam and
-// as a utility on the written times.  sphCompare aligns the two series and gives the RMS and
+// as a utility on the written times, and from the SPH run mapped onto the mesh by sphToFoam and
+// sampled by OpenFOAM like interFoam's.  sphCompare aligns the two series and gives the RMS and
 // maximum differences per gauge, which must stay within the resolution of the two methods.
 //
 // A first test checks foamInterfaceHeight on the interFoam fields alone against exact values:
@@ -291,12 +292,31 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
     const TimeSeries sph = readInterfaceHeightFile(pp / "sphProbes" / "0" / "height.dat");
     EXPECT_NEAR(sph.values[0][0], 0.292, dp / 10);
 
-    // --- sphCompare: the SPH series (every 10th step) at interFoam's write times.
+    // --- The SPH run mapped onto the mesh (sphToFoam: alpha.water.sph beside interFoam's
+    // alpha.water in the same time directories) and sampled by OpenFOAM the same way.
+    ASSERT_EQ(runIn(c, SCOUR_SPHTOFOAM " -suffix .sph", "sphToFoam"), 0)
+        << readText(c / "log.sphToFoam");
+    ASSERT_TRUE(fs::exists(last / "alpha.water.sph"));
+    writeText(c / "system" / "sphMapped", header("sphMapped") +
+                                              "alpha alpha.water.sph;\nsource sets;\nlocations " +
+                                              locationList(gauges) + ";\n");
+    ASSERT_EQ(
+        runIn(c, SCOUR_FOAMINTERFACEHEIGHT " -dict system/sphMapped -writeSets", "writeSetsMapped"),
+        0)
+        << readText(c / "log.writeSetsMapped");
+    ASSERT_EQ(runIn(c, "postProcess -func sphMappedSets", "postProcessMapped"), 0)
+        << readText(c / "log.postProcessMapped");
+    ASSERT_EQ(runIn(c, SCOUR_FOAMINTERFACEHEIGHT " -dict system/sphMapped", "sphMapped"), 0)
+        << readText(c / "log.sphMapped");
+
+    // --- sphCompare: the SPH series (every 10th step, and mapped at the write times) at
+    // interFoam's write times.
     writeText(c / "system" / "sphCompare",
               header("sphCompare") +
                   "series\n{\n"
                   "    interFoam { file \"postProcessing/foamInterfaceHeight/0/height.dat\"; }\n"
                   "    scourSphFoam { file \"postProcessing/levels/0/height.dat\"; }\n"
+                  "    sphToFoam { file \"postProcessing/sphMapped/0/height.dat\"; }\n"
                   "}\nreference interFoam;\n"
                   "probeNames (\"x = 0.05 m\" \"x = 0.2 m\" \"x = 0.25 m\");\n"
                   "ylabel \"water level hB [m]\";\n");
@@ -320,9 +340,9 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
         }
         ASSERT_EQ(f.size(), 8u) << line;
         const double rms = std::stod(f[5]), max = std::stod(f[6]);
-        // interFoam's 16 times but the first and perhaps the last: the step-interval series
-        // starts at step 10 and ends at the last multiple of 10 steps.
-        EXPECT_GE(std::stoi(f[4]), 14) << line;
+        // interFoam's 16 times, but the first and perhaps the last for the step-interval series
+        // (it starts at step 10 and ends at the last multiple of 10 steps).
+        EXPECT_GE(std::stoi(f[4]), f[2] == "sphToFoam" ? 16 : 14) << line;
         // Tolerance, from the resolution of the two methods: interFoam's cells are 12.8 mm
         // high (dy of the upper blocks) and its interface is smeared over about one cell; the
         // SPH surface is smeared over 2h = 22 mm (h = 1.5 dp), and its column holds 3.7 % less
@@ -330,12 +350,13 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
         // 2.2 % of the initial column height 0.292 m), and no single time further apart than
         // one cell (12.8 mm): the surge front is steep, a few milliseconds of arrival time
         // between the two models are several millimetres of height at x = 0.2 and 0.25 m.
-        // (Measured at dp 0.0073: RMS 1.1, 3.8, 3.1 mm; max 1.9, 6.8, 7.5 mm.)
+        // (Measured at dp 0.0073, sphProbes: RMS 1.1, 3.8, 3.1 mm, max 1.9, 6.8, 7.5 mm;
+        // sphToFoam + OpenFOAM's sets: RMS 1.4, 3.2, 3.8 mm, max 2.6, 6.7, 8.4 mm.)
         EXPECT_LT(rms, 0.5 * upperCell) << line << "\n" << log;
         EXPECT_LT(max, upperCell) << line << "\n" << log;
         ++rows;
     }
-    EXPECT_EQ(rows, 3);
+    EXPECT_EQ(rows, 6); // 3 gauges, 2 SPH series
     const std::string png = readText(pp / "sphCompare" / "sphCompare.png");
     EXPECT_GT(png.size(), 10000u);
 
