@@ -115,6 +115,39 @@ std::vector<std::string> dataRows(const fs::path& file)
 
 } // namespace
 
+TEST(FoamInterfaceHeight, SampledLinesAcrossAHoleInTheMesh)
+{
+    // A raw `axis distance` set of a line from y = 0 (start) to 1 through a location at y = 0.5,
+    // sampled every 0.01 m: alpha = 1 below 0.3, 0 above, and OpenFOAM dropped the samples of
+    // [0.1, 0.2] (an obstacle's hole in the mesh).  The trapezoid rule between consecutive
+    // samples, not across the gap: 0.1 (up to the gap) + 0.1 (0.2 to 0.3) + 0.005 (the jump
+    // between 0.3 and 0.31, halfway) = 0.205.
+    std::vector<std::vector<double>> rows;
+    for (int k = 0; k <= 100; ++k)
+    {
+        const double y = 0.01 * k;
+        if (k > 10 && k < 20)
+        {
+            continue;
+        }
+        rows.push_back({y, y <= 0.3 + 1e-12 ? 1.0 : 0.0});
+    }
+    const interfaceHeight::GaugeLine line{{0.1, 0, 0}, {0.1, 1, 0}};
+    const interfaceHeight::LineIntegral r =
+        interfaceHeight::integrateSamples(rows, line, {0.1, 0.5, 0});
+    EXPECT_NEAR(r.lengthAlpha, 0.205, 1e-12);
+    EXPECT_NEAR(r.length, 0.9, 1e-12);
+    EXPECT_NEAR(r.hLB, 0.5, 1e-12);
+    const InterfaceHeight h =
+        interfaceHeight::toInterfaceHeight(r, true, {0.1, 0.5, 0}, {0, -1, 0});
+    EXPECT_NEAR(h.hB, 0.205, 1e-12);
+    EXPECT_NEAR(h.hL, 0.205 - 0.5, 1e-12);
+    EXPECT_NEAR(h.position[1], 0.205, 1e-12);
+    // liquid false: alpha is the gas's, the liquid height is the length less the integral.
+    EXPECT_NEAR(interfaceHeight::toInterfaceHeight(r, false, {0.1, 0.5, 0}, {0, -1, 0}).hB,
+                0.9 - 0.205, 1e-12);
+}
+
 TEST(FoamInterfaceHeight, InterFoamColumnAndWaterVolumeExactly)
 {
     // 12 digits in the fields and in the postProcessing files, for exact comparisons.
