@@ -351,6 +351,14 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
                   "    scourSphFoam { file \"postProcessing/levels/0/height.dat\"; }\n"
                   "    sphToFoam { file \"postProcessing/sphMapped/0/height.dat\"; }\n"
                   "}\nreference interFoam;\n"
+                  "profiles\n{\n    alphaAt0.05\n    {\n        reference interFoam;\n"
+                  "        xlabel \"height above the floor at x = 0.05 m, t = 0.3 s [m]\";\n"
+                  "        ylabel \"alpha.water\";\n"
+                  "        interFoam { file "
+                  "\"postProcessing/foamInterfaceHeightSets/0.3/location0_alpha.water.xy\"; }\n"
+                  "        sphToFoam { file "
+                  "\"postProcessing/sphMappedSets/0.3/location0_alpha.water.sph.xy\"; }\n"
+                  "    }\n}\n"
                   "probeNames (\"x = 0.05 m\" \"x = 0.2 m\" \"x = 0.25 m\");\n"
                   "ylabel \"water level hB [m]\";\n");
     ASSERT_EQ(runIn(c, SCOUR_SPHCOMPARE, "sphCompare"), 0) << readText(c / "log.sphCompare");
@@ -373,6 +381,17 @@ TEST(DamBreakWaterLevels, ScourSphFoamAgainstInterFoamInOneCaseFolder)
         }
         ASSERT_EQ(f.size(), 8u) << line;
         const double rms = std::stod(f[5]), max = std::stod(f[6]);
+        if (f[0] == "alphaAt0.05")
+        {
+            // The alpha profiles at t = 0.3 along the line at x = 0.05 m (OpenFOAM's raw sets of
+            // both, 1000 points over 0.584 m): they differ only where either is between 0 and 1
+            // or the surfaces are apart, a band of at most 8.4 mm (the largest level difference
+            // of the mapped series, below) + 22 mm (2h) + 12.8 mm (a cell) = 43 mm; |difference|
+            // <= 1 there, so RMS <= sqrt(43 / 584) = 0.27.
+            EXPECT_EQ(f[4], "1000") << line;
+            EXPECT_LT(rms, 0.27) << line;
+            continue;
+        }
         // interFoam's 16 times, but the first and perhaps the last for the step-interval series
         // (it starts at step 10 and ends at the last multiple of 10 steps).
         EXPECT_GE(std::stoi(f[4]), f[2] == "sphToFoam" ? 16 : 14) << line;

@@ -376,7 +376,7 @@ Comparison readComparison(const fs::path& dictFile, const fs::path& caseDir)
     {
         for (const std::string& k : group.keys(false))
         {
-            if (k == "reference")
+            if (k == "reference" || k == "xlabel" || k == "ylabel")
             {
                 continue;
             }
@@ -433,6 +433,8 @@ Comparison readComparison(const fs::path& dictFile, const fs::path& caseDir)
             p.name = k;
             const Dictionary& pd = profiles->subDict(k);
             readGroup(pd, "profiles", p.sources, p.reference, pd);
+            p.xlabel = pd.getOrDefault<std::string>("xlabel", p.xlabel);
+            p.ylabel = pd.getOrDefault<std::string>("ylabel", p.ylabel);
             c.profiles.push_back(std::move(p));
         }
     }
@@ -517,15 +519,21 @@ std::string plotScript(const Comparison& c, const fs::path& png)
           "panels = []  # (title, xlabel, ylabel, [(label, x, y, style)])\n";
     const char* styles[] = {"\"-\"", "\"--\"", "\"o\"", "\"-.\"", "\":\""};
     const auto addPanels = [&](const std::vector<Source>& sources, std::size_t ref,
-                               const std::string& titlePrefix, const std::string& xlabel,
-                               const std::vector<std::string>& names)
+                               const std::string& group, const std::string& xlabel,
+                               const std::string& ylabel, const std::vector<std::string>& names)
     {
-        for (std::size_t k = 0; k < sources[ref].curves.size(); ++k)
+        const std::size_t n = sources[ref].curves.size();
+        for (std::size_t k = 0; k < n; ++k)
         {
-            const std::string title =
-                titlePrefix + (k < names.size() ? names[k] : "probe " + sources[ref].curveNames[k]);
+            // Series: the probe names (default "probe <i>"); a profile: its name, with the
+            // curve's when it has several.
+            std::string title = k < names.size() ? names[k] : "probe " + sources[ref].curveNames[k];
+            if (!group.empty())
+            {
+                title = n == 1 ? group : group + ": " + sources[ref].curveNames[k];
+            }
             py << "panels.append((" << pyString(title) << ", " << pyString(xlabel) << ", "
-               << pyString(c.ylabel) << ", [\n";
+               << pyString(ylabel) << ", [\n";
             for (std::size_t s = 0; s < sources.size(); ++s)
             {
                 // Measured data (CSV) as markers, computed series as lines.
@@ -539,11 +547,11 @@ std::string plotScript(const Comparison& c, const fs::path& png)
     };
     if (!c.series.empty())
     {
-        addPanels(c.series, c.reference, "", "time [s]", c.probeNames);
+        addPanels(c.series, c.reference, "", "time [s]", c.ylabel, c.probeNames);
     }
     for (const auto& p : c.profiles)
     {
-        addPanels(p.sources, p.reference, p.name + ": ", "x [m]", {});
+        addPanels(p.sources, p.reference, p.name, p.xlabel, p.ylabel, {});
     }
     py << "\nn = len(panels)\n"
           "cols = min(n, 3)\n"

@@ -80,7 +80,8 @@ Source readSource(const std::string& name, const Dictionary& dict,
 // system/sphCompare:
 //   series    { sph { ... } interFoam { ... } measured { ... } }  // time series
 //   reference interFoam;        // default: the first series
-//   profiles  { bed { reference interFoam; sph { ... } interFoam { ... } } }  // optional
+//   profiles  { bed { reference interFoam; xlabel "x [m]"; ylabel "z [m]";
+//                     sph { ... } interFoam { ... } } }                      // optional
 //   timeRange (0 0.4);          // optional
 //   probeNames ("x = 0.1 m" "x = 0.2 m");  // panel titles (default "probe <i>")
 //   ylabel    "water level [m]";
@@ -94,6 +95,8 @@ struct Comparison
         std::string name;
         std::vector<Source> sources;
         std::size_t reference = 0;
+        std::string xlabel = "x [m]"; // the profile's own `xlabel` and `ylabel` entries
+        std::string ylabel = "value";
     };
     std::vector<Profile> profiles;
     double tLo = -1e300;
