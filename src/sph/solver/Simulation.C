@@ -6,6 +6,7 @@
 
 #include <iostream>
 #include <stdexcept>
+#include <string>
 
 namespace scour::sph
 {
@@ -25,6 +26,13 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
     {
         const Vec3<double>& u = particles.velocity[i];
         const Real4<Real> vr{Real(u.x), Real(u.y), Real(u.z), Real(particles.density[i])};
+        if (isFluid(particles.type[i]) && int(phaseIndex(particles.type[i])) >= params_.numPhases)
+        {
+            throw std::invalid_argument("sph: particle " + std::to_string(particles.id[i]) +
+                                        " has phase " +
+                                        std::to_string(phaseIndex(particles.type[i])) + " but " +
+                                        std::to_string(params_.numPhases) + " phases are defined");
+        }
         const int reason =
             checkExclusion(particles.type[i], particles.position[i], vr, grid, params_);
         if (reason != exclusionNone)
@@ -40,6 +48,14 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
     }
     backend_->setParameters(params_, grid);
     backend_->uploadParticles(particles);
+    eulerStart_ = particles.previousVelocity.size() != particles.size() ||
+                  particles.previousDensity.size() != particles.size();
+}
+
+template <class Real> void Simulation<Real>::setClock(double time, std::uint64_t stepCount)
+{
+    time_ = time;
+    steps_ = stepCount;
 }
 
 template <class Real> StepReductions<Real> Simulation<Real>::evaluateForces()
@@ -85,9 +101,10 @@ template <class Real> void Simulation<Real>::takeStep(double dtLimit)
     {
         const bool euler = params_.verletEulerEvery > 0 &&
                            (steps_ + 1) % std::uint64_t(params_.verletEulerEvery) == 0;
-        backend_->integrate(steps_ == 0 || euler ? IntegrationStage::VerletEuler
-                                                 : IntegrationStage::Verlet,
+        backend_->integrate(steps_ == 0 || eulerStart_ || euler ? IntegrationStage::VerletEuler
+                                                                : IntegrationStage::Verlet,
                             dtr, time_);
+        eulerStart_ = false;
     }
     time_ += double(dtr);
     dt_ = double(dtr);
