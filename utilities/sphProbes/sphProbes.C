@@ -15,15 +15,15 @@
 #include <ArgList.H>
 #include <Banner.H>
 
-#include <cmath>
 #include <iostream>
 
 namespace
 {
 
 // The pressure of every particle from its density, as scourSphFoam writes it: the Tait equation
-// with the run's B (the speed of sound of the time's uniform/sphState, or derived from the
-// particles as at the start of a run when the time has none: sphCreateParticles' 0/).
+// of the particle's phase with the run's parameters (the speed of sound of the time's
+// uniform/sphState, or derived from the particles as at the start of a run when the time has
+// none: sphCreateParticles' 0/).
 void setPressure(scour::sphCase::SphCloudData& cloud, const std::filesystem::path& caseDir,
                  const std::filesystem::path& timeDir)
 {
@@ -32,12 +32,8 @@ void setPressure(scour::sphCase::SphCloudData& cloud, const std::filesystem::pat
     const sph::ParticleSet particles = sphCase::toEngine(cloud, c.axes);
     const std::optional<sphCase::RunState> restart = sphCase::readRunState(timeDir);
     sphCase::completeParameters(c, particles, restart ? &*restart : nullptr);
-    const auto& p = c.parameters;
-    cloud.pressure.resize(cloud.size());
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-    {
-        cloud.pressure[i] = p.B * (std::pow(cloud.density[i] / p.rho0, p.gamma) - 1.0);
-    }
+    // fromEngine keeps the particle order of toEngine.
+    cloud.pressure = sphCase::fromEngine(particles, c.axes, c.parameters).pressure;
 }
 
 } // namespace
