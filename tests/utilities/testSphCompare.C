@@ -26,10 +26,17 @@ namespace fs = std::filesystem;
 namespace
 {
 
+// The scratch folders of this process, removed when it exits.
+struct ScratchRoot
+{
+    fs::path dir = fs::temp_directory_path() / ("scourCompare_" + std::to_string(getpid()));
+    ~ScratchRoot() { fs::remove_all(dir); }
+};
+
 fs::path scratch(const std::string& name)
 {
-    const fs::path d =
-        fs::temp_directory_path() / ("scourCompare_" + name + "_" + std::to_string(getpid()));
+    static ScratchRoot root;
+    const fs::path d = root.dir / name;
     fs::remove_all(d);
     fs::create_directories(d / "system");
     return d;
