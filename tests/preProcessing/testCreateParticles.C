@@ -534,15 +534,15 @@ TEST(CreateParticles, LayeredCaseRunsInScourSphFoam)
     const std::string cmd =
         "cd '" + c.string() + "' && OMP_NUM_THREADS=1 " + SCOUR_SOLVER + " > log.scourSphFoam 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(c / "log.scourSphFoam");
-    // About 10 steps (dt ~ CFL h / c0 = 1.9e-4 s); the phases survive in the type codes.
+    // About 10 steps (dt ~ CFL h / c0 = 1.9e-4 s); the phases survive in the cloud's phase field
+    // (the type field holds the particle kind only).
     const sphCase::SphCloudData end = sphCase::readSphCloud(c / "0.002", "sph");
     std::size_t sand = 0, water = 0;
     for (std::size_t i = 0; i < end.size(); ++i)
     {
-        const std::uint32_t type = std::uint32_t(end.type[i]);
-        if (sph::isFluid(type))
+        if (sph::isFluid(std::uint32_t(end.type[i])))
         {
-            (sph::phaseIndex(type) == 1 ? sand : water) += 1;
+            (end.phase[i] == 1 ? sand : water) += 1;
         }
     }
     EXPECT_EQ(sand, 200u);
