@@ -48,19 +48,19 @@ struct PhaseProperties
     double nu = 1e-6;          // liquid: kinematic viscosity [m^2/s] (laminar, laminarSPS)
 
     // --- sediment only
-    double porosity = 0.4;           // n, in (0, 1)
-    double grainDensity = 0;         // rho_s [kg/m^3]; 0 when rho0 was given instead
-    double frictionAngle = 30;       // phi [degrees], in [0, 90) (DruckerPragerYield.H)
-    double cohesion = 0;             // c [Pa], >= 0
+    double porosity = 0.4;                 // n, in (0, 1)
+    double grainDensity = 0;               // rho_s [kg/m^3]; 0 when rho0 was given instead
+    double frictionAngle = 30;             // phi [degrees], in [0, 90) (DruckerPragerYield.H)
+    double cohesion = 0;                   // c [Pa], >= 0
     std::string yieldMatch = "shearPlane"; // shearPlane | planeStrain (DruckerPragerYield.H)
-    std::string rheology = "HBP";    // HBP (HerschelBulkleyPapanastasiou) | Bingham
-    double consistency = 0;          // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
-    double powerIndex = 1;           // n of HBP
-    double papanastasiouM = 100;     // m of HBP [s]
-    double muMax = 1000;             // cap of the apparent viscosity [Pa s]
-    double permeability = 0;         // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
-    std::string suspension = "none"; // none | Vand (SuspensionViscosity.H)
-    double cvMax = 0.3;              // Vand viscosity for c_v <= cvMax
+    std::string rheology = "HBP";          // HBP (HerschelBulkleyPapanastasiou) | Bingham
+    double consistency = 0;                // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
+    double powerIndex = 1;                 // n of HBP
+    double papanastasiouM = 100;           // m of HBP [s]
+    double muMax = 1000;                   // cap of the apparent viscosity [Pa s]
+    double permeability = 0;               // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
+    std::string suspension = "none";       // none | Vand (SuspensionViscosity.H)
+    double cvMax = 0.3;                    // Vand viscosity for c_v <= cvMax
 };
 
 struct CaseSettings

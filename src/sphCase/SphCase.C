@@ -397,7 +397,7 @@ void readPhases(const Dictionary& d, SphCase& c)
     const std::vector<std::string> sedimentKeys{
         "type",     "rho0",         "grainDensity",   "porosity",      "gamma",
         "c0",       "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
-        "rheology", "permeability", "suspension", "yieldMatch"};
+        "rheology", "permeability", "suspension",     "yieldMatch"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {

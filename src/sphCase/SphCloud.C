@@ -273,6 +273,13 @@ std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName
         writeBinaryList(dir, base / "porePressure", "scalarField", location,
                         cloud.porePressure.data(), n, 1);
     }
+    if (!cloud.apparentViscosity.empty())
+    {
+        // The sediment model's viscosity is lagged one force evaluation (ApparentViscosityTerm.H):
+        // restart state, in binary like the rest of sphParticles.
+        writeBinaryList(dir, base / "muApparent", "scalarField", location,
+                        cloud.apparentViscosity.data(), n, 1);
+    }
     return n - keep.size();
 }
 
@@ -311,6 +318,10 @@ SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName)
         if (!existing(full / "porePressure").empty())
         {
             c.porePressure = readScalars(full / "porePressure");
+        }
+        if (!existing(full / "muApparent").empty())
+        {
+            c.apparentViscosity = readScalars(full / "muApparent");
         }
         c.checkSizes(full.string());
         return c;
@@ -426,6 +437,7 @@ sph::ParticleSet toEngine(const SphCloudData& cloud, CaseAxes& axes)
         }
     }
     ps.porePressure = cloud.porePressure;
+    ps.apparentViscosity = cloud.apparentViscosity;
     return ps;
 }
 

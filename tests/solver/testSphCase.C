@@ -432,8 +432,8 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_NEAR(p.phase[1].seepageCoefficient, 0.42 * 1000 * 9.81 / 0.001, 1e-9);
     // The default match, shearPlane: Coulomb on the plane of shear, alpha_phi = tan(phi), k_c = c.
     SphCase shear = parse("dp 0.01;", "phases (water sand);\n"
-                                  "water { rho0 1000; coefSound 10; }\n"
-                                  "sand { type sediment; frictionAngle 35; cohesion 100; }\n");
+                                      "water { rho0 1000; coefSound 10; }\n"
+                                      "sand { type sediment; frictionAngle 35; cohesion 100; }\n");
     completeParameters(shear, waterOverSediment());
     EXPECT_EQ(shear.parameters.phase[1].yieldMatch, sph::YieldMatch::ShearPlane);
     EXPECT_NEAR(shear.parameters.phase[1].yieldAlpha, t, 1e-14 * t);

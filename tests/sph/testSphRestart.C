@@ -215,6 +215,10 @@ void checkRestart(const Parameters<double>& p, const ParticleSet& initial,
         {
             bare.porePressure.clear();
         }
+        else if (name == "apparentViscosity")
+        {
+            bare.apparentViscosity.clear();
+        }
     }
     const auto lossy = run(p, bare, stepsAfter, first->time(), first->stepCount());
     const double dLossy = largestDifference(a, lossy->particles(), where);
@@ -277,10 +281,13 @@ TEST(SphRestart, LaminarSpsContinuesExactlyWithItsStress)
                  c.particles, {"stress", "previousVelocity"}, {"stress"});
 }
 
-TEST(SphRestart, LiquidSedimentContinuesExactlyWithStressAndPorePressure)
+// The lagged state of the sediment model: the apparent viscosity of the previous force evaluation
+// (ApparentViscosityTerm.H reads the neighbours' value) and the pore pressure of the sweep.
+TEST(SphRestart, LiquidSedimentContinuesExactlyWithViscosityAndPorePressure)
 {
     const Case c = waterOverBed();
     checkRestart(c.params, c.particles,
-                 {"stress", "porePressure", "skeletonPressure", "apparentViscosity"}, {"stress"});
+                 {"stress", "porePressure", "skeletonPressure", "apparentViscosity"},
+                 {"apparentViscosity"});
     checkRestart(c.params, c.particles, {"porePressure"}, {"porePressure"});
 }
