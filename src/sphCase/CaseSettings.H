@@ -52,6 +52,7 @@ struct PhaseProperties
     double grainDensity = 0;               // rho_s [kg/m^3]; 0 when rho0 was given instead
     double frictionAngle = 30;             // phi [degrees], in [0, 90) (DruckerPragerYield.H)
     double cohesion = 0;                   // c [Pa], >= 0
+    bool holdUnyielded = true;             // unyielded sediment keeps its position
     std::string yieldMatch = "shearPlane"; // shearPlane | planeStrain (DruckerPragerYield.H)
     std::string rheology = "HBP";          // HBP (HerschelBulkleyPapanastasiou) | Bingham
     double consistency = 0;                // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]

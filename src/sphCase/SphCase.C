@@ -322,6 +322,9 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     ph.cohesion = pd.getCheckOrDefault<double>("cohesion", 0.0, nonNegative(), ">= 0 Pa");
     // The match of the Drucker-Prager cone to Mohr-Coulomb (physics/DruckerPragerYield.H).
     ph.yieldMatch = word(pd, "yieldMatch", "shearPlane", {"shearPlane", "planeStrain"});
+    // Unyielded sediment keeps its position (a bed on a fixed bottom), or moves as a rigid plug
+    // (a viscoplastic fluid in a channel): PhaseParameters::holdUnyielded.
+    ph.holdUnyielded = pd.getOrDefault<bool>("holdUnyielded", true);
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -397,7 +400,7 @@ void readPhases(const Dictionary& d, SphCase& c)
     const std::vector<std::string> sedimentKeys{
         "type",     "rho0",         "grainDensity",   "porosity",      "gamma",
         "c0",       "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
-        "rheology", "permeability", "suspension",     "yieldMatch"};
+        "rheology", "permeability", "suspension",     "yieldMatch",    "holdUnyielded"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -492,6 +495,7 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.grainDensity = ph.grainDensity;
         e.frictionAngle = ph.frictionAngle * degree;
         e.cohesion = ph.cohesion;
+        e.holdUnyielded = ph.holdUnyielded ? 1 : 0;
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
