@@ -4,12 +4,16 @@
 // full time loop (Simulation::step: two force evaluations, Symplectic), and prints particles,
 // ms/step (median and mean), ns per particle-step, steps/s, pair interactions per second, peak
 // device memory and bytes per particle, and the split neighbour search / interaction / update;
-// last one line starting with BENCH for bench/deviceCheck's table.
+// last one line starting with BENCH for bench/deviceCheck's table.  On the CPU also the process
+// CPU time per step (all threads: under a loaded machine, half of it for 2 threads is what the
+// step would take on 2 free cores) and the DualSPHysics v5.4 CPU figures of anchors.md
+// (2 OpenMP threads, dp = 0.02 m: 0.594 s/step, 2.99 us per particle-step, 0.070 G/s).
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2] [-prune 1|0]
 
 #include "SphericDamBreak.H"
+#include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
 #include "solver/Simulation.H"
 
@@ -24,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <stdexcept>
 #include <string>
@@ -101,6 +106,14 @@ Options parse(int argc, char** argv)
     return o;
 }
 
+// CPU time of the process (all threads), seconds.
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
@@ -131,10 +144,20 @@ template <class Real> int run(const Options& o)
         std::printf("  %s\n", cuda->kernelReport().c_str());
     }
 #endif
+    auto* cpu = dynamic_cast<CpuBackend<Real>*>(&sim.backend());
+    if (cpu != nullptr)
+    {
+        cpu->setWallPruning(o.prune);
+        cpu->enableProfiling(true);
+    }
 
     for (int s = 0; s < o.warmup; ++s)
     {
         sim.step();
+    }
+    if (cpu != nullptr)
+    {
+        cpu->resetProfile();
     }
 #if defined(SCOUR_HAVE_CUDA)
     if (cuda != nullptr)
@@ -145,6 +168,7 @@ template <class Real> int run(const Options& o)
     // Each step ends synchronised (the exclusion count is read back), so host clocks time it.
     std::vector<double> ms;
     ms.reserve(std::size_t(o.steps));
+    const double cpuStart = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
     for (int s = 0; s < o.steps; ++s)
@@ -155,6 +179,7 @@ template <class Real> int run(const Options& o)
         last = now;
     }
     const double totalMs = std::chrono::duration<double, std::milli>(last - start).count();
+    const double cpuMsPerStep = (processCpuSeconds() - cpuStart) * 1e3 / o.steps;
     const double med = median(ms);
     const double mean = totalMs / o.steps;
     const double active = double(sim.backend().particleCount());
@@ -202,6 +227,26 @@ template <class Real> int run(const Options& o)
         }
     }
 #endif
+    if (cpu != nullptr)
+    {
+        const CpuProfile p = cpu->profile();
+        const double steps = double(o.steps);
+        splitN = p.neighbourMs / steps;
+        splitI = p.interactionMs / steps;
+        splitU = p.updateMs / steps;
+        const double pairs = double(cpu->countPairs());
+        gips = 2.0 * pairs / (med * 1e-3) / 1e9;
+        std::printf("  time per step: neighbour search %.1f ms (%.0f%%), interaction %.1f ms "
+                    "(%.0f%%), update %.1f ms (%.0f%%); rest %.1f ms\n",
+                    splitN, 100 * splitN / med, splitI, 100 * splitI / med, splitU,
+                    100 * splitU / med, med - splitN - splitI - splitU);
+        std::printf("  process CPU time %.1f ms/step (all threads; / %d threads: %.1f ms)\n",
+                    cpuMsPerStep, omp_get_max_threads(), cpuMsPerStep / omp_get_max_threads());
+        std::printf("  pairs per particle per force evaluation %.1f; %.3f G pair interactions/s; "
+                    "%.3f us per particle-step (DualSPHysics v5.4, 2 threads, dp 0.02: "
+                    "594 ms/step, 2.99 us, 0.070 G/s)\n",
+                    pairs / active, gips, nsPerParticleStep * 1e-3);
+    }
     std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
                 "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
                 "%.3f/%.3f/%.3f  variant %d prune %d\n",

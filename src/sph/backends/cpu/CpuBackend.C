@@ -8,6 +8,7 @@
 #include "neighbours/CellGrid.H"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 namespace scour::sph
@@ -19,6 +20,90 @@ namespace
 // Below this many particles the loops run on one thread: a step then takes well under a
 // millisecond, less than what OpenMP's barriers cost on a loaded machine.
 constexpr unsigned minParallelParticles = 4096;
+
+// Particles per chunk of the dynamically scheduled interaction loop: pruned walls cost a few
+// candidates, fluid particles about a thousand, and the sorted order groups them by cell, so
+// static halves can differ by a factor of two; 256-particle chunks keep the scheduling cost
+// (one atomic per chunk) far below a chunk's work.
+constexpr int interactionChunk = 256;
+
+// computeInteraction over particles [begin, end), compiled with everything it calls inlined
+// (flatten): the neighbour walk and the force loop's lambda then live in one function, so the
+// sums the lambda accumulates stay in registers instead of being read and written through the
+// closure at every pair.  A DBC wall with no fluid in its search block (near[cell] == 0) gets
+// the grid "own" (range 0: its own cell, which holds no fluid either, so every candidate is a
+// skipped wall-wall pair and the outputs are bit-identical to the full search).
+template <bool Multiphase, class Real>
+[[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
+                                       const CellGridView<Real>& g, const CellGridView<Real>& own,
+                                       const std::uint8_t* near, const Parameters<Real>& p)
+{
+    for (int i = begin; i < end; ++i)
+    {
+        const bool pruned = near != nullptr && !isFluid(v.type[i]) && near[v.cellKey[i]] == 0;
+        computeInteraction<Multiphase>(unsigned(i), v, pruned ? own : g, p);
+    }
+}
+
+// Adds the wall-clock time from construction to destruction to *total when on.
+class PhaseTimer
+{
+public:
+    PhaseTimer(bool on, double& total) : on_(on), total_(total)
+    {
+        if (on_)
+        {
+            start_ = std::chrono::steady_clock::now();
+        }
+    }
+    ~PhaseTimer()
+    {
+        if (on_)
+        {
+            total_ +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+                    .count();
+        }
+    }
+    PhaseTimer(const PhaseTimer&) = delete;
+    PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+    bool on_;
+    double& total_;
+    std::chrono::steady_clock::time_point start_{};
+};
+
+// One axis of the search-block dilation: out[c] = 1 when in[c'] is set for some cell c' within
+// range cells of c along the axis (n cells, stride between neighbours), wrapped when periodic and
+// cut at the ends otherwise, exactly as forEachSearchCell walks.  The block is the product of its
+// three axis ranges, so three passes give "some cell of the search block of c holds fluid".
+void dilateAxis(const std::uint8_t* in, std::uint8_t* out, std::uint32_t numCells, int n,
+                std::uint32_t stride, int range, bool periodic)
+{
+    const long long cells = (long long)numCells;
+#pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
+    for (long long c = 0; c < cells; ++c)
+    {
+        const int k = int((std::uint32_t(c) / stride) % std::uint32_t(n));
+        const long long base = c - (long long)k * (long long)stride;
+        std::uint8_t any = 0;
+        for (int d = -range; d <= range && any == 0; ++d)
+        {
+            int kk = k + d;
+            if (periodic)
+            {
+                kk = (kk + n) % n;
+            }
+            else if (kk < 0 || kk >= n)
+            {
+                continue;
+            }
+            any = in[base + (long long)kk * (long long)stride];
+        }
+        out[c] = any;
+    }
+}
 
 } // namespace
 
@@ -78,6 +163,9 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     cellBegin_.assign(grid_.numCells, 0);
     cellEnd_.assign(grid_.numCells, 0);
     cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
+    fluidCell_.assign(grid_.numCells, 0);
+    fluidNear_.assign(grid_.numCells, 0);
+    fluidNearTmp_.assign(grid_.numCells, 0);
 }
 
 template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& ps)
@@ -145,6 +233,8 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
 
 template <class Real> void CpuBackend<Real>::sortParticles()
 {
+    const PhaseTimer timer(profiling_, profile_.neighbourMs);
+    ++profile_.sorts;
     const unsigned n = n_;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
@@ -201,6 +291,45 @@ template <class Real> void CpuBackend<Real>::sortParticles()
         markCellRange(i, keys, active, numCells, begin, end);
         updateRelativePosition(i, s, gs);
     }
+    if (pruneWalls_ && params_.boundary == BoundaryModel::Dbc)
+    {
+        markFluidNear();
+    }
+}
+
+template <class Real> void CpuBackend<Real>::markFluidNear()
+{
+    const std::uint32_t numCells = grid_.numCells;
+    const long long cells = (long long)numCells;
+    const std::uint32_t* type = state_.type.data();
+    const std::uint32_t* begin = cellBegin_.data();
+    const std::uint32_t* end = cellEnd_.data();
+    std::uint8_t* fluid = fluidCell_.data();
+#pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
+    for (long long c = 0; c < cells; ++c)
+    {
+        std::uint8_t any = 0;
+        for (std::uint32_t j = begin[c]; j < end[c] && any == 0; ++j)
+        {
+            any = isFluid(type[j]) ? 1 : 0;
+        }
+        fluid[c] = any;
+    }
+    const CellGridView<Real>& g = grid_;
+    const std::uint32_t nx = std::uint32_t(g.nx), nxy = nx * std::uint32_t(g.ny);
+    std::uint8_t* near = fluidNear_.data();
+    std::uint8_t* tmp = fluidNearTmp_.data();
+    dilateAxis(fluid, near, numCells, g.nx, 1, g.range, g.periodicX != 0);
+    if (g.dimension == 3)
+    {
+        dilateAxis(near, tmp, numCells, g.ny, nx, g.range, g.periodicY != 0);
+        std::swap(near, tmp);
+    }
+    dilateAxis(near, tmp, numCells, g.nz, nxy, g.range, g.periodicZ != 0);
+    if (tmp != fluidNear_.data())
+    {
+        std::copy(tmp, tmp + numCells, fluidNear_.data());
+    }
 }
 
 template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
@@ -209,6 +338,7 @@ template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
@@ -222,24 +352,60 @@ template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
 
 template <class Real> void CpuBackend<Real>::computeInteraction()
 {
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
+    ++profile_.interactions;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
+    // Wall pruning: a DBC wall with no fluid in its search block searches its own cell only
+    // (range 0): that cell holds no fluid either, so every candidate is a skipped wall-wall pair.
+    CellGridView<Real> own = g;
+    own.range = 0;
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-    if (p.multiphase)
+    const std::uint8_t* near =
+        pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
+    const int count = int(n);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
+#pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
+    for (int c = 0; c < chunks; ++c)
     {
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-        for (unsigned i = 0; i < n; ++i)
+        const int begin = c * interactionChunk;
+        const int end = std::min(count, begin + interactionChunk);
+        if (p.multiphase)
         {
-            scour::sph::computeInteraction<true>(i, v, g, p);
+            interactionRange<true>(begin, end, v, g, own, near, p);
         }
-        return;
+        else
+        {
+            interactionRange<false>(begin, end, v, g, own, near, p);
+        }
     }
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-    for (unsigned i = 0; i < n; ++i)
+}
+
+template <class Real> std::uint64_t CpuBackend<Real>::countPairs() const
+{
+    const ParticleView<Real> v = view();
+    const CellGridView<Real> g = grid();
+    const Real support2 = params_.support * params_.support;
+    const int count = int(n_);
+    unsigned long long total = 0;
+#pragma omp parallel for schedule(dynamic, interactionChunk) reduction(+ : total)
+    for (int i = 0; i < count; ++i)
     {
-        scour::sph::computeInteraction<false>(i, v, g, p);
+        const unsigned self = unsigned(i);
+        const bool fluidI = isFluid(v.type[self]);
+        unsigned long long pairs = 0;
+        forEachNeighbour(self, v, g, support2,
+                         [&](unsigned j, const Vec3<Real>&, Real)
+                         {
+                             if (j != self && (fluidI || isFluid(v.type[j])))
+                             {
+                                 ++pairs;
+                             }
+                         });
+        total += pairs;
     }
+    return std::uint64_t(total);
 }
 
 template <class Real> void CpuBackend<Real>::updateSpsStress()
@@ -248,6 +414,7 @@ template <class Real> void CpuBackend<Real>::updateSpsStress()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
@@ -264,6 +431,7 @@ template <class Real> void CpuBackend<Real>::updateSedimentState()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
@@ -276,6 +444,7 @@ template <class Real> void CpuBackend<Real>::updateSedimentState()
 
 template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
 {
+    const PhaseTimer timer(profiling_, profile_.updateMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     StepReductions<Real> total;
@@ -296,6 +465,7 @@ template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
 
 template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
 {
+    const PhaseTimer timer(profiling_, profile_.updateMs);
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;

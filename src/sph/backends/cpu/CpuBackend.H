@@ -1,12 +1,30 @@
 #pragma once
 // The CPU backend: std::vector storage and OpenMP "parallel for" loops over the particles calling
-// the SPH_HD functions; a stable counting sort by cell key.
+// the SPH_HD functions; a stable counting sort by cell key.  DBC wall particles with no fluid in
+// the cells their search visits skip the search (wall pruning, as the CUDA backend does:
+// computeInteraction skips wall-wall pairs, so their sums are empty and the outputs are
+// bit-identical to the full search).
 
 #include "backends/Backend.H"
 #include "core/ParticleView.H"
 
 #include <cstdint>
 #include <vector>
+
+namespace scour::sph
+{
+
+// Wall-clock time per phase group since the last resetProfile() (CpuBackend::enableProfiling).
+struct CpuProfile
+{
+    double neighbourMs = 0;   // cell keys, counting sort, permutation, cell table, fluid flags
+    double interactionMs = 0; // mDBC densities, computeInteraction, SPS stress, sediment state
+    double updateMs = 0;      // reductions, integration
+    std::uint64_t sorts = 0;
+    std::uint64_t interactions = 0; // force evaluations
+};
+
+} // namespace scour::sph
 
 namespace scour::sph
 {
@@ -30,6 +48,17 @@ public:
     void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                              std::vector<Real4<Real>>& shiftDivr) const override;
 
+    // --- CPU-specific diagnostics (benchmarks)
+    void enableProfiling(bool on) { profiling_ = on; }
+    CpuProfile profile() const { return profile_; }
+    void resetProfile() { profile_ = CpuProfile{}; }
+    // Wall pruning (default on; the results do not depend on it, only the time).
+    void setWallPruning(bool on) { pruneWalls_ = on; }
+    bool wallPruning() const { return pruneWalls_; }
+    // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
+    // pairs excluded, as there): the count behind "pair interactions per second".
+    std::uint64_t countPairs() const;
+
 private:
     // One copy of the persistent arrays (two of them: the sort permutes from one to the other).
     struct State
@@ -48,6 +77,8 @@ private:
     ParticleView<Real> view() { return view(state_); }
     ParticleView<Real> view() const { return const_cast<CpuBackend*>(this)->view(); }
     CellGridView<Real> grid() const;
+    // After the cell table: fluidCell_ per cell, then fluidNear_ (wall pruning).
+    void markFluidNear();
 
     Parameters<Real> params_{};
     CellGridView<Real> grid_{};
@@ -60,6 +91,11 @@ private:
     std::vector<Real> viscDt_;
     std::vector<Real4<Real>> sediment_;
     std::vector<std::uint8_t> yielded_;
+    // Per cell: 1 when the cell holds fluid; 1 when some cell of its search block does.
+    std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
+    bool pruneWalls_ = true;
+    bool profiling_ = false;
+    mutable CpuProfile profile_{};
 };
 
 } // namespace scour::sph
