@@ -234,12 +234,21 @@ template <class Real> int run(const Options& o)
         splitN = p.neighbourMs / steps;
         splitI = p.interactionMs / steps;
         splitU = p.updateMs / steps;
+        // The pair count walks the same cells and candidates as computeInteraction with no
+        // physics: its time is what the neighbour walk alone costs a force evaluation.
+        const auto walk0 = std::chrono::steady_clock::now();
         const double pairs = double(cpu->countPairs());
+        const double walkMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - walk0)
+                .count();
         gips = 2.0 * pairs / (med * 1e-3) / 1e9;
         std::printf("  time per step: neighbour search %.1f ms (%.0f%%), interaction %.1f ms "
                     "(%.0f%%), update %.1f ms (%.0f%%); rest %.1f ms\n",
                     splitN, 100 * splitN / med, splitI, 100 * splitI / med, splitU,
                     100 * splitU / med, med - splitN - splitI - splitU);
+        std::printf("  neighbour walk alone (pair count, no physics): %.1f ms per force "
+                    "evaluation\n",
+                    walkMs);
         std::printf("  process CPU time %.1f ms/step (all threads; / %d threads: %.1f ms)\n",
                     cpuMsPerStep, omp_get_max_threads(), cpuMsPerStep / omp_get_max_threads());
         std::printf("  pairs per particle per force evaluation %.1f; %.3f G pair interactions/s; "

@@ -12,6 +12,11 @@
 
 #include <cstdint>
 
+#if !defined(__CUDA_ARCH__) && defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
+
 namespace scour::sph
 {
 
@@ -72,26 +77,107 @@ SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& 
 }
 
 #if !defined(__CUDA_ARCH__)
-// The host (CPU backend) walk: the same cells, the same candidates in the same order and the same
-// r_ij arithmetic as the device walk below, so f sees the same (j, r, rr) sequence bit for bit.
-// Two changes for the CPU: (1) the candidates of a cell are filtered without a branch into a
-// batch of hits (each candidate is written to the next slot, which advances only when it lies in
-// the support): on the CPU about 27% of the candidates of the 125-cell block are hits, in an
-// unpredictable pattern, and a branch per candidate cost a misprediction at almost every hit;
-// (2) f is called on the batch afterwards and inlined there (flatten): the force loop's lambda
-// is too large for GCC to inline on its own, and the call kept its accumulators in memory
-// (bench/NOTES.md, CPU backend).
-#if defined(__GNUC__) && !defined(__CUDACC__)
-#define SCOUR_HOST_FLATTEN __attribute__((flatten))
-#else
-#define SCOUR_HOST_FLATTEN
+// The host (CPU backend) walk: the cells of forEachSearchCell in its order, the candidates of a
+// cell in the sorted order and the same r_ij arithmetic as the device walk below, so f sees the
+// same (j, r, rr) sequence bit for bit.  Three changes for the CPU (bench/NOTES.md, CPU backend):
+// (1) a cell whose nearest point lies beyond the support (squared gaps along the three axes, a
+//     lower bound of |r_ij|^2 for any particle of the cell, with 0.1% to spare for the float
+//     round-off of r_ij) is not visited: at cell = h, 41 of the 125 cells on average, a third of
+//     the candidates, none of them a hit;
+// (2) the candidates of a cell are filtered without a branch into a batch of hits (each
+//     candidate is written to the next slot, which advances only when it lies in the support):
+//     about 30% of the candidates are hits, in no pattern a branch predictor learns;
+// (3) f is called on the batch afterwards, and callers that flatten (the CPU backend) get it
+//     inlined there with the sums it accumulates kept in registers.
+template <class Real> inline Real cellGapAlong(int d, Real rel, Real size)
+{
+    // Distance from the point (at rel in its cell [0, size]) to the cell at offset d along one
+    // axis: that cell spans [d size, (d + 1) size].
+    const Real gap = d > 0 ? Real(d) * size - rel : (d < 0 ? rel - Real(d + 1) * size : Real(0));
+    return gap > Real(0) ? gap * gap : Real(0);
+}
+
+// Appends the candidates [j, stop) of one cell that lie in the support to the hit batch (r_ij and
+// |r_ij|^2 in hit[k], j in hitIndex[k]) without a branch per candidate; returns the new count.
+// The caller guarantees stop - j <= batch - k.
+template <class Real>
+inline std::uint32_t
+filterCandidatesScalar(std::uint32_t j, std::uint32_t stop, const Vec3<Real>& relPos,
+                       const Vec3<Real>& shift, const Real4<Real>* relPosMass, Real support2,
+                       Real4<Real>* hit, std::uint32_t* hitIndex, std::uint32_t k)
+{
+    for (; j < stop; ++j)
+    {
+        const Real4<Real> pj = relPosMass[j];
+        const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
+                           (relPos.z - pj.z) - shift.z};
+        const Real rr = norm2(r);
+        hit[k] = Real4<Real>{r.x, r.y, r.z, rr};
+        hitIndex[k] = j;
+        k += rr < support2 ? 1u : 0u;
+    }
+    return k;
+}
+
+template <class Real>
+inline std::uint32_t filterCandidates(std::uint32_t j, std::uint32_t stop, const Vec3<Real>& relPos,
+                                      const Vec3<Real>& shift, const Real4<Real>* relPosMass,
+                                      Real support2, Real4<Real>* hit, std::uint32_t* hitIndex,
+                                      std::uint32_t k)
+{
+    return filterCandidatesScalar(j, stop, relPos, shift, relPosMass, support2, hit, hitIndex, k);
+}
+
+#if defined(__SSE2__)
+// Float: four candidates at a time in SSE2 (the x86-64 baseline, no -march needed).  The four
+// (x, y, z, mass) are transposed to x, y, z vectors, r and |r|^2 are computed lane-wise with the
+// scalar operations in the scalar order ((x_i - x_j) - shift, then (x^2 + y^2) + z^2; no FMA on
+// SSE2), so every value is bitwise the one filterCandidatesScalar computes, and transposed back
+// into four (r, |r|^2) slots written at k, k + hit0, ...
+template <>
+inline std::uint32_t
+filterCandidates<float>(std::uint32_t j, std::uint32_t stop, const Vec3<float>& relPos,
+                        const Vec3<float>& shift, const Real4<float>* relPosMass, float support2,
+                        Real4<float>* hit, std::uint32_t* hitIndex, std::uint32_t k)
+{
+    const __m128 px = _mm_set1_ps(relPos.x), py = _mm_set1_ps(relPos.y), pz = _mm_set1_ps(relPos.z);
+    const __m128 sx = _mm_set1_ps(shift.x), sy = _mm_set1_ps(shift.y), sz = _mm_set1_ps(shift.z);
+    const __m128 limit = _mm_set1_ps(support2);
+    for (; j + 4 <= stop; j += 4)
+    {
+        const float* src = &relPosMass[j].x;
+        __m128 a = _mm_loadu_ps(src), b = _mm_loadu_ps(src + 4), c = _mm_loadu_ps(src + 8),
+               d = _mm_loadu_ps(src + 12);
+        _MM_TRANSPOSE4_PS(a, b, c, d); // a: x of the four, b: y, c: z, d: masses
+        const __m128 rx = _mm_sub_ps(_mm_sub_ps(px, a), sx);
+        const __m128 ry = _mm_sub_ps(_mm_sub_ps(py, b), sy);
+        const __m128 rz = _mm_sub_ps(_mm_sub_ps(pz, c), sz);
+        __m128 rr =
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(rx, rx), _mm_mul_ps(ry, ry)), _mm_mul_ps(rz, rz));
+        const unsigned inside = unsigned(_mm_movemask_ps(_mm_cmplt_ps(rr, limit)));
+        __m128 h0 = rx, h1 = ry, h2 = rz;
+        _MM_TRANSPOSE4_PS(h0, h1, h2, rr); // h0..rr: (r, |r|^2) of candidates j .. j + 3
+        _mm_storeu_ps(&hit[k].x, h0);
+        hitIndex[k] = j;
+        k += inside & 1u;
+        _mm_storeu_ps(&hit[k].x, h1);
+        hitIndex[k] = j + 1;
+        k += (inside >> 1) & 1u;
+        _mm_storeu_ps(&hit[k].x, h2);
+        hitIndex[k] = j + 2;
+        k += (inside >> 2) & 1u;
+        _mm_storeu_ps(&hit[k].x, rr);
+        hitIndex[k] = j + 3;
+        k += (inside >> 3) & 1u;
+    }
+    return filterCandidatesScalar(j, stop, relPos, shift, relPosMass, support2, hit, hitIndex, k);
+}
 #endif
 
 template <class Real, class F>
-SCOUR_HOST_FLATTEN void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, int cx, int cy,
-                                                    int cz, const ParticleView<Real>& v,
-                                                    const CellGridView<Real>& g, Real support2,
-                                                    F&& f)
+void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, int cx, int cy, int cz,
+                                 const ParticleView<Real>& v, const CellGridView<Real>& g,
+                                 Real support2, F&& f)
 {
     // 128 hits: a fluid particle has about 270 (h = 2 dp, 3-D), so two or three batches; the
     // batch (2.5 kB in float) stays in L1.
@@ -108,35 +194,76 @@ SCOUR_HOST_FLATTEN void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, in
         }
         k = 0;
     };
-    forEachSearchCell(
-        cx, cy, cz, g,
-        [&](std::uint32_t cell, int dx, int dy, int dz)
+    const Real farGap2 = support2 * Real(1.001);
+    const int R = g.range;
+    const int yLo = g.dimension == 2 ? 0 : -R;
+    const int yHi = g.dimension == 2 ? 0 : R;
+    for (int dz = -R; dz <= R; ++dz)
+    {
+        int kz = cz + dz;
+        if (g.periodicZ)
         {
-            const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
-                                   Real(dz) * g.cellSizeReal.z};
-            const std::uint32_t end = g.cellEnd[cell];
-            std::uint32_t j = g.cellBegin[cell];
-            while (j < end)
+            kz = (kz + g.nz) % g.nz;
+        }
+        else if (kz < 0 || kz >= g.nz)
+        {
+            continue;
+        }
+        const Real gapZ2 = cellGapAlong(dz, relPos.z, g.cellSizeReal.z);
+        for (int dy = yLo; dy <= yHi; ++dy)
+        {
+            int ky = cy + dy;
+            if (g.periodicY)
             {
-                if (k == batch)
+                ky = (ky + g.ny) % g.ny;
+            }
+            else if (ky < 0 || ky >= g.ny)
+            {
+                continue;
+            }
+            const Real gapYZ2 = gapZ2 + cellGapAlong(dy, relPos.y, g.cellSizeReal.y);
+            if (!(gapYZ2 < farGap2))
+            {
+                continue;
+            }
+            const std::uint32_t rowKey =
+                std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+            for (int dx = -R; dx <= R; ++dx)
+            {
+                int kx = cx + dx;
+                if (g.periodicX)
                 {
-                    flush();
+                    kx = (kx + g.nx) % g.nx;
                 }
-                // At most batch - k candidates, so that every one of them fits.
-                const std::uint32_t stop = end - j < batch - k ? end : j + (batch - k);
-                for (; j < stop; ++j)
+                else if (kx < 0 || kx >= g.nx)
                 {
-                    const Real4<Real> pj = v.relPosMass[j];
-                    const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
-                                       (relPos.z - pj.z) - shift.z};
-                    const Real rr = norm2(r);
-                    hit[k] = Real4<Real>{r.x, r.y, r.z, rr};
-                    hitIndex[k] = j;
-                    k += rr < support2 ? 1u : 0u;
+                    continue;
+                }
+                if (!(gapYZ2 + cellGapAlong(dx, relPos.x, g.cellSizeReal.x) < farGap2))
+                {
+                    continue;
+                }
+                const std::uint32_t cell = std::uint32_t(kx) + rowKey;
+                // Offset of the neighbour cell's origin from the point's cell origin.
+                const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
+                                       Real(dz) * g.cellSizeReal.z};
+                const std::uint32_t end = g.cellEnd[cell];
+                std::uint32_t j = g.cellBegin[cell];
+                while (j < end)
+                {
+                    if (k == batch)
+                    {
+                        flush();
+                    }
+                    // At most batch - k candidates, so that every one of them fits.
+                    const std::uint32_t stop = end - j < batch - k ? end : j + (batch - k);
+                    k = filterCandidates(j, stop, relPos, shift, v.relPosMass, support2, hit,
+                                         hitIndex, k);
+                    j = stop;
                 }
             }
-            return true;
-        });
+        }
+    }
     flush();
 }
 #endif

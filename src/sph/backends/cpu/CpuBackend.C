@@ -30,19 +30,69 @@ constexpr int interactionChunk = 256;
 // computeInteraction over particles [begin, end), compiled with everything it calls inlined
 // (flatten): the neighbour walk and the force loop's lambda then live in one function, so the
 // sums the lambda accumulates stay in registers instead of being read and written through the
-// closure at every pair.  A DBC wall with no fluid in its search block (near[cell] == 0) gets
-// the grid "own" (range 0: its own cell, which holds no fluid either, so every candidate is a
-// skipped wall-wall pair and the outputs are bit-identical to the full search).
+// closure at every pair (GCC does not inline that lambda on its own: it is too large).
+// DBC walls (computeInteraction skips wall-wall pairs, so a wall's sums run over fluid only):
+// with no fluid in its search block (fluidNear[cell] == 0) a wall gets the grid "own" (range 0:
+// its own cell, which holds no fluid either); otherwise the grid "walls", whose cell table
+// leaves out the cells that hold no fluid.  Either way only wall-wall candidates are dropped,
+// so the outputs are bit-identical to the full search.
 template <bool Multiphase, class Real>
 [[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
-                                       const CellGridView<Real>& g, const CellGridView<Real>& own,
-                                       const std::uint8_t* near, const Parameters<Real>& p)
+                                       const CellGridView<Real>& g, const CellGridView<Real>& walls,
+                                       const CellGridView<Real>& own, const std::uint8_t* fluidNear,
+                                       const Parameters<Real>& p)
 {
     for (int i = begin; i < end; ++i)
     {
-        const bool pruned = near != nullptr && !isFluid(v.type[i]) && near[v.cellKey[i]] == 0;
-        computeInteraction<Multiphase>(unsigned(i), v, pruned ? own : g, p);
+        const CellGridView<Real>* gi = &g;
+        if (fluidNear != nullptr && !isFluid(v.type[i]))
+        {
+            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+        }
+        computeInteraction<Multiphase>(unsigned(i), v, *gi, p);
     }
+}
+
+// computeMdbcDensity over [begin, end), flattened as interactionRange.
+template <class Real>
+[[gnu::flatten]] void mdbcDensityRange(int begin, int end, const ParticleView<Real>& v,
+                                       const CellGridView<Real>& g, const Parameters<Real>& p)
+{
+    for (int i = begin; i < end; ++i)
+    {
+        computeMdbcDensity(unsigned(i), v, g, p);
+    }
+}
+
+// The pairs computeInteraction evaluates for particles [begin, end) (wall-wall excluded), over
+// the same grids as interactionRange (the pruned candidates are wall-wall pairs, so the count
+// does not depend on the pruning; the time of this walk is that of the interaction's walk).
+template <class Real>
+[[gnu::flatten]] unsigned long long
+pairsOfRange(int begin, int end, const ParticleView<Real>& v, const CellGridView<Real>& g,
+             const CellGridView<Real>& walls, const CellGridView<Real>& own,
+             const std::uint8_t* fluidNear, Real support2)
+{
+    unsigned long long pairs = 0;
+    for (int i = begin; i < end; ++i)
+    {
+        const unsigned self = unsigned(i);
+        const bool fluidI = isFluid(v.type[self]);
+        const CellGridView<Real>* gi = &g;
+        if (fluidNear != nullptr && !fluidI)
+        {
+            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+        }
+        forEachNeighbour(self, v, *gi, support2,
+                         [&](unsigned j, const Vec3<Real>&, Real)
+                         {
+                             if (j != self && (fluidI || isFluid(v.type[j])))
+                             {
+                                 ++pairs;
+                             }
+                         });
+    }
+    return pairs;
 }
 
 // Adds the wall-clock time from construction to destruction to *total when on.
@@ -164,6 +214,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     cellEnd_.assign(grid_.numCells, 0);
     cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
     fluidCell_.assign(grid_.numCells, 0);
+    cellEndWalls_.assign(grid_.numCells, 0);
     fluidNear_.assign(grid_.numCells, 0);
     fluidNearTmp_.assign(grid_.numCells, 0);
 }
@@ -305,6 +356,7 @@ template <class Real> void CpuBackend<Real>::markFluidNear()
     const std::uint32_t* begin = cellBegin_.data();
     const std::uint32_t* end = cellEnd_.data();
     std::uint8_t* fluid = fluidCell_.data();
+    std::uint32_t* endWalls = cellEndWalls_.data();
 #pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
     for (long long c = 0; c < cells; ++c)
     {
@@ -314,6 +366,8 @@ template <class Real> void CpuBackend<Real>::markFluidNear()
             any = isFluid(type[j]) ? 1 : 0;
         }
         fluid[c] = any;
+        // The wall walk's cell table: cells without fluid are empty.
+        endWalls[c] = any != 0 ? end[c] : begin[c];
     }
     const CellGridView<Real>& g = grid_;
     const std::uint32_t nx = std::uint32_t(g.nx), nxy = nx * std::uint32_t(g.ny);
@@ -343,10 +397,13 @@ template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-    for (unsigned i = 0; i < n; ++i)
+    const int count = int(n);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
+#pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
+    for (int c = 0; c < chunks; ++c)
     {
-        computeMdbcDensity(i, v, g, p);
+        const int begin = c * interactionChunk;
+        mdbcDensityRange(begin, std::min(count, begin + interactionChunk), v, g, p);
     }
 }
 
@@ -356,13 +413,13 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     ++profile_.interactions;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
-    // Wall pruning: a DBC wall with no fluid in its search block searches its own cell only
-    // (range 0): that cell holds no fluid either, so every candidate is a skipped wall-wall pair.
     CellGridView<Real> own = g;
     own.range = 0;
+    CellGridView<Real> walls = g;
+    walls.cellEnd = cellEndWalls_.data();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-    const std::uint8_t* near =
+    const std::uint8_t* fluidNear =
         pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const int count = int(n);
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
@@ -373,11 +430,11 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         const int end = std::min(count, begin + interactionChunk);
         if (p.multiphase)
         {
-            interactionRange<true>(begin, end, v, g, own, near, p);
+            interactionRange<true>(begin, end, v, g, walls, own, fluidNear, p);
         }
         else
         {
-            interactionRange<false>(begin, end, v, g, own, near, p);
+            interactionRange<false>(begin, end, v, g, walls, own, fluidNear, p);
         }
     }
 }
@@ -386,24 +443,22 @@ template <class Real> std::uint64_t CpuBackend<Real>::countPairs() const
 {
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
+    CellGridView<Real> own = g;
+    own.range = 0;
+    CellGridView<Real> walls = g;
+    walls.cellEnd = cellEndWalls_.data();
+    const std::uint8_t* fluidNear =
+        pruneWalls_ && params_.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const Real support2 = params_.support * params_.support;
     const int count = int(n_);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
     unsigned long long total = 0;
-#pragma omp parallel for schedule(dynamic, interactionChunk) reduction(+ : total)
-    for (int i = 0; i < count; ++i)
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : total)
+    for (int c = 0; c < chunks; ++c)
     {
-        const unsigned self = unsigned(i);
-        const bool fluidI = isFluid(v.type[self]);
-        unsigned long long pairs = 0;
-        forEachNeighbour(self, v, g, support2,
-                         [&](unsigned j, const Vec3<Real>&, Real)
-                         {
-                             if (j != self && (fluidI || isFluid(v.type[j])))
-                             {
-                                 ++pairs;
-                             }
-                         });
-        total += pairs;
+        const int begin = c * interactionChunk;
+        total += pairsOfRange(begin, std::min(count, begin + interactionChunk), v, g, walls, own,
+                              fluidNear, support2);
     }
     return std::uint64_t(total);
 }

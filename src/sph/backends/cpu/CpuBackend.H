@@ -3,7 +3,7 @@
 // the SPH_HD functions; a stable counting sort by cell key.  DBC wall particles with no fluid in
 // the cells their search visits skip the search (wall pruning, as the CUDA backend does:
 // computeInteraction skips wall-wall pairs, so their sums are empty and the outputs are
-// bit-identical to the full search).
+// bit-identical to the full search); the other walls skip the cells that hold no fluid.
 
 #include "backends/Backend.H"
 #include "core/ParticleView.H"
@@ -91,8 +91,10 @@ private:
     std::vector<Real> viscDt_;
     std::vector<Real4<Real>> sediment_;
     std::vector<std::uint8_t> yielded_;
-    // Per cell: 1 when the cell holds fluid; 1 when some cell of its search block does.
+    // Per cell (DBC wall pruning): 1 when the cell holds fluid; 1 when some cell of its search
+    // block does; the end of its range in the wall walk's cell table (its begin when no fluid).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
+    std::vector<std::uint32_t> cellEndWalls_;
     bool pruneWalls_ = true;
     bool profiling_ = false;
     mutable CpuProfile profile_{};
