@@ -9,6 +9,9 @@ add_library(sph STATIC ${sph_SOURCES})
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph PUBLIC OpenMP::OpenMP_CXX)
 scour_warnings(sph)
+# The CPU force loop: sqrt without the errno branch and call (no result changes; about 5% of the
+# interaction, bench/NOTES.md).
+set_source_files_properties(backends/cpu/CpuBackend.C PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 if(SCOUR_HAVE_CUDA)
     file(GLOB sphCuda_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/cuda/*.cu)
