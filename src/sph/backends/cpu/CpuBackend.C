@@ -8,6 +8,7 @@
 #include "neighbours/CellGrid.H"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
 namespace scour::sph
@@ -19,6 +20,140 @@ namespace
 // Below this many particles the loops run on one thread: a step then takes well under a
 // millisecond, less than what OpenMP's barriers cost on a loaded machine.
 constexpr unsigned minParallelParticles = 4096;
+
+// Particles per chunk of the dynamically scheduled interaction loop: pruned walls cost a few
+// candidates, fluid particles about a thousand, and the sorted order groups them by cell, so
+// static halves can differ by a factor of two; 256-particle chunks keep the scheduling cost
+// (one atomic per chunk) far below a chunk's work.
+constexpr int interactionChunk = 256;
+
+// computeInteraction over particles [begin, end), compiled with everything it calls inlined
+// (flatten): the neighbour walk and the force loop's lambda then live in one function, so the
+// sums the lambda accumulates stay in registers instead of being read and written through the
+// closure at every pair (GCC does not inline that lambda on its own: it is too large).
+// DBC walls (computeInteraction skips wall-wall pairs, so a wall's sums run over fluid only):
+// with no fluid in its search block (fluidNear[cell] == 0) a wall gets the grid "own" (range 0:
+// its own cell, which holds no fluid either); otherwise the grid "walls", whose cell table
+// leaves out the cells that hold no fluid.  Either way only wall-wall candidates are dropped,
+// so the outputs are bit-identical to the full search.
+template <bool Multiphase, class Real>
+[[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
+                                       const CellGridView<Real>& g, const CellGridView<Real>& walls,
+                                       const CellGridView<Real>& own, const std::uint8_t* fluidNear,
+                                       const Parameters<Real>& p)
+{
+    for (int i = begin; i < end; ++i)
+    {
+        const CellGridView<Real>* gi = &g;
+        if (fluidNear != nullptr && !isFluid(v.type[i]))
+        {
+            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+        }
+        computeInteraction<Multiphase>(unsigned(i), v, *gi, p);
+    }
+}
+
+// computeMdbcDensity over [begin, end), flattened as interactionRange.
+template <class Real>
+[[gnu::flatten]] void mdbcDensityRange(int begin, int end, const ParticleView<Real>& v,
+                                       const CellGridView<Real>& g, const Parameters<Real>& p)
+{
+    for (int i = begin; i < end; ++i)
+    {
+        computeMdbcDensity(unsigned(i), v, g, p);
+    }
+}
+
+// The pairs computeInteraction evaluates for particles [begin, end) (wall-wall excluded), over
+// the same grids as interactionRange (the pruned candidates are wall-wall pairs, so the count
+// does not depend on the pruning; the time of this walk is that of the interaction's walk).
+template <class Real>
+[[gnu::flatten]] unsigned long long
+pairsOfRange(int begin, int end, const ParticleView<Real>& v, const CellGridView<Real>& g,
+             const CellGridView<Real>& walls, const CellGridView<Real>& own,
+             const std::uint8_t* fluidNear, Real support2)
+{
+    unsigned long long pairs = 0;
+    for (int i = begin; i < end; ++i)
+    {
+        const unsigned self = unsigned(i);
+        const bool fluidI = isFluid(v.type[self]);
+        const CellGridView<Real>* gi = &g;
+        if (fluidNear != nullptr && !fluidI)
+        {
+            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+        }
+        forEachNeighbour(self, v, *gi, support2,
+                         [&](unsigned j, const Vec3<Real>&, Real)
+                         {
+                             if (j != self && (fluidI || isFluid(v.type[j])))
+                             {
+                                 ++pairs;
+                             }
+                         });
+    }
+    return pairs;
+}
+
+// Adds the wall-clock time from construction to destruction to *total when on.
+class PhaseTimer
+{
+public:
+    PhaseTimer(bool on, double& total) : on_(on), total_(total)
+    {
+        if (on_)
+        {
+            start_ = std::chrono::steady_clock::now();
+        }
+    }
+    ~PhaseTimer()
+    {
+        if (on_)
+        {
+            total_ +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+                    .count();
+        }
+    }
+    PhaseTimer(const PhaseTimer&) = delete;
+    PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+    bool on_;
+    double& total_;
+    std::chrono::steady_clock::time_point start_{};
+};
+
+// One axis of the search-block dilation: out[c] = 1 when in[c'] is set for some cell c' within
+// range cells of c along the axis (n cells, stride between neighbours), wrapped when periodic and
+// cut at the ends otherwise, exactly as forEachSearchCell walks.  The block is the product of its
+// three axis ranges, so three passes give "some cell of the search block of c holds fluid".
+void dilateAxis(const std::uint8_t* in, std::uint8_t* out, std::uint32_t numCells, int n,
+                std::uint32_t stride, int range, bool periodic)
+{
+    const long long cells = (long long)numCells;
+#pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
+    for (long long c = 0; c < cells; ++c)
+    {
+        const int k = int((std::uint32_t(c) / stride) % std::uint32_t(n));
+        const long long base = c - (long long)k * (long long)stride;
+        std::uint8_t any = 0;
+        for (int d = -range; d <= range && any == 0; ++d)
+        {
+            int kk = k + d;
+            if (periodic)
+            {
+                kk = (kk + n) % n;
+            }
+            else if (kk < 0 || kk >= n)
+            {
+                continue;
+            }
+            any = in[base + (long long)kk * (long long)stride];
+        }
+        out[c] = any;
+    }
+}
 
 } // namespace
 
@@ -80,6 +215,10 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     cellBegin_.assign(grid_.numCells, 0);
     cellEnd_.assign(grid_.numCells, 0);
     cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
+    fluidCell_.assign(grid_.numCells, 0);
+    cellEndWalls_.assign(grid_.numCells, 0);
+    fluidNear_.assign(grid_.numCells, 0);
+    fluidNearTmp_.assign(grid_.numCells, 0);
 }
 
 template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& ps)
@@ -149,6 +288,8 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
 
 template <class Real> void CpuBackend<Real>::sortParticles()
 {
+    const PhaseTimer timer(profiling_, profile_.neighbourMs);
+    ++profile_.sorts;
     const unsigned n = n_;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
@@ -205,6 +346,48 @@ template <class Real> void CpuBackend<Real>::sortParticles()
         markCellRange(i, keys, active, numCells, begin, end);
         updateRelativePosition(i, s, gs);
     }
+    if (pruneWalls_ && params_.boundary == BoundaryModel::Dbc)
+    {
+        markFluidNear();
+    }
+}
+
+template <class Real> void CpuBackend<Real>::markFluidNear()
+{
+    const std::uint32_t numCells = grid_.numCells;
+    const long long cells = (long long)numCells;
+    const std::uint32_t* type = state_.type.data();
+    const std::uint32_t* begin = cellBegin_.data();
+    const std::uint32_t* end = cellEnd_.data();
+    std::uint8_t* fluid = fluidCell_.data();
+    std::uint32_t* endWalls = cellEndWalls_.data();
+#pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
+    for (long long c = 0; c < cells; ++c)
+    {
+        std::uint8_t any = 0;
+        for (std::uint32_t j = begin[c]; j < end[c] && any == 0; ++j)
+        {
+            any = isFluid(type[j]) ? 1 : 0;
+        }
+        fluid[c] = any;
+        // The wall walk's cell table: cells without fluid are empty.
+        endWalls[c] = any != 0 ? end[c] : begin[c];
+    }
+    const CellGridView<Real>& g = grid_;
+    const std::uint32_t nx = std::uint32_t(g.nx), nxy = nx * std::uint32_t(g.ny);
+    std::uint8_t* near = fluidNear_.data();
+    std::uint8_t* tmp = fluidNearTmp_.data();
+    dilateAxis(fluid, near, numCells, g.nx, 1, g.range, g.periodicX != 0);
+    if (g.dimension == 3)
+    {
+        dilateAxis(near, tmp, numCells, g.ny, nx, g.range, g.periodicY != 0);
+        std::swap(near, tmp);
+    }
+    dilateAxis(near, tmp, numCells, g.nz, nxy, g.range, g.periodicZ != 0);
+    if (tmp != fluidNear_.data())
+    {
+        std::copy(tmp, tmp + numCells, fluidNear_.data());
+    }
 }
 
 template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
@@ -213,37 +396,75 @@ template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-    for (unsigned i = 0; i < n; ++i)
+    const int count = int(n);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
+#pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
+    for (int c = 0; c < chunks; ++c)
     {
-        computeMdbcDensity(i, v, g, p);
+        const int begin = c * interactionChunk;
+        mdbcDensityRange(begin, std::min(count, begin + interactionChunk), v, g, p);
     }
 }
 
 template <class Real> void CpuBackend<Real>::computeInteraction()
 {
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
+    ++profile_.interactions;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
+    CellGridView<Real> own = g;
+    own.range = 0;
+    CellGridView<Real> walls = g;
+    walls.cellEnd = cellEndWalls_.data();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
-    if (p.multiphase)
+    const std::uint8_t* fluidNear =
+        pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
+    const int count = int(n);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
+#pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
+    for (int c = 0; c < chunks; ++c)
     {
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-        for (unsigned i = 0; i < n; ++i)
+        const int begin = c * interactionChunk;
+        const int end = std::min(count, begin + interactionChunk);
+        if (p.multiphase)
         {
-            scour::sph::computeInteraction<true>(i, v, g, p);
+            interactionRange<true>(begin, end, v, g, walls, own, fluidNear, p);
         }
-        return;
+        else
+        {
+            interactionRange<false>(begin, end, v, g, walls, own, fluidNear, p);
+        }
     }
-#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
-    for (unsigned i = 0; i < n; ++i)
+}
+
+template <class Real> std::uint64_t CpuBackend<Real>::countPairs() const
+{
+    const ParticleView<Real> v = view();
+    const CellGridView<Real> g = grid();
+    CellGridView<Real> own = g;
+    own.range = 0;
+    CellGridView<Real> walls = g;
+    walls.cellEnd = cellEndWalls_.data();
+    const std::uint8_t* fluidNear =
+        pruneWalls_ && params_.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
+    const Real support2 = params_.support * params_.support;
+    const int count = int(n_);
+    const int chunks = (count + interactionChunk - 1) / interactionChunk;
+    unsigned long long total = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : total)
+    for (int c = 0; c < chunks; ++c)
     {
-        scour::sph::computeInteraction<false>(i, v, g, p);
+        const int begin = c * interactionChunk;
+        total += pairsOfRange(begin, std::min(count, begin + interactionChunk), v, g, walls, own,
+                              fluidNear, support2);
     }
+    return std::uint64_t(total);
 }
 
 template <class Real> void CpuBackend<Real>::updateSpsStress()
@@ -252,6 +473,7 @@ template <class Real> void CpuBackend<Real>::updateSpsStress()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
@@ -268,6 +490,7 @@ template <class Real> void CpuBackend<Real>::updateSedimentState()
     {
         return;
     }
+    const PhaseTimer timer(profiling_, profile_.interactionMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
@@ -280,6 +503,7 @@ template <class Real> void CpuBackend<Real>::updateSedimentState()
 
 template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
 {
+    const PhaseTimer timer(profiling_, profile_.updateMs);
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     StepReductions<Real> total;
@@ -300,6 +524,7 @@ template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
 
 template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
 {
+    const PhaseTimer timer(profiling_, profile_.updateMs);
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
