@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 using namespace scour::sph;
 using namespace scour::sph::test;
@@ -403,4 +404,130 @@ TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
         std::cout << "infinite slope at " << theta << " degrees: " << above.yieldedFraction
                   << " yielded, mean speed " << above.meanSpeed << " m/s at 0.5 s\n";
     }
+}
+
+namespace
+{
+
+struct Heap
+{
+    double slopeDegrees = 0; // least-squares slope of the free surface between 20% and 80% of
+                             // the heap height
+    double height = 0;       // highest particle top
+    double toe = 0;          // furthest particle edge along the floor
+};
+
+// The free surface of a heap leaning on the wall x = 0: the top of the highest particle in each
+// column of width dp, fitted by a straight line where it lies between 20% and 80% of the heap's
+// height (the rounded crest and the toe, each about a kernel support wide, are left out).
+Heap measureHeap(const ParticleSet& ps, double dp)
+{
+    Heap heap;
+    std::vector<double> top;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (!isFluid(ps.type[i]))
+        {
+            continue;
+        }
+        const std::size_t column = std::size_t(std::max(0.0, ps.position[i].x / dp));
+        top.resize(std::max(top.size(), column + 1), 0.0);
+        top[column] = std::max(top[column], ps.position[i].z + 0.5 * dp);
+        heap.toe = std::max(heap.toe, ps.position[i].x + 0.5 * dp);
+    }
+    heap.height = *std::max_element(top.begin(), top.end());
+    double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
+    for (std::size_t k = 0; k < top.size(); ++k)
+    {
+        if (top[k] > 0.2 * heap.height && top[k] < 0.8 * heap.height)
+        {
+            const double x = (double(k) + 0.5) * dp;
+            n += 1;
+            sx += x;
+            sz += top[k];
+            sxx += x * x;
+            sxz += x * top[k];
+        }
+    }
+    const double slope = (n * sxz - sx * sz) / (n * sxx - sx * sx);
+    heap.slopeDegrees = -std::atan(slope) * 180.0 / pi;
+    return heap;
+}
+
+} // namespace
+
+// Slopes, the finite case (issue 5: "one 10 degrees steeper fails and comes to rest within 3
+// degrees of the friction angle"): a dry sand wedge (phi = 32 degrees, no cohesion) 0.1 m high
+// (20 dp) leaning on a wall, its free face at theta0 = phi + 10 = 42 degrees, on a floor, from a
+// lithostatic start (the weight of the sand above each particle, vertical depth below the face).
+// It must fail (the crest drops below 80% of its height) and come to rest with a face within 3
+// degrees of phi: the angle of repose of a Coulomb material, what phi means (the infinite slope
+// above).  At rest: between 6 and 8 T (T = sqrt(H0/g) = 0.1 s; Lube et al. 2005 find granular
+// collapses stop within about 3 T) the face angle changes by less than 1 degree and the toe by
+// less than 1 dp.  Walls: mDBC (English et al. 2022): on DBC walls the sand floats about 1.8 dp
+// above the floor, out of reach of most wall particles, and the basal friction is lost (measured:
+// a column of aspect ratio 2 ran out twice as far as on mDBC).  muMax = 1000 Pa s, the engine's
+// default: a capped viscosity lets sediment below yield creep at a strain rate up to
+// tau_y/muMax (about 10 s^-1 at the floor with the 100 Pa s of the beds above, 1 s^-1 here), and
+// with 100 Pa s this wedge crept on to 15 degrees, as did one at 30 degrees (below phi), without
+// ever stopping.  Measured: at 8 T the face stands at 29.3 degrees, crest at 65% of its height,
+// toe advanced 3 dp; 41 s on one core.  (The time step is the viscous limit 0.125 h^2 rho/muMax =
+// 1.1e-5 s.)
+TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
+{
+    const double phi = 32, theta0 = phi + 10, dp = 0.005, H0 = 20 * dp;
+    const double L0 = H0 / std::tan(radians(theta0)), Lf = 3 * L0;
+    Case c;
+    c.params = drySand(dp, 10 * std::sqrt(g * H0), phi, 1000);
+    Parameters<double>& p = c.params;
+    p.boundary = BoundaryModel::Mdbc;
+    const int layers = 3;
+    p.domainMin = {-(layers + 1) * dp, 0, -(layers + 1) * dp};
+    p.domainMax = {Lf + (layers + 1) * dp, 0, 1.5 * H0};
+    HydrostaticLayers dry;
+    dry.dry = true;
+    dry.bedTop = H0;
+    ParticleSet box;
+    fillBox(box, {0, 0, 0}, {L0, 0, H0}, dp, 2, 1000, fluidCode(1));
+    for (std::size_t i = 0; i < box.size(); ++i)
+    {
+        const Vec3<double>& x = box.position[i];
+        const double face = H0 - x.x * std::tan(radians(theta0));
+        if (x.z <= face)
+        {
+            // The lithostatic density at the depth face - z below the face.
+            const double rho = layeredDensity(x.z + H0 - face, 1, dry, p);
+            c.particles.add(x, {0, 0, 0}, rho, rho * dp * dp, fluidCode(1));
+        }
+    }
+    const std::size_t nSand = c.particles.size();
+    TankWalls floor;
+    floor.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {Lf, 0, H0}, dp, layers, 2, 1000, kindFixedBoundary,
+                 floor);
+    for (std::size_t i = nSand; i < c.particles.size(); ++i)
+    {
+        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, dry, p);
+    }
+    setMassesFromDensity(c.particles, nSand, c.particles.size(), dp, 2);
+    const Heap initial = measureHeap(c.particles, dp);
+    EXPECT_NEAR(initial.slopeDegrees, theta0, 2.0); // the set-up: the lattice staircase of the face
+
+    const auto t0 = std::chrono::steady_clock::now();
+    auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
+    const double T = std::sqrt(H0 / g);
+    solver->advanceTo(6 * T);
+    const Heap six = measureHeap(solver->particles(), dp);
+    solver->advanceTo(8 * T);
+    const Heap eight = measureHeap(solver->particles(), dp);
+    EXPECT_LT(eight.height, 0.8 * initial.height);
+    EXPECT_NEAR(eight.slopeDegrees, phi, 3.0);
+    EXPECT_NEAR(eight.slopeDegrees, six.slopeDegrees, 1.0);
+    EXPECT_NEAR(eight.toe, six.toe, dp);
+    EXPECT_TRUE(solver->excluded().empty());
+    std::cout << "wedge at " << theta0 << " degrees (initial fit " << initial.slopeDegrees
+              << "): at 6 T face " << six.slopeDegrees << " degrees, at 8 T face "
+              << eight.slopeDegrees << " degrees, crest " << eight.height / initial.height
+              << " of its height, toe advanced " << (eight.toe - initial.toe) / dp << " dp ("
+              << seconds(t0) << " s)\n";
 }
