@@ -1,7 +1,7 @@
 // Engine-level physics tests of the sediment skeleton (issue 5; label physics): a submerged bed
 // at rest (Terzaghi skeleton pressure), a dry bed (no pore pressure without water, DBC and mDBC
-// walls), an infinite slope below and above the friction angle.  Coarse 2-D, each test a few to
-// 35 s on one core.
+// walls), an infinite slope below and above the friction angle, a finite wedge steeper than it
+// coming to rest at it.  Coarse 2-D, each test a few to 45 s on one core.
 #include "SphTestCases.H"
 
 #include "setup/LayeredHydrostatic.H"
@@ -462,17 +462,18 @@ Heap measureHeap(const ParticleSet& ps, double dp)
 // lithostatic start (the weight of the sand above each particle, vertical depth below the face).
 // It must fail (the crest drops below 80% of its height) and come to rest with a face within 3
 // degrees of phi: the angle of repose of a Coulomb material, what phi means (the infinite slope
-// above).  At rest: between 6 and 8 T (T = sqrt(H0/g) = 0.1 s; Lube et al. 2005 find granular
-// collapses stop within about 3 T) the face angle changes by less than 1 degree and the toe by
+// above).  At rest: between 6 and 8 T (T = sqrt(H0/g) = 0.1 s; Lube et al. 2004 give about 3 T for
+// collapsing columns to stop) the face angle changes by less than 1 degree and the toe by
 // less than 1 dp.  Walls: mDBC (English et al. 2022): on DBC walls the sand floats about 1.8 dp
 // above the floor, out of reach of most wall particles, and the basal friction is lost (measured:
 // a column of aspect ratio 2 ran out twice as far as on mDBC).  muMax = 1000 Pa s, the engine's
 // default: a capped viscosity lets sediment below yield creep at a strain rate up to
 // tau_y/muMax (about 10 s^-1 at the floor with the 100 Pa s of the beds above, 1 s^-1 here), and
 // with 100 Pa s this wedge crept on to 15 degrees, as did one at 30 degrees (below phi), without
-// ever stopping.  Measured: at 8 T the face stands at 29.3 degrees, crest at 65% of its height,
-// toe advanced 3 dp; 41 s on one core.  (The time step is the viscous limit 0.125 h^2 rho/muMax =
-// 1.1e-5 s.)
+// ever stopping.  Measured: the face at 30.4 degrees at 6 T and at 8 T, the crest at 65% of its
+// height, the toe advanced 3.1 dp; about 45 s on one core (the time step is the viscous limit
+// 0.125 h^2 rho/muMax = 1.1e-5 s).  The collapse of columns (issue 5) is not reached: see "Known
+// gaps" in docs/sedimentModel.md.
 TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
 {
     const double phi = 32, theta0 = phi + 10, dp = 0.005, H0 = 20 * dp;
