@@ -1,7 +1,7 @@
 // Engine-level physics tests of the sediment skeleton (issue 5; label physics): a submerged bed
 // at rest (Terzaghi skeleton pressure), a dry bed (no pore pressure without water, DBC and mDBC
 // walls), an infinite slope below and above the friction angle, a finite wedge steeper than it
-// coming to rest at it.  Coarse 2-D, each test a few to 45 s on one core.
+// coming to rest at it.  Coarse 2-D, each test a few to 40 s on one core.
 #include "SphTestCases.H"
 
 #include "setup/LayeredHydrostatic.H"
@@ -471,7 +471,7 @@ Heap measureHeap(const ParticleSet& ps, double dp)
 // tau_y/muMax (about 10 s^-1 at the floor with the 100 Pa s of the beds above, 1 s^-1 here), and
 // with 100 Pa s this wedge crept on to 15 degrees, as did one at 30 degrees (below phi), without
 // ever stopping.  Measured: the face at 30.4 degrees at 6 T and at 8 T, the crest at 65% of its
-// height, the toe advanced 3.1 dp; about 45 s on one core (the time step is the viscous limit
+// height, the toe advanced 3.1 dp; 37 s on one core (the time step is the viscous limit
 // 0.125 h^2 rho/muMax = 1.1e-5 s).  The collapse of columns (issue 5) is not reached: see "Known
 // gaps" in docs/sedimentModel.md.
 TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
