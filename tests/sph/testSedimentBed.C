@@ -109,6 +109,28 @@ Case submergedBed(double W, double d, double hw, double dp)
     return c;
 }
 
+// A dry sand layer (phase 1) of width W and depth d on a floor of `layers` wall layers, periodic
+// along x; the lithostatic densities from the pressure of `pressure` (its gravity: the slope
+// tests give the slope-normal part only).
+void addDryLayerOnFloor(ParticleSet& ps, double W, double d, double dp, int layers,
+                        const Parameters<double>& pressure)
+{
+    HydrostaticLayers dry;
+    dry.dry = true;
+    dry.bedTop = d;
+    fillBox(ps, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, pressure); });
+    const std::size_t nSand = ps.size();
+    TankWalls bottom;
+    bottom.xMin = bottom.xMax = false;
+    addTankWalls(ps, {0, 0, 0}, {W, 0, d}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
+    for (std::size_t i = nSand; i < ps.size(); ++i)
+    {
+        ps.density[i] = layeredDensity(ps.position[i].z, 0, dry, pressure);
+    }
+    setMassesFromDensity(ps, 0, ps.size(), dp, 2);
+}
+
 } // namespace
 
 // The 3-D mobile-bed sand of model.md as a 2-D bed 84 mm deep (10 particles, dp = 8.4 mm) under
@@ -244,20 +266,7 @@ void runDryBed(BoundaryModel boundary)
     p.periodic[0] = 1;
     p.domainMin = {0, 0, -(layers + 1) * dp};
     p.domainMax = {W, 0, 2 * d};
-    HydrostaticLayers dry;
-    dry.dry = true;
-    dry.bedTop = d;
-    fillBox(c.particles, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
-            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, p); });
-    const std::size_t nSand = c.particles.size();
-    TankWalls bottom;
-    bottom.xMin = bottom.xMax = false;
-    addTankWalls(c.particles, {0, 0, 0}, {W, 0, d}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
-    for (std::size_t i = nSand; i < c.particles.size(); ++i)
-    {
-        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, dry, p);
-    }
-    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    addDryLayerOnFloor(c.particles, W, d, dp, layers, p);
     auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
     const Parameters<double> f = solver->parameters();
     const double h = p.coefh * dp, rhoDry = f.phase[1].rho0, B = f.phase[1].B;
@@ -335,20 +344,7 @@ LayerState tiltedLayer(double thetaDegrees, double phiDegrees, double endTime)
     Parameters<double> normal = p; // the slope-normal part of gravity sets the initial pressure
     normal.gravity = {0, 0, -g * std::cos(th)};
     p.gravity = {g * std::sin(th), 0, -g * std::cos(th)};
-    HydrostaticLayers dry;
-    dry.dry = true;
-    dry.bedTop = d;
-    fillBox(c.particles, {0, 0, 0}, {W, 0, d}, dp, 2, 1000, fluidCode(1),
-            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, normal); });
-    const std::size_t nSand = c.particles.size();
-    TankWalls bottom;
-    bottom.xMin = bottom.xMax = false;
-    addTankWalls(c.particles, {0, 0, 0}, {W, 0, d}, dp, layers, 2, 1000, kindFixedBoundary, bottom);
-    for (std::size_t i = nSand; i < c.particles.size(); ++i)
-    {
-        c.particles.density[i] = layeredDensity(c.particles.position[i].z, 0, dry, normal);
-    }
-    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 2);
+    addDryLayerOnFloor(c.particles, W, d, dp, layers, normal);
     auto solver = makeSolver({testBackend(), false}, c.params, c.particles);
     LayerState s;
     for (double t = 0.1; t <= endTime + 1e-9; t += 0.1)

@@ -187,7 +187,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 }
                 if (fluidJ)
                 {
-                    const Real volumeKernel = volumej * kernel.value(r);
+                    const Real W = kernel.value(r);
+                    const Real volumeKernel = volumej * W;
                     fluidVolume += volumeKernel;
                     if (sedimentJ)
                     {
@@ -203,7 +204,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                             sedimentI ? phI.seepageCoefficient : p.phase[phaseJ].seepageCoefficient;
                         if (K > Real(0))
                         {
-                            acc += seepageTerm(massj, rhoi, rhoj, K, kernel.value(r), uij);
+                            acc += seepageTerm(massj, rhoi, rhoj, K, W, uij);
                         }
                     }
                 }
