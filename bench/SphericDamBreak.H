@@ -12,6 +12,8 @@
 #include "core/ParticleType.H"
 #include "setup/LatticeFill.H"
 
+#include <vector>
+
 #include <cmath>
 #include <cstddef>
 
@@ -63,6 +65,78 @@ inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = Ce
     // The obstacle: a solid block of wall particles (DBC needs no inside/outside distinction).
     c.walls += fillBox(c.particles, {0.66, 0.30, 0.0}, {0.66 + 0.16, 0.30 + 0.40, 0.16}, dp, 3,
                        p.rho0, kindFixedBoundary);
+    return c;
+}
+
+// The same tank with a saturated sediment bed 0.1 m thick over the whole floor (issue 7's
+// sediment benchmark) and the water column 1.228 x 1 x 0.55 m on it at the x = 3.22 end: phase 0
+// water, phase 1 sand (porosity 0.42, grains 2650 kg/m3, 30 degrees friction, HBP rheology, Darcy
+// seepage, Vand suspension, hydrostatic pore pressure), the multiphase interaction.  The obstacle
+// stands on the tank floor and sticks 0.06 m out of the bed.  Both phases start hydrostatic
+// (water: its Tait EOS; bed: the water above and the saturated bed), masses from the densities
+// (setMassesFromDensity), as the erodible dam break of tests/sph/testSphBackendAgreement.C.
+inline SphericDamBreak makeSphericSedimentDamBreak(double dp,
+                                                   CellSizeMode cellMode = CellSizeMode::H)
+{
+    SphericDamBreak c = makeSphericDamBreak(dp, cellMode);
+    Parameters<double>& p = c.params;
+    const double L = 3.22, W = 1.0;
+    const double a = 1.228, H = 0.55, bed = 0.1, g = 9.81;
+    p.numPhases = 2;
+    p.phase[0].kind = PhaseKind::Liquid;
+    p.phase[0].rho0 = 1000;
+    p.phase[0].c0 = 20.0 * std::sqrt(g * (H + bed));
+    p.phase[0].nu = 1e-6;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.porosity = 0.42;
+    s.grainDensity = 2650;
+    s.c0 = p.phase[0].c0;
+    s.frictionAngle = 30 * 3.14159265358979323846 / 180;
+    s.cohesion = 0;
+    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    s.consistency = 0.1;
+    s.powerIndex = 1;
+    s.papanastasiouM = 100;
+    s.muMax = 50;
+    s.permeability = 0.01;
+    s.suspension = SuspensionModel::Vand;
+    s.cvMax = 0.3;
+    p.c0 = p.phase[0].c0;
+    const double c0 = p.c0;
+    const double rhoSat = 0.42 * 1000 + 0.58 * 2650;
+    const double Bw = c0 * c0 * 1000 / 7, Bs = c0 * c0 * rhoSat / 7;
+
+    // Rebuild the particles: water on the bed, the bed around the obstacle, walls, obstacle.
+    c.particles = ParticleSet{};
+    const double x0 = L - std::round(a / dp) * dp;
+    const auto waterDensity = [&](const Vec3<double>& x)
+    { return 1000 * std::pow(1 + 1000 * g * (bed + H - x.z) / Bw, 1.0 / 7); };
+    const auto bedDensity = [&](const Vec3<double>& x)
+    {
+        const double P = (x.x >= x0 ? 1000 * g * H : 0.0) + rhoSat * g * (bed - x.z);
+        return rhoSat * std::pow(1 + P / Bs, 1.0 / 7);
+    };
+    c.fluid = fillBox(c.particles, {x0, 0, bed}, {L, W, bed + H}, dp, 3, 1000, fluidCode(0),
+                      waterDensity);
+    // The bed in four boxes around the obstacle's footprint [0.66, 0.82] x [0.30, 0.70].
+    const std::vector<std::pair<Vec3<double>, Vec3<double>>> bedBoxes = {
+        {{0, 0, 0}, {0.66, W, bed}},
+        {{0.82, 0, 0}, {L, W, bed}},
+        {{0.66, 0, 0}, {0.82, 0.30, bed}},
+        {{0.66, 0.70, 0}, {0.82, W, bed}}};
+    for (const auto& box : bedBoxes)
+    {
+        c.fluid +=
+            fillBox(c.particles, box.first, box.second, dp, 3, rhoSat, fluidCode(1), bedDensity);
+    }
+    setMassesFromDensity(c.particles, 0, c.particles.size(), dp, 3);
+    TankWalls closed;
+    closed.zMax = true;
+    c.walls = addTankWalls(c.particles, {0, 0, 0}, {L, W, 1.0}, dp, 3, 3, 1000, kindFixedBoundary,
+                           closed);
+    c.walls += fillBox(c.particles, {0.66, 0.30, 0.0}, {0.66 + 0.16, 0.30 + 0.40, 0.16}, dp, 3,
+                       1000, kindFixedBoundary);
     return c;
 }
 

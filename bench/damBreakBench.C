@@ -9,8 +9,15 @@
 // step would take on 2 free cores) and the DualSPHysics v5.4 CPU figures of anchors.md
 // (2 OpenMP threads, dp = 0.02 m: 0.594 s/step, 2.99 us per particle-step, 0.070 G/s).
 //
+// -sediment 1: the same tank with a 0.1 m saturated sediment bed under the water and the
+// multiphase model on (SphericDamBreak.H, makeSphericSedimentDamBreak).  On the GPU also the
+// device memory in use as cudaMemGetInfo sees it (the whole context: the backend's buffers, CUB,
+// the CUDA runtime), after the set-up and after the timed steps, and how many particles the
+// card's memory would hold at the measured bytes per particle.
+//
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2] [-prune 1|0]
+//                      [-sediment 0|1]
 
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
@@ -49,6 +56,7 @@ struct Options
     CellSizeMode cell = CellSizeMode::H;
     int variant = 0;
     bool prune = true;
+    bool sediment = false;
 };
 
 Options parse(int argc, char** argv)
@@ -94,6 +102,10 @@ Options parse(int argc, char** argv)
         {
             o.prune = std::atoi(v.c_str()) != 0;
         }
+        else if (a == "-sediment")
+        {
+            o.sediment = std::atoi(v.c_str()) != 0;
+        }
         else
         {
             throw std::invalid_argument("damBreakBench: unknown option " + a);
@@ -114,6 +126,22 @@ double processCpuSeconds()
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
+#if defined(SCOUR_HAVE_CUDA)
+// Device memory in use and total, as the driver reports it.
+std::string memGetInfoText()
+{
+    std::size_t freeBytes = 0, totalBytes = 0;
+    if (cudaMemGetInfo(&freeBytes, &totalBytes) != cudaSuccess)
+    {
+        return "unavailable";
+    }
+    char text[128];
+    std::snprintf(text, sizeof text, "%.2f GiB in use of %.2f GiB",
+                  double(totalBytes - freeBytes) / 1073741824.0, double(totalBytes) / 1073741824.0);
+    return text;
+}
+#endif
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
@@ -122,10 +150,15 @@ double median(std::vector<double> v)
 
 template <class Real> int run(const Options& o)
 {
-    const bench::SphericDamBreak c = bench::makeSphericDamBreak(o.dp, o.cell);
-    std::printf("damBreakBench: SPHERIC #2 3-D dam break, dp %.4f m: %zu particles (%zu fluid, "
-                "%zu wall), %s, %s, cell %s, %d threads on the host\n",
-                o.dp, c.particles.size(), c.fluid, c.walls, o.device.c_str(),
+    const auto s0 = std::chrono::steady_clock::now();
+    const bench::SphericDamBreak c = o.sediment ? bench::makeSphericSedimentDamBreak(o.dp, o.cell)
+                                                : bench::makeSphericDamBreak(o.dp, o.cell);
+    const double buildS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    std::printf("damBreakBench: SPHERIC #2 3-D dam break%s, dp %.4f m: %zu particles (%zu fluid, "
+                "%zu wall; built in %.1f s), %s, %s, cell %s, %d threads on the host\n",
+                o.sediment ? " over a 0.1 m saturated sediment bed (multiphase)" : "", o.dp,
+                c.particles.size(), c.fluid, c.walls, buildS, o.device.c_str(),
                 sizeof(Real) == 4 ? "float" : "double", o.cell == CellSizeMode::H ? "h" : "2h",
                 omp_get_max_threads());
 
@@ -142,6 +175,7 @@ template <class Real> int run(const Options& o)
         cuda->setWallPruning(o.prune);
         cuda->enableProfiling(true);
         std::printf("  %s\n", cuda->kernelReport().c_str());
+        std::printf("  cudaMemGetInfo after the set-up: %s\n", memGetInfoText().c_str());
     }
 #endif
     auto* cpu = dynamic_cast<CpuBackend<Real>*>(&sim.backend());
@@ -207,6 +241,7 @@ template <class Real> int run(const Options& o)
         const double pairsPerParticle = pairs / active;
         // Two force evaluations a step, each evaluating every pair (from both sides).
         gips = 2.0 * pairs / (med * 1e-3) / 1e9;
+        std::printf("  cudaMemGetInfo after the timed steps: %s\n", memGetInfoText().c_str());
         const gpu::DeviceMemoryStats mem = gpu::deviceMemoryStats();
         peakMiB = double(mem.peak) / (1024.0 * 1024.0);
         bytesPerParticle = double(mem.peak) / double(c.particles.size());
@@ -221,6 +256,16 @@ template <class Real> int run(const Options& o)
         std::printf("  device memory: peak %.1f MiB held by the backend, %.1f bytes per particle "
                     "(DualSPHysics: 192); now %.1f MiB\n",
                     peakMiB, bytesPerParticle, double(cuda->deviceBytes()) / (1024.0 * 1024.0));
+        std::size_t freeBytes = 0, totalBytes = 0;
+        if (cudaMemGetInfo(&freeBytes, &totalBytes) == cudaSuccess && bytesPerParticle > 0)
+        {
+            // What is free now plus what the backend holds, at the measured bytes a particle.
+            const double fit = (double(freeBytes) + double(mem.inUse)) / bytesPerParticle;
+            std::printf("  the card would hold about %.0f M particles of this case at %.1f B each "
+                        "(%.1f GiB free + %.1f GiB held)\n",
+                        fit * 1e-6, bytesPerParticle, double(freeBytes) / 1073741824.0,
+                        double(mem.inUse) / 1073741824.0);
+        }
         if (cuda->nonFiniteSeen())
         {
             std::printf("  WARNING: non-finite accelerations or speeds were met\n");
@@ -258,10 +303,10 @@ template <class Real> int run(const Options& o)
     }
     std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
                 "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
-                "%.3f/%.3f/%.3f  variant %d prune %d\n",
+                "%.3f/%.3f/%.3f  variant %d prune %d%s\n",
                 o.device.c_str(), sizeof(Real) == 4 ? "float" : "double", o.dp, active, med,
                 nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
-                splitU, o.variant, o.prune ? 1 : 0);
+                splitU, o.variant, o.prune ? 1 : 0, o.sediment ? "  sediment" : "");
     return 0;
 }
 

@@ -5,7 +5,8 @@
 // four).  The radix sort is stable, so equal keys keep their order, as the CPU backend's counting
 // sort does: both backends hold the particles in the same order.  The backend then permutes the
 // particle arrays with permutation() (copyParticle) and builds the cell table (markCellRange).
-// The key/index double buffers and CUB's temporary storage are kept across steps.
+// The key/index double buffers and CUB's temporary storage are kept across steps; or the caller
+// lends the four buffers (the CUDA backend: from its evaluation pool, dead during the sort).
 
 #include "backends/cuda/DeviceMemory.H"
 
@@ -26,6 +27,13 @@ public:
     void sort(const std::uint32_t* keys, std::uint32_t n, std::uint32_t numCells,
               cudaStream_t stream);
 
+    // The same with the caller's buffers (n entries each): keys (the keys; overwritten),
+    // keysAlt, indices and indicesAlt; the results lie in one of each pair (sortedKeys(),
+    // permutation()).  Only CUB's temporary storage is held here.
+    void sort(std::uint32_t* keys, std::uint32_t* keysAlt, std::uint32_t* indices,
+              std::uint32_t* indicesAlt, std::uint32_t n, std::uint32_t numCells,
+              cudaStream_t stream);
+
     const std::uint32_t* sortedKeys() const { return sortedKeys_; }
     const std::uint32_t* permutation() const { return permutation_; }
 
@@ -37,6 +45,7 @@ public:
     static int keyBits(std::uint32_t maxKey);
 
     std::size_t bytesHeld() const;
+    std::size_t tempBytes() const { return temp_.capacityBytes(); }
 
 private:
     DeviceBuffer<std::uint32_t> keysA_, keysB_, valuesA_, valuesB_, insideCount_;

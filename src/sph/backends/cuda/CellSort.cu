@@ -15,14 +15,11 @@ unsigned blocksFor(std::uint32_t n)
     return (n + blockSize - 1) / blockSize;
 }
 
-__global__ void copyKeysAndIota(const std::uint32_t* __restrict__ keys,
-                                std::uint32_t* __restrict__ keysOut,
-                                std::uint32_t* __restrict__ indices, std::uint32_t n)
+__global__ void iota(std::uint32_t* __restrict__ indices, std::uint32_t n)
 {
     const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
     {
-        keysOut[i] = keys[i];
         indices[i] = i;
     }
 }
@@ -65,20 +62,32 @@ void CellSort::sort(const std::uint32_t* keys, std::uint32_t n, std::uint32_t nu
     keysB_.resize(n);
     valuesA_.resize(n);
     valuesB_.resize(n);
+    if (n > 0)
+    {
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(keysA_.data(), keys, n * sizeof(std::uint32_t),
+                                         cudaMemcpyDeviceToDevice, stream),
+                         "copy of the cell keys");
+    }
+    sort(keysA_.data(), keysB_.data(), valuesA_.data(), valuesB_.data(), n, numCells, stream);
+}
+
+void CellSort::sort(std::uint32_t* keys, std::uint32_t* keysAlt, std::uint32_t* indices,
+                    std::uint32_t* indicesAlt, std::uint32_t n, std::uint32_t numCells,
+                    cudaStream_t stream)
+{
     insideCount_.fillBytes(0, stream);
-    sortedKeys_ = keysA_.data();
-    permutation_ = valuesA_.data();
+    sortedKeys_ = keys;
+    permutation_ = indices;
     if (n == 0)
     {
         return;
     }
-    copyKeysAndIota<<<blocksFor(n), blockSize, 0, stream>>>(keys, keysA_.data(), valuesA_.data(),
-                                                            n);
-    SCOUR_CUDA_LAUNCHED("copyKeysAndIota");
+    iota<<<blocksFor(n), blockSize, 0, stream>>>(indices, n);
+    SCOUR_CUDA_LAUNCHED("iota (sort indices)");
 
     const int endBit = keyBits(numCells);
-    cub::DoubleBuffer<std::uint32_t> keyBuffers(keysA_.data(), keysB_.data());
-    cub::DoubleBuffer<std::uint32_t> valueBuffers(valuesA_.data(), valuesB_.data());
+    cub::DoubleBuffer<std::uint32_t> keyBuffers(keys, keysAlt);
+    cub::DoubleBuffer<std::uint32_t> valueBuffers(indices, indicesAlt);
     std::size_t tempBytes = 0;
     SCOUR_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, tempBytes, keyBuffers, valueBuffers,
                                                      n, 0, endBit, stream),

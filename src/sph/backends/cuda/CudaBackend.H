@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace scour::sph::gpu
@@ -91,18 +92,20 @@ public:
     std::uint64_t countPairs() const;
 
 private:
+    // The persistent arrays (ParticleView): one copy each.  The sort permutes them one after the
+    // other through a scratch region of the evaluation pool (below), not into a second copy.
     struct State
     {
         DeviceBuffer<Vec3<double>> pos{"positions"}, pos0{"start-of-step positions"};
         DeviceBuffer<Real4<Real>> relPosMass{"cell-relative positions and masses"},
             velRho{"velocities and densities"}, velRho0{"start-of-step velocities and densities"};
         DeviceBuffer<std::uint32_t> type{"particle types"}, id{"particle ids"};
-        DeviceBuffer<Vec3<Real>> ghostOffset{"mDBC ghost offsets"};
+        DeviceBuffer<Vec3<Real>> ghostOffset{"mDBC ghost offsets"}; // mDBC, or offsets given
         DeviceBuffer<SymTensor<Real>> stress{"lagged stresses (SPS or multiphase)"};
         DeviceBuffer<Real> porePressure{"pore pressures (multiphase)"};
         DeviceBuffer<Real> viscosity{"lagged apparent viscosities (multiphase)"};
         DeviceBuffer<int> exclusion{"exclusion flags"};
-        void resize(std::size_t n, bool stressNeeded, bool multiphase);
+        void resize(std::size_t n, bool stressNeeded, bool multiphase, bool ghostNeeded);
         std::size_t bytes() const;
     };
 
@@ -130,18 +133,42 @@ private:
     int variant_ = 0;
     bool pruneWalls_ = true;
     Parameters<Real> params_{};
+    // The same parameters in device memory, for the functors of the CUB reductions (a functor
+    // holding the whole struct by value would be copied to local memory by every thread that
+    // indexes its phase table; the kernels take it as a __grid_constant__ parameter instead).
+    DeviceBuffer<Parameters<Real>> deviceParams_{"parameters"};
     CellGridView<Real> grid_{};
     unsigned n_ = 0;
-    State state_, other_;
+    State state_;
+    // Ghost offsets: on the device for mDBC (or when particle ids repeat); otherwise only a host
+    // copy by id (rounded to Real, as the device copy would be), which downloadParticles gives
+    // back: under DBC nothing reads or changes them.
+    bool ghostNeeded_ = false;
+    std::vector<std::pair<std::uint32_t, Vec3<Real>>> hostGhost_; // sorted by id
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
-    DeviceBuffer<Real4<Real>> accDrho_{"accelerations and density rates"},
-        shiftDivr_{"shifting gradients"};
+    // The evaluation pool: accDrho, shiftDivr and viscDt (outputs of computeInteraction, read
+    // until the next sort) in one allocation; during the sort, when they are dead, the same bytes
+    // hold the radix sort's second key and index buffers, the permutation and the gather scratch
+    // (gatherWords_ 4-byte words a particle).  Layout in makePool().
+    DeviceBuffer<std::uint8_t> pool_{"evaluation pool (derivatives; sort scratch)"};
+    std::size_t poolCapacity_ = 0; // particles the pool is laid out for
+    Real4<Real>* accDrho_ = nullptr;
+    Real4<Real>* shiftDivr_ = nullptr;
+    Real* viscDt_ = nullptr;
+    std::uint32_t* sortKeysAlt_ = nullptr;
+    std::uint32_t* sortIndices_ = nullptr;
+    std::uint32_t* sortIndicesAlt_ = nullptr;
+    std::uint32_t* gatherScratch_ = nullptr;
+    unsigned gatherWords_ = 0;
+    void makePool(std::size_t n);
+    Vec3<Real> hostGhostOffset(std::uint32_t id) const; // from hostGhost_
+    // Permutes every persistent array by the sorted order (permutation: sorted -> old position).
+    void permuteState(const std::uint32_t* permutation, unsigned active);
     DeviceBuffer<SymTensor<Real>> strain_{"strain rates (SPS or multiphase)"};
     DeviceBuffer<Real4<Real>> sediment_{"multiphase sediment state"};
     DeviceBuffer<std::uint8_t> yielded_{"multiphase yield flags"};
-    DeviceBuffer<Real> viscDt_{"viscous time-step terms"};
     CellSort sorter_;
 
     // Reductions (const methods: scratch is mutable).

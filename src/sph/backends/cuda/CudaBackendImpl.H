@@ -15,9 +15,11 @@
 #include <cub/device/device_reduce.cuh>
 #include <thrust/iterator/counting_iterator.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
+#include <vector>
 
 namespace scour::sph
 {
@@ -58,38 +60,123 @@ __global__ void computeCellKeysKernel(const ParticleView<Real> v, const CellGrid
     }
 }
 
-template <class Real>
-__global__ void permuteKernel(const ParticleView<Real> dst, const ParticleView<Real> src,
-                              const std::uint32_t* __restrict__ permutation, unsigned n)
+// The permutation after the sort, array by array through the scratch (no second copy of the
+// state): a pass moves up to maxGatherWords 4-byte words of every particle, taken from up to
+// maxGatherSegments pieces of the persistent arrays (a piece: words [offset, offset + words) of
+// each element of `stride` words), first gathered by the permutation into the scratch
+// (word k of particle d at scratch[k n + d]), then put back in place.  The same copies as
+// copyParticle: the outputs are bit-identical.
+constexpr unsigned maxGatherWords = 8;
+constexpr int maxGatherSegments = 8;
+struct GatherSegment
+{
+    std::uint32_t* base;
+    unsigned stride, offset, words;
+};
+struct GatherPass
+{
+    GatherSegment segment[maxGatherSegments];
+    int segments = 0;
+    unsigned words = 0;
+};
+
+__global__ void gatherPassKernel(const __grid_constant__ GatherPass pass,
+                                 const std::uint32_t* __restrict__ permutation,
+                                 std::uint32_t* __restrict__ scratch, unsigned n)
 {
     const unsigned d = blockIdx.x * blockDim.x + threadIdx.x;
     if (d < n)
     {
-        copyParticle(dst, d, src, permutation[d]);
+        const std::size_t from = permutation[d];
+        unsigned k = 0;
+        for (int m = 0; m < pass.segments; ++m)
+        {
+            const GatherSegment& seg = pass.segment[m];
+            const std::uint32_t* src = seg.base + from * seg.stride + seg.offset;
+            for (unsigned w = 0; w < seg.words; ++w)
+            {
+                scratch[std::size_t(k + w) * n + d] = src[w];
+            }
+            k += seg.words;
+        }
     }
 }
 
-// The sorted keys go to v.cellKey (the interaction reads its own cell from there), then the cell
-// table and the cell-relative positions, in one pass over the active particles.  Each fluid
-// particle also marks its cell in fluidCell (zeroed before; every writer writes 1, so the race is
-// benign): the wall pruning of the interaction reads it.
-template <class Real>
-__global__ void cellTableKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                                const std::uint32_t* __restrict__ sortedKeys,
-                                std::uint32_t* cellBegin, std::uint32_t* cellEnd,
+__global__ void placePassKernel(const __grid_constant__ GatherPass pass,
+                                const std::uint32_t* __restrict__ scratch, unsigned n)
+{
+    const unsigned d = blockIdx.x * blockDim.x + threadIdx.x;
+    if (d < n)
+    {
+        unsigned k = 0;
+        for (int m = 0; m < pass.segments; ++m)
+        {
+            const GatherSegment& seg = pass.segment[m];
+            std::uint32_t* dst = seg.base + std::size_t(d) * seg.stride + seg.offset;
+            for (unsigned w = 0; w < seg.words; ++w)
+            {
+                dst[w] = scratch[std::size_t(k + w) * n + d];
+            }
+            k += seg.words;
+        }
+    }
+}
+
+// First position of the n sorted keys holding a key >= c.
+__device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std::uint32_t n,
+                                    std::uint32_t c)
+{
+    std::uint32_t lo = 0, hi = n;
+    while (lo < hi)
+    {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        if (keys[mid] < c)
+        {
+            lo = mid + 1;
+        }
+        else
+        {
+            hi = mid;
+        }
+    }
+    return lo;
+}
+
+// The cell table, one thread a cell: [cellBegin, cellEnd) of every cell, empty cells included
+// (begin = end = the position of the first later particle): the device walk of
+// NeighbourIteration.H reads a row of cells as one range.  The same ranges as markCellRange for
+// the cells that hold particles.  fluidCell: 1 when the cell holds a fluid particle (the wall
+// pruning of the interaction reads it).
+__global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
+                                const std::uint32_t* __restrict__ type, std::uint32_t numCells,
+                                std::uint32_t* __restrict__ cellBegin,
+                                std::uint32_t* __restrict__ cellEnd,
                                 std::uint8_t* __restrict__ fluidCell)
+{
+    const std::uint32_t c = blockIdx.x * blockDim.x + threadIdx.x;
+    if (c < numCells)
+    {
+        const std::uint32_t begin = lowerBound(sortedKeys, n, c);
+        const std::uint32_t end = lowerBound(sortedKeys, n, c + 1);
+        cellBegin[c] = begin;
+        cellEnd[c] = end;
+        std::uint8_t fluid = 0;
+        for (std::uint32_t j = begin; j < end && fluid == 0; ++j)
+        {
+            fluid = isFluid(type[j]) ? 1 : 0;
+        }
+        fluidCell[c] = fluid;
+    }
+}
+
+// After the permutation: the positions relative to the particles' (sorted) cells.
+template <class Real>
+__global__ void relativePositionKernel(const ParticleView<Real> v, const CellGridView<Real> g)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
     {
-        const std::uint32_t key = sortedKeys[i];
-        v.cellKey[i] = key;
-        markCellRange(i, sortedKeys, v.n, g.numCells, cellBegin, cellEnd);
         updateRelativePosition(i, v, g);
-        if (isFluid(v.type[i]))
-        {
-            fluidCell[key] = 1;
-        }
     }
 }
 
@@ -110,7 +197,7 @@ __device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& 
 
 template <class Real>
 __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                                  const Parameters<Real> p)
+                                  const __grid_constant__ Parameters<Real> p)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
@@ -128,7 +215,8 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
 template <class Real, int MinBlocks, bool Multiphase>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                      const Parameters<Real> p, const std::uint8_t* __restrict__ fluidCell)
+                      const __grid_constant__ Parameters<Real> p,
+                      const std::uint8_t* __restrict__ fluidCell)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
@@ -167,7 +255,8 @@ InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase = f
 }
 
 template <class Real>
-__global__ void spsStressKernel(const ParticleView<Real> v, const Parameters<Real> p)
+__global__ void spsStressKernel(const ParticleView<Real> v,
+                                const __grid_constant__ Parameters<Real> p)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
@@ -177,7 +266,8 @@ __global__ void spsStressKernel(const ParticleView<Real> v, const Parameters<Rea
 }
 
 template <class Real>
-__global__ void sedimentStateKernel(const ParticleView<Real> v, const Parameters<Real> p)
+__global__ void sedimentStateKernel(const ParticleView<Real> v,
+                                    const __grid_constant__ Parameters<Real> p)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
@@ -188,8 +278,8 @@ __global__ void sedimentStateKernel(const ParticleView<Real> v, const Parameters
 
 template <class Real>
 __global__ void integrateKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                                const Parameters<Real> p, IntegrationStage stage, Real dt,
-                                double time)
+                                const __grid_constant__ Parameters<Real> p, IntegrationStage stage,
+                                Real dt, double time)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
@@ -212,10 +302,10 @@ template <class Real> struct FlaggedReductions
 template <class Real> struct ParticleReductionTerms
 {
     ParticleView<Real> v;
-    Parameters<Real> p;
+    const Parameters<Real>* p; // device copy (CudaBackend::deviceParams_)
     __device__ FlaggedReductions<Real> operator()(unsigned i) const
     {
-        const StepReductions<Real> r = reductionTerms(i, v, p);
+        const StepReductions<Real> r = reductionTerms(i, v, *p);
         const bool finite = isfinite(r.maxAcceleration) && isfinite(r.maxSoundSpeed) &&
                             isfinite(r.maxViscousTerm) && isfinite(r.maxSpeed);
         return {r, finite ? 0 : 1};
@@ -291,13 +381,148 @@ void downloadVector(const DeviceBuffer<T>& d, std::vector<T>& h, unsigned n, cud
     d.download(h.data(), n, stream);
 }
 
+template <class T> void downloadRaw(const T* d, std::vector<T>& h, unsigned n, cudaStream_t stream)
+{
+    h.resize(n);
+    if (n > 0)
+    {
+        SCOUR_CUDA_CHECK(
+            cudaMemcpyAsync(h.data(), d, n * sizeof(T), cudaMemcpyDeviceToHost, stream),
+            "download of the derivatives");
+        SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream), "download of the derivatives");
+    }
+}
+
+// Bytes of a region of the evaluation pool, rounded to 256 (every region starts aligned).
+std::size_t poolRegion(std::size_t bytes)
+{
+    return (bytes + 255) / 256 * 256;
+}
+
+// A persistent array as 4-byte words (every element type is a multiple of 4 bytes).
+template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* data)
+{
+    static_assert(sizeof(T) % 4 == 0, "the gather moves 4-byte words");
+    if (data != nullptr)
+    {
+        const auto words = unsigned(sizeof(T) / 4);
+        arrays.push_back({reinterpret_cast<std::uint32_t*>(data), words, 0, words});
+    }
+}
+
 } // namespace
+
+// --- the evaluation pool and the permutation
+// ------------------------------------------------------------------------------------
+
+template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
+{
+    // The derivatives: accDrho, shiftDivr, viscDt (dead from the integration to the next force
+    // evaluation, so the sort may use their bytes).
+    const std::size_t acc = poolRegion(n * sizeof(Real4<Real>));
+    const std::size_t shift = poolRegion(n * sizeof(Real4<Real>));
+    const std::size_t visc = poolRegion(n * sizeof(Real));
+    const std::size_t evaluation = acc + shift + visc;
+    // The sort: the gather scratch first (keysAlt and indicesAlt at its start, dead once the
+    // sorted keys and the permutation are copied out), the permutation after it.
+    const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
+    const std::size_t wordBytes = n * sizeof(std::uint32_t) > 0 ? n * sizeof(std::uint32_t) : 1;
+    std::size_t words = evaluation > index ? (evaluation - index) / wordBytes : 0;
+    words = words > maxGatherWords ? maxGatherWords : (words < 2 ? 2 : words);
+    const std::size_t scratch = std::max(poolRegion(words * n * sizeof(std::uint32_t)), 2 * index);
+    const std::size_t bytes = std::max(evaluation, scratch + index);
+    pool_.resize(bytes);
+    poolCapacity_ = n;
+    gatherWords_ = unsigned(words);
+    std::uint8_t* base = pool_.data();
+    accDrho_ = reinterpret_cast<Real4<Real>*>(base);
+    shiftDivr_ = reinterpret_cast<Real4<Real>*>(base + acc);
+    viscDt_ = reinterpret_cast<Real*>(base + acc + shift);
+    gatherScratch_ = reinterpret_cast<std::uint32_t*>(base);
+    sortKeysAlt_ = reinterpret_cast<std::uint32_t*>(base);
+    sortIndicesAlt_ = reinterpret_cast<std::uint32_t*>(base + index);
+    sortIndices_ = reinterpret_cast<std::uint32_t*>(base + scratch);
+}
+
+template <class Real> Vec3<Real> CudaBackend<Real>::hostGhostOffset(std::uint32_t id) const
+{
+    const auto it = std::lower_bound(
+        hostGhost_.begin(), hostGhost_.end(), id,
+        [](const std::pair<std::uint32_t, Vec3<Real>>& a, std::uint32_t b) { return a.first < b; });
+    return it != hostGhost_.end() && it->first == id ? it->second : Vec3<Real>{0, 0, 0};
+}
+
+template <class Real>
+void CudaBackend<Real>::permuteState(const std::uint32_t* permutation, unsigned active)
+{
+    if (active == 0)
+    {
+        return;
+    }
+    // The persistent arrays of copyParticle that this run holds.
+    std::vector<GatherSegment> arrays;
+    addGatherArray(arrays, state_.pos.data());
+    addGatherArray(arrays, state_.relPosMass.data());
+    addGatherArray(arrays, state_.velRho.data());
+    addGatherArray(arrays, state_.type.data());
+    addGatherArray(arrays, state_.id.data());
+    addGatherArray(arrays, state_.pos0.data());
+    addGatherArray(arrays, state_.velRho0.data());
+    if (ghostNeeded_)
+    {
+        addGatherArray(arrays, state_.ghostOffset.data());
+    }
+    if (useStress())
+    {
+        addGatherArray(arrays, state_.stress.data());
+    }
+    if (multiphase())
+    {
+        addGatherArray(arrays, state_.porePressure.data());
+        addGatherArray(arrays, state_.viscosity.data());
+    }
+    addGatherArray(arrays, state_.exclusion.data());
+
+    GatherPass pass;
+    const auto flush = [&]()
+    {
+        if (pass.segments == 0)
+        {
+            return;
+        }
+        gatherPassKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            pass, permutation, gatherScratch_, active);
+        SCOUR_CUDA_LAUNCHED("gather (permutation into the scratch)");
+        placePassKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            pass, gatherScratch_, active);
+        SCOUR_CUDA_LAUNCHED("gather (scratch back in place)");
+        pass = GatherPass{};
+    };
+    for (const GatherSegment& a : arrays)
+    {
+        unsigned done = 0;
+        while (done < a.words)
+        {
+            const unsigned room = gatherWords_ - pass.words;
+            const unsigned take = a.words - done < room ? a.words - done : room;
+            pass.segment[pass.segments++] = {a.base, a.stride, done, take};
+            pass.words += take;
+            done += take;
+            if (pass.words == gatherWords_ || pass.segments == maxGatherSegments)
+            {
+                flush();
+            }
+        }
+    }
+    flush();
+}
 
 // --- State
 // -----------------------------------------------------------------------------------------
 
 template <class Real>
-void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool multiphase)
+void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool multiphase,
+                                      bool ghostNeeded)
 {
     pos.resize(n);
     pos0.resize(n);
@@ -306,7 +531,14 @@ void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool mul
     velRho0.resize(n);
     type.resize(n);
     id.resize(n);
-    ghostOffset.resize(n);
+    if (ghostNeeded)
+    {
+        ghostOffset.resize(n);
+    }
+    else
+    {
+        ghostOffset.release();
+    }
     if (stressNeeded)
     {
         stress.resize(n);
@@ -401,16 +633,16 @@ template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s)
     v.velRho0 = m.velRho0.data();
     v.type = m.type.data();
     v.id = m.id.data();
-    v.ghostOffset = m.ghostOffset.data();
+    v.ghostOffset = ghostNeeded_ ? m.ghostOffset.data() : nullptr;
     v.stress = useStress() ? m.stress.data() : nullptr;
     v.porePressure = multiphase() ? m.porePressure.data() : nullptr;
     v.viscosity = multiphase() ? m.viscosity.data() : nullptr;
     v.exclusion = m.exclusion.data();
     v.cellKey = self.cellKey_.data();
-    v.accDrho = self.accDrho_.data();
-    v.shiftDivr = self.shiftDivr_.data();
+    v.accDrho = accDrho_;
+    v.shiftDivr = shiftDivr_;
     v.strain = useStress() ? self.strain_.data() : nullptr;
-    v.viscDt = self.viscDt_.data();
+    v.viscDt = viscDt_;
     v.sediment = multiphase() ? self.sediment_.data() : nullptr;
     v.yielded = multiphase() ? self.yielded_.data() : nullptr;
     return v;
@@ -432,6 +664,7 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     const bool hadMultiphase = multiphase();
     params_ = params;
     grid_ = grid;
+    deviceParams_.upload(&params_, 1, stream_);
     excludedKnown_ = false; // a new grid may leave particles outside: the next sort counts
     cellBegin_.resize(grid_.numCells);
     cellEnd_.resize(grid_.numCells);
@@ -444,7 +677,6 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
         // SPS or multiphase switched on after the upload: stresses start at zero, as
         // uploadParticles does.
         state_.stress.resize(n_);
-        other_.stress.resize(n_);
         state_.stress.fillBytes(0, stream_);
         strain_.resize(n_);
         strain_.fillBytes(0, stream_);
@@ -452,16 +684,30 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     if (multiphase() && !hadMultiphase && n_ > 0)
     {
         state_.porePressure.resize(n_);
-        other_.porePressure.resize(n_);
         state_.porePressure.fillBytes(0, stream_);
         state_.viscosity.resize(n_);
-        other_.viscosity.resize(n_);
         state_.viscosity.fillBytes(0, stream_);
         sediment_.resize(n_);
         sediment_.fillBytes(0, stream_);
         yielded_.resize(n_);
         yielded_.fillBytes(0, stream_);
     }
+    if (params_.boundary == BoundaryModel::Mdbc && !ghostNeeded_ && n_ > 0)
+    {
+        // mDBC switched on after the upload: the host copy goes to the device, in today's order.
+        std::vector<std::uint32_t> id;
+        downloadVector(state_.id, id, n_, stream_);
+        std::vector<Vec3<Real>> ghost(n_);
+        for (unsigned i = 0; i < n_; ++i)
+        {
+            ghost[i] = hostGhostOffset(id[i]);
+        }
+        state_.ghostOffset.upload(ghost.data(), n_, stream_);
+        SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the ghost offsets");
+        ghostNeeded_ = true;
+        hostGhost_.clear();
+    }
+    // The pageable source of the parameter copy is a member: it outlives the copy.
 }
 
 template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet& ps)
@@ -470,12 +716,29 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     n_ = n;
     const bool stressNeeded = useStress();
     const bool multi = multiphase();
-    state_.resize(n, stressNeeded, multi);
-    other_.resize(n, stressNeeded, multi);
+    // Ghost offsets on the device for mDBC; else a host copy by id (unless ids repeat).
+    hostGhost_.clear();
+    ghostNeeded_ = params_.boundary == BoundaryModel::Mdbc;
+    if (!ghostNeeded_)
+    {
+        hostGhost_.resize(n);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            const Vec3<double>& go = ps.ghostOffset[i];
+            hostGhost_[i] = {ps.id[i], Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)}};
+        }
+        std::sort(hostGhost_.begin(), hostGhost_.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
+        if (std::adjacent_find(hostGhost_.begin(), hostGhost_.end(), same) != hostGhost_.end())
+        {
+            hostGhost_.clear();
+            ghostNeeded_ = true;
+        }
+    }
+    state_.resize(n, stressNeeded, multi, ghostNeeded_);
     cellKey_.resize(n);
-    accDrho_.resize(n);
-    shiftDivr_.resize(n);
-    viscDt_.resize(n);
+    makePool(n);
     if (stressNeeded)
     {
         strain_.resize(n);
@@ -489,7 +752,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     // Convert on the host, as the CPU backend does, then one copy per array.
     std::vector<Vec3<double>> pos(ps.position.begin(), ps.position.end());
     std::vector<Real4<Real>> velRho(n), relPosMass(n);
-    std::vector<Vec3<Real>> ghost(n);
+    std::vector<Vec3<Real>> ghost(ghostNeeded_ ? n : 0);
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     std::vector<Real4<Real>> velRho0(hasPrevious ? n : 0);
     for (unsigned i = 0; i < n; ++i)
@@ -502,8 +765,11 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
             velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
         }
         relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
-        const Vec3<double>& go = ps.ghostOffset[i];
-        ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
+        if (ghostNeeded_)
+        {
+            const Vec3<double>& go = ps.ghostOffset[i];
+            ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
+        }
     }
     state_.pos.upload(pos.data(), n, stream_);
     state_.pos0.upload(pos.data(), n, stream_);
@@ -512,7 +778,10 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     state_.relPosMass.upload(relPosMass.data(), n, stream_);
     state_.type.upload(ps.type.data(), n, stream_);
     state_.id.upload(ps.id.data(), n, stream_);
-    state_.ghostOffset.upload(ghost.data(), n, stream_);
+    if (ghostNeeded_)
+    {
+        state_.ghostOffset.upload(ghost.data(), n, stream_);
+    }
     state_.exclusion.fillBytes(0, stream_);
     std::vector<SymTensor<Real>> stress;
     std::vector<Real> pore, viscosity;
@@ -556,9 +825,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         sediment_.fillBytes(0, stream_);
         yielded_.fillBytes(0, stream_);
     }
-    accDrho_.fillBytes(0, stream_);
-    shiftDivr_.fillBytes(0, stream_);
-    viscDt_.fillBytes(0, stream_);
+    pool_.fillBytes(0, stream_); // accDrho, shiftDivr, viscDt
     // The staging vectors die at return: wait for the copies.
     SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
     excludedKnown_ = false; // particles may start outside the grid: the first sort counts
@@ -573,7 +840,10 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
     downloadVector(state_.pos, pos, n, stream_);
     downloadVector(state_.velRho, velRho, n, stream_);
     downloadVector(state_.relPosMass, relPosMass, n, stream_);
-    downloadVector(state_.ghostOffset, ghost, n, stream_);
+    if (ghostNeeded_)
+    {
+        downloadVector(state_.ghostOffset, ghost, n, stream_);
+    }
     ps.resize(n);
     downloadVector(state_.type, ps.type, n, stream_);
     downloadVector(state_.id, ps.id, n, stream_);
@@ -584,7 +854,8 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
         ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
         ps.density[i] = double(vr.w);
         ps.mass[i] = double(relPosMass[i].w);
-        ps.ghostOffset[i] = {double(ghost[i].x), double(ghost[i].y), double(ghost[i].z)};
+        const Vec3<Real> go = ghostNeeded_ ? ghost[i] : hostGhostOffset(ps.id[i]);
+        ps.ghostOffset[i] = {double(go.x), double(go.y), double(go.z)};
     }
     std::vector<Real4<Real>> velRho0, sediment;
     std::vector<SymTensor<Real>> stress;
@@ -617,40 +888,55 @@ template <class Real> void CudaBackend<Real>::sortParticles()
 {
     const unsigned n = n_;
     beginPhase(phaseNeighbours);
-    const ParticleView<Real> src = view();
-    const CellGridView<Real> g = grid();
     if (n > 0)
     {
-        computeCellKeysKernel<Real><<<blocksFor(n, lightBlock), lightBlock, 0, stream_>>>(src, g);
+        computeCellKeysKernel<Real>
+            <<<blocksFor(n, lightBlock), lightBlock, 0, stream_>>>(view(), grid());
         SCOUR_CUDA_LAUNCHED("computeCellKeys");
     }
-    sorter_.sort(cellKey_.data(), n, grid_.numCells, stream_);
+    sorter_.sort(cellKey_.data(), sortKeysAlt_, sortIndices_, sortIndicesAlt_, n, grid_.numCells,
+                 stream_);
 
     // Flagged and out-of-grid particles sort last and are dropped: how many remain is known from
     // collectExcluded (every flag is set by integrate, which also flags leaving the grid), else
     // read back from the sort.
     const unsigned active = excludedKnown_ ? n - excludedCount_ : sorter_.insideCount(stream_);
-    if (active > 0)
+    // The sorted keys to cellKey and the permutation out of the gather scratch (each lies in
+    // one of its two buffers, depending on the number of radix passes).
+    if (active > 0 && sorter_.sortedKeys() != cellKey_.data())
     {
-        const ParticleView<Real> dst = view(other_);
-        permuteKernel<Real><<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
-            dst, src, sorter_.permutation(), active);
-        SCOUR_CUDA_LAUNCHED("permute (copyParticle)");
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(cellKey_.data(), sorter_.sortedKeys(),
+                                         active * sizeof(std::uint32_t), cudaMemcpyDeviceToDevice,
+                                         stream_),
+                         "copy of the sorted cell keys");
     }
-    std::swap(state_, other_);
+    if (active > 0 && sorter_.permutation() != sortIndices_)
+    {
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(sortIndices_, sorter_.permutation(),
+                                         active * sizeof(std::uint32_t), cudaMemcpyDeviceToDevice,
+                                         stream_),
+                         "copy of the sort permutation");
+    }
+    permuteState(sortIndices_, active);
     n_ = active;
     excludedKnown_ = true; // nobody left is flagged
     excludedCount_ = 0;
 
-    cellBegin_.fillBytes(0, stream_);
-    cellEnd_.fillBytes(0, stream_);
-    fluidCell_.fillBytes(0, stream_);
-    if (active > 0)
+    if (active == 0)
     {
-        cellTableKernel<Real><<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
-            view(), grid(), sorter_.sortedKeys(), cellBegin_.data(), cellEnd_.data(),
-            fluidCell_.data());
-        SCOUR_CUDA_LAUNCHED("cellTable (markCellRange, updateRelativePosition)");
+        cellBegin_.fillBytes(0, stream_);
+        cellEnd_.fillBytes(0, stream_);
+        fluidCell_.fillBytes(0, stream_);
+    }
+    else
+    {
+        cellTableKernel<<<blocksFor(grid_.numCells, lightBlock), lightBlock, 0, stream_>>>(
+            cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
+            cellEnd_.data(), fluidCell_.data());
+        SCOUR_CUDA_LAUNCHED("cellTable (cell ranges, fluid flags)");
+        relativePositionKernel<Real>
+            <<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(view(), grid());
+        SCOUR_CUDA_LAUNCHED("updateRelativePosition");
     }
     endPhase();
     ++sorts_;
@@ -718,7 +1004,8 @@ template <class Real> StepReductions<Real> CudaBackend<Real>::reduce() const
     beginPhase(phaseUpdate);
     using Flagged = FlaggedReductions<Real>;
     auto* result = reinterpret_cast<Flagged*>(reduceResult_.data());
-    transformReduce(reduceTemp_, result, n_, ParticleReductionTerms<Real>{view(), params_},
+    transformReduce(reduceTemp_, result, n_,
+                    ParticleReductionTerms<Real>{view(), deviceParams_.data()},
                     CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
                     "cub::DeviceReduce::TransformReduce (time-step maxima)");
     SCOUR_CUDA_CHECK(
@@ -808,8 +1095,8 @@ template <class Real>
 void CudaBackend<Real>::downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                                             std::vector<Real4<Real>>& shiftDivr) const
 {
-    downloadVector(accDrho_, accDrho, n_, stream_);
-    downloadVector(shiftDivr_, shiftDivr, n_, stream_);
+    downloadRaw(accDrho_, accDrho, n_, stream_);
+    downloadRaw(shiftDivr_, shiftDivr, n_, stream_);
 }
 
 // --- diagnostics
@@ -898,10 +1185,11 @@ template <class Real> void CudaBackend<Real>::resetProfile()
 
 template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
-    return state_.bytes() + other_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
-           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + accDrho_.capacityBytes() +
-           shiftDivr_.capacityBytes() + strain_.capacityBytes() + viscDt_.capacityBytes() +
-           sorter_.bytesHeld() + reduceTemp_.capacityBytes() + reduceResult_.capacityBytes();
+    return state_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
+           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + pool_.capacityBytes() +
+           strain_.capacityBytes() + sediment_.capacityBytes() + yielded_.capacityBytes() +
+           sorter_.bytesHeld() + reduceTemp_.capacityBytes() + reduceResult_.capacityBytes() +
+           deviceParams_.capacityBytes();
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const
@@ -935,16 +1223,23 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
     SCOUR_CUDA_CHECK(cudaOccupancyMaxActiveBlocksPerMultiprocessor(&blocksPerSm, kernel,
                                                                    int(interactionBlock), 0),
                      "cudaOccupancyMaxActiveBlocksPerMultiprocessor");
-    char text[512];
+    // The update kernels index the phase table with the particle's phase: with the parameters
+    // passed by value (not __grid_constant__) each thread copied them to local memory.
+    cudaFuncAttributes integrate{};
+    SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&integrate, integrateKernel<Real>),
+                     "cudaFuncGetAttributes (integrateParticle)");
+    char text[640];
     std::snprintf(text, sizeof text,
                   "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s> variant %d, wall "
                   "pruning %s: %d registers, "
-                  "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%)",
+                  "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%); "
+                  "integrateParticle: %d registers, %zu bytes local",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double", variant_, pruneWalls_ ? "on" : "off",
                   a.numRegs, a.localSizeBytes, interactionBlock, blocksPerSm,
-                  100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor);
+                  100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,
+                  integrate.numRegs, integrate.localSizeBytes);
     return text;
 }
 
