@@ -269,7 +269,6 @@ void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, int cx, int cy, int c
 }
 #endif
 
-#if defined(__CUDA_ARCH__)
 // The device (CUDA backend) walk: the cells of forEachSearchCell in its order and, within a cell,
 // the sorted particles, with the r_ij arithmetic of the host walk, so f sees the same
 // (j, r, rr) sequence bit for bit.  Two changes against a walk of the 125 cells one by one
@@ -283,11 +282,12 @@ void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, int cx, int cy, int c
 //     wait for the longest row rather than for the longest cell of each of the 125.
 // This needs every cell's [cellBegin, cellEnd) filled, empty cells included (begin = end = the
 // first particle of a later cell), which the CUDA backend's cell table provides; a periodic x
-// axis (a wrapped row is not contiguous) is walked cell by cell.
+// axis (a wrapped row is not contiguous) is walked cell by cell.  Compiled for the host too: the
+// unit test testNeighbourWalk compares it with the host walk and the plain 125-cell walk.
 template <class Real, class F>
-__device__ void forEachNeighbourOfPointDevice(const Vec3<Real>& relPos, int cx, int cy, int cz,
-                                              const ParticleView<Real>& v,
-                                              const CellGridView<Real>& g, Real support2, F&& f)
+SPH_HD void forEachNeighbourOfPointDevice(const Vec3<Real>& relPos, int cx, int cy, int cz,
+                                          const ParticleView<Real>& v, const CellGridView<Real>& g,
+                                          Real support2, F&& f)
 {
     const Real farGap2 = support2 * Real(1.001);
     const int R = g.range;
@@ -395,7 +395,6 @@ __device__ void forEachNeighbourOfPointDevice(const Vec3<Real>& relPos, int cx, 
         }
     }
 }
-#endif
 
 // Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
 // (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
