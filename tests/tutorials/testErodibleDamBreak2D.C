@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -87,7 +88,7 @@ std::string dirOf(const char* file)
 
 } // namespace
 
-// About 60 s on 2 shared cores (the SPH run 30 s, interFoam 10 s).
+// 55 s of CPU time (2.5 min of wall time on the 2-core build machine at load average 9).
 TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
 {
     const fs::path c =
@@ -117,34 +118,39 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
               std::string::npos)
         << "particles left the domain";
 
+    // The numbers, for the test log.
+    std::cout << readText(c / "postProcessing" / "validation" / "numbers.dat")
+              << readText(c / "postProcessing" / "sphCompare" / "differences.dat");
     const auto rows = readNumbers(c / "postProcessing" / "validation" / "numbers.dat");
     ASSERT_EQ(rows.size(), 4u) << readText(c / "postProcessing" / "validation" / "numbers.dat");
     const double dp = 0.02;
     for (const auto& [t, r] : rows)
     {
         SCOPED_TRACE("t = " + std::to_string(t));
-        // Conservation.  Water: the depth between bed and surface integrated along the flume
-        // against 0.35 m x 3 m; sand: the bed above the rigid bottom against 0.1 m x 6 m.  Each
-        // profile level is a 0.5 crossing of the kernel-smoothed phase fractions, exact to dp/2
-        // on flat layers (utilities/sphBedProfile/README.md); a bias of dp/4 over the wetted
-        // length would be 0.005/0.35 = 1.4 % of the water, 0.005/0.1 = 5 % of the sand.  The
-        // tolerances, 3 % and 5 %, are those biases; measured (2026-12-13) within 0.6 % (water)
-        // and 2.5 % (sand, the sand in suspension and the dilated sheet-flow layer above the
-        // crossing count as missing).
-        EXPECT_NEAR(r.at("waterVolume/initial"), 1.0, 0.03);
-        EXPECT_NEAR(r.at("sandVolume/initial"), 1.0, 0.05);
-        // The upstream water surface (x < 0) against Ritter: shallow-water theory over a fixed
-        // frictionless bed, which upstream differs from the real (non-hydrostatic, frictional)
-        // flow mainly in the first 0.25 s near the gate.  interFoam at 2 cm on the same reach
-        // is measured 8-13 mm from Ritter; the SPH surface, above a bed scoured at the gate, is
-        // held to 20 mm (6 % of h0, one dp), measured 5-11 mm.
-        EXPECT_LT(r.at("rmsUp_SPH_Ritter"), 0.02);
-        // ... and against interFoam over the same reach: the two numerical solutions of one
-        // flow where the bed stays in place; measured 6-11 mm at this resolution, held to one dp.
+        // Conservation: the water (between bed and surface) and the sand (above the rigid
+        // bottom) of the sampled profiles, integrated along the flume, against the same
+        // integrals at t = 0, so that the readout bias of the levels (a fraction of dp at a
+        // free surface) cancels.  No particle leaves (asserted above), so a change is the
+        // sampling's: sand lifted into suspension or dilated above the 0.5 crossing, the bias
+        // over a wetted length that grows from 3 to 4.5 m.  2 % of the sand is a 1 cm layer
+        // over 1.2 m, the size of the scour hole; measured (2026-12-13) 0.2-0.4 % for both.
+        EXPECT_NEAR(r.at("waterVolume/t0"), 1.0, 0.02);
+        EXPECT_NEAR(r.at("sandVolume/t0"), 1.0, 0.02);
+        // The upstream water surface (x < 0), where the rarefaction wave hardly moves the bed,
+        // against interFoam over the fixed bed: two numerical solutions of one flow.  At
+        // dp = 2 cm the SPH surface reads up to dp/2 high (measured 7 mm on the resting column:
+        // the 0.5 crossing of the kernel-smoothed phase fraction) and interFoam smears its
+        // interface over a 2 cm cell: held to one dp; measured (2026-12-13) 9.9-13.1 mm at this
+        // resolution, 1.1-2.8 mm at the tutorial's dp = 1 cm.
         EXPECT_LT(r.at("rmsUp_SPH_interFoam"), dp);
+        // ... and against Ritter's shallow-water solution, which both numerical solutions
+        // miss by the non-hydrostatic start near the gate (interFoam at 2 cm: 12-17 mm): the
+        // SPH surface may be no further from Ritter than interFoam is, plus a quarter dp;
+        // measured 11.8-17.5 mm against interFoam's 12.2-17.3 mm.
+        EXPECT_LT(r.at("rmsUp_SPH_Ritter"), r.at("rmsUp_interFoam_Ritter") + 0.25 * dp);
         // Spinewine & Zech: the bed is scoured at the gate and the sand is deposited downstream
         // of it.  At least dp/2 down at the gate and dp/2 up downstream (the crossing method
-        // resolves dp/2), measured 25-35 mm of scour and 30-50 mm of deposit.
+        // resolves dp/2); measured 25-33 mm of scour and 54-74 mm of deposit.
         EXPECT_LT(r.at("bedAtGate_SPH"), -0.5 * dp);
         EXPECT_GT(r.at("bedMax_SPH"), 0.5 * dp);
         EXPECT_GT(r.at("xBedMax_SPH"), 0.0);
@@ -152,5 +158,12 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
         // Ritter's 2 sqrt(g h0) t (the ideal-fluid upper bound).
         EXPECT_LT(r.at("front_SPH"), r.at("front_Ritter"));
     }
-    fs::remove_all(c);
+    if (::testing::Test::HasFailure())
+    {
+        std::cout << "The case is kept for inspection: " << c.string() << "\n";
+    }
+    else
+    {
+        fs::remove_all(c);
+    }
 }

@@ -11,7 +11,8 @@ and evaluates Ritter's (1892) dry-bed dam-break solution over a fixed, frictionl
 Writes postProcessing/validation/interfaces.png (one panel per time, like the seed slides'
 "comparison of liquid-sediment profiles") and postProcessing/validation/numbers.dat, and prints
 the numbers: RMS differences of the water surface against interFoam and Ritter, front positions,
-the scour at the gate, and the water and sand volumes against the initial ones.
+the scour at the gate, and the water and sand volumes of the profiles against those at t = 0
+(postProcessing/sphBedProfile/0).
 
 Spinewine & Zech's (2007) measured profiles are not available as numbers (data/validation/
 README.md); given a digitised file with -measured FILE (CSV, '#' comments, header
@@ -119,6 +120,14 @@ def integral(xs, ys):
     return sum(0.5 * (ys[i] + ys[i + 1]) * (xs[i + 1] - xs[i]) for i in range(len(xs) - 1))
 
 
+def sandVolume(s):
+    return integral(s["x"], [b + BED for b in s["bedElevation"]])
+
+
+def waterVolume(s):
+    return integral(s["x"], s["waterDepth"])
+
+
 def front(xs, depth):
     wet = [x for x, d in zip(xs, depth) if d > DRY]
     return max(wet) if wet else float("nan")
@@ -168,13 +177,14 @@ def main(argv):
     order = sorted(range(len(ifXs)), key=lambda k: ifXs[k])
     c0 = math.sqrt(G * H0)
 
+    initial = readSph(case, 0.0)
     results = []
     lines = ["# erodibleDamBreak2D: SPH (mobile bed) against interFoam (fixed bed) and Ritter "
              "(fixed frictionless bed); lengths in m, volumes in m^2 (per unit width)",
              "# t  rmsUp_SPH_interFoam  rmsUp_SPH_Ritter  rmsUp_interFoam_Ritter  "
              "rmsWet_SPH_interFoam  front_SPH  front_interFoam  front_Ritter  bedAtGate_SPH  "
-             "bedMin_SPH  xBedMin_SPH  bedMax_SPH  xBedMax_SPH  sandVolume/initial  "
-             "waterVolume/initial"]
+             "bedMin_SPH  xBedMin_SPH  bedMax_SPH  xBedMax_SPH  sandVolume/t0  "
+             "waterVolume/t0"]
     for t in TIMES:
         s = readSph(case, t)
         hB = atTime(ifRows, t) if twin else []
@@ -207,10 +217,11 @@ def main(argv):
             "bedAtGate": interpolate(s["x"], bed, 0.0),
             "bedMin": bed[iMin], "xBedMin": s["x"][iMin],
             "bedMax": bed[iMax], "xBedMax": s["x"][iMax],
-            # Sand above the rigid bottom y = -BED, water between bed and surface, both per
-            # unit width along the sampled length (the 5 mm next to each wall left out).
-            "sand": integral(s["x"], [b + BED for b in bed]) / (BED * (s["x"][-1] - s["x"][0])),
-            "water": integral(s["x"], s["waterDepth"]) / (H0 * -s["x"][0]),
+            # Sand above the rigid bottom y = -BED and water between bed and surface, per unit
+            # width, against the same integrals of the profiles at t = 0: the readout bias of
+            # the sampled levels (a fraction of dp at a free surface) cancels.
+            "sand": sandVolume(s) / sandVolume(initial),
+            "water": waterVolume(s) / waterVolume(initial),
         }
         if t in measured:
             m = measured[t]
