@@ -154,9 +154,10 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
         EXPECT_LT(r.at("bedAtGate_SPH"), -0.5 * dp);
         EXPECT_GT(r.at("bedMax_SPH"), 0.5 * dp);
         EXPECT_GT(r.at("xBedMax_SPH"), 0.0);
-        // The surge over the mobile bed lags the fixed-bed one: the SPH front is behind
-        // Ritter's 2 sqrt(g h0) t (the ideal-fluid upper bound).
-        EXPECT_LT(r.at("front_SPH"), r.at("front_Ritter"));
+        // The surge over the mobile bed lags the one over the fixed bed: it spends momentum
+        // on scouring the sand and pushing the deposit ahead of it.  Measured 0.39 / 0.50,
+        // 0.82 / 1.28, 1.14 / 2.13, 1.38 / 2.98 m (SPH / interFoam).
+        EXPECT_LT(r.at("front_SPH"), r.at("front_interFoam"));
     }
     if (::testing::Test::HasFailure())
     {
