@@ -88,7 +88,7 @@ std::string dirOf(const char* file)
 
 } // namespace
 
-// 55 s of CPU time (2.5 min of wall time on the 2-core build machine at load average 9).
+// 42-55 s of CPU time; 76-150 s of wall time on the 2-core build machine at load average 8-9.
 TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
 {
     const fs::path c =
