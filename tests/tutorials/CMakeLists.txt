@@ -11,3 +11,11 @@ target_compile_definitions(testErodibleDamBreak2D PRIVATE
     SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>")
 add_dependencies(testErodibleDamBreak2D scourSphFoam sphCreateParticles sphBedProfile sphToFoam
     foamInterfaceHeight sphCompare)
+
+# soilCollapse (tutB): its Allrun at dp = 1 cm.
+scour_add_gtest(testSoilCollapse LABELS physics SOURCES testSoilCollapse.C TIMEOUT 300)
+target_compile_definitions(testSoilCollapse PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_SPHCREATEPARTICLES="$<TARGET_FILE:sphCreateParticles>"
+    SCOUR_SPHBEDPROFILE="$<TARGET_FILE:sphBedProfile>")
+add_dependencies(testSoilCollapse scourSphFoam sphCreateParticles sphBedProfile)
