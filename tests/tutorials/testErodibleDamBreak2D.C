@@ -109,7 +109,7 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
                              ":" + std::getenv("PATH");
     const std::string cmd = "cd '" + c.string() + "' && PATH='" + path +
                             "' WM_PROJECT_DIR=/usr/share/openfoam OMP_NUM_THREADS=2 "
-                            "DISPLAY= WAYLAND_DISPLAY= ./Allrun > log.Allrun 2>&1";
+                            "DISPLAY= WAYLAND_DISPLAY= ./Allrun -noMultiphase > log.Allrun 2>&1";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readText(c / "log.Allrun");
     ASSERT_TRUE(fs::exists(c / "postProcessing" / "validation" / "interfaces.png"));

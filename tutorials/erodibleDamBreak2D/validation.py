@@ -5,6 +5,9 @@ Reads (paths relative to the case folder):
   postProcessing/sphBedProfile/<t>/flume_bedElevation_waterDepth_waterSurface.csv   SPH (sphBedProfile)
   interFoam/postProcessing/foamInterfaceHeight/0/height.dat                         interFoam over the
                                                                                     fixed bed (hB = depth)
+and, when its twin has run (multiphaseInterFoam/Allrun; ./Allrun runs it unless -noMultiphase),
+  multiphaseInterFoam/postProcessing/foamInterfaceHeight{Sediment,Water}/0/height.dat
+                                                                        the viscoplastic twin
 and evaluates Ritter's (1892) dry-bed dam-break solution over a fixed, frictionless bed
 (the formula of data/validation/ritter_1892_dry_dambreak_selfsimilar.csv).
 
@@ -76,6 +79,37 @@ def readInterFoam(case):
                 values = [float(v) for v in line.split()]
                 rows[values[0]] = values[1::2]  # hB of each location (hB, hL pairs)
     return xs, rows
+
+
+def readMultiphase(case):
+    """(x, {time: bed}, {time: surface}) of the multiphaseInterFoam twin, or None if not run:
+    bed = -BED + hB(alpha.sediment), surface = bed + hB(alpha.water) (integral definition)."""
+    base = os.path.join(case, "multiphaseInterFoam", "postProcessing")
+    files = [os.path.join(base, "foamInterfaceHeight" + n, "0", "height.dat")
+             for n in ("Sediment", "Water")]
+    if not all(os.path.isfile(f) for f in files):
+        return None
+    parsed = []
+    for f in files:
+        xs, rows = [], {}
+        with open(f) as fh:
+            for line in fh:
+                if line.startswith("# Location") and ":" in line:
+                    xs.append(float(line.split(":", 1)[1].strip().strip("()").split()[0]))
+                elif line.strip() and not line.startswith("#"):
+                    v = [float(w) for w in line.split()]
+                    rows[v[0]] = v[1::2]
+        parsed.append((xs, rows))
+    xs = parsed[0][0]
+    order = sorted(range(len(xs)), key=lambda k: xs[k])
+    bed, surface = {}, {}
+    for t, hs in parsed[0][1].items():
+        hw = parsed[1][1].get(t)
+        if hw is None:
+            continue
+        bed[t] = [-BED + hs[k] for k in order]
+        surface[t] = [-BED + hs[k] + hw[k] for k in order]
+    return [xs[k] for k in order], bed, surface
 
 
 def atTime(rows, t):
@@ -172,6 +206,7 @@ def main(argv):
                  "[-noInterFoam] [-noPlot])" % argv[i])
         i += 1
     measured = readMeasured(measuredPath) if measuredPath else {}
+    multiphase = readMultiphase(case)
     ifXs, ifRows = readInterFoam(case) if twin else ([], {})
     # The profile locations of foamInterfaceHeight are the ones after the 5 gauges: every 5 cm.
     order = sorted(range(len(ifXs)), key=lambda k: ifXs[k])
@@ -223,6 +258,20 @@ def main(argv):
             "sand": sandVolume(s) / sandVolume(initial),
             "water": waterVolume(s) / waterVolume(initial),
         }
+        if multiphase:
+            mx = multiphase[0]
+            mBed, mSurf = atTime(multiphase[1], t), atTime(multiphase[2], t)
+            r["mpBed"], r["mpSurf"] = mBed, mSurf
+            # Over the reach where either bed has moved by more than DRY (the rest of the
+            # flume is undisturbed in both).
+            r["rmsBedMultiphase"] = rms([interpolate(mx, mBed, x) - b
+                                         for x, b in zip(s["x"], bed)
+                                         if max(abs(b), abs(interpolate(mx, mBed, x))) > DRY])
+            r["rmsSurfMultiphase"] = rms([interpolate(mx, mSurf, x) - w
+                                          for x, w, d in zip(s["x"], s["waterSurface"],
+                                                             s["waterDepth"])
+                                          if d > DRY or interpolate(mx, mSurf, x)
+                                          - interpolate(mx, mBed, x) > DRY])
         if t in measured:
             m = measured[t]
             r["rmsSurfMeasured"] = rms([interpolate(s["x"], s["waterSurface"], x) - y
@@ -237,6 +286,10 @@ def main(argv):
                                         r["frontRitter"], r["bedAtGate"], r["bedMin"],
                                         r["xBedMin"], r["bedMax"], r["xBedMax"], r["sand"],
                                         r["water"]))
+        if "rmsBedMultiphase" in r:
+            lines.append("# t = %g: SPH against multiphaseInterFoam (viscoplastic sand): RMS bed "
+                         "(where either has moved) %.4f m, water surface (wetted) %.4f m"
+                         % (t, r["rmsBedMultiphase"], r["rmsSurfMultiphase"]))
         if "rmsSurfMeasured" in r:
             lines.append("# t = %g: RMS against the measurements: water surface %.4f m, bed %.4f m"
                          % (t, r["rmsSurfMeasured"], r["rmsBedMeasured"]))
@@ -262,6 +315,11 @@ def main(argv):
                     label="Ritter, fixed bed")
             if twin:
                 ax.plot(fx, fh, color="tab:cyan", lw=1.2, ls="-.", label="interFoam, fixed bed")
+            if multiphase:
+                ax.plot(multiphase[0], r["mpSurf"], color="tab:purple", lw=1, ls=":",
+                        label="multiphaseInterFoam water")
+                ax.plot(multiphase[0], r["mpBed"], color="tab:red", lw=1, ls=":",
+                        label="multiphaseInterFoam bed")
             ax.fill_between(s["x"], [-BED] * len(s["x"]), s["bedElevation"], color="#d8c08a",
                             lw=0)
             ax.plot(s["x"], s["bedElevation"], color="#8a5a00", lw=1.6, label="SPH bed")
