@@ -3,11 +3,12 @@
 // temporary copy, at a coarse resolution: dp = 2 cm for SPH (5 particles across the bed), 2 cm
 // cells for the interFoam twin over the fixed bed.  The tutorial's validation.py writes the
 // numbers asserted here (postProcessing/validation/numbers.dat):
-//   - conservation: the water and the sand of the profiles against the initial volumes;
+//   - conservation: the water and the sand of the profiles against those at t = 0;
 //   - the upstream water surface (x < 0, where the rarefaction wave hardly moves the bed)
 //     against Ritter's (1892) analytical solution and against interFoam over the fixed bed;
-//   - the erosion Spinewine & Zech report: a scour hole at the gate and the eroded sand carried
-//     downstream as a raised bed behind the surge.
+//   - the erosion of the seed slides' and Spinewine & Zech's figures: a scour hole at the gate
+//     and the eroded sand carried downstream as a raised bed, the surge slower than over the
+//     fixed bed.
 // The measured Spinewine & Zech profiles are not available as numbers
 // (data/validation/README.md), so no assertion is against them.
 
@@ -106,7 +107,7 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
     const std::string path = dirOf(SCOUR_SOLVER) + ":" + dirOf(SCOUR_SPHCREATEPARTICLES) + ":" +
                              dirOf(SCOUR_SPHBEDPROFILE) + ":" + dirOf(SCOUR_SPHTOFOAM) + ":" +
                              dirOf(SCOUR_FOAMINTERFACEHEIGHT) + ":" + dirOf(SCOUR_SPHCOMPARE) +
-                             ":" + std::getenv("PATH");
+                             ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
     const std::string cmd = "cd '" + c.string() + "' && PATH='" + path +
                             "' WM_PROJECT_DIR=/usr/share/openfoam OMP_NUM_THREADS=2 "
                             "DISPLAY= WAYLAND_DISPLAY= ./Allrun -noMultiphase > log.Allrun 2>&1";
@@ -148,9 +149,9 @@ TEST(ErodibleDamBreak2D, CoarseRunAgainstRitterInterFoamAndConservation)
         // SPH surface may be no further from Ritter than interFoam is, plus a quarter dp;
         // measured 11.8-17.5 mm against interFoam's 12.2-17.3 mm.
         EXPECT_LT(r.at("rmsUp_SPH_Ritter"), r.at("rmsUp_interFoam_Ritter") + 0.25 * dp);
-        // Spinewine & Zech: the bed is scoured at the gate and the sand is deposited downstream
-        // of it.  At least dp/2 down at the gate and dp/2 up downstream (the crossing method
-        // resolves dp/2); measured 25-33 mm of scour and 54-74 mm of deposit.
+        // The bed is scoured at the gate and the sand is deposited downstream of it.  At least dp/2
+        // down at the gate and dp/2 up downstream (the crossing method resolves dp/2); measured
+        // 25-33 mm of scour and 54-74 mm of deposit.
         EXPECT_LT(r.at("bedAtGate_SPH"), -0.5 * dp);
         EXPECT_GT(r.at("bedMax_SPH"), 0.5 * dp);
         EXPECT_GT(r.at("xBedMax_SPH"), 0.0);

@@ -55,7 +55,8 @@ TEST(SoilCollapse, RunOutBetweenTheSandAndGlassBeadLawsAndDepositAtRest)
              fs::copy_options::recursive);
     ASSERT_EQ(std::system(("'" + (c / "Allclean").string() + "'").c_str()), 0);
     const std::string path = dirOf(SCOUR_SOLVER) + ":" + dirOf(SCOUR_SPHCREATEPARTICLES) + ":" +
-                             dirOf(SCOUR_SPHBEDPROFILE) + ":" + std::getenv("PATH");
+                             dirOf(SCOUR_SPHBEDPROFILE) + ":" +
+                             (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
     const std::string cmd = "cd '" + c.string() + "' && PATH='" + path +
                             "' WM_PROJECT_DIR=/usr/share/openfoam OMP_NUM_THREADS=2 "
                             "./Allrun -dp 0.01 > log.Allrun 2>&1";
