@@ -45,7 +45,6 @@
 #include "physics/SpsTurbulence.H"
 #include "physics/SuspensionViscosity.H"
 #include "physics/TaitEquationOfState.H"
-#include "physics/VariableViscosityCorrection.H"
 
 #include <cmath>
 
@@ -113,7 +112,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
     }
-    VariableViscosityCorrection<Real> variableMu;
 
     forEachNeighbour(
         i, v, g, p.support * p.support,
@@ -182,14 +180,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H).
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
                     acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij);
-                    if (sedimentI)
-                    {
-                        // mu_j - mu_i seen through the pair viscosity
-                        // (VariableViscosityCorrection.H); a wall or water neighbour: no jump.
-                        const Real dmu =
-                            sedimentJ ? Real(2) * (pairViscosity(muI, muj) - muI) : Real(0);
-                        variableMu.add(volumej, F, rij, uij, dmu);
-                    }
                 }
                 else if (!useArtificial)
                 {
@@ -239,13 +229,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     if (fluidI)
     {
         acc += bodyAcceleration(p);
-        if constexpr (Multiphase)
-        {
-            if (sedimentI)
-            {
-                acc += variableMu.acceleration(rhoi, g.dimension);
-            }
-        }
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
         v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
         v.viscDt[i] = viscMax;
