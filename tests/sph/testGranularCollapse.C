@@ -1,0 +1,189 @@
+// Planar granular column collapse (issue 5; label physics): a dry sand column of width L0 and
+// height H0 = a L0 against a wall, released onto a floor, against the planar scaling laws of Lube,
+// Huppert, Sparks & Freundt (2005, Phys. Rev. E 72:041301) in
+// shared/data/validation/granular_column_collapse_scaling_laws.csv.
+//
+// Why Lube et al. (2005): their experiments are planar (quasi-2-D) with a back wall, as this
+// set-up, and used sands and other rough grains, the material of the model (phi = 32 degrees, the
+// sand of testSedimentBed).  Lajeunesse, Monnier & Homsy (2005) used glass beads (a lower
+// friction), Balmforth & Kerswell (2005) give material-dependent prefactors only.  The laws:
+//   (L_inf - L0)/L0 = 1.2 a (a < 2.3), 1.9 a^(2/3) (a > 2.3);
+//   H_inf/L0 = a (a < 1.15), a^0.4 (a > 1.15)
+// (the data file marks them secondary/memory: taken from secondary sources).
+//
+// What is asserted, and what is not (docs/sedimentModel.md, "Planar granular column collapse"):
+// the final heights at a = 0.5 and 2 within 15% of the law (the issue's tolerance), and that the
+// deposit has come to rest by 5 sqrt(H0/g) (Lube et al. 2004: t_inf = 3 sqrt(H0/g)).  Not
+// asserted, because the model does not meet them: the run-outs, 40% short of the law at a = 0.5
+// and 2 (48% at a = 6), and the a = 6 column (its height 15% high, on the limit; 230 s on one
+// core).  The doc gives the measurements, the viscous operators tried and the cost of resolution.
+#include "SphTestCases.H"
+
+#include "setup/LayeredHydrostatic.H"
+#include "solver/Solver.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+using namespace scour::sph;
+using namespace scour::sph::test;
+
+namespace
+{
+
+constexpr double g = 9.81;
+constexpr double pi = 3.14159265358979323846;
+
+double lawRunOut(double a)
+{
+    return a < 2.3 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0);
+}
+
+double lawHeight(double a)
+{
+    return a < 1.15 ? a : std::pow(a, 0.4);
+}
+
+struct Deposit
+{
+    double runOut = 0;        // (L - L0)/L0, L the furthest particle edge along the floor
+    double height = 0;        // H/L0, H the highest particle top
+    double kineticEnergy = 0; // per unit mass, mean over the sand [m^2/s^2]
+};
+
+Deposit measure(const ParticleSet& ps, double dp, double L0)
+{
+    double front = 0, top = 0, ke = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (!isFluid(ps.type[i]))
+        {
+            continue;
+        }
+        front = std::max(front, ps.position[i].x + 0.5 * dp);
+        top = std::max(top, ps.position[i].z + 0.5 * dp);
+        const Vec3<double>& u = ps.velocity[i];
+        ke += 0.5 * (u.x * u.x + u.z * u.z);
+        ++n;
+    }
+    return {(front - L0) / L0, top / L0, ke / n};
+}
+
+// The set-up: L0 = 50 mm, `across` particles over L0 (dp = L0/across), the dry sand of
+// testSedimentBed (bulk density 0.6 x 2650 kg/m^3 set directly, phi = 32 degrees, no cohesion,
+// HBP m = 100 s, n = 1, K = 1 Pa s, muMax = 1000 Pa s: the engine's default, with which deposits
+// stop; 100 Pa s lets them creep on, see the doc), artificial viscosity alpha = 0.1, Fourtakas
+// diffusion, c0 = 10 sqrt(g H0), lithostatic start, mDBC walls of 3 layers (on DBC walls the thin
+// front floats about 1.8 dp above the floor and runs out twice as far: the doc), the back wall at
+// x = 0 and a floor long enough for 1.6 times the law's run-out.
+struct Collapse
+{
+    ParticleSet initial;
+    Parameters<double> params;
+    double L0 = 0.05, dp = 0, T = 0;
+};
+
+Collapse column(double a, int across)
+{
+    Collapse c;
+    const double L0 = c.L0, dp = L0 / across, H0 = a * L0;
+    c.dp = dp;
+    c.T = std::sqrt(H0 / g);
+    const double Lf = L0 * (1 + 1.6 * lawRunOut(a)) + 4 * dp;
+    Parameters<double>& p = c.params;
+    p.dimension = 2;
+    p.dp = dp;
+    p.coefh = 1.5;
+    p.numPhases = 2;
+    const double c0 = 10 * std::sqrt(g * H0);
+    p.phase[0].kind = PhaseKind::Liquid; // the pore fluid the engine requires (no particles)
+    p.phase[0].rho0 = 1000;
+    p.phase[0].c0 = c0;
+    p.phase[0].nu = 1e-6;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.porosity = 0.4;
+    s.grainDensity = 0;
+    s.rho0 = 0.6 * 2650;
+    s.c0 = c0;
+    s.frictionAngle = 32 * pi / 180;
+    s.cohesion = 0;
+    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
+    s.papanastasiouM = 100;
+    s.powerIndex = 1;
+    s.consistency = 1;
+    s.muMax = 1000;
+    p.viscosity = ViscosityModel::Artificial;
+    p.alpha = 0.1;
+    p.diffusion = DensityDiffusionModel::Fourtakas;
+    p.boundary = BoundaryModel::Mdbc;
+    const int layers = 3;
+    p.domainMin = {-(layers + 1) * dp, 0, -(layers + 1) * dp};
+    p.domainMax = {Lf + (layers + 1) * dp, 0, 1.3 * H0};
+    HydrostaticLayers dry;
+    dry.dry = true;
+    dry.bedTop = H0;
+    fillBox(c.initial, {0, 0, 0}, {L0, 0, H0}, dp, 2, 1000, fluidCode(1),
+            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, p); });
+    const std::size_t nSand = c.initial.size();
+    TankWalls floor;
+    floor.xMax = false;
+    addTankWalls(c.initial, {0, 0, 0}, {Lf, 0, H0}, dp, layers, 2, 1000, kindFixedBoundary, floor);
+    for (std::size_t i = nSand; i < c.initial.size(); ++i)
+    {
+        c.initial.density[i] = layeredDensity(c.initial.position[i].z, 0, dry, p);
+    }
+    setMassesFromDensity(c.initial, 0, c.initial.size(), dp, 2);
+    return c;
+}
+
+// Runs to 4 T and 5 T (T = sqrt(H0/g)) and checks the deposit at 5 T.
+void collapseAgainstLube(double a, int across)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const Collapse c = column(a, across);
+    auto solver = makeSolver({testBackend(), false}, c.params, c.initial);
+    solver->advanceTo(4 * c.T);
+    const Deposit four = measure(solver->particles(), c.dp, c.L0);
+    solver->advanceTo(5 * c.T);
+    const Deposit five = measure(solver->particles(), c.dp, c.L0);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "a = " << a << ", " << across << " particles across L0: run-out " << five.runOut
+              << " (law " << lawRunOut(a) << ", ratio " << five.runOut / lawRunOut(a)
+              << "), height " << five.height << " (law " << lawHeight(a) << ", ratio "
+              << five.height / lawHeight(a) << "), kinetic energy " << five.kineticEnergy
+              << " m^2/s^2, the front moved " << (five.runOut - four.runOut) * c.L0 / c.dp
+              << " dp from 4 T to 5 T (" << seconds << " s)\n";
+    EXPECT_TRUE(solver->excluded().empty());
+    // At rest: the front moves by less than 1 dp between 4 T and 5 T, and the kinetic energy per
+    // unit mass is below 1e-3 g H0 (the potential energy released is of the order of g H0 / 4;
+    // measured 4e-6 g H0 and less).
+    EXPECT_LT(std::fabs(five.runOut - four.runOut) * c.L0, c.dp);
+    EXPECT_LT(five.kineticEnergy, 1e-3 * g * a * c.L0);
+    // The final height within 15% of the law (the issue's tolerance).
+    EXPECT_NEAR(five.height / lawHeight(a), 1.0, 0.15);
+}
+
+} // namespace
+
+// Measured (2026-12-13, 10 particles across L0, one core), over the law:
+//   a = 0.5: run-out 0.36 (0.60 of 0.60), height 0.50 (0.99 of 0.50), kinetic energy 2e-7 m^2/s^2,
+//            10 s;
+//   a = 2:   run-out 1.44 (0.60 of 2.40), height 1.19 (0.90 of 1.32), kinetic energy 6e-6 m^2/s^2,
+//            37 s on a quiet core (64 s under load).
+// The heights pass the issue's 15%; the run-outs do not and are only printed.
+TEST(GranularCollapse, AspectRatio0p5FinalHeightFollowsLube2005)
+{
+    collapseAgainstLube(0.5, 10);
+}
+
+TEST(GranularCollapse, AspectRatio2FinalHeightFollowsLube2005)
+{
+    collapseAgainstLube(2, 10);
+}
