@@ -517,6 +517,46 @@ TEST(CreateParticles, LayeredWaterOverSedimentHasTheHydrostaticTotalStress)
     }
 }
 
+// A dry granular case (tutorials/soilCollapse): sediment particles only.  The first phase, a
+// liquid, has no particle: it only lends the walls its equation of state; the bed carries its
+// own weight, p = rho_sat g (0.1 - y).  An empty sediment phase is still an error.
+TEST(CreateParticles, DryGranularCaseLeavesTheFirstLiquidPhaseEmpty)
+{
+    const fs::path c = layeredCase("dryBed", false);
+    writeText(c / "system" / "particlesDict",
+              header("particlesDict") + layeredWalls +
+                  "regions\n(\n"
+                  "    bed { type box; min (0 0 -1); max (0.2 0.1 1); phase sand; }\n);\n");
+    std::ostringstream log;
+    const particles::CreateSummary s = particles::createParticles(c, log);
+    ASSERT_EQ(s.phaseCount.size(), 2u);
+    EXPECT_EQ(s.phaseCount[0], 0u);
+    EXPECT_EQ(s.phaseCount[1], 200u);
+    EXPECT_NE(log.str().find("phase water: 0 (a dry case"), std::string::npos) << log.str();
+    const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
+    const std::vector<double> pressure =
+        FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();
+    const double rhoSat = 0.4 * 1000 + 0.6 * 2650, g = 9.81;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+    {
+        if (sph::isFluid(std::uint32_t(cloud.type[i])))
+        {
+            // Exact column sums (the bed top lies on a lattice cell face), as above.
+            EXPECT_NEAR(pressure[i], rhoSat * g * (0.1 - cloud.position[i][1]), 1e-9 * rhoSat * g)
+                << cloud.position[i][1];
+        }
+    }
+
+    const fs::path wet = layeredCase("waterWithoutSand", false);
+    writeText(wet / "system" / "particlesDict",
+              header("particlesDict") + layeredWalls +
+                  "regions\n(\n"
+                  "    water { type box; min (0 0 -1); max (0.2 0.25 1); }\n);\n");
+    const FatalIOError e = expectIOError(wet);
+    EXPECT_EQ(e.keyword(), "sand");
+    EXPECT_NE(std::string(e.what()).find("has no particle"), std::string::npos) << e.what();
+}
+
 TEST(CreateParticles, LayeredCaseRunsInScourSphFoam)
 {
     const fs::path c = layeredCase("layeredRun", false);

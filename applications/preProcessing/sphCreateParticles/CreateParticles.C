@@ -221,7 +221,10 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
     const GeneratedParticles g =
         generateParticles(spec, lattice, domain, mesh.get(), locator.get());
 
-    // Every phase of sphProperties must have particles.
+    // Every phase of sphProperties must have particles, except the first one in a dry granular
+    // case: the first phase must be a liquid (the walls take its equation of state), and with
+    // sediment particles but no liquid ones it only lends the walls that equation (no pore water:
+    // the skeleton carries the whole weight).
     std::vector<std::size_t> perPhase(c.settings.phases.size(), 0);
     for (std::size_t i = 0; i < g.size(); ++i)
     {
@@ -230,9 +233,14 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
             ++perPhase[std::size_t(g.phase[i])];
         }
     }
+    bool sediment = false;
     for (std::size_t p = 0; p < perPhase.size(); ++p)
     {
-        if (perPhase[p] == 0)
+        sediment = sediment || (c.settings.phases[p].type == "sediment" && perPhase[p] > 0);
+    }
+    for (std::size_t p = 0; p < perPhase.size(); ++p)
+    {
+        if (perPhase[p] == 0 && !(p == 0 && sediment))
         {
             throw FatalIOError("phase " + c.settings.phases[p].name +
                                    " of constant/sphProperties has no particle: no region of "
@@ -303,7 +311,9 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         sum.phaseCount.push_back(perPhase[ph]);
         sum.phaseC0.push_back(p.phase[ph].c0);
         sum.phaseRho0.push_back(p.phase[ph].rho0);
-        log << "    phase " << c.settings.phases[ph].name << ": " << perPhase[ph] << "\n";
+        log << "    phase " << c.settings.phases[ph].name << ": " << perPhase[ph]
+            << (perPhase[ph] == 0 ? " (a dry case: the walls' equation of state only)" : "")
+            << "\n";
     }
     for (std::size_t r = 0; r < spec.regions.size(); ++r)
     {
