@@ -15,8 +15,9 @@
 // the final heights at a = 0.5 and 2 within 15% of the law (the tolerance), and that the
 // deposit has come to rest by 5 sqrt(H0/g) (Lube et al. 2004: t_inf = 3 sqrt(H0/g)).  Not
 // asserted, because the model does not meet them: the run-outs, 40% short of the law at a = 0.5
-// and 2 (48% at a = 6), and the a = 6 column (its height 15% high, on the limit; 230 s on one
-// core).  The doc gives the measurements, the viscous operators tried and the cost of resolution.
+// and 2 (57% at a = 6), and the a = 6 column (its height 18% high, still moving at 5 T; 2-4 min
+// on one core; tutorials/granularCollapse2D runs it).  The doc gives the measurements, the
+// viscous operators tried and the cost of resolution.
 #include "SphTestCases.H"
 
 #include "setup/LayeredHydrostatic.H"
@@ -163,7 +164,7 @@ void collapseAgainstLube(double a, int across)
     EXPECT_TRUE(solver->excluded().empty());
     // At rest: the front moves by less than 1 dp between 4 T and 5 T, and the kinetic energy per
     // unit mass is below 1e-3 g H0 (the potential energy released is of the order of g H0 / 4;
-    // measured 4e-6 g H0 and less).
+    // measured 6e-6 g H0 and less).
     EXPECT_LT(std::fabs(five.runOut - four.runOut) * c.L0, c.dp);
     EXPECT_LT(five.kineticEnergy, 1e-3 * g * a * c.L0);
     // The final height within 15% of the law (the tolerance).
