@@ -177,9 +177,11 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
                 if (sedimentI || sedimentJ)
                 {
-                    // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H).
+                    // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
+                    // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
-                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij);
+                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
+                           viscFactor;
                 }
                 else if (!useArtificial)
                 {
