@@ -238,7 +238,12 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // rows slow by about 0.12 dp times the wall shear rate (2.3% of u_max already in the Newtonian
 // channel at 20 particles across); relative to u_max it grows as (h - y0) shrinks, and the
 // kernel smooths the yield surface over a support, which puts a little shear into the plug edge.
-// Both fall with dp: xi = 0.5 at 40 across gives 3.3% and y0 -1.4%.
+// Both fall with dp: xi = 0.5 at 40 across gives 3.25% and y0 -2.2% (2026-12-13).  Row by row at
+// xi = 0.5, 30 across (docs/sedimentModel.md, "Bingham plane Poiseuille at xi = 0.5"): the whole
+// sheared layer is offset by -3.9% to -4.5% of u_max from the first row on (the mDBC no-slip wall
+// offset of the Newtonian channel, relative to u_max twice as large at xi = 0.5), while each row's
+// shear rate is within 1-3% of (G/mu_p)(|y| - y0); the plug, +3.0%, is that offset plus 1.5% of
+// creep (mu_max = 100 mu_p) and about 2% of shear in the rows next to the yield surface.
 //
 // Tolerances: 3% (the issue's) for the profile and y0 at xi = 0.25, Bingham and HB; at xi = 0.5,
 // where 30 particles across leave 7.5 dp of sheared layer and 3% is not reached, 5%.
