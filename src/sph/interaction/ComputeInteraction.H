@@ -45,7 +45,6 @@
 #include "physics/SpsTurbulence.H"
 #include "physics/SuspensionViscosity.H"
 #include "physics/TaitEquationOfState.H"
-#include "physics/WallFriction.H"
 
 #include <cmath>
 
@@ -109,11 +108,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Real fluidVolume = selfVolumeKernel;
     Real sedimentVolume = sedimentI ? selfVolumeKernel : Real(0);
     HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
-    // Cohesionless frictional sediment: the wall neighbours' viscous and pressure accelerations,
-    // kept apart for the Coulomb bound of WallFriction.H.
-    const bool wallFriction = sedimentI && phI.yieldKappa == Real(0) && phI.yieldAlpha > Real(0);
-    Vec3<Real> viscousWall{0, 0, 0};
-    Vec3<Real> pressureWall{0, 0, 0};
     if (sedimentI)
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
@@ -171,8 +165,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             }
             const Real pressureTerm =
                 monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
-            const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
-            acc += pressureAcc;
+            acc += rij * (-massj * pressureTerm * F);
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
@@ -187,18 +180,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
                     // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
-                    const Vec3<Real> visc =
-                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
-                        viscFactor;
-                    if (wallFriction && !fluidJ)
-                    {
-                        viscousWall += visc;
-                        pressureWall += pressureAcc;
-                    }
-                    else
-                    {
-                        acc += visc;
-                    }
+                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
+                           viscFactor;
                 }
                 else if (!useArtificial)
                 {
@@ -248,13 +231,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     if (fluidI)
     {
         acc += bodyAcceleration(p);
-        if constexpr (Multiphase)
-        {
-            if (wallFriction)
-            {
-                acc += coulombWallFriction(viscousWall, pressureWall, phI.yieldAlpha);
-            }
-        }
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
         v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
         v.viscDt[i] = viscMax;
