@@ -175,9 +175,9 @@ void collapseAgainstLube(double a, int across)
 
 // Measured (2026-12-13, 10 particles across L0, one core), over the law:
 //   a = 0.5: run-out 0.36 (0.60 of 0.60), height 0.50 (0.99 of 0.50), kinetic energy 2e-7 m^2/s^2,
-//            10 s;
+//            4-10 s;
 //   a = 2:   run-out 1.44 (0.60 of 2.40), height 1.19 (0.90 of 1.32), kinetic energy 6e-6 m^2/s^2,
-//            37 s on a quiet core (64 s under load).
+//            23-37 s on a quiet core (64 s under load).
 // The heights pass the 15%; the run-outs do not and are only printed.
 TEST(GranularCollapse, AspectRatio0p5FinalHeightFollowsLube2005)
 {
