@@ -74,7 +74,13 @@ SphProbes::SphProbes(const std::string& name, const Dictionary& dict, const RunC
     sediment_ = dict.getCheckOrDefault<std::string>(
                     "alpha", "alpha.water", oneOf({"alpha.water", "alpha.sediment"}),
                     "alpha.water or alpha.sediment") == "alpha.sediment";
-    Eigen::Vector3d g = -case_.up();
+    // The down of the water levels: constant/g unless given; probes alone need none (a channel
+    // driven by a body force has no gravity).
+    Eigen::Vector3d g(0, -1, 0);
+    if (!dict.found("direction") && !heightLocations_.empty())
+    {
+        g = -case_.up();
+    }
     if (dict.found("direction"))
     {
         const Point d = dict.get<Point>("direction");

@@ -98,6 +98,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
                      "limits",
                      "domain",
                      "motions",
+                     "bodyForce",
                      "cloud",
                      "device",
                      "precision",
@@ -265,6 +266,24 @@ void readSphDict(const Dictionary& d, SphCase& c)
             ++k;
         }
         p.numMotions = k;
+    }
+    {
+        // A constant acceleration of the fluid beside gravity (the engine's bodyForce): the
+        // pressure gradient -dp/dx / rho that drives a periodic channel (Morris et al. 1997),
+        // which gravity cannot stand for without a hydrostatic initial state along the period.
+        const Eigen::Vector3d f = d.getOrDefault<Eigen::Vector3d>("bodyForce", {0, 0, 0});
+        if (!f.allFinite())
+        {
+            failAt(d, "bodyForce", "bodyForce must be finite");
+        }
+        const int n = c.axes.normalAxis();
+        if (n >= 0 && f[n] != 0)
+        {
+            failAt(d, "bodyForce",
+                   "bodyForce has a component normal to the plane of motion " +
+                       std::string(planeName(s.plane)) + " of the 2-D case");
+        }
+        p.bodyForce = c.axes.vectorToEngine({f.x(), f.y(), f.z()});
     }
     s.cloudName = d.getOrDefault<std::string>("cloud", "sph");
     if (!isValidFoamWord(s.cloudName))

@@ -221,7 +221,9 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
     const GeneratedParticles g =
         generateParticles(spec, lattice, domain, mesh.get(), locator.get());
 
-    // Every phase of sphProperties must have particles.
+    // Every phase of sphProperties must have particles, except the first liquid when a sediment
+    // phase has some: it is then only the pore water and the walls' equation of state of the
+    // sediment (a viscoplastic fluid alone in a channel, tutorials/binghamPoiseuille).
     std::vector<std::size_t> perPhase(c.settings.phases.size(), 0);
     for (std::size_t i = 0; i < g.size(); ++i)
     {
@@ -230,9 +232,26 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
             ++perPhase[std::size_t(g.phase[i])];
         }
     }
+    bool sedimentFilled = false;
+    std::size_t firstLiquid = perPhase.size();
     for (std::size_t p = 0; p < perPhase.size(); ++p)
     {
-        if (perPhase[p] == 0)
+        const bool liquid = c.settings.phases[p].type == "liquid";
+        sedimentFilled = sedimentFilled || (!liquid && perPhase[p] > 0);
+        if (liquid && firstLiquid == perPhase.size())
+        {
+            firstLiquid = p;
+        }
+    }
+    for (std::size_t p = 0; p < perPhase.size(); ++p)
+    {
+        if (perPhase[p] == 0 && p == firstLiquid && sedimentFilled)
+        {
+            log << "    phase " << c.settings.phases[p].name
+                << ": no particle (the pore water and the walls' equation of state of the "
+                   "sediment phases only)\n";
+        }
+        else if (perPhase[p] == 0)
         {
             throw FatalIOError("phase " + c.settings.phases[p].name +
                                    " of constant/sphProperties has no particle: no region of "

@@ -1,0 +1,17 @@
+# tests/tutorials: the validation tutorials of tutorials/ (issue 8) run as a user runs them
+# (Allrun in a copy of the case folder, at its coarse resolution, with this build's applications
+# on PATH), their results against the analytical solutions and the data (label physics).
+# One block per helper; each test file is named after its tutorial.
+
+# --- damBreakMartinMoyce, poiseuille, couette, binghamPoiseuille -------------------------------
+foreach(tutorial DamBreakMartinMoyce Poiseuille Couette BinghamPoiseuille)
+    scour_add_gtest(test${tutorial} LABELS physics SOURCES test${tutorial}.C LIBS sphCase
+        TIMEOUT 300)
+    target_include_directories(test${tutorial} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+    target_compile_definitions(test${tutorial} PRIVATE
+        SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+        SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>"
+        SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>")
+    add_dependencies(test${tutorial} scourSphFoam sphCreateParticles sphProbes)
+endforeach()
+# --- end of damBreakMartinMoyce, poiseuille, couette, binghamPoiseuille ------------------------
