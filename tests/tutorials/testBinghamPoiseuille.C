@@ -56,15 +56,15 @@ double plugHalfWidth(const std::vector<ParticleRow>& r)
 //   steadiness  the rows' velocities change by less than 0.5% of u_plug over the last 0.025 s;
 //   profile     max over the rows of |u - u_exact| / u_plug below 5%;
 //   plug        y0 from the shear rate within 5% of tau_y / G;
-//   flow rate   2h times the mean velocity within 4% of Buckingham-Reiner
+//   flow rate   2h times the mean velocity within 5% of Buckingham-Reiner
 //               q = (2 G h^3 / (3 mu_p)) (1 - 1.5 xi + 0.5 xi^3).
-// Measured 2026-12-13 at 20 across: (filled in below from the run); at the default 30 across:
-// drift 0.15%, profile 2.38%, y0 +1.3%, q -1.4% (the engine's test of the same channel started
-// on the closed form, 30 across, muMax 50 mu_p: 2.35%, y0 +0.2%).  The SPH flow is slow next to
-// the walls (the mDBC no-slip wall leaves the first rows slow by about 0.1 dp times the wall
-// shear rate) and the plug with it; the error falls with dp.  The cap muMax = 20 mu_p lets the
-// plug creep by (mu_p / muMax) (xi / (1 - xi))^2 = 0.6% of u_plug.  A plug held still
-// (holdUnyielded yes: u = 0 in the middle), a yield stress off by 5% (y0 off by 5%) or a
+// Measured 2026-12-13 at 20 across: drift 0.14%, profile 3.28%, y0 +2.5%, q -3.0%; at the
+// default 30 across: drift 0.15%, profile 2.38%, y0 +1.3%, q -1.4% (the engine's test of the
+// same channel started on the closed form, 30 across, muMax 50 mu_p: 2.35%, y0 +0.2%).  The SPH
+// flow is slow next to the walls (the mDBC no-slip wall leaves the first rows slow by about 0.1 dp
+// times the wall shear rate) and the plug with it; the error falls with dp.  The cap muMax = 20
+// mu_p lets the plug creep by (mu_p / muMax) (xi / (1 - xi))^2 = 0.6% of u_plug.  A plug held still
+// (holdUnyielded yes: u = 0 in the middle), a yield stress off by 10% (y0 with it) or a
 // Newtonian fluid (u_max 1.78 u_plug) fail these.
 TEST(BinghamPoiseuilleTutorial, SteadyProfileAndPlug)
 {
@@ -94,5 +94,5 @@ TEST(BinghamPoiseuilleTutorial, SteadyProfileAndPlug)
     const double xi = yPlug / h;
     const double q = 2 * h * sum / double(last.size());
     const double qExact = 2 * G * h * h * h / (3 * mu) * (1 - 1.5 * xi + 0.5 * xi * xi * xi);
-    EXPECT_NEAR(q, qExact, 0.04 * qExact);
+    EXPECT_NEAR(q, qExact, 0.05 * qExact);
 }

@@ -14,6 +14,8 @@ import sys
 
 import numpy as np
 
+sys.dont_write_bytecode = True  # no __pycache__ in the tutorials folder
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), ".."))
 import sphValidation as sv  # noqa: E402
 
