@@ -554,3 +554,21 @@ TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
     EXPECT_EQ(liquidKey.keyword(), "porosity");
     EXPECT_NE(std::string(liquidKey.what()).find("unknown keyword"), std::string::npos);
 }
+
+// bodyForce (system/sphDict): a constant acceleration beside gravity, in case coordinates, mapped
+// onto the engine's axes as gravity is (x-y case: y is the engine's z); a component normal to
+// the plane of a 2-D case is an error naming the keyword.
+TEST(SphCase, BodyForceIsMappedOntoTheEngineInThePlane)
+{
+    const SphCase none = parse("");
+    EXPECT_DOUBLE_EQ(none.parameters.bodyForce.x, 0);
+    EXPECT_DOUBLE_EQ(none.parameters.bodyForce.z, 0);
+    const SphCase c = parse("bodyForce (2e-4 0.5 0);", "liquid { c0 1; }", "value (0 0 0);");
+    EXPECT_DOUBLE_EQ(c.parameters.bodyForce.x, 2e-4);
+    EXPECT_DOUBLE_EQ(c.parameters.bodyForce.y, 0);
+    EXPECT_DOUBLE_EQ(c.parameters.bodyForce.z, 0.5);
+    const std::string e = ioError("\nbodyForce (0 0 1);");
+    EXPECT_NE(e.find("bodyForce"), std::string::npos) << e;
+    EXPECT_NE(e.find("line 2"), std::string::npos) << e;
+    EXPECT_NE(e.find("normal to the plane"), std::string::npos) << e;
+}
