@@ -7,6 +7,7 @@
 // compute the same numbers in C++.
 
 #include "SphCloud.H"
+#include "SphTestCases.H" // readValidationCsv (tests/sph)
 #include "core/ParticleType.H"
 #include "time/TimeList.H"
 
@@ -47,6 +48,16 @@ inline std::filesystem::path copyTutorial(const std::string& name)
     const std::string clean = "cd '" + dir.string() + "' && ./Allclean";
     EXPECT_EQ(std::system(clean.c_str()), 0);
     return dir;
+}
+
+// Removes the temporary copy of copyTutorial unless the test has failed (its logs and time
+// directories are then left for a look).
+inline void removeTutorialCopy(const std::filesystem::path& dir)
+{
+    if (!::testing::Test::HasFailure())
+    {
+        std::filesystem::remove_all(dir.parent_path().parent_path());
+    }
 }
 
 // Runs the case's Allrun with `options`, the applications of this build first on PATH, output in
@@ -171,13 +182,6 @@ inline long excludedParticles(const std::filesystem::path& dir)
     }
     return n;
 }
-
-} // namespace scour::testing
-
-#include "SphTestCases.H"
-
-namespace scour::testing
-{
 
 // The relative L2 error sqrt(sum (u - u_exact)^2 / sum u_exact^2) of the rows' profile against
 // the column `col` of a validation table (column y_m), over the interior table points 0 < y < L

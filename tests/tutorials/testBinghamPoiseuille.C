@@ -95,4 +95,5 @@ TEST(BinghamPoiseuilleTutorial, SteadyProfileAndPlug)
     const double q = 2 * h * sum / double(last.size());
     const double qExact = 2 * G * h * h * h / (3 * mu) * (1 - 1.5 * xi + 0.5 * xi * xi * xi);
     EXPECT_NEAR(q, qExact, 0.05 * qExact);
+    removeTutorialCopy(dir);
 }

@@ -31,4 +31,5 @@ TEST(CouetteTutorial, StartUpProfilesMorris1997)
         ASSERT_EQ(rows.size(), 20u);
         EXPECT_LT(tableProfileError(rows, csv, col), 0.04) << "t = " << t;
     }
+    removeTutorialCopy(dir);
 }

@@ -102,4 +102,5 @@ TEST(DamBreakMartinMoyceTutorial, SurgeFrontAndResidualHeight)
         ++compared;
     }
     EXPECT_EQ(compared, 7);
+    removeTutorialCopy(dir);
 }

@@ -30,4 +30,5 @@ TEST(PoiseuilleTutorial, StartUpProfilesMorris1997)
         ASSERT_EQ(rows.size(), 20u);
         EXPECT_LT(tableProfileError(rows, csv, col), 0.03) << "t = " << t;
     }
+    removeTutorialCopy(dir);
 }

@@ -75,6 +75,18 @@ print("residual height, %d stations tau <= 1.7: max |error| %.2f %%, RMS %.2f %%
       (selH.sum(), 100 * np.max(np.abs(eH)), 100 * np.sqrt(np.mean(eH**2)),
        100 * np.max(np.abs(eH0)), 100 * np.sqrt(np.mean(eH0**2))))
 
+# The water level of the sphProbes function at x = 5 mm (postProcessing/levels/0/height.dat,
+# OpenFOAM's interfaceHeight layout: time, then hB hL per location): the depth of the water
+# column by the kernel-interpolated phase fraction, an independent measure of the residual height.
+levels = "postProcessing/levels/0/height.dat"
+tauL = HL = None
+if os.path.isfile(levels):
+    d = np.loadtxt(levels, comments="#")
+    tauL, HL = d[:, 0] * scaleTau, d[:, 1] / (n2 * a)
+    eL = np.interp(height["tau"][selH] - shiftT / np.sqrt(n2), tauL, HL) / height["H"][selH] - 1
+    print("residual height from the sphProbes level at x = 5 mm: max |error| %.2f %%, RMS %.2f %%"
+          % (100 * np.max(np.abs(eL)), 100 * np.sqrt(np.mean(eL**2))))
+
 plt = sv.pyplot()
 fig, ax = plt.subplots(figsize=(5, 4))
 ax.plot(front["T"], front["Z"], "ks", ms=4, mfc="none", label="Martin & Moyce (1952)")
@@ -93,6 +105,9 @@ fig, ax = plt.subplots(figsize=(5, 4))
 ax.plot(height["tau"], height["H"], "ks", ms=4, mfc="none", label="Martin & Moyce (1952)")
 ax.plot(tau + shiftT / np.sqrt(n2), H, "-", label="SPH, shifted")
 ax.plot(tau, H, ":", color="C0", label="SPH, unshifted")
+if tauL is not None:
+    ax.plot(tauL + shiftT / np.sqrt(n2), HL, "--", color="C1", lw=1,
+            label="SPH level (sphProbes, x = 5 mm), shifted")
 ax.set_xlim(0, tau.max())
 ax.set_ylim(0, 1.05)
 ax.set_xlabel("tau = t sqrt(g/a)")
