@@ -583,3 +583,33 @@ TEST(CreateParticles, WaterUnderALidHasThePressureOfItsFreeSurface)
     }
     EXPECT_EQ(under, 200u);
 }
+
+// A sediment phase alone (a viscoplastic fluid in a channel, tutorials/binghamPoiseuille): the
+// first liquid may then have no particle, being only the pore water and the walls' equation of
+// state; the log says so.  Without the sediment particles the empty liquid is still an error.
+TEST(CreateParticles, SedimentAloneLeavesTheLiquidEmpty)
+{
+    const std::string mudRegion = "regions ( mud { type box; min (0 0 -1); max (0.4 0.3 1); "
+                                  "phase mud; } );\n";
+    const std::string walls = "domain { min (-0.03 -0.03 0); max (1.03 0.63 0.02); }\n"
+                              "walls ( tank { type box; min (0 0 -1); max (1 0.6 1); "
+                              "fluidSide inside; } );\n";
+    const std::string props = header("sphProperties") +
+                              "phases (water mud); water { type liquid; rho0 1000; }\n"
+                              "mud { type sediment; rho0 1250; frictionAngle 0; cohesion 1; }\n";
+    const fs::path c = tankCase("sedimentAlone", walls + mudRegion);
+    writeText(c / "constant" / "sphProperties", props);
+    std::ostringstream log;
+    const particles::CreateSummary s = particles::createParticles(c, log);
+    ASSERT_EQ(s.phaseCount.size(), 2u);
+    EXPECT_EQ(s.phaseCount[0], 0u);
+    EXPECT_EQ(s.phaseCount[1], 1200u); // 40 x 30 points, as the water of TwoDTankFromShapes
+    EXPECT_NE(log.str().find("phase water: no particle"), std::string::npos) << log.str();
+
+    // The same phases with the region filling the liquid instead: the sediment has no particle.
+    const fs::path d = tankCase("liquidWithoutSediment");
+    writeText(d / "constant" / "sphProperties", props);
+    const FatalIOError e = expectIOError(d);
+    EXPECT_EQ(e.keyword(), "mud");
+    EXPECT_NE(std::string(e.what()).find("has no particle"), std::string::npos) << e.what();
+}
