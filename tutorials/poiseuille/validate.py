@@ -7,8 +7,8 @@ quadratic through the three nearest rows; the error at each table time over the 
 0 < y < L (the wall values are boundary conditions):
     L2  = sqrt(sum (u - u_exact)^2 / sum u_exact^2),   max = max |u - u_exact| / max u_exact.
 Also the centre-line velocity of the sphProbes function (postProcessing/centreLine/0/U) against
-the series.  Writes validation/profileErrors.dat, validation/profiles.png, validation/centreLine.png.
-Run by Allrun; /usr/bin/python3 with numpy, matplotlib and vtk."""
+the series.  Writes validation/profileErrors.dat, validation/profiles.png and
+validation/centreLine.png.  Run by Allrun; /usr/bin/python3 with numpy, matplotlib and vtk."""
 import os
 import sys
 
