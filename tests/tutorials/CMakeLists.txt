@@ -15,3 +15,17 @@ foreach(tutorial DamBreakMartinMoyce Poiseuille Couette BinghamPoiseuille)
     add_dependencies(test${tutorial} scourSphFoam sphCreateParticles sphProbes)
 endforeach()
 # --- end of damBreakMartinMoyce, poiseuille, couette, binghamPoiseuille ------------------------
+
+# --- erodibleDamBreak3D -------------------------------------------------------------------------
+scour_add_gtest(testErodibleDamBreak3D LABELS physics SOURCES testErodibleDamBreak3D.C LIBS sphCase
+    TIMEOUT 400)
+target_include_directories(testErodibleDamBreak3D PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+target_compile_definitions(testErodibleDamBreak3D PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>"
+    SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>"
+    SCOUR_BEDPROFILE="$<TARGET_FILE:sphBedProfile>"
+    SCOUR_SPHCOMPARE="$<TARGET_FILE:sphCompare>")
+add_dependencies(testErodibleDamBreak3D scourSphFoam sphCreateParticles sphProbes sphBedProfile
+    sphCompare)
+# --- end of erodibleDamBreak3D ------------------------------------------------------------------
