@@ -164,7 +164,7 @@ TEST(ErodibleDamBreak3D, coarseRunAgainstStokerAndItsShallowWaterTwin)
     // mobile bed slow it. The kernel's reach 2h = 0.25 m lets the depth rise that much ahead of
     // the bore, so the rise may come no earlier than (0.64 - 0.25) m / 1.963 m/s = 0.20 s; and
     // it must come within the run (0.8 s = 2.45 Stoker's time: at dp = 83 mm the reservoir is
-    // five particles deep and the tailwater one layer; measured 0.65 s and 0.64 s).
+    // five particles deep and the tailwater one layer; measured 0.51 s and 0.50 s).
     const auto sph = readRows(dir / "postProcessing/waterDepth/0/height.dat");
     ASSERT_GT(sph.size(), 50u);
     for (std::size_t col : {3u, 5u})
