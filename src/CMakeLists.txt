@@ -7,3 +7,4 @@ add_subdirectory(geometry)    # shapes, closed surfaces (STL/OBJ via VTK), polyM
 add_subdirectory(vtkIO)       # VTK XML PolyData of the particles (.vtp + .vtp.series)
 add_subdirectory(functionObjects) # controlDict functions run during a run
 add_subdirectory(sampling)    # particle data at points: Shepard interpolation, phase fractions, interface heights
+add_subdirectory(parallel)    # MPI domain decomposition of the engine (scourSphFoam -parallel); only when MPI is found

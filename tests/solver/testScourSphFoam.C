@@ -508,9 +508,9 @@ TEST_F(DamBreak, BadCaseFoldersFailClearlyAndLeaveEarlierOutputUntouched)
     }
     EXPECT_EQ(slurp(d / "0.02" / "uniform" / "lagrangian" / "sph" / "sphParticles" / "positions"),
               before);
-    // -parallel is accepted and refused clearly.
+    // -parallel (here one MPI rank, without mpirun) needs system/decomposeParDict: named.
     EXPECT_NE(solve(d, "-parallel"), 0);
-    EXPECT_NE(slurp(d / "log.scourSphFoam").find("not available yet"), std::string::npos);
+    EXPECT_NE(slurp(d / "log.scourSphFoam").find("decomposeParDict"), std::string::npos);
 }
 
 TEST_F(DamBreak, ExcludedParticlesAreReportedNeverSilently)

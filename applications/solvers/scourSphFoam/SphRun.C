@@ -225,7 +225,10 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
          << sphCase::describe(sphCase::derivedNumbers(p, case_.settings.doublePrecision),
                               particles.size());
 
-    engine_ = makeSphEngine(device, case_.settings.doublePrecision, p, particles);
+    engine_ =
+        options.makeEngine
+            ? options.makeEngine(device, case_.settings.doublePrecision, p, particles, case_.axes)
+            : makeSphEngine(device, case_.settings.doublePrecision, p, particles);
 
     if (case_.settings.writeVTK)
     {

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -29,6 +30,12 @@ struct SphRunOptions
     std::optional<long> gpu;           // -gpu
     std::optional<long> threads;       // -threads
     bool functionObjects = true;       // not -noFunctionObjects
+    // -parallel (ParallelRun.H): builds the engine instead of makeSphEngine (same arguments, and
+    // the case axes to read system/decomposeParDict in case coordinates).
+    std::function<std::unique_ptr<SphEngine>(
+        const std::string& backend, bool doublePrecision, const sph::Parameters<double>& params,
+        const sph::ParticleSet& particles, const sphCase::CaseAxes& axes)>
+        makeEngine;
 };
 
 class SphRun

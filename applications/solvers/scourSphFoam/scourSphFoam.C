@@ -4,6 +4,7 @@
 // writes OpenFOAM time directories with the lagrangian cloud (foamToVTK, ParaView's OpenFOAM
 // reader) and VTK/<cloud>_<index>.vtp with VTK/<cloud>.vtp.series.
 
+#include "ParallelRun.H"
 #include "SphRun.H"
 #include "errors/FatalError.H"
 
@@ -27,7 +28,8 @@ int main(int argc, char* argv[])
                            "OpenMP threads of the cpu backend (default: OMP_NUM_THREADS or all "
                            "cores)");
             args.addBoolOption("parallel",
-                               "Run in parallel with MPI (not available yet: exits with an error)");
+                               "Run in parallel with MPI: mpirun -np N scourSphFoam -parallel "
+                               "(system/decomposeParDict; cpu backend)");
             args.addBoolOption("noFunctionObjects",
                                "Do not execute the function objects of system/controlDict");
             args.addNote("SIGINT and SIGTERM write the next time step and stop cleanly.");
@@ -37,17 +39,16 @@ int main(int argc, char* argv[])
             {
                 return 0;
             }
-            printBanner(std::cout, args);
-            if (args.found("parallel"))
-            {
-                throw FatalError("-parallel: MPI runs of scourSphFoam are not available yet "
-                                 "(planned); run without -parallel, on one CPU or GPU");
-            }
             SphRunOptions options;
             options.device = args.value("device");
             options.gpu = args.intValue("gpu");
             options.threads = args.intValue("threads");
             options.functionObjects = !args.found("noFunctionObjects");
+            if (args.found("parallel"))
+            {
+                return runParallel(args, options, argc, argv);
+            }
+            printBanner(std::cout, args);
             SphRun run(args.casePath(), options, std::cout);
             const int rc = run.run();
             std::cout.flush();

@@ -522,6 +522,34 @@ template <class Real> StepReductions<Real> CpuBackend<Real>::reduce() const
     return total;
 }
 
+template <class Real>
+StepReductions<Real> CpuBackend<Real>::reduceCounted(const std::vector<std::uint8_t>& counted) const
+{
+    const PhaseTimer timer(profiling_, profile_.updateMs);
+    const ParticleView<Real> v = view();
+    const Parameters<Real> p = params_;
+    StepReductions<Real> total;
+    const unsigned n = n_;
+    const std::size_t marks = counted.size();
+    const std::uint8_t* mark = counted.data();
+#pragma omp parallel if (n >= minParallelParticles)
+    {
+        StepReductions<Real> local;
+#pragma omp for schedule(static) nowait
+        for (unsigned i = 0; i < n; ++i)
+        {
+            const std::uint32_t id = v.id[i];
+            if (id < marks && mark[id] != 0)
+            {
+                local = combineReductions(local, reductionTerms(i, v, p));
+            }
+        }
+#pragma omp critical
+        total = combineReductions(total, local);
+    }
+    return total;
+}
+
 template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
 {
     const PhaseTimer timer(profiling_, profile_.updateMs);

@@ -1,0 +1,277 @@
+#include "ParallelRun.H"
+
+#include "errors/FatalError.H"
+
+#if defined(SCOUR_HAVE_MPI)
+#include "Communicator.H"
+#include "Decomposition.H"
+#include "DistributedEngine.H"
+#include "dictionary/Dictionary.H"
+
+#include <Banner.H>
+#include <StopSignals.H>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#endif
+
+namespace scour
+{
+
+#if !defined(SCOUR_HAVE_MPI)
+
+int runParallel(const ArgList&, SphRunOptions, int&, char**&)
+{
+    throw FatalError("-parallel: this scourSphFoam was built without MPI (install libopenmpi-dev "
+                     "and openmpi-bin, then run ./Allwmake again)");
+}
+
+#else
+
+namespace
+{
+
+enum class Command : int
+{
+    Init = 1,
+    Step = 2,
+    Gather = 3,
+    Statistics = 4,
+    Finish = 5,
+    Abort = 6
+};
+
+struct Message
+{
+    Command command = Command::Finish;
+    parallel::StepArguments step;
+};
+
+void send(parallel::Communicator& comm, Command c, const parallel::StepArguments& a = {})
+{
+    Message m;
+    m.command = c;
+    m.step = a;
+    comm.broadcastValue(m);
+}
+
+// Rank 0's engine: each call tells the other ranks to join in, then takes its own part.
+class ParallelSphEngine final : public SphEngine
+{
+public:
+    ParallelSphEngine(parallel::Communicator& comm, bool& inCollective,
+                      const parallel::EngineSetup& setup)
+        : comm_(comm), inCollective_(inCollective)
+    {
+        send(comm_, Command::Init);
+        engine_ = parallel::makeDistributedEngine(comm_, &setup);
+    }
+
+    double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
+                bool firstStep) override
+    {
+        parallel::StepArguments a;
+        a.time = time;
+        a.dtMax = dtMax;
+        a.stopIn = stopIn;
+        a.stepIndex = stepIndex;
+        a.firstStep = firstStep ? 1 : 0;
+        send(comm_, Command::Step, a);
+        inCollective_ = true;
+        const double dt = engine_->step(a);
+        inCollective_ = false;
+        return dt;
+    }
+    std::vector<sph::ExcludedParticle> takeExcluded() override { return engine_->takeExcluded(); }
+    sph::ParticleSet particles() const override
+    {
+        send(comm_, Command::Gather);
+        inCollective_ = true;
+        sph::ParticleSet ps = engine_->gather();
+        inCollective_ = false;
+        return ps;
+    }
+    unsigned particleCount() const override { return unsigned(engine_->particleCount()); }
+    std::string backendName() const override { return "cpu"; }
+    bool doublePrecision() const override { return engine_->doublePrecision(); }
+    const sph::Parameters<double>& parameters() const override { return engine_->parameters(); }
+
+    parallel::DistributedEngine& engine() { return *engine_; }
+
+private:
+    parallel::Communicator& comm_;
+    bool& inCollective_;
+    std::unique_ptr<parallel::DistributedEngine> engine_;
+};
+
+// The load balancing entries ScourSPH adds to decomposeParDict (OpenFOAM's tools ignore them):
+//   loadBalancing { every 100; tolerance 0.2; }   // every: steps between rebalances, 0: off
+void readLoadBalancing(const std::filesystem::path& caseDir, parallel::EngineSetup& s)
+{
+    const Dictionary d = Dictionary::read(caseDir / "system" / "decomposeParDict");
+    s.balanceEvery = 100;
+    s.balanceTolerance = 0.2;
+    if (const Dictionary* lb = d.findDict("loadBalancing"))
+    {
+        lb->checkKeywords({"every", "tolerance"});
+        s.balanceEvery = lb->getCheckOrDefault<int>(
+            "every", s.balanceEvery, [](int v) { return v >= 0; }, ">= 0");
+        s.balanceTolerance = lb->getCheckOrDefault<double>(
+            "tolerance", s.balanceTolerance, [](double v) { return v > 0; }, "> 0");
+    }
+}
+
+void printStatistics(std::ostream& log, const std::vector<parallel::RankStatistics>& all)
+{
+    log << "Parallel summary (" << all.size() << " ranks; per step: compute, MPI calls "
+        << "including the wait for the slowest rank, owned and ghost particles)\n";
+    double comm = 0, compute = 0;
+    for (std::size_t r = 0; r < all.size(); ++r)
+    {
+        const parallel::RankStatistics& s = all[r];
+        const double steps = s.steps > 0 ? double(s.steps) : 1.0;
+        log << "    rank " << r << ": compute " << std::setprecision(4)
+            << 1e3 * s.computeSeconds / steps << " ms, communication "
+            << 1e3 * s.commSeconds / steps << " ms, owned " << std::setprecision(6)
+            << std::lround(s.ownedSum / steps) << ", ghosts " << std::lround(s.ghostSum / steps)
+            << ", migrated in " << s.migratedIn << ", rebalances " << s.rebalances << "\n";
+        comm += s.commSeconds / steps;
+        compute += s.computeSeconds / steps;
+    }
+    log << "    mean communication per step = " << std::setprecision(4)
+        << 1e3 * comm / double(all.size()) << " ms ("
+        << 100 * comm / std::max(1e-30, comm + compute) << " % of the step)\n\n"
+        << std::setprecision(6);
+}
+
+int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions options)
+{
+    bool inCollective = false;
+    ParallelSphEngine* engine = nullptr;
+    const std::filesystem::path caseDir = args.casePath();
+    options.makeEngine = [&](const std::string& backend, bool doublePrecision,
+                             const sph::Parameters<double>& params,
+                             const sph::ParticleSet& particles,
+                             const sphCase::CaseAxes& axes) -> std::unique_ptr<SphEngine>
+    {
+        if (backend != "cpu")
+        {
+            throw FatalError("-parallel: the MPI runs use the cpu backend (one GPU per rank, "
+                             "-device cuda, is not available yet); run with -device cpu");
+        }
+        parallel::EngineSetup setup;
+        setup.decomposition = parallel::readDecomposeParDict(caseDir, axes);
+        if (setup.decomposition.subdomains != comm.size())
+        {
+            throw FatalError("system/decomposeParDict: numberOfSubdomains " +
+                             std::to_string(setup.decomposition.subdomains) +
+                             " is not the number of MPI ranks, " + std::to_string(comm.size()) +
+                             " (mpirun -np " + std::to_string(setup.decomposition.subdomains) +
+                             ")");
+        }
+        readLoadBalancing(caseDir, setup);
+        setup.doublePrecision = doublePrecision;
+        setup.params = params;
+        setup.particles = particles;
+        auto e = std::make_unique<ParallelSphEngine>(comm, inCollective, setup);
+        engine = e.get();
+        std::cout << "Parallel: " << comm.size() << " MPI ranks, "
+                  << engine->engine().decomposition().describe() << "; load balancing "
+                  << (setup.balanceEvery > 0
+                          ? "every " + std::to_string(setup.balanceEvery) + " steps"
+                          : std::string("off"))
+                  << "\n";
+        return e;
+    };
+    try
+    {
+        printBanner(std::cout, args, comm.size());
+        int rc = 0;
+        {
+            SphRun run(caseDir, options, std::cout);
+            rc = run.run();
+            if (engine != nullptr)
+            {
+                send(comm, Command::Statistics);
+                inCollective = true;
+                printStatistics(std::cout, engine->engine().statistics());
+                inCollective = false;
+            }
+        }
+        send(comm, Command::Finish);
+        std::cout.flush();
+        return rc;
+    }
+    catch (const std::exception& e)
+    {
+        if (inCollective)
+        {
+            // The other ranks are inside the same collective step: they cannot be told.
+            printFatal(e);
+            comm.abort(1);
+        }
+        send(comm, Command::Abort);
+        throw;
+    }
+}
+
+int runWorker(parallel::Communicator& comm)
+{
+    installStopSignalHandlers(); // rank 0 decides when to stop; the others must not die first
+    std::unique_ptr<parallel::DistributedEngine> engine;
+    try
+    {
+        for (;;)
+        {
+            Message m;
+            comm.broadcastValue(m);
+            switch (m.command)
+            {
+            case Command::Init:
+                engine = parallel::makeDistributedEngine(comm, nullptr);
+                break;
+            case Command::Step:
+                engine->step(m.step);
+                break;
+            case Command::Gather:
+                engine->gather();
+                break;
+            case Command::Statistics:
+                engine->statistics();
+                break;
+            case Command::Finish:
+                return 0;
+            case Command::Abort:
+                return 1;
+            }
+        }
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "MPI rank " << comm.rank() << ":\n";
+        printFatal(e);
+        comm.abort(1);
+    }
+}
+
+} // namespace
+
+int runParallel(const ArgList& args, SphRunOptions options, int& argc, char**& argv)
+{
+    parallel::MpiSession mpi(argc, argv);
+    parallel::Communicator comm;
+    // One OpenMP thread per rank unless -threads says otherwise (ranks share the cores).
+    omp_set_num_threads(options.threads ? int(std::max(1L, *options.threads)) : 1);
+    if (!options.threads)
+    {
+        options.threads = 1;
+    }
+    return comm.master() ? runMaster(comm, args, options) : runWorker(comm);
+}
+
+#endif
+
+} // namespace scour

@@ -1,0 +1,190 @@
+#include "Communicator.H"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace scour::parallel
+{
+
+namespace
+{
+
+void check(int rc, const char* call)
+{
+    if (rc != MPI_SUCCESS)
+    {
+        throw std::runtime_error(std::string("MPI: ") + call + " failed (code " +
+                                 std::to_string(rc) + ")");
+    }
+}
+
+// Adds the wall time of its scope to a total.
+class CallTimer
+{
+public:
+    explicit CallTimer(double& total) : total_(total), start_(MPI_Wtime()) {}
+    ~CallTimer() { total_ += MPI_Wtime() - start_; }
+    CallTimer(const CallTimer&) = delete;
+    CallTimer& operator=(const CallTimer&) = delete;
+
+private:
+    double& total_;
+    double start_;
+};
+
+} // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv)
+{
+    check(MPI_Init(&argc, &argv), "MPI_Init");
+}
+
+MpiSession::~MpiSession()
+{
+    MPI_Finalize();
+}
+
+Communicator::Communicator(MPI_Comm comm) : comm_(comm)
+{
+    check(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
+    check(MPI_Comm_size(comm_, &size_), "MPI_Comm_size");
+}
+
+void Communicator::timedBcast(void* data, int bytes, int root)
+{
+    const CallTimer t(seconds_);
+    check(MPI_Bcast(data, bytes, MPI_BYTE, root, comm_), "MPI_Bcast");
+}
+
+void Communicator::broadcast(std::vector<char>& bytes, int root)
+{
+    std::uint64_t n = bytes.size();
+    timedBcast(&n, int(sizeof n), root);
+    bytes.resize(std::size_t(n));
+    if (n > 0)
+    {
+        timedBcast(bytes.data(), int(n), root);
+    }
+}
+
+void Communicator::maxAll(double* values, int n)
+{
+    const CallTimer t(seconds_);
+    check(MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce");
+}
+
+void Communicator::sumAll(std::uint64_t* values, int n)
+{
+    const CallTimer t(seconds_);
+    check(MPI_Allreduce(MPI_IN_PLACE, values, n, MPI_UINT64_T, MPI_SUM, comm_), "MPI_Allreduce");
+}
+
+double Communicator::maxAll(double value)
+{
+    maxAll(&value, 1);
+    return value;
+}
+
+std::uint64_t Communicator::sumAll(std::uint64_t value)
+{
+    sumAll(&value, 1);
+    return value;
+}
+
+std::vector<double> Communicator::allGather(double value)
+{
+    const CallTimer t(seconds_);
+    const std::size_t ranks = std::size_t(size_);
+    std::vector<double> all(ranks, 0.0);
+    check(MPI_Allgather(&value, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_), "MPI_Allgather");
+    return all;
+}
+
+std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vector<char>>& send)
+{
+    const CallTimer t(seconds_);
+    if (int(send.size()) != size_)
+    {
+        throw std::logic_error("Communicator::exchange: one buffer per rank expected");
+    }
+    const std::size_t ranks = std::size_t(size_);
+    std::vector<int> sendCount(ranks, 0), recvCount(ranks, 0);
+    for (int r = 0; r < size_; ++r)
+    {
+        sendCount[std::size_t(r)] = int(send[std::size_t(r)].size());
+    }
+    check(MPI_Alltoall(sendCount.data(), 1, MPI_INT, recvCount.data(), 1, MPI_INT, comm_),
+          "MPI_Alltoall");
+    std::vector<std::vector<char>> recv(ranks);
+    std::vector<MPI_Request> requests;
+    requests.reserve(2 * std::size_t(size_));
+    for (int r = 0; r < size_; ++r)
+    {
+        std::vector<char>& in = recv[std::size_t(r)];
+        in.resize(std::size_t(recvCount[std::size_t(r)]));
+        if (r == rank_)
+        {
+            in = send[std::size_t(r)];
+        }
+        else if (!in.empty())
+        {
+            requests.emplace_back();
+            check(MPI_Irecv(in.data(), int(in.size()), MPI_BYTE, r, 17, comm_, &requests.back()),
+                  "MPI_Irecv");
+        }
+    }
+    for (int r = 0; r < size_; ++r)
+    {
+        const std::vector<char>& out = send[std::size_t(r)];
+        if (r != rank_ && !out.empty())
+        {
+            requests.emplace_back();
+            check(MPI_Isend(out.data(), int(out.size()), MPI_BYTE, r, 17, comm_, &requests.back()),
+                  "MPI_Isend");
+        }
+    }
+    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    return recv;
+}
+
+std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& bytes, int root)
+{
+    const CallTimer t(seconds_);
+    const int n = int(bytes.size());
+    std::vector<int> counts(rank_ == root ? std::size_t(size_) : 0);
+    check(MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_), "MPI_Gather");
+    std::vector<int> displs(counts.size(), 0);
+    std::vector<char> all;
+    if (rank_ == root)
+    {
+        int total = 0;
+        for (std::size_t r = 0; r < counts.size(); ++r)
+        {
+            displs[r] = total;
+            total += counts[r];
+        }
+        all.resize(std::size_t(total));
+    }
+    check(MPI_Gatherv(bytes.data(), n, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE,
+                      root, comm_),
+          "MPI_Gatherv");
+    std::vector<std::vector<char>> out;
+    if (rank_ == root)
+    {
+        out.resize(std::size_t(size_));
+        for (std::size_t r = 0; r < counts.size(); ++r)
+        {
+            out[r].assign(all.begin() + displs[r], all.begin() + displs[r] + counts[r]);
+        }
+    }
+    return out;
+}
+
+void Communicator::abort(int code) const
+{
+    MPI_Abort(comm_, code);
+    std::abort(); // MPI_Abort does not return
+}
+
+} // namespace scour::parallel

@@ -1,0 +1,586 @@
+#include "DistributedEngine.H"
+
+#include "ParticlePacking.H"
+
+#include "backends/cpu/CpuBackend.H"
+#include "core/FinaliseParameters.H"
+#include "errors/FatalError.H"
+#include "neighbours/CellGrid.H"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+#include <type_traits>
+#include <unordered_set>
+
+namespace scour::parallel
+{
+
+namespace
+{
+
+// What rank 0 broadcasts first (ok = 0: the setup failed there, nothing follows).
+struct InitHeader
+{
+    int ok = 0;
+    int doublePrecision = 0;
+    int balanceEvery = 0;
+    double balanceTolerance = 0.1;
+    std::uint32_t idLimit = 0; // max id + 1
+    sph::Parameters<double> params;
+};
+static_assert(std::is_trivially_copyable_v<InitHeader>);
+static_assert(std::is_trivially_copyable_v<sph::ExcludedParticle>);
+
+template <class Real> std::array<int, 3> cellOf(std::uint32_t key, const sph::CellGridView<Real>& g)
+{
+    std::array<int, 3> c{};
+    sph::cellCoordinates(key, g, c[0], c[1], c[2]);
+    return c;
+}
+
+// The cell of a position, clamped into the grid (the owner of a particle outside the domain:
+// the first sort drops it, as the serial engine's does).
+template <class Real>
+std::array<int, 3> clampedCellOf(const sph::Vec3<double>& x, const sph::CellGridView<Real>& g)
+{
+    const auto along = [](double v, double origin, double size, int n)
+    {
+        const double f = std::floor((v - origin) / size);
+        return f != f ? 0 : (f < 0 ? 0 : (f >= double(n) ? n - 1 : int(f)));
+    };
+    return {along(x.x, g.origin.x, g.cellSize.x, g.nx),
+            g.dimension == 2 ? 0 : along(x.y, g.origin.y, g.cellSize.y, g.ny),
+            along(x.z, g.origin.z, g.cellSize.z, g.nz)};
+}
+
+template <class Real> class EngineImpl final : public DistributedEngine
+{
+public:
+    EngineImpl(Communicator& comm, const InitHeader& h, const EngineSetup* setup,
+               const Decomposition& decomposition, const sph::CellGridView<Real>& grid,
+               const sph::Parameters<Real>& p)
+        : comm_(comm), params_(h.params), p_(p), grid_(grid), decomposition_(decomposition),
+          balanceEvery_(h.balanceEvery), balanceTolerance_(h.balanceTolerance)
+    {
+        backend_ = std::make_unique<sph::CpuBackend<Real>>();
+        backend_->setParameters(p_, grid_);
+        counted_.assign(h.idLimit, 0);
+
+        // Rank 0 scatters the particles: each to its owner, copies to the halos it is in; the
+        // order tag of a particle is its index in the file (the order of the serial upload).
+        std::vector<std::vector<char>> send(std::size_t(comm_.size()));
+        if (setup != nullptr)
+        {
+            const sph::ParticleSet& all = setup->particles;
+            std::vector<std::vector<std::size_t>> owned(send.size()), ghosts(send.size());
+            for (std::size_t i = 0; i < all.size(); ++i)
+            {
+                const std::array<int, 3> c = clampedCellOf(all.position[i], grid_);
+                route(i, c, owned, ghosts);
+            }
+            std::vector<std::uint64_t> tags(all.size());
+            std::iota(tags.begin(), tags.end(), std::uint64_t(0));
+            packAll(all, tags, owned, ghosts, send);
+            hasPrevious_ = all.previousVelocity.size() == all.size() &&
+                           all.previousDensity.size() == all.size();
+        }
+        int hp = hasPrevious_ ? 1 : 0;
+        comm_.broadcastValue(hp);
+        hasPrevious_ = hp != 0;
+        receive(comm_.exchange(send), false);
+        globalCount_ = comm_.sumAll(std::uint64_t(ownedCount_));
+    }
+
+    double step(const StepArguments& a) override
+    {
+        const double start = MPI_Wtime();
+        const double comm0 = comm_.seconds();
+        lastExcludedIds_.clear();
+        std::vector<sph::ExcludedParticle> excluded;
+
+        const sph::StepReductions<Real> r = evaluateForces();
+        double dt = double(sph::timeStepFromCriteria(r, p_));
+        if (dt > a.dtMax)
+        {
+            dt = a.dtMax;
+        }
+        if (dt >= a.stopIn)
+        {
+            dt = a.stopIn;
+        }
+        else if (2 * dt > a.stopIn)
+        {
+            dt = 0.5 * a.stopIn;
+        }
+        const Real dtr = Real(dt);
+        if (p_.integrator == sph::TimeIntegrator::Symplectic)
+        {
+            backend_->integrate(sph::IntegrationStage::SymplecticPredictor, dtr, a.time);
+            collect(excluded);
+            evaluateForces(false);
+            backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dtr, a.time);
+        }
+        else
+        {
+            const bool euler = p_.verletEulerEvery > 0 &&
+                               (a.stepIndex + 1) % std::uint64_t(p_.verletEulerEvery) == 0;
+            backend_->integrate((a.firstStep != 0 && !hasPrevious_) || euler
+                                    ? sph::IntegrationStage::VerletEuler
+                                    : sph::IntegrationStage::Verlet,
+                                dtr, a.time);
+        }
+        collect(excluded);
+        exchange(start, comm0, excluded);
+        return dt == a.stopIn ? a.stopIn : double(dtr);
+    }
+
+    std::vector<sph::ExcludedParticle> takeExcluded() override
+    {
+        std::vector<sph::ExcludedParticle> out;
+        out.swap(excludedAtRoot_);
+        return out;
+    }
+
+    sph::ParticleSet gather() override
+    {
+        ByteWriter w;
+        std::vector<std::size_t> rows(lastOwned_.size());
+        std::iota(rows.begin(), rows.end(), std::size_t(0));
+        packBlock(w, lastOwned_, rows, lastOwnedTags_);
+        const std::vector<std::vector<char>> all = comm_.gather(w.bytes());
+        sph::ParticleSet ps;
+        if (!comm_.master())
+        {
+            return ps;
+        }
+        std::vector<std::uint64_t> tags;
+        for (const std::vector<char>& b : all)
+        {
+            if (b.empty())
+            {
+                continue;
+            }
+            ByteReader in(b);
+            unpackBlock(in, ps, tags);
+        }
+        return selectRows(ps, tagOrder(tags));
+    }
+
+    std::vector<RankStatistics> statistics() override
+    {
+        static_assert(std::is_trivially_copyable_v<RankStatistics>);
+        std::vector<char> mine(sizeof(RankStatistics));
+        std::memcpy(mine.data(), &stats_, sizeof(RankStatistics));
+        std::vector<RankStatistics> out;
+        for (const std::vector<char>& b : comm_.gather(mine))
+        {
+            RankStatistics s;
+            std::memcpy(&s, b.data(), sizeof s);
+            out.push_back(s);
+        }
+        return out;
+    }
+
+    std::uint64_t particleCount() const override { return globalCount_; }
+    bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
+    const sph::Parameters<double>& parameters() const override { return params_; }
+    const Decomposition& decomposition() const override { return decomposition_; }
+
+private:
+    sph::StepReductions<Real> evaluateForces(bool reduce = true)
+    {
+        backend_->sortParticles();
+        backend_->computeBoundaryDensity();
+        backend_->computeInteraction();
+        backend_->updateSpsStress();
+        backend_->updateSedimentState();
+        if (!reduce)
+        {
+            return {};
+        }
+        // The maxima over the owned particles of all ranks: the serial maxima (max is exact in
+        // any order).  Real -> double -> Real is exact.
+        const sph::StepReductions<Real> r = backend_->reduceCounted(counted_);
+        double m[5] = {double(r.maxAcceleration), double(r.maxSoundSpeed), double(r.maxViscousTerm),
+                       double(r.maxSpeed), double(r.maxViscosity)};
+        comm_.maxAll(m, 5);
+        sph::StepReductions<Real> g;
+        g.maxAcceleration = Real(m[0]);
+        g.maxSoundSpeed = Real(m[1]);
+        g.maxViscousTerm = Real(m[2]);
+        g.maxSpeed = Real(m[3]);
+        g.maxViscosity = Real(m[4]);
+        return g;
+    }
+
+    // Exclusions of an integration stage: those of owned particles are reported (a ghost's is
+    // its owner's to report); all leave the local arrays.
+    void collect(std::vector<sph::ExcludedParticle>& excluded)
+    {
+        for (const sph::ExcludedParticle& e : backend_->collectExcluded())
+        {
+            lastExcludedIds_.insert(e.id);
+            if (isOwned(e.id))
+            {
+                excluded.push_back(e);
+            }
+        }
+    }
+
+    bool isOwned(std::uint32_t id) const { return id < counted_.size() && counted_[id] != 0; }
+
+    // Particle "row" in cell c: to its owner, and as a ghost to every other rank within the halo.
+    void route(std::size_t row, const std::array<int, 3>& c,
+               std::vector<std::vector<std::size_t>>& owned,
+               std::vector<std::vector<std::size_t>>& ghosts) const
+    {
+        const int owner = decomposition_.ownerOf(c);
+        owned[std::size_t(owner)].push_back(row);
+        for (int r = 0; r < comm_.size(); ++r)
+        {
+            if (r != owner && decomposition_.distance(r, c) <= decomposition_.haloCells())
+            {
+                ghosts[std::size_t(r)].push_back(row);
+            }
+        }
+    }
+
+    static void packAll(const sph::ParticleSet& ps, const std::vector<std::uint64_t>& tagOfRow,
+                        const std::vector<std::vector<std::size_t>>& owned,
+                        const std::vector<std::vector<std::size_t>>& ghosts,
+                        std::vector<std::vector<char>>& send)
+    {
+        for (std::size_t r = 0; r < send.size(); ++r)
+        {
+            ByteWriter w;
+            for (const std::vector<std::size_t>* rows : {&owned[r], &ghosts[r]})
+            {
+                std::vector<std::uint64_t> tags(rows->size());
+                for (std::size_t k = 0; k < rows->size(); ++k)
+                {
+                    tags[k] = tagOfRow[(*rows)[k]];
+                }
+                packBlock(w, ps, *rows, tags);
+            }
+            send[r].swap(w.bytes());
+        }
+    }
+
+    static std::vector<std::size_t> tagOrder(const std::vector<std::uint64_t>& tags)
+    {
+        std::vector<std::size_t> order(tags.size());
+        std::iota(order.begin(), order.end(), std::size_t(0));
+        std::sort(order.begin(), order.end(),
+                  [&](std::size_t a, std::size_t b) { return tags[a] < tags[b]; });
+        return order;
+    }
+
+    // The new local set from the exchange: owned and ghosts in tag order, uploaded.
+    void receive(const std::vector<std::vector<char>>& messages, bool migration)
+    {
+        sph::ParticleSet owned, ghosts;
+        std::vector<std::uint64_t> ownedTags, ghostTags;
+        for (std::size_t r = 0; r < messages.size(); ++r)
+        {
+            const std::vector<char>& m = messages[r];
+            if (m.empty())
+            {
+                continue; // at the start only rank 0 sends
+            }
+            ByteReader in(m);
+            const std::size_t before = owned.size();
+            unpackBlock(in, owned, ownedTags);
+            if (migration && int(r) != comm_.rank())
+            {
+                stats_.migratedIn += owned.size() - before;
+            }
+            unpackBlock(in, ghosts, ghostTags);
+        }
+        // The gather before the first step sees the owned particles as received.
+        const std::vector<std::size_t> ownedOrder = tagOrder(ownedTags);
+        lastOwned_ = selectRows(owned, ownedOrder);
+        lastOwnedTags_.resize(ownedTags.size());
+        for (std::size_t k = 0; k < ownedOrder.size(); ++k)
+        {
+            lastOwnedTags_[k] = ownedTags[ownedOrder[k]];
+        }
+        std::fill(counted_.begin(), counted_.end(), std::uint8_t(0));
+        for (std::uint32_t id : owned.id)
+        {
+            if (id >= counted_.size())
+            {
+                throw std::logic_error("parallel: particle id beyond the id range");
+            }
+            counted_[id] = 1;
+        }
+        ownedCount_ = owned.size();
+        ghostCount_ = ghosts.size();
+
+        // One set, owned then ghosts, uploaded in tag order.
+        std::vector<std::uint64_t> tags = ownedTags;
+        tags.insert(tags.end(), ghostTags.begin(), ghostTags.end());
+        sph::ParticleSet local = owned;
+        if (ghosts.size() > 0)
+        {
+            if (local.size() == 0)
+            {
+                local = ghosts;
+            }
+            else
+            {
+                appendAll(local, ghosts);
+            }
+        }
+        backend_->uploadParticles(selectRows(local, tagOrder(tags)));
+    }
+
+    static void appendAll(sph::ParticleSet& a, const sph::ParticleSet& b)
+    {
+        const auto cat = [](auto& x, const auto& y) { x.insert(x.end(), y.begin(), y.end()); };
+        if (optionalFlags(a) != optionalFlags(b))
+        {
+            throw std::logic_error("parallel: owned and ghost particles with different state");
+        }
+        cat(a.position, b.position);
+        cat(a.velocity, b.velocity);
+        cat(a.density, b.density);
+        cat(a.mass, b.mass);
+        cat(a.type, b.type);
+        cat(a.id, b.id);
+        cat(a.ghostOffset, b.ghostOffset);
+        cat(a.previousVelocity, b.previousVelocity);
+        cat(a.previousDensity, b.previousDensity);
+        cat(a.stress, b.stress);
+        cat(a.porePressure, b.porePressure);
+        cat(a.skeletonPressure, b.skeletonPressure);
+        cat(a.apparentViscosity, b.apparentViscosity);
+        cat(a.volumeFraction, b.volumeFraction);
+        cat(a.strainRate, b.strainRate);
+        cat(a.yielded, b.yielded);
+    }
+
+    // After the step: the particles owned at its start, in the order of the next step's sort
+    // (stable by the cell of the new positions: what the serial sort will do), tagged with
+    // (cell, index within the cell), migrate to their new owners and are copied to the halos.
+    void exchange(double start, double comm0, const std::vector<sph::ExcludedParticle>& excluded)
+    {
+        sph::ParticleSet all;
+        backend_->downloadParticles(all);
+        std::vector<std::size_t> rows;
+        std::vector<std::uint32_t> keyOf(all.size(), grid_.numCells);
+        rows.reserve(all.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+        {
+            // Excluded by the corrector: still in the arrays, dropped by the next sort.
+            if (lastExcludedIds_.count(all.id[i]) != 0)
+            {
+                continue;
+            }
+            keyOf[i] = sph::cellKeyOfPosition(all.position[i], grid_);
+            if (keyOf[i] < grid_.numCells)
+            {
+                rows.push_back(i);
+            }
+        }
+        std::stable_sort(rows.begin(), rows.end(),
+                         [&](std::size_t a, std::size_t b) { return keyOf[a] < keyOf[b]; });
+        std::vector<std::uint64_t> tagOfRow(all.size(), 0);
+        std::vector<std::array<int, 3>> cellOfRow(all.size());
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            const std::size_t i = rows[k];
+            const std::uint32_t key = keyOf[i];
+            std::uint64_t within = 0;
+            if (k > 0 && keyOf[rows[k - 1]] == key)
+            {
+                within = (tagOfRow[rows[k - 1]] & 0xffffffffu) + 1;
+            }
+            tagOfRow[i] = (std::uint64_t(key) << 32) | within;
+            cellOfRow[i] = cellOf(key, grid_);
+        }
+
+        // The halo assumes a particle moves less than one cell per step.
+        std::vector<std::size_t> mine;
+        for (std::size_t i : rows)
+        {
+            if (isOwned(all.id[i]))
+            {
+                mine.push_back(i);
+                if (decomposition_.distance(comm_.rank(), cellOfRow[i]) > 1)
+                {
+                    std::ostringstream os;
+                    os << "parallel: particle " << all.id[i]
+                       << " moved more than one cell of the neighbour search in one step; the "
+                          "halo of the domain decomposition assumes less (lower the CFL number)";
+                    throw FatalError(os.str());
+                }
+            }
+        }
+        lastOwned_ = selectRows(all, mine);
+        lastOwnedTags_.resize(mine.size());
+        for (std::size_t k = 0; k < mine.size(); ++k)
+        {
+            lastOwnedTags_[k] = tagOfRow[mine[k]];
+        }
+
+        // Dynamic load balancing by the measured compute time since the last rebalance.
+        const double compute = (MPI_Wtime() - start) - (comm_.seconds() - comm0);
+        stats_.computeSeconds += compute;
+        balanceSeconds_ += compute;
+        ++stats_.steps;
+        if (balanceEvery_ > 0 && stats_.steps % std::uint64_t(balanceEvery_) == 0)
+        {
+            if (decomposition_.rebalance(comm_.allGather(balanceSeconds_), balanceTolerance_))
+            {
+                ++stats_.rebalances;
+            }
+            balanceSeconds_ = 0;
+        }
+
+        std::vector<std::vector<std::size_t>> owned(std::size_t(comm_.size())),
+            ghosts(std::size_t(comm_.size()));
+        for (std::size_t i : mine)
+        {
+            route(i, cellOfRow[i], owned, ghosts);
+        }
+        std::vector<std::vector<char>> send(std::size_t(comm_.size()));
+        packAll(all, tagOfRow, owned, ghosts, send);
+        const std::uint64_t before = ownedCount_;
+        receive(comm_.exchange(send), true);
+
+        // Conservation through migration: every particle owned before the step is owned by one
+        // rank after it, unless it was excluded.
+        std::uint64_t counts[3] = {before, std::uint64_t(excluded.size()), ownedCount_};
+        comm_.sumAll(counts, 3);
+        if (counts[0] - counts[1] != counts[2])
+        {
+            throw std::logic_error("parallel: " + std::to_string(counts[0]) + " particles - " +
+                                   std::to_string(counts[1]) + " excluded != " +
+                                   std::to_string(counts[2]) + " after the exchange");
+        }
+        globalCount_ = counts[2];
+        if (counts[1] > 0)
+        {
+            gatherExcluded(excluded);
+        }
+        stats_.ownedSum += double(ownedCount_);
+        stats_.ghostSum += double(ghostCount_);
+        stats_.commSeconds += comm_.seconds() - comm0;
+    }
+
+    void gatherExcluded(const std::vector<sph::ExcludedParticle>& excluded)
+    {
+        std::vector<char> mine(excluded.size() * sizeof(sph::ExcludedParticle));
+        if (!mine.empty())
+        {
+            std::memcpy(mine.data(), excluded.data(), mine.size());
+        }
+        for (const std::vector<char>& b : comm_.gather(mine))
+        {
+            const std::size_t n = b.size() / sizeof(sph::ExcludedParticle);
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                sph::ExcludedParticle e;
+                std::memcpy(&e, b.data() + k * sizeof e, sizeof e);
+                excludedAtRoot_.push_back(e);
+            }
+        }
+    }
+
+    Communicator& comm_;
+    sph::Parameters<double> params_;
+    sph::Parameters<Real> p_;
+    sph::CellGridView<Real> grid_;
+    Decomposition decomposition_;
+    std::unique_ptr<sph::CpuBackend<Real>> backend_;
+    std::vector<std::uint8_t> counted_; // by id: owned by this rank
+    std::size_t ownedCount_ = 0, ghostCount_ = 0;
+    std::uint64_t globalCount_ = 0;
+    sph::ParticleSet lastOwned_;
+    std::vector<std::uint64_t> lastOwnedTags_;
+    std::unordered_set<std::uint32_t> lastExcludedIds_;
+    std::vector<sph::ExcludedParticle> excludedAtRoot_;
+    bool hasPrevious_ = false;
+    int balanceEvery_ = 0;
+    double balanceTolerance_ = 0.1;
+    double balanceSeconds_ = 0;
+    RankStatistics stats_{};
+};
+
+template <class Real>
+std::unique_ptr<DistributedEngine> makeOf(Communicator& comm, const InitHeader& h,
+                                          const EngineSetup* setup)
+{
+    sph::Parameters<Real> p = sph::convertParameters<Real>(h.params);
+    sph::finaliseParameters(p);
+    const sph::CellGridView<Real> grid = sph::makeCellGrid(p);
+    // Rank 0 decomposes (hierarchical: from the particles) and broadcasts the boxes.
+    std::vector<char> bytes;
+    if (setup != nullptr)
+    {
+        std::vector<std::array<int, 3>> cells;
+        if (setup->decomposition.method == DecompositionMethod::Hierarchical)
+        {
+            cells.reserve(setup->particles.size());
+            for (const sph::Vec3<double>& x : setup->particles.position)
+            {
+                cells.push_back(clampedCellOf(x, grid));
+            }
+        }
+        std::vector<int> data;
+        try
+        {
+            const Decomposition d(setup->decomposition, {grid.nx, grid.ny, grid.nz}, cells,
+                                  {grid.periodicX, grid.periodicY, grid.periodicZ},
+                                  haloCellsFor(grid.range));
+            data = d.serialize();
+        }
+        catch (...)
+        {
+            comm.broadcast(bytes); // empty: the other ranks give up too
+            throw;
+        }
+        bytes.resize(data.size() * sizeof(int));
+        std::memcpy(bytes.data(), data.data(), bytes.size());
+    }
+    comm.broadcast(bytes);
+    std::vector<int> data(bytes.size() / sizeof(int));
+    std::memcpy(data.data(), bytes.data(), bytes.size());
+    if (data.empty())
+    {
+        return nullptr; // rank 0 failed to decompose
+    }
+    return std::make_unique<EngineImpl<Real>>(comm, h, setup, Decomposition::deserialize(data),
+                                              grid, p);
+}
+
+} // namespace
+
+std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
+                                                         const EngineSetup* setup)
+{
+    InitHeader h;
+    if (setup != nullptr)
+    {
+        h.ok = 1;
+        h.doublePrecision = setup->doublePrecision ? 1 : 0;
+        h.balanceEvery = setup->balanceEvery;
+        h.balanceTolerance = setup->balanceTolerance;
+        h.params = setup->params;
+        std::uint32_t maxId = 0;
+        for (std::uint32_t id : setup->particles.id)
+        {
+            maxId = std::max(maxId, id);
+        }
+        h.idLimit = setup->particles.size() > 0 ? maxId + 1 : 0;
+    }
+    comm.broadcastValue(h);
+    if (h.ok == 0)
+    {
+        return nullptr;
+    }
+    return h.doublePrecision != 0 ? makeOf<double>(comm, h, setup) : makeOf<float>(comm, h, setup);
+}
+
+} // namespace scour::parallel

@@ -1,0 +1,116 @@
+#pragma once
+// The SPH engine over MPI ranks (issue 10): every rank runs the CPU backend on the particles of
+// its box of cells (Decomposition.H) plus a halo of ghost copies of its neighbours' particles,
+// and the ranks together take exactly the steps of the serial engine.
+//
+// One step on each rank (the phase order of scourSphFoam's serial SphEngine):
+//   sort, mDBC, interaction, SPS, sediment state; reduce over the OWNED particles, MPI_Allreduce
+//   (max) -> the global dt; predictor; sort, mDBC, interaction, SPS, sediment state; corrector
+//   (Verlet: one stage); then the exchange: the particles this rank owned at the start of the
+//   step go to the owner of the cell they are in now (migration), and copies of them to every
+//   rank whose box is within the halo width of that cell (the ghosts of the next step).
+// Ghosts are integrated with the owned particles (the backend loops run over all) and thrown
+// away at the exchange: the halo is wide enough that the ghosts that matter are computed as
+// their owner computes them, so one exchange per step is enough (no refresh between predictor
+// and corrector).  Its width H, in cells of the neighbour search (range r = 1 for cells of 2h,
+// 2 for cells of h), counted outwards from the box (a particle moves less than one cell per
+// step, checked at every exchange):
+//   predictor forces are exact for ghosts within H - 2r (r for the neighbours, r more for the
+//   mDBC wall densities they read); corrector forces within H - 4r - 1 of the positions at the
+//   corrector; the owned particles and those ending within one cell of the box (whose order in
+//   their cell is the next step's order tag) are exact when H >= 4r + 4.
+//
+// Same arithmetic as the serial run: the per-particle sums of the interaction run over the
+// neighbours in cell order and, within a cell, in the order of the sorted arrays.  The serial
+// backend sorts stably by cell, so its order within a cell is inherited from the previous sort.
+// Each particle carries an order tag: its place in the serial run's arrays before the next sort
+// (at the start, its index in the file; after a step, (cell << 32) | its index within that
+// cell), and each rank uploads its particles in tag order, a subsequence of the serial arrays;
+// the stable sorts then keep every cell's particles in the serial order, so the sums are the
+// serial ones term by term: the parallel run is bitwise equal to the serial run (float or
+// double), whatever the number of ranks, and restarts cross between serial and parallel runs.
+//
+// Output: gather() collects every particle at rank 0 in the serial order (the serial layout of
+// the time directories is written there).  Only the CPU backend is available (one GPU per rank
+// is future work: reduceCounted is CPU-only).
+
+#include "Communicator.H"
+#include "Decomposition.H"
+#include "core/Parameters.H"
+#include "core/ParticleSet.H"
+#include "diagnostics/ParticleExclusion.H"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scour::parallel
+{
+
+// What rank 0 starts the engine with.
+struct EngineSetup
+{
+    bool doublePrecision = false;
+    sph::Parameters<double> params; // finalised
+    sph::ParticleSet particles;     // all of them
+    DecompositionSettings decomposition;
+    int balanceEvery = 0;          // dynamic load balancing every N steps (0: off)
+    double balanceTolerance = 0.1; // a slab boundary moves when one side is 10% slower
+};
+
+struct StepArguments
+{
+    double time = 0;
+    double dtMax = 1e30;
+    double stopIn = 1e30;
+    std::uint64_t stepIndex = 0;
+    int firstStep = 0;
+};
+
+// Per-rank totals since the start (statistics(): all ranks' at rank 0).
+struct RankStatistics
+{
+    std::uint64_t steps = 0;
+    double computeSeconds = 0;    // the backend's phases and the packing of the exchange
+    double commSeconds = 0;       // inside MPI calls (including the wait for the other ranks)
+    double ownedSum = 0;          // owned particles summed over steps
+    double ghostSum = 0;          // ghosts summed over steps
+    std::uint64_t migratedIn = 0; // particles that came from another rank's box
+    std::uint64_t rebalances = 0;
+};
+
+class DistributedEngine
+{
+public:
+    virtual ~DistributedEngine() = default;
+
+    // Collective: one step; returns the dt taken (as SphEngine::step: dt = min(criteria, dtMax),
+    // shortened to land on the stop "stopIn" ahead).  The arguments must be the same on all ranks.
+    virtual double step(const StepArguments& args) = 0;
+    // Rank 0: the particles excluded by the steps since the last call, from all ranks.
+    virtual std::vector<sph::ExcludedParticle> takeExcluded() = 0;
+    // Collective: every particle at rank 0, in the serial run's order (empty elsewhere).
+    virtual sph::ParticleSet gather() = 0;
+    // Collective: every rank's statistics at rank 0 (empty elsewhere).
+    virtual std::vector<RankStatistics> statistics() = 0;
+
+    // Particles of all ranks (after the last step).
+    virtual std::uint64_t particleCount() const = 0;
+    virtual bool doublePrecision() const = 0;
+    virtual const sph::Parameters<double>& parameters() const = 0;
+    virtual const Decomposition& decomposition() const = 0;
+};
+
+// Collective: rank 0 passes the setup, the other ranks nullptr.  FatalError (on rank 0, before
+// anything is sent) for a decomposition that does not fit the grid.
+std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
+                                                         const EngineSetup* setup);
+
+// The halo width in cells for a neighbour search of "range" cells each side (see above).
+constexpr int haloCellsFor(int range)
+{
+    return 4 * range + 4;
+}
+
+} // namespace scour::parallel

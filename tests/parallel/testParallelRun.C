@@ -1,0 +1,301 @@
+// scourSphFoam -parallel end to end: mpirun -np 2 and -np 3 on the CPU backend against the
+// serial run of the same case (OpenFOAM's damBreak geometry from the openfoam-examples package,
+// dp 0.008 m, double precision): a dam break and a hydrostatic tank (the same tank filled to
+// 0.15 m at rest), compared particle by particle after 500 steps or more; particles conserved
+// through migration; restarts from a serial run in parallel and from a parallel run in serial.
+//
+// Tolerance: issue 10 asks for 1e-6 relative.  The decomposition is designed to do the same
+// arithmetic as the serial run, in the same order (src/parallel/DistributedEngine.H), so the
+// runs are expected to agree bitwise; the tests assert the issue's 1e-6 (relative to the
+// field's scale: the tank width for positions, the largest speed (at least sqrt(g H)) for
+// velocities, rho0 for densities) and report the largest difference found.
+
+#include "RunState.H"
+#include "SphCloud.H"
+#include "streams/FileContents.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace scour;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const fs::path openfoamDamBreak =
+    "/usr/share/doc/openfoam-examples/examples/multiphase/interFoam/laminar/damBreak/damBreak";
+
+std::string slurp(const fs::path& f)
+{
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// Runs "command" in "dir" with OpenFOAM's environment and one OpenMP thread per process;
+// output to dir/log.<name>.  mpirun as root needs the two OMPI_ALLOW variables (Open MPI
+// refuses root otherwise); --oversubscribe lets -np 3 run on 2 cores.
+int runIn(const fs::path& dir, const std::string& command, const std::string& name)
+{
+    std::string env = "WM_PROJECT_DIR=/usr/share/openfoam OMP_NUM_THREADS=1 ";
+    if (getuid() == 0)
+    {
+        env += "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+    }
+    const std::string cmd =
+        "cd '" + dir.string() + "' && " + env + command + " > log." + name + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+void setEntry(const fs::path& file, const std::string& key, const std::string& value)
+{
+    std::string t = slurp(file);
+    const std::regex re("\\n" + key + "\\s+[^;]*;");
+    ASSERT_TRUE(std::regex_search(t, re)) << key << " in " << file;
+    t = std::regex_replace(t, re, "\n" + key + " " + value + ";");
+    writeFileAtomically(file, t);
+}
+
+void writeDecomposeParDict(const fs::path& d, int n, const std::string& method,
+                           const std::string& slabs)
+{
+    std::ostringstream os;
+    os << "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+       << "numberOfSubdomains " << n << ";\nmethod " << method << ";\n"
+       << method << "Coeffs { n " << slabs
+       << "; }\n"
+       // Rebalance often, so that the slab boundaries move (and particles migrate) during the
+       // short runs of the tests; the results must not depend on it.
+       << "loadBalancing { every 25; tolerance 0.05; }\n";
+    writeFileAtomically(d / "system" / "decomposeParDict", os.str());
+}
+
+struct Difference
+{
+    double position = 0, velocity = 0, density = 0; // relative to the scales (file header)
+    std::size_t missing = 0;
+};
+
+// Particle by particle (by origId): the largest differences of b from a.
+Difference compareClouds(const fs::path& a, const fs::path& b)
+{
+    const sphCase::SphCloudData ca = sphCase::readSphCloud(a, "sph");
+    const sphCase::SphCloudData cb = sphCase::readSphCloud(b, "sph");
+    std::map<std::int32_t, std::size_t> index;
+    for (std::size_t i = 0; i < cb.size(); ++i)
+    {
+        index[cb.origId[i]] = i;
+    }
+    double uMax = 0;
+    for (const auto& u : ca.velocity)
+    {
+        uMax = std::max(uMax, std::hypot(u[0], u[1], u[2]));
+    }
+    const double length = 0.584, rho0 = 1000; // the tank width, the water density
+    // At rest (the tank) the speeds are round-off: the scale is then the speed of gravity
+    // waves over the 0.15 m of water, sqrt(g H).
+    uMax = std::max(uMax, std::sqrt(9.81 * 0.15));
+    Difference d;
+    d.missing = ca.size() > cb.size() ? ca.size() - cb.size() : cb.size() - ca.size();
+    for (std::size_t i = 0; i < ca.size(); ++i)
+    {
+        const auto it = index.find(ca.origId[i]);
+        if (it == index.end())
+        {
+            ++d.missing;
+            continue;
+        }
+        const std::size_t j = it->second;
+        for (int k = 0; k < 3; ++k)
+        {
+            d.position = std::max(d.position, std::fabs(ca.position[i][k] - cb.position[j][k]));
+            d.velocity = std::max(d.velocity, std::fabs(ca.velocity[i][k] - cb.velocity[j][k]));
+        }
+        d.density = std::max(d.density, std::fabs(ca.density[i] - cb.density[j]));
+    }
+    d.position /= length;
+    d.velocity /= uMax;
+    d.density /= rho0;
+    return d;
+}
+
+void expectSame(const fs::path& a, const fs::path& b, const std::string& what)
+{
+    const Difference d = compareClouds(a, b);
+    EXPECT_EQ(d.missing, 0u) << what;
+    EXPECT_LE(d.position, 1e-6) << what;
+    EXPECT_LE(d.velocity, 1e-6) << what;
+    EXPECT_LE(d.density, 1e-6) << what;
+    std::cout << "[ parallel ] " << what << ": max relative difference position " << d.position
+              << ", velocity " << d.velocity << ", density " << d.density << "\n";
+}
+
+class ParallelRun : public ::testing::Test
+{
+protected:
+    static fs::path root()
+    {
+        return fs::temp_directory_path() / ("scourParallelTest_" + std::to_string(getpid()));
+    }
+
+    static void TearDownTestSuite()
+    {
+        if (!::testing::UnitTest::GetInstance()->Failed())
+        {
+            fs::remove_all(root());
+        }
+    }
+
+    // The damBreak tutorial's case with OpenFOAM's mesh, coarse, in double precision;
+    // "fill": setFieldsDict's water box, "endTime" and "writeInterval" of the run.
+    static fs::path makeCase(const std::string& name, const std::string& fill, double endTime,
+                             double writeInterval)
+    {
+        const fs::path d = root() / name;
+        fs::remove_all(d);
+        fs::create_directories(d);
+        const fs::path tut = fs::path(SCOUR_SOURCE_DIR) / "tutorials" / "damBreak";
+        fs::copy(tut / "system", d / "system", fs::copy_options::recursive);
+        fs::copy(tut / "constant", d / "constant", fs::copy_options::recursive);
+        for (const char* f : {"blockMeshDict", "setFieldsDict"})
+        {
+            writeFileAtomically(d / "system" / f,
+                                readFileContents(openfoamDamBreak / "system" / f).bytes);
+        }
+        std::string sf = slurp(d / "system" / "setFieldsDict");
+        const std::regex box("box\\s*\\([^)]*\\)\\s*\\([^)]*\\)");
+        EXPECT_TRUE(std::regex_search(sf, box));
+        writeFileAtomically(d / "system" / "setFieldsDict",
+                            std::regex_replace(sf, box, "box " + fill));
+        setEntry(d / "system" / "sphDict", "dp", "0.008");
+        std::ofstream(d / "system" / "sphDict", std::ios::app) << "\nprecision double;\n";
+        setEntry(d / "system" / "controlDict", "endTime", std::to_string(endTime));
+        setEntry(d / "system" / "controlDict", "writeInterval", std::to_string(writeInterval));
+        // No function objects, no VTK: only the time directories are compared.
+        setEntry(d / "system" / "sphDict", "writeVTK", "no");
+        EXPECT_EQ(runIn(d, "blockMesh", "blockMesh"), 0) << slurp(d / "log.blockMesh");
+        EXPECT_EQ(runIn(d, SCOUR_CREATE_PARTICLES, "sphCreateParticles"), 0)
+            << slurp(d / "log.sphCreateParticles");
+        return d;
+    }
+
+    static fs::path copyCase(const fs::path& from, const std::string& name)
+    {
+        const fs::path d = root() / name;
+        fs::remove_all(d);
+        fs::copy(from, d, fs::copy_options::recursive);
+        return d;
+    }
+
+    static int serial(const fs::path& d)
+    {
+        return runIn(d, std::string(SCOUR_SOLVER) + " -threads 1 -noFunctionObjects", "serial");
+    }
+
+    static int parallel(const fs::path& d, int np, const std::string& name)
+    {
+        return runIn(d,
+                     std::string(SCOUR_MPIRUN) + " --oversubscribe -np " + std::to_string(np) +
+                         " " + SCOUR_SOLVER + " -parallel -noFunctionObjects",
+                     name);
+    }
+};
+
+// The water column of the tutorial (0.1461 m x 0.292 m) collapsing, 0.072 s (about 500 steps
+// at dp 0.008): the front crosses the slab boundaries of both decompositions.
+TEST_F(ParallelRun, DamBreakOnTwoAndThreeRanksEqualsTheSerialRunAndRestartsCross)
+{
+    const double endTime = 0.072;
+    const std::string fill = "(0 0 -1) (0.1461 0.292 1)";
+    const fs::path s = makeCase("damBreakSerial", fill, endTime, endTime / 2);
+    const fs::path p2 = copyCase(s, "damBreakNp2");
+    const fs::path p3 = copyCase(s, "damBreakNp3");
+    writeDecomposeParDict(p2, 2, "simple", "(2 1 1)");
+    writeDecomposeParDict(p3, 3, "hierarchical", "(3 1 1)");
+    ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+    ASSERT_EQ(parallel(p2, 2, "np2"), 0) << slurp(p2 / "log.np2");
+    ASSERT_EQ(parallel(p3, 3, "np3"), 0) << slurp(p3 / "log.np3");
+
+    const std::string end = "0.072", half = "0.036";
+    const auto state = sphCase::readRunState(s / end);
+    ASSERT_TRUE(state);
+    EXPECT_GE(state->steps, 500u);
+    for (const fs::path& p : {p2, p3})
+    {
+        const auto ps = sphCase::readRunState(p / end);
+        ASSERT_TRUE(ps);
+        EXPECT_EQ(ps->steps, state->steps); // the same global time steps
+        EXPECT_EQ(ps->time, state->time);
+    }
+    expectSame(s / end, p2 / end, "dam break, np 2 vs serial");
+    expectSame(s / end, p3 / end, "dam break, np 3 vs serial");
+
+    // Migration: particles crossed the slab boundaries (the log's parallel summary), and none
+    // was lost or duplicated (compareClouds counts the particles missing by id; the engine
+    // also checks the global count at every exchange).
+    const std::string log3 = slurp(p3 / "log.np3");
+    const std::regex migrated("migrated in ([0-9]+)");
+    std::uint64_t total = 0;
+    for (auto it = std::sregex_iterator(log3.begin(), log3.end(), migrated);
+         it != std::sregex_iterator(); ++it)
+    {
+        total += std::stoull((*it)[1].str());
+    }
+    EXPECT_GT(total, 0u) << log3;
+
+    // Restarts: the serial run's half time continued on 2 ranks, the 3-rank run's half time
+    // continued in serial; both must end where the uninterrupted serial run ended.
+    const fs::path sp = root() / "restartSerialToParallel";
+    const fs::path ps = root() / "restartParallelToSerial";
+    for (const auto& [dir, from] : {std::pair{sp, s}, std::pair{ps, p3}})
+    {
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        for (const char* sub : {"system", "constant", half.c_str()})
+        {
+            fs::copy(from / sub, dir / sub, fs::copy_options::recursive);
+        }
+    }
+    writeDecomposeParDict(sp, 2, "simple", "(2 1 1)");
+    ASSERT_EQ(parallel(sp, 2, "np2"), 0) << slurp(sp / "log.np2");
+    ASSERT_EQ(serial(ps), 0) << slurp(ps / "log.serial");
+    EXPECT_NE(slurp(sp / "log.np2").find("Starting from time " + half), std::string::npos);
+    EXPECT_NE(slurp(ps / "log.serial").find("Starting from time " + half), std::string::npos);
+    expectSame(s / end, sp / end, "dam break, serial to 0.036 s then np 2");
+    expectSame(s / end, ps / end, "dam break, np 3 to 0.036 s then serial");
+}
+
+// The tank filled to 0.15 m at rest (over the obstacle): hydrostatic, 0.105 s (about 510 steps).
+TEST_F(ParallelRun, HydrostaticTankOnTwoAndThreeRanksEqualsTheSerialRun)
+{
+    const double endTime = 0.105;
+    const fs::path s = makeCase("tankSerial", "(0 0 -1) (0.584 0.15 1)", endTime, endTime);
+    const fs::path p2 = copyCase(s, "tankNp2");
+    const fs::path p3 = copyCase(s, "tankNp3");
+    writeDecomposeParDict(p2, 2, "simple", "(1 2 1)"); // split along the height (case y)
+    writeDecomposeParDict(p3, 3, "simple", "(3 1 1)");
+    ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+    ASSERT_EQ(parallel(p2, 2, "np2"), 0) << slurp(p2 / "log.np2");
+    ASSERT_EQ(parallel(p3, 3, "np3"), 0) << slurp(p3 / "log.np3");
+    const std::string end = "0.105";
+    const auto state = sphCase::readRunState(s / end);
+    ASSERT_TRUE(state);
+    EXPECT_GE(state->steps, 500u);
+    expectSame(s / end, p2 / end, "hydrostatic tank, np 2 vs serial");
+    expectSame(s / end, p3 / end, "hydrostatic tank, np 3 vs serial");
+}
+
+} // namespace
