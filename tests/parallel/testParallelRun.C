@@ -162,7 +162,7 @@ protected:
     // The damBreak tutorial's case with OpenFOAM's mesh, coarse, in double precision;
     // "fill": setFieldsDict's water box, "endTime" and "writeInterval" of the run.
     static fs::path makeCase(const std::string& name, const std::string& fill, double endTime,
-                             double writeInterval)
+                             double writeInterval, const std::string& sphDictExtra = "")
     {
         const fs::path d = root() / name;
         fs::remove_all(d);
@@ -181,7 +181,15 @@ protected:
         writeFileAtomically(d / "system" / "setFieldsDict",
                             std::regex_replace(sf, box, "box " + fill));
         setEntry(d / "system" / "sphDict", "dp", "0.008");
-        std::ofstream(d / "system" / "sphDict", std::ios::app) << "\nprecision double;\n";
+        if (sphDictExtra.empty())
+        {
+            std::ofstream(d / "system" / "sphDict", std::ios::app) << "\nprecision double;\n";
+        }
+        else
+        {
+            // Later entries replace earlier ones (OpenFOAM's rule for duplicate keywords).
+            std::ofstream(d / "system" / "sphDict", std::ios::app) << "\n" << sphDictExtra;
+        }
         setEntry(d / "system" / "controlDict", "endTime", std::to_string(endTime));
         setEntry(d / "system" / "controlDict", "writeInterval", std::to_string(writeInterval));
         // No function objects, no VTK: only the time directories are compared.
@@ -296,6 +304,37 @@ TEST_F(ParallelRun, HydrostaticTankOnTwoAndThreeRanksEqualsTheSerialRun)
     EXPECT_GE(state->steps, 500u);
     expectSame(s / end, p2 / end, "hydrostatic tank, np 2 vs serial");
     expectSame(s / end, p3 / end, "hydrostatic tank, np 3 vs serial");
+}
+
+// The options whose neighbour reads go deepest into the halo (DistributedEngine.H): mDBC (the
+// wall densities from the ghost nodes' neighbours), laminar + SPS (the stress of the previous
+// force evaluation), particle shifting, cells of h (a search range of 2 cells, halo 12 cells),
+// in single precision; then Verlet with Euler steps every 9 steps, split along the height.
+// Short runs (0.02 s, about 130 steps): every option is in use from the first step.
+TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePrecision)
+{
+    const double endTime = 0.02;
+    const std::string fill = "(0 0 -1) (0.1461 0.292 1)";
+    const std::string options = "precision single;\ncellSize h;\nwallTreatment { model mDBC; }\n"
+                                "viscosity { model laminarSPS; }\nshifting { model Lind; }\n";
+    const std::string end = "0.02";
+    {
+        const fs::path s = makeCase("mdbcSerial", fill, endTime, endTime, options);
+        const fs::path p = copyCase(s, "mdbcNp3");
+        writeDecomposeParDict(p, 3, "simple", "(3 1 1)");
+        ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+        ASSERT_EQ(parallel(p, 3, "np3"), 0) << slurp(p / "log.np3");
+        expectSame(s / end, p / end, "mDBC, SPS, shifting, cells of h, float, np 3 vs serial");
+    }
+    {
+        const fs::path s = makeCase("verletSerial", fill, endTime, endTime,
+                                    options + "timeScheme verlet;\nverletEulerEvery 9;\n");
+        const fs::path p = copyCase(s, "verletNp2");
+        writeDecomposeParDict(p, 2, "simple", "(1 2 1)");
+        ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+        ASSERT_EQ(parallel(p, 2, "np2"), 0) << slurp(p / "log.np2");
+        expectSame(s / end, p / end, "the same with Verlet, np 2 (split along y) vs serial");
+    }
 }
 
 } // namespace
