@@ -8,6 +8,7 @@
 #include "neighbours/CellGrid.H"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <sstream>
 #include <type_traits>
@@ -528,12 +529,26 @@ std::unique_ptr<DistributedEngine> makeOf(Communicator& comm, const InitHeader& 
                 cells.push_back(clampedCellOf(x, grid));
             }
         }
+        // mDBC: the farthest ghost node from its wall, in cells (the halo widens by twice it).
+        int ghostCells = 0;
+        if (p.boundary == sph::BoundaryModel::Mdbc)
+        {
+            const sph::ParticleSet& ps = setup->particles;
+            for (std::size_t i = 0; i < ps.size(); ++i)
+            {
+                const sph::Vec3<double>& go = ps.ghostOffset[i];
+                const double offset =
+                    std::max({std::fabs(go.x) / grid.cellSize.x, std::fabs(go.y) / grid.cellSize.y,
+                              std::fabs(go.z) / grid.cellSize.z});
+                ghostCells = std::max(ghostCells, int(std::ceil(offset)));
+            }
+        }
         std::vector<int> data;
         try
         {
             const Decomposition d(setup->decomposition, {grid.nx, grid.ny, grid.nz}, cells,
                                   {grid.periodicX, grid.periodicY, grid.periodicZ},
-                                  haloCellsFor(grid.range));
+                                  haloCellsFor(grid.range, ghostCells));
             data = d.serialize();
         }
         catch (...)

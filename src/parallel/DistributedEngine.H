@@ -13,12 +13,15 @@
 // away at the exchange: the halo is wide enough that the ghosts that matter are computed as
 // their owner computes them, so one exchange per step is enough (no refresh between predictor
 // and corrector).  Its width H, in cells of the neighbour search (range r = 1 for cells of 2h,
-// 2 for cells of h), counted outwards from the box (a particle moves less than one cell per
-// step, checked at every exchange):
-//   predictor forces are exact for ghosts within H - 2r (r for the neighbours, r more for the
-//   mDBC wall densities they read); corrector forces within H - 4r - 1 of the positions at the
-//   corrector; the owned particles and those ending within one cell of the box (whose order in
-//   their cell is the next step's order tag) are exact when H >= 4r + 4.
+// 2 for cells of h), counted outwards from the box; a particle moves less than one cell per
+// step (checked at every exchange); with mDBC a wall reads the neighbours of its ghost node,
+// up to g cells away (g: the largest ghost offset in cells, rounded up; 0 without mDBC):
+//   the predictor forces are exact for particles within H - 2r - g of the box (r for their
+//   neighbours, r + g more for the mDBC densities of the walls among them); the corrector
+//   forces, at the predicted positions, within H - 4r - 2g - 1; so the owned particles
+//   (within one cell at the corrector) are exact when H >= 4r + 2g + 2, and so are all the
+//   particles that end within one cell of the box (their order within their cell makes the
+//   next step's order tags; they started within two cells) when H >= 4r + 2g + 4.
 //
 // Same arithmetic as the serial run: the per-particle sums of the interaction run over the
 // neighbours in cell order and, within a cell, in the order of the sorted arrays.  The serial
@@ -107,10 +110,11 @@ public:
 std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
                                                          const EngineSetup* setup);
 
-// The halo width in cells for a neighbour search of "range" cells each side (see above).
-constexpr int haloCellsFor(int range)
+// The halo width in cells for a neighbour search of "range" cells each side and mDBC ghost
+// nodes up to "ghostCells" cells from their walls (see above).
+constexpr int haloCellsFor(int range, int ghostCells)
 {
-    return 4 * range + 4;
+    return 4 * range + 2 * ghostCells + 4;
 }
 
 } // namespace scour::parallel
