@@ -337,4 +337,30 @@ TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePre
     }
 }
 
+// A bad parallel set-up stops on every rank with the usual error on rank 0 and nothing written;
+// "timeout" turns a hang (a rank left waiting for the others) into a failure.
+TEST_F(ParallelRun, BadSetupsStopAllRanksWithAClearError)
+{
+    const fs::path d = makeCase("bad", "(0 0 -1) (0.1461 0.292 1)", 0.01, 0.01);
+    const auto run = [&](int np, const std::string& extra)
+    {
+        return runIn(d,
+                     "timeout 120 " + std::string(SCOUR_MPIRUN) + " --oversubscribe -np " +
+                         std::to_string(np) + " " + SCOUR_SOLVER + " -parallel " + extra,
+                     "bad");
+    };
+    const auto log = [&] { return slurp(d / "log.bad"); };
+    EXPECT_EQ(run(2, ""), 1);
+    EXPECT_NE(log().find("cannot open file"), std::string::npos) << log();
+    EXPECT_NE(log().find("decomposeParDict"), std::string::npos) << log();
+    writeDecomposeParDict(d, 2, "simple", "(2 1 1)");
+    EXPECT_EQ(run(3, ""), 1);
+    EXPECT_NE(log().find("numberOfSubdomains 2 is not the number of MPI ranks, 3"),
+              std::string::npos)
+        << log();
+    EXPECT_EQ(run(2, "-device cuda"), 1);
+    EXPECT_NE(log().find("use the cpu backend"), std::string::npos) << log();
+    EXPECT_FALSE(fs::exists(d / "0.01"));
+}
+
 } // namespace

@@ -207,14 +207,15 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
     }
     catch (const std::exception& e)
     {
+        // Printed first: once the other ranks have stopped, mpirun may end this one.
+        printFatal(e);
         if (inCollective)
         {
             // The other ranks are inside the same collective step: they cannot be told.
-            printFatal(e);
             comm.abort(1);
         }
         send(comm, Command::Abort);
-        throw;
+        return 1;
     }
 }
 
@@ -245,7 +246,7 @@ int runWorker(parallel::Communicator& comm)
             case Command::Finish:
                 return 0;
             case Command::Abort:
-                return 1;
+                return 0; // rank 0 has reported the error and exits 1
             }
         }
     }
