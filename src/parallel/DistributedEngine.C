@@ -205,7 +205,9 @@ private:
         const sph::StepReductions<Real> r = backend_->reduceCounted(counted_);
         double m[5] = {double(r.maxAcceleration), double(r.maxSoundSpeed), double(r.maxViscousTerm),
                        double(r.maxSpeed), double(r.maxViscosity)};
+        const double before = comm_.seconds();
         comm_.maxAll(m, 5);
+        stats_.reduceSeconds += comm_.seconds() - before;
         sph::StepReductions<Real> g;
         g.maxAcceleration = Real(m[0]);
         g.maxSoundSpeed = Real(m[1]);
@@ -448,7 +450,10 @@ private:
         std::vector<std::vector<char>> send(std::size_t(comm_.size()));
         packAll(all, tagOfRow, owned, ghosts, send);
         const std::uint64_t before = ownedCount_;
-        receive(comm_.exchange(send), true);
+        const double beforeExchange = comm_.seconds();
+        std::vector<std::vector<char>> received = comm_.exchange(send);
+        stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
+        receive(received, true);
 
         // Conservation through migration: every particle owned before the step is owned by one
         // rank after it, unless it was excluded.

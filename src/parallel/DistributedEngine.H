@@ -77,6 +77,8 @@ struct RankStatistics
     std::uint64_t steps = 0;
     double computeSeconds = 0;    // the backend's phases and the packing of the exchange
     double commSeconds = 0;       // inside MPI calls (including the wait for the other ranks)
+    double reduceSeconds = 0;     // of which the global dt (waits for the slowest force evaluation)
+    double exchangeSeconds = 0;   // of which migration and halo (the all-to-all)
     double ownedSum = 0;          // owned particles summed over steps
     double ghostSum = 0;          // ghosts summed over steps
     std::uint64_t migratedIn = 0; // particles that came from another rank's box
