@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace scour::parallel
@@ -319,6 +320,12 @@ private:
         }
         ownedCount_ = owned.size();
         ghostCount_ = ghosts.size();
+        startPosition_.clear();
+        startPosition_.reserve(owned.size());
+        for (std::size_t k = 0; k < owned.size(); ++k)
+        {
+            startPosition_.emplace(owned.id[k], owned.position[k]);
+        }
 
         // One set, owned then ghosts, uploaded in tag order.
         std::vector<std::uint64_t> tags = ownedTags;
@@ -403,19 +410,35 @@ private:
             cellOfRow[i] = cellOf(key, grid_);
         }
 
-        // The halo assumes a particle moves less than one cell per step.
+        // The halo assumes a particle moves less than half a cell along each axis per step.
         std::vector<std::size_t> mine;
         for (std::size_t i : rows)
         {
             if (isOwned(all.id[i]))
             {
                 mine.push_back(i);
-                if (decomposition_.distance(comm_.rank(), cellOfRow[i]) > 1)
+                sph::Vec3<double> d = all.position[i] - startPosition_.find(all.id[i])->second;
+                // Across a periodic boundary the position jumps by the period.
+                const auto unwrap = [](double& v, int periodic, int n, double size)
+                {
+                    if (periodic != 0)
+                    {
+                        const double length = double(n) * size;
+                        v -= length * std::round(v / length);
+                    }
+                };
+                unwrap(d.x, grid_.periodicX, grid_.nx, grid_.cellSize.x);
+                unwrap(d.y, grid_.periodicY, grid_.ny, grid_.cellSize.y);
+                unwrap(d.z, grid_.periodicZ, grid_.nz, grid_.cellSize.z);
+                if (std::fabs(d.x) > 0.5 * grid_.cellSize.x ||
+                    std::fabs(d.y) > 0.5 * grid_.cellSize.y ||
+                    std::fabs(d.z) > 0.5 * grid_.cellSize.z)
                 {
                     std::ostringstream os;
                     os << "parallel: particle " << all.id[i]
-                       << " moved more than one cell of the neighbour search in one step; the "
-                          "halo of the domain decomposition assumes less (lower the CFL number)";
+                       << " moved more than half a cell of the neighbour search in one step; "
+                          "the halo of the domain decomposition assumes less (lower the CFL "
+                          "number)";
                     throw FatalError(os.str());
                 }
             }
@@ -506,6 +529,7 @@ private:
     sph::ParticleSet lastOwned_;
     std::vector<std::uint64_t> lastOwnedTags_;
     std::unordered_set<std::uint32_t> lastExcludedIds_;
+    std::unordered_map<std::uint32_t, sph::Vec3<double>> startPosition_; // owned, by id
     std::vector<sph::ExcludedParticle> excludedAtRoot_;
     bool hasPrevious_ = false;
     int balanceEvery_ = 0;
@@ -551,9 +575,10 @@ std::unique_ptr<DistributedEngine> makeOf(Communicator& comm, const InitHeader& 
         std::vector<int> data;
         try
         {
-            const Decomposition d(setup->decomposition, {grid.nx, grid.ny, grid.nz}, cells,
-                                  {grid.periodicX, grid.periodicY, grid.periodicZ},
-                                  haloCellsFor(grid.range, ghostCells));
+            const Decomposition d(
+                setup->decomposition, {grid.nx, grid.ny, grid.nz}, cells,
+                {grid.periodicX, grid.periodicY, grid.periodicZ},
+                haloCellsFor(grid.range, p.boundary == sph::BoundaryModel::Mdbc, ghostCells));
             data = d.serialize();
         }
         catch (...)

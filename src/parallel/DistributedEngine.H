@@ -12,16 +12,20 @@
 // Ghosts are integrated with the owned particles (the backend loops run over all) and thrown
 // away at the exchange: the halo is wide enough that the ghosts that matter are computed as
 // their owner computes them, so one exchange per step is enough (no refresh between predictor
-// and corrector).  Its width H, in cells of the neighbour search (range r = 1 for cells of 2h,
-// 2 for cells of h), counted outwards from the box; a particle moves less than one cell per
-// step (checked at every exchange); with mDBC a wall reads the neighbours of its ghost node,
-// up to g cells away (g: the largest ghost offset in cells, rounded up; 0 without mDBC):
-//   the predictor forces are exact for particles within H - 2r - g of the box (r for their
-//   neighbours, r + g more for the mDBC densities of the walls among them); the corrector
-//   forces, at the predicted positions, within H - 4r - 2g - 1; so the owned particles
-//   (within one cell at the corrector) are exact when H >= 4r + 2g + 2, and so are all the
-//   particles that end within one cell of the box (their order within their cell makes the
-//   next step's order tags; they started within two cells) when H >= 4r + 2g + 4.
+// and corrector).  Its width is H cells of the neighbour search (size c; the support is r c,
+// r = 1 for cells of 2h, 2 for cells of h): every particle within H c of the box.  A particle
+// moves less than c/2 along each axis per step (checked at every exchange).  The only values a
+// force evaluation computes from the neighbours and then reads at the neighbours are the mDBC
+// wall densities (a wall reads the neighbours of its ghost node, up to g cells away: g is the
+// largest ghost offset in cells, rounded up); let m = r + g with mDBC, 0 with DBC.  Then, in
+// units of c, distances from the box:
+//   the predictor forces are exact for particles within P = H - r - m (r for their neighbours,
+//   m more for the mDBC densities of the walls among them); the corrector forces, at the
+//   predicted positions, within P - r - m - 1/2 (the neighbours' predicted state must be exact,
+//   and they moved by up to 1/2); the particles whose order within their cell makes the next
+//   step's order tags are those that end within one cell of the box (within 3/2 at the
+//   corrector), so all is exact when H >= 2r + 2m + 2: 4 cells for DBC and cells of 2h,
+//   8 + 2g for mDBC (Verlet, with one force evaluation, needs less).
 //
 // Same arithmetic as the serial run: the per-particle sums of the interaction run over the
 // neighbours in cell order and, within a cell, in the order of the sorted arrays.  The serial
@@ -112,11 +116,11 @@ public:
 std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
                                                          const EngineSetup* setup);
 
-// The halo width in cells for a neighbour search of "range" cells each side and mDBC ghost
-// nodes up to "ghostCells" cells from their walls (see above).
-constexpr int haloCellsFor(int range, int ghostCells)
+// The halo width in cells (see above) for a neighbour search of "range" cells each side and,
+// with mDBC, ghost nodes up to "ghostCells" cells from their walls.
+constexpr int haloCellsFor(int range, bool mdbc, int ghostCells)
 {
-    return 4 * range + 2 * ghostCells + 4;
+    return 2 * range + 2 + (mdbc ? 2 * (range + ghostCells) : 0);
 }
 
 } // namespace scour::parallel
