@@ -78,8 +78,12 @@ public:
             std::vector<std::vector<std::size_t>> owned(send.size()), ghosts(send.size());
             for (std::size_t i = 0; i < all.size(); ++i)
             {
-                const std::array<int, 3> c = clampedCellOf(all.position[i], grid_);
-                route(i, c, owned, ghosts);
+                // Outside the grid: the serial engine's first sort drops it (unreported), so
+                // it is not sent.
+                if (sph::cellKeyOfPosition(all.position[i], grid_) < grid_.numCells)
+                {
+                    route(i, clampedCellOf(all.position[i], grid_), owned, ghosts);
+                }
             }
             std::vector<std::uint64_t> tags(all.size());
             std::iota(tags.begin(), tags.end(), std::uint64_t(0));
@@ -285,6 +289,7 @@ private:
     {
         sph::ParticleSet owned, ghosts;
         std::vector<std::uint64_t> ownedTags, ghostTags;
+        std::uint64_t total = 0;
         for (std::size_t r = 0; r < messages.size(); ++r)
         {
             const std::vector<char>& m = messages[r];
@@ -300,6 +305,19 @@ private:
                 stats_.migratedIn += owned.size() - before;
             }
             unpackBlock(in, ghosts, ghostTags);
+            if (migration && comm_.master())
+            {
+                total += in.get<std::uint64_t>();
+                const auto n = std::size_t(in.get<std::uint64_t>());
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    excludedAtRoot_.push_back(in.get<sph::ExcludedParticle>());
+                }
+            }
+        }
+        if (migration && comm_.master())
+        {
+            globalCount_ = total;
         }
         // The gather before the first step sees the owned particles as received.
         const std::vector<std::size_t> ownedOrder = tagOrder(ownedTags);
@@ -470,51 +488,38 @@ private:
         {
             route(i, cellOfRow[i], owned, ghosts);
         }
+        // Conservation through migration: every particle owned at the start of the step is
+        // sent to exactly one owner (itself included), unless it was excluded.  Checked here on
+        // each rank; the exchange delivers what was sent.
+        if (ownedCount_ - excluded.size() != mine.size())
+        {
+            throw std::logic_error(
+                "parallel: rank " + std::to_string(comm_.rank()) + ": " +
+                std::to_string(ownedCount_) + " particles - " + std::to_string(excluded.size()) +
+                " excluded != " + std::to_string(mine.size()) + " sent to their owners");
+        }
         std::vector<std::vector<char>> send(std::size_t(comm_.size()));
         packAll(all, tagOfRow, owned, ghosts, send);
-        const std::uint64_t before = ownedCount_;
+        // Rank 0's message carries the exclusions and the count sent to owners: the global count
+        // and the exclusion report without another collective.
+        {
+            ByteWriter w;
+            w.bytes().swap(send[0]);
+            w.put(std::uint64_t(mine.size()));
+            w.put(std::uint64_t(excluded.size()));
+            for (const sph::ExcludedParticle& e : excluded)
+            {
+                w.put(e);
+            }
+            w.bytes().swap(send[0]);
+        }
         const double beforeExchange = comm_.seconds();
         std::vector<std::vector<char>> received = comm_.exchange(send);
         stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
         receive(received, true);
-
-        // Conservation through migration: every particle owned before the step is owned by one
-        // rank after it, unless it was excluded.
-        std::uint64_t counts[3] = {before, std::uint64_t(excluded.size()), ownedCount_};
-        comm_.sumAll(counts, 3);
-        if (counts[0] - counts[1] != counts[2])
-        {
-            throw std::logic_error("parallel: " + std::to_string(counts[0]) + " particles - " +
-                                   std::to_string(counts[1]) + " excluded != " +
-                                   std::to_string(counts[2]) + " after the exchange");
-        }
-        globalCount_ = counts[2];
-        if (counts[1] > 0)
-        {
-            gatherExcluded(excluded);
-        }
         stats_.ownedSum += double(ownedCount_);
         stats_.ghostSum += double(ghostCount_);
         stats_.commSeconds += comm_.seconds() - comm0;
-    }
-
-    void gatherExcluded(const std::vector<sph::ExcludedParticle>& excluded)
-    {
-        std::vector<char> mine(excluded.size() * sizeof(sph::ExcludedParticle));
-        if (!mine.empty())
-        {
-            std::memcpy(mine.data(), excluded.data(), mine.size());
-        }
-        for (const std::vector<char>& b : comm_.gather(mine))
-        {
-            const std::size_t n = b.size() / sizeof(sph::ExcludedParticle);
-            for (std::size_t k = 0; k < n; ++k)
-            {
-                sph::ExcludedParticle e;
-                std::memcpy(&e, b.data() + k * sizeof e, sizeof e);
-                excludedAtRoot_.push_back(e);
-            }
-        }
     }
 
     Communicator& comm_;

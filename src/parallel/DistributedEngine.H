@@ -104,7 +104,7 @@ public:
     // Collective: every rank's statistics at rank 0 (empty elsewhere).
     virtual std::vector<RankStatistics> statistics() = 0;
 
-    // Particles of all ranks (after the last step).
+    // Rank 0: the particles of all ranks (after the last step).
     virtual std::uint64_t particleCount() const = 0;
     virtual bool doublePrecision() const = 0;
     virtual const sph::Parameters<double>& parameters() const = 0;
