@@ -26,6 +26,7 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 using namespace scour;
 namespace fs = std::filesystem;
@@ -309,7 +310,8 @@ TEST_F(ParallelRun, HydrostaticTankOnTwoAndThreeRanksEqualsTheSerialRun)
 // The options whose neighbour reads go deepest into the halo (DistributedEngine.H): mDBC (the
 // wall densities from the ghost nodes' neighbours), laminar + SPS (the stress of the previous
 // force evaluation), particle shifting, cells of h (a search range of 2 cells, halo 12 cells),
-// in single precision; then Verlet with Euler steps every 9 steps, split along the height.
+// in single precision; then Verlet with Euler steps every 9 steps, split along the height, with
+// a speed limit that excludes particles.
 // Short runs (0.02 s, about 130 steps): every option is in use from the first step.
 TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePrecision)
 {
@@ -327,13 +329,33 @@ TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePre
         expectSame(s / end, p / end, "mDBC, SPS, shifting, cells of h, float, np 3 vs serial");
     }
     {
+        // A speed limit below the collapse's speeds: particles are excluded on both ranks.
         const fs::path s = makeCase("verletSerial", fill, endTime, endTime,
-                                    options + "timeScheme verlet;\nverletEulerEvery 9;\n");
+                                    options + "timeScheme verlet;\nverletEulerEvery 9;\n" +
+                                        "limits { speedMax 0.15; }\n");
         const fs::path p = copyCase(s, "verletNp2");
         writeDecomposeParDict(p, 2, "simple", "(1 2 1)");
         ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
         ASSERT_EQ(parallel(p, 2, "np2"), 0) << slurp(p / "log.np2");
         expectSame(s / end, p / end, "the same with Verlet, np 2 (split along y) vs serial");
+        // The same exclusions reported (id, time, reason, position, velocity, density), once.
+        const auto exclusions = [](const fs::path& f)
+        {
+            std::vector<std::string> lines;
+            std::istringstream in(slurp(f));
+            for (std::string l; std::getline(in, l);)
+            {
+                if (l.find("excluded at t =") != std::string::npos)
+                {
+                    lines.push_back(l);
+                }
+            }
+            std::sort(lines.begin(), lines.end());
+            return lines;
+        };
+        const std::vector<std::string> ex = exclusions(s / "log.serial");
+        EXPECT_GT(ex.size(), 0u);
+        EXPECT_EQ(exclusions(p / "log.np2"), ex);
     }
 }
 
