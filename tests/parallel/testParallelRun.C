@@ -2,7 +2,8 @@
 // serial run of the same case (OpenFOAM's damBreak geometry from the openfoam-examples package,
 // dp 0.008 m, double precision): a dam break and a hydrostatic tank (the same tank filled to
 // 0.15 m at rest), compared particle by particle after 500 steps or more; particles conserved
-// through migration; restarts from a serial run in parallel and from a parallel run in serial.
+// through migration; restarts from a serial run in parallel and from a parallel run in serial;
+// the options that read deepest into the halo; exclusions; a 3-D tank on 4 ranks; bad set-ups.
 //
 // Tolerance: issue 10 asks for 1e-6 relative.  The decomposition is designed to do the same
 // arithmetic as the serial run, in the same order (src/parallel/DistributedEngine.H), so the
@@ -91,7 +92,7 @@ struct Difference
 };
 
 // Particle by particle (by origId): the largest differences of b from a.
-Difference compareClouds(const fs::path& a, const fs::path& b)
+Difference compareClouds(const fs::path& a, const fs::path& b, double length)
 {
     const sphCase::SphCloudData ca = sphCase::readSphCloud(a, "sph");
     const sphCase::SphCloudData cb = sphCase::readSphCloud(b, "sph");
@@ -105,7 +106,7 @@ Difference compareClouds(const fs::path& a, const fs::path& b)
     {
         uMax = std::max(uMax, std::hypot(u[0], u[1], u[2]));
     }
-    const double length = 0.584, rho0 = 1000; // the tank width, the water density
+    const double rho0 = 1000; // the water density
     // At rest (the tank) the speeds are round-off: the scale is then the speed of gravity
     // waves over the 0.15 m of water, sqrt(g H).
     uMax = std::max(uMax, std::sqrt(9.81 * 0.15));
@@ -133,9 +134,10 @@ Difference compareClouds(const fs::path& a, const fs::path& b)
     return d;
 }
 
-void expectSame(const fs::path& a, const fs::path& b, const std::string& what)
+void expectSame(const fs::path& a, const fs::path& b, const std::string& what,
+                double length = 0.584) // the tank width
 {
-    const Difference d = compareClouds(a, b);
+    const Difference d = compareClouds(a, b, length);
     EXPECT_EQ(d.missing, 0u) << what;
     EXPECT_LE(d.position, 1e-6) << what;
     EXPECT_LE(d.velocity, 1e-6) << what;
@@ -383,6 +385,44 @@ TEST_F(ParallelRun, BadSetupsStopAllRanksWithAClearError)
     EXPECT_EQ(run(2, "-device cuda"), 1);
     EXPECT_NE(log().find("use the cpu backend"), std::string::npos) << log();
     EXPECT_FALSE(fs::exists(d / "0.01"));
+}
+
+// 3-D: a water column in a box tank (walls from particlesDict, no mesh), dp 0.01 m (9376
+// particles), split into 2 x 1 x 2 boxes on 4 ranks (edges and corners of the halo), 0.01 s.
+TEST_F(ParallelRun, ThreeDimensionalTankOnFourRanksEqualsTheSerialRun)
+{
+    const fs::path s = root() / "tank3dSerial";
+    fs::remove_all(s);
+    fs::create_directories(s);
+    const fs::path tut = fs::path(SCOUR_SOURCE_DIR) / "tutorials" / "damBreak";
+    fs::copy(tut / "system", s / "system", fs::copy_options::recursive);
+    fs::copy(tut / "constant", s / "constant", fs::copy_options::recursive); // g: (0 -9.81 0)
+    std::string sd = slurp(s / "system" / "sphDict");
+    sd = std::regex_replace(sd, std::regex("\\ndimension\\s+2;"), "\ndimension 3;");
+    sd = std::regex_replace(sd, std::regex("\\nplane\\s+xy;"), "\n");
+    sd = std::regex_replace(sd, std::regex("domain\\s*\\{[^}]*\\}"),
+                            "domain { min (-0.04 -0.04 -0.04); max (0.24 0.34 0.14); }");
+    writeFileAtomically(s / "system" / "sphDict", sd + "\nprecision double;\n");
+    setEntry(s / "system" / "sphDict", "dp", "0.01");
+    setEntry(s / "system" / "sphDict", "writeVTK", "no");
+    writeFileAtomically(
+        s / "system" / "particlesDict",
+        "FoamFile { version 2.0; format ascii; class dictionary; object particlesDict; }\n"
+        "layers 3;\n"
+        "domain { min (-0.03 -0.03 -0.03); max (0.23 0.33 0.13); }\n"
+        "setFields no;\n"
+        "regions ( water { type box; min (0 0 0); max (0.06 0.12 0.1); } );\n"
+        "walls ( tank { type box; min (0 0 0); max (0.2 0.3 0.1); fluidSide inside; } );\n");
+    setEntry(s / "system" / "controlDict", "endTime", "0.01");
+    setEntry(s / "system" / "controlDict", "writeInterval", "0.01");
+    ASSERT_EQ(runIn(s, SCOUR_CREATE_PARTICLES, "sphCreateParticles"), 0)
+        << slurp(s / "log.sphCreateParticles");
+    const fs::path p = copyCase(s, "tank3dNp4");
+    writeDecomposeParDict(p, 4, "hierarchical", "(2 1 2)");
+    ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+    ASSERT_EQ(parallel(p, 4, "np4"), 0) << slurp(p / "log.np4");
+    EXPECT_NE(slurp(p / "log.np4").find("2 x 1 x 2 boxes"), std::string::npos);
+    expectSame(s / "0.01", p / "0.01", "3-D tank, np 4 (2 x 1 x 2) vs serial", 0.2);
 }
 
 } // namespace
