@@ -425,4 +425,19 @@ TEST_F(ParallelRun, ThreeDimensionalTankOnFourRanksEqualsTheSerialRun)
     expectSame(s / "0.01", p / "0.01", "3-D tank, np 4 (2 x 1 x 2) vs serial", 0.2);
 }
 
+// The tutorial's system/decomposeParDict (with ScourSPH's loadBalancing entry) is one that
+// OpenFOAM's own decomposePar reads: the same file serves interFoam -parallel.
+TEST_F(ParallelRun, TutorialDecomposeParDictIsReadByOpenFoamsDecomposePar)
+{
+    const fs::path d = makeCase("decomposePar", "(0 0 -1) (0.1461 0.292 1)", 0.01, 0.01);
+    fs::copy_file(fs::path(SCOUR_SOURCE_DIR) / "tutorials" / "damBreak" / "system" /
+                      "decomposeParDict",
+                  d / "system" / "decomposeParDict", fs::copy_options::overwrite_existing);
+    ASSERT_EQ(runIn(d, "decomposePar -dry-run", "decomposePar"), 0)
+        << slurp(d / "log.decomposePar");
+    const std::string log = slurp(d / "log.decomposePar");
+    EXPECT_NE(log.find("Selecting decompositionMethod hierarchical [2]"), std::string::npos) << log;
+    EXPECT_NE(log.find("Finished decomposition into 2 domains"), std::string::npos) << log;
+}
+
 } // namespace
