@@ -211,16 +211,20 @@ protected:
         return d;
     }
 
-    static int serial(const fs::path& d)
+    // functions: run controlDict's function objects (the tutorial's minMax and gauges).
+    static int serial(const fs::path& d, bool functions = false)
     {
-        return runIn(d, std::string(SCOUR_SOLVER) + " -threads 1 -noFunctionObjects", "serial");
+        return runIn(
+            d, std::string(SCOUR_SOLVER) + " -threads 1" + (functions ? "" : " -noFunctionObjects"),
+            "serial");
     }
 
-    static int parallel(const fs::path& d, int np, const std::string& name)
+    static int parallel(const fs::path& d, int np, const std::string& name, bool functions = false)
     {
         return runIn(d,
                      std::string(SCOUR_MPIRUN) + " --oversubscribe -np " + std::to_string(np) +
-                         " " + SCOUR_SOLVER + " -parallel -noFunctionObjects",
+                         " " + SCOUR_SOLVER + " -parallel" +
+                         (functions ? "" : " -noFunctionObjects"),
                      name);
     }
 };
@@ -298,8 +302,10 @@ TEST_F(ParallelRun, HydrostaticTankOnTwoAndThreeRanksEqualsTheSerialRun)
     const fs::path p3 = copyCase(s, "tankNp3");
     writeDecomposeParDict(p2, 2, "simple", "(1 2 1)"); // split along the height (case y)
     writeDecomposeParDict(p3, 3, "simple", "(3 1 1)");
-    ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
-    ASSERT_EQ(parallel(p2, 2, "np2"), 0) << slurp(p2 / "log.np2");
+    // With the tutorial's function objects (field min/max at write times, pressure and
+    // velocity gauges every 20 steps: each a gather to rank 0) on 2 ranks.
+    ASSERT_EQ(serial(s, true), 0) << slurp(s / "log.serial");
+    ASSERT_EQ(parallel(p2, 2, "np2", true), 0) << slurp(p2 / "log.np2");
     ASSERT_EQ(parallel(p3, 3, "np3"), 0) << slurp(p3 / "log.np3");
     const std::string end = "0.105";
     const auto state = sphCase::readRunState(s / end);
@@ -307,6 +313,18 @@ TEST_F(ParallelRun, HydrostaticTankOnTwoAndThreeRanksEqualsTheSerialRun)
     EXPECT_GE(state->steps, 500u);
     expectSame(s / end, p2 / end, "hydrostatic tank, np 2 vs serial");
     expectSame(s / end, p3 / end, "hydrostatic tank, np 3 vs serial");
+    // The function objects' files: the same bytes (the same particles at the same steps).
+    std::size_t files = 0;
+    for (const auto& f : fs::recursive_directory_iterator(s / "postProcessing"))
+    {
+        if (f.is_regular_file())
+        {
+            ++files;
+            const fs::path rel = fs::relative(f.path(), s);
+            EXPECT_TRUE(slurp(f.path()) == slurp(p2 / rel)) << rel << " differs";
+        }
+    }
+    EXPECT_GE(files, 2u);
 }
 
 // The options whose neighbour reads go deepest into the halo (DistributedEngine.H): mDBC (the
