@@ -458,4 +458,70 @@ TEST_F(ParallelRun, TutorialDecomposeParDictIsReadByOpenFoamsDecomposePar)
     EXPECT_NE(log.find("Finished decomposition into 2 domains"), std::string::npos) << log;
 }
 
+// The multiphase model (docs/sedimentModel.md): the dam break onto a sediment bed (porosity
+// 0.4, grains 2650 kg/m^3, friction angle 30 degrees, HBP rheology) on 3 ranks, 0.02 s.  Besides
+// positions, velocities and densities, the state the multiphase interaction carries from one
+// force evaluation to the next (the lagged stress, the apparent viscosity) must agree.
+TEST_F(ParallelRun, SedimentBedUnderADamBreakOnThreeRanksEqualsTheSerialRun)
+{
+    const fs::path s = makeCase("sedimentSerial", "(0 0 -1) (0.1461 0.292 1)", 0.02, 0.02);
+    std::string props = slurp(s / "constant" / "sphProperties");
+    props =
+        std::regex_replace(props, std::regex("phases\\s+\\(water\\);"), "phases (water sediment);");
+    writeFileAtomically(s / "constant" / "sphProperties",
+                        props + "\nsediment { type sediment; porosity 0.4; grainDensity 2650; "
+                                "frictionAngle 30; rheology { model HBP; m 100; n 1; mu 0; "
+                                "muMax 1000; } }\n");
+    std::string pd = slurp(s / "system" / "particlesDict");
+    pd = std::regex_replace(pd, std::regex("\\nsetFields\\s+yes;"),
+                            "\nsetFields yes;\nregions ( bed { type box; min (0.2 0 -1); "
+                            "max (0.584 0.04 1); phase sediment; } );");
+    writeFileAtomically(s / "system" / "particlesDict", pd);
+    fs::remove_all(s / "0");
+    ASSERT_EQ(runIn(s, SCOUR_CREATE_PARTICLES, "sphCreateParticles"), 0)
+        << slurp(s / "log.sphCreateParticles");
+    const fs::path p = copyCase(s, "sedimentNp3");
+    writeDecomposeParDict(p, 3, "simple", "(3 1 1)");
+    ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
+    ASSERT_EQ(parallel(p, 3, "np3"), 0) << slurp(p / "log.np3");
+    expectSame(s / "0.02", p / "0.02", "dam break on a sediment bed, np 3 vs serial");
+
+    const sphCase::SphCloudData a = sphCase::readSphCloud(s / "0.02", "sph");
+    const sphCase::SphCloudData b = sphCase::readSphCloud(p / "0.02", "sph");
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t sediment = 0;
+    for (const std::int32_t ph : a.phase)
+    {
+        sediment += ph == 1 ? 1 : 0;
+    }
+    EXPECT_GT(sediment, 0u);
+    std::map<std::int32_t, std::size_t> index;
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        index[b.origId[i]] = i;
+    }
+    ASSERT_EQ(a.stress.size(), a.size());
+    ASSERT_EQ(a.apparentViscosity.size(), a.size());
+    ASSERT_EQ(b.stress.size(), b.size());
+    ASSERT_EQ(b.apparentViscosity.size(), b.size());
+    // Relative to the largest value of each: the same 1e-6 as above.
+    double tauMax = 0, muMax = 0, dTau = 0, dMu = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const std::size_t j = index.at(a.origId[i]);
+        for (int k = 0; k < 6; ++k)
+        {
+            tauMax = std::max(tauMax, std::fabs(a.stress[i][k]));
+            dTau = std::max(dTau, std::fabs(a.stress[i][k] - b.stress[j][k]));
+        }
+        muMax = std::max(muMax, std::fabs(a.apparentViscosity[i]));
+        dMu = std::max(dMu, std::fabs(a.apparentViscosity[i] - b.apparentViscosity[j]));
+    }
+    EXPECT_GT(tauMax, 0);
+    EXPECT_LE(dTau, 1e-6 * tauMax);
+    EXPECT_LE(dMu, 1e-6 * muMax);
+    std::cout << "[ parallel ] sediment bed: stress " << dTau / tauMax << ", apparent viscosity "
+              << dMu / muMax << " (max relative differences)\n";
+}
+
 } // namespace
