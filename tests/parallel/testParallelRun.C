@@ -392,6 +392,7 @@ TEST_F(ParallelRun, BadSetupsStopAllRanksWithAClearError)
                      "bad");
     };
     const auto log = [&] { return slurp(d / "log.bad"); };
+    fs::remove(d / "system" / "decomposeParDict"); // the tutorial's
     EXPECT_EQ(run(2, ""), 1);
     EXPECT_NE(log().find("cannot open file"), std::string::npos) << log();
     EXPECT_NE(log().find("decomposeParDict"), std::string::npos) << log();

@@ -508,7 +508,8 @@ TEST_F(DamBreak, BadCaseFoldersFailClearlyAndLeaveEarlierOutputUntouched)
     }
     EXPECT_EQ(slurp(d / "0.02" / "uniform" / "lagrangian" / "sph" / "sphParticles" / "positions"),
               before);
-    // -parallel (here one MPI rank, without mpirun) needs system/decomposeParDict: named.
+    // -parallel without mpirun is one MPI rank; the tutorial's system/decomposeParDict asks for
+    // 2: the error names the file.
     EXPECT_NE(solve(d, "-parallel"), 0);
     EXPECT_NE(slurp(d / "log.scourSphFoam").find("decomposeParDict"), std::string::npos);
 }
