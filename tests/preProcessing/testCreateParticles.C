@@ -532,7 +532,7 @@ TEST(CreateParticles, DryGranularCaseLeavesTheFirstLiquidPhaseEmpty)
     ASSERT_EQ(s.phaseCount.size(), 2u);
     EXPECT_EQ(s.phaseCount[0], 0u);
     EXPECT_EQ(s.phaseCount[1], 200u);
-    EXPECT_NE(log.str().find("phase water: 0 (a dry case"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("phase water: no particle (the pore water"), std::string::npos) << log.str();
     const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
     const std::vector<double> pressure =
         FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();

@@ -562,11 +562,18 @@ TEST_F(DamBreak, RunTimeModifiableEndTimeAndWriteIntervalArePickedUp)
         {
             break;
         }
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    // While it runs: end at 0.02 instead of 10, write every 0.01 instead of 5.
-    setEntry(d / "system" / "controlDict", "endTime", "0.02");
-    setEntry(d / "system" / "controlDict", "writeInterval", "0.01");
+    // While it runs: end at 0.02 instead of 10, write every 0.01 instead of 5, in one save (two
+    // saves let a fast solver pass t = 0.01 between them; t = 0.01 is ~70 steps after step 5).
+    {
+        const fs::path dict = d / "system" / "controlDict";
+        std::string t = slurp(dict);
+        t = std::regex_replace(t, std::regex("\\nendTime\\s+[^;]*;"), "\nendTime 0.02;");
+        t = std::regex_replace(t, std::regex("\\nwriteInterval\\s+[^;]*;"),
+                               "\nwriteInterval 0.01;");
+        writeFileAtomically(dict, t);
+    }
     solver.join();
     const std::string log = slurp(d / "log.scourSphFoam");
     EXPECT_TRUE(fs::exists(d / "0.01")) << log;
