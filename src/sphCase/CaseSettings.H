@@ -94,6 +94,20 @@ struct CaseSettings
     std::string porePressure = "hydrostatic"; // hydrostatic | equationOfState (PorePressure.H)
     std::vector<std::string> motionNames;     // order = motion index of moving boundary particles
 
+    // What a run does on a fault (sphDict limits; docs/reliability.md).  A particle beyond the
+    // limits or out of the domain is excluded and reported ("exclude", DualSPHysics' way), or
+    // stops the run ("stop"): reported, the last good state written, exit code 1.  A value that
+    // is not finite, a particle escaped through a wall and a time step below dtFloor always
+    // stop the run.
+    std::string onLimit = "exclude"; // exclude | stop
+    double dtFloor = -1;             // [s]; < 0: 1e-3 of the time step at rest
+    int lastGoodEvery = 0;           // steps between copies of the last good state; 0: auto
+
+    // Where the entries checked against the particles were read (FatalIOError lines; 0 when the
+    // entry is absent).
+    int domainLine = 0;
+    int phasesLine = 0;
+
     // The liquid phase (the first phase of type liquid: the pore water of the sediment).
     const PhaseProperties& liquid() const;
     // Index of the phase called "name" in phases, -1 when there is none.

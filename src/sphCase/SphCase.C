@@ -186,15 +186,20 @@ void readSphDict(const Dictionary& d, SphCase& c)
     }
     {
         const Dictionary& ld = subDictOrEmpty(d, "limits", empty);
-        ld.checkKeywords({"rhoMinFactor", "rhoMaxFactor", "speedMax"});
+        ld.checkKeywords(
+            {"rhoMinFactor", "rhoMaxFactor", "speedMax", "action", "dtFloor", "lastGoodEvery"});
         p.rhoMinFactor = ld.getCheckOrDefault<double>("rhoMinFactor", 0.7, between(0, 1), "[0, 1]");
         p.rhoMaxFactor = ld.getCheckOrDefault<double>(
             "rhoMaxFactor", 1.3, [](double v) { return v >= 1; }, ">= 1");
         p.speedMax = ld.getCheckOrDefault<double>("speedMax", 1e30, positive(), "> 0");
+        s.onLimit = word(ld, "action", "exclude", {"exclude", "stop"});
+        s.dtFloor = ld.getCheckOrDefault<double>("dtFloor", -1.0, positive(), "> 0 s");
+        s.lastGoodEvery = ld.getCheckOrDefault<int>("lastGoodEvery", 0, positive(), ">= 1 steps");
     }
     {
         const Dictionary& dd = subDictOrEmpty(d, "domain", empty);
         dd.checkKeywords({"min", "max", "margin", "periodic"});
+        s.domainLine = dd.empty() ? 0 : dd.startLine();
         if (dd.found("min") != dd.found("max"))
         {
             failAt(dd, dd.found("min") ? "min" : "max",
@@ -363,6 +368,10 @@ void readPhases(const Dictionary& d, SphCase& c)
 {
     std::vector<std::string> names{"liquid"};
     d.readIfPresent("phases", names);
+    if (const Entry* e = d.findEntry("phases"))
+    {
+        c.settings.phasesLine = e->line();
+    }
     if (names.empty())
     {
         failAt(d, "phases", "phases must name at least one phase");
@@ -530,6 +539,42 @@ void readGravity(const Dictionary& g, SphCase& c)
     c.parameters.gravity = c.axes.vectorToEngine({v.x(), v.y(), v.z()});
 }
 
+// The kernel support 2h against the domain: along every axis of motion the domain must be
+// longer than one support, and a periodic axis at least three neighbour cells long (the cell
+// grid's minimum image, neighbours/CellGrid.C).  Named in case axes, at the domain entry.
+void checkSupportFitsDomain(const SphCase& c)
+{
+    const sph::Parameters<double>& p = c.parameters;
+    const CaseSettings& s = c.settings;
+    const int range = p.cellSizeMode == sph::CellSizeMode::H ? 2 : 1;
+    for (int k = 0; k < 3; ++k)
+    {
+        if (p.dimension == 2 && k == 1)
+        {
+            continue;
+        }
+        const double lo = k == 0 ? p.domainMin.x : k == 1 ? p.domainMin.y : p.domainMin.z;
+        const double hi = k == 0 ? p.domainMax.x : k == 1 ? p.domainMax.y : p.domainMax.z;
+        const sph::Vec3<double> e{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
+        const std::array<double, 3> a = c.axes.vectorToCase(e);
+        const char axis = a[0] != 0 ? 'x' : a[1] != 0 ? 'y' : 'z';
+        const double length = hi - lo;
+        const double needed = p.periodic[k] ? double(2 * range + 1) * p.support / range : p.support;
+        if (!(length >= needed))
+        {
+            std::ostringstream os;
+            os << "the kernel support 2h = " << p.support << " m (2 coefh dp, coefh " << p.coefh
+               << ", dp " << p.dp << ") does not fit the domain: it is " << length
+               << " m long along " << axis << ", and "
+               << (p.periodic[k] ? "a periodic axis needs at least " + number(needed) +
+                                       " m (the neighbour search wraps over whole cells)"
+                                 : "the support must not exceed it")
+               << "; lower dp or coefh, or enlarge the domain";
+            throw FatalIOError(os.str(), s.sphDictFile.string(), s.domainLine, "domain");
+        }
+    }
+}
+
 } // namespace
 
 SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
@@ -680,9 +725,14 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles, const Run
                 p.dimension == 2 ? in2 : in2 && x.y >= p.domainMin.y && x.y <= p.domainMax.y;
             if (!in)
             {
-                throw FatalIOError("particle " + std::to_string(particles.id[i]) +
-                                       " lies outside the domain given in system/sphDict",
-                                   s.sphDictFile.string(), 0, "domain");
+                const std::array<double, 3> xc = c.axes.pointToCase(x);
+                std::ostringstream os;
+                os << "particle " << particles.id[i] << " at (" << xc[0] << ' ' << xc[1] << ' '
+                   << xc[2] << ") lies outside the domain given in dictionary \""
+                   << s.sphDictFile.string() << "\" (min (" << s.domainMin.transpose() << "), max ("
+                   << s.domainMax.transpose()
+                   << ")): the region or wall that made it is not inside the domain";
+                throw FatalIOError(os.str(), s.sphDictFile.string(), s.domainLine, "domain");
             }
         }
     }
@@ -719,6 +769,11 @@ void completeParameters(SphCase& c, const sph::ParticleSet& particles, const Run
     catch (const std::invalid_argument& e)
     {
         throw FatalError(std::string("system/sphDict: ") + e.what());
+    }
+    if (s.domainGiven && !restart)
+    {
+        // (The default domain is the particles' box grown by at least one support.)
+        checkSupportFitsDomain(c);
     }
     c.completed = true;
 }

@@ -24,3 +24,11 @@ target_include_directories(testSphCloudFoamToVTK PRIVATE ${PROJECT_SOURCE_DIR}/t
     ${PROJECT_SOURCE_DIR}/tests/caseIO/output)
 vtk_module_autoinit(TARGETS testSphCloudFoamToVTK MODULES VTK::CommonCore VTK::CommonDataModel
     VTK::IOXML)
+
+# Reliability (issue 9, docs/reliability.md): the checks (unit) and runs of scourSphFoam on a tiny
+# tank under injected faults (SIGKILL mid-write, RLIMIT_FSIZE, blow-ups) and the soak run.
+scour_add_gtest(testReliability LABELS unit SOURCES testReliability.C LIBS sphCase)
+target_compile_definitions(testReliability PRIVATE SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
+scour_add_gtest(testReliabilityRuns LABELS physics SOURCES testReliabilityRuns.C LIBS sphCase)
+target_compile_definitions(testReliabilityRuns PRIVATE SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
+add_dependencies(testReliabilityRuns scourSphFoam)

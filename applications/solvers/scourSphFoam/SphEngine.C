@@ -42,6 +42,7 @@ public:
         lastExcludedIds_.clear();
         const sph::StepReductions<Real> r = evaluateForces();
         double dt = double(sph::timeStepFromCriteria(r, p_));
+        diagnostics_ = {dt, double(r.maxSpeed), double(r.maxAcceleration), double(r.maxSoundSpeed)};
         if (dt > dtMax)
         {
             dt = dtMax;
@@ -135,6 +136,7 @@ public:
         pick(ps.position); // last: the others compare their size with position's
         return ps;
     }
+    StepDiagnostics lastStepDiagnostics() const override { return diagnostics_; }
     unsigned particleCount() const override { return backend_->particleCount(); }
     std::string backendName() const override { return backend_->name(); }
     bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
@@ -165,6 +167,7 @@ private:
     std::vector<sph::ExcludedParticle> excluded_;
     std::unordered_set<std::uint32_t> lastExcludedIds_;
     bool hasPrevious_ = false; // uploaded with Verlet's previous step
+    StepDiagnostics diagnostics_;
 };
 
 } // namespace

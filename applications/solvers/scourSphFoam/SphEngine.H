@@ -18,6 +18,15 @@
 namespace scour
 {
 
+// What the stability criteria saw in the last step (engine units), for the fault reports.
+struct StepDiagnostics
+{
+    double dtCriteria = 0; // the criteria's dt (after dtMin, before dtMax and the stop cuts)
+    double maxSpeed = 0;
+    double maxAcceleration = 0;
+    double maxSoundSpeed = 0;
+};
+
 class SphEngine
 {
 public:
@@ -31,6 +40,9 @@ public:
     // previousDensity: a restart continues as the uninterrupted run).
     virtual double step(double time, double dtMax, double stopIn, std::uint64_t stepIndex,
                         bool firstStep) = 0;
+
+    // The criteria of the last step's first force evaluation.
+    virtual StepDiagnostics lastStepDiagnostics() const = 0;
 
     // Particles excluded by the last step (time filled in by the caller).
     virtual std::vector<sph::ExcludedParticle> takeExcluded() = 0;

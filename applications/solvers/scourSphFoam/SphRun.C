@@ -1,6 +1,7 @@
 #include "SphRun.H"
 
 #include "DerivedNumbers.H"
+#include "InitialParticles.H"
 #include "PointCloudVtp.H"
 #include "RunState.H"
 #include "SphCloud.H"
@@ -131,6 +132,12 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
     const sphCase::SphCloudData initial = sphCase::readSphCloud(timeDir, case_.settings.cloudName);
     const sph::ParticleSet particles = sphCase::toEngine(initial, case_.axes);
     sphCase::completeParameters(case_, particles, restart ? &*restart : nullptr);
+    if (!restart)
+    {
+        // Geometry faults (phases without particles, overlaps, walls across a periodic axis):
+        // before any time step.  A restart continues a state that already ran.
+        sphCase::checkInitialParticles(case_, particles);
+    }
 
     const fs::path polyMesh = PolyMesh::polyMeshDir(caseDir_);
     if (fileOrGzExists(polyMesh / "faces"))
@@ -226,6 +233,7 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
                               particles.size());
 
     engine_ = makeSphEngine(device, case_.settings.doublePrecision, p, particles);
+    setUpFaultChecks(particles, device);
 
     if (case_.settings.writeVTK)
     {
@@ -314,10 +322,8 @@ void SphRun::writeVtk(const sphCase::SphCloudData& c, double time, std::int64_t 
     series_->write();
 }
 
-sphCase::SphCloudData SphRun::writeCurrentTime()
+std::vector<std::int32_t> SphRun::ownerCells(const sphCase::SphCloudData& c) const
 {
-    const sph::Parameters<double>& p = engine_->parameters();
-    const sphCase::SphCloudData c = sphCase::fromEngine(engine_->particles(), case_.axes, p);
     std::vector<std::int32_t> cells;
     if (mesh_)
     {
@@ -328,6 +334,12 @@ sphCase::SphCloudData SphRun::writeCurrentTime()
         }
         cells = mesh_->locator.findCells(points);
     }
+    return cells;
+}
+
+sphCase::RunState SphRun::currentRunState() const
+{
+    const sph::Parameters<double>& p = engine_->parameters();
     sphCase::RunState state;
     state.time = time_;
     state.steps = steps_;
@@ -340,15 +352,36 @@ sphCase::SphCloudData SphRun::writeCurrentTime()
     state.domainMax = {p.domainMax.x, p.domainMax.y, p.domainMax.z};
     state.backend = engine_->backendName();
     state.doublePrecision = engine_->doublePrecision();
+    return state;
+}
+
+sphCase::SphCloudData SphRun::writeCurrentTime()
+{
+    const sph::Parameters<double>& p = engine_->parameters();
+    const sphCase::SphCloudData c =
+        sphCase::fromEngine(current_ ? *current_ : engine_->particles(), case_.axes, p);
+    const std::vector<std::int32_t> cells = ownerCells(c);
+    const sphCase::RunState state = currentRunState();
 
     std::size_t leftOut = 0;
-    runTime_->writeTimeDirectory(
-        [&](TimeDirectoryWriter& dir)
-        {
-            leftOut = sphCase::writeSphCloud(dir, case_.settings.cloudName, c, cells,
-                                             runTime_->writeOptions());
-            sphCase::writeRunState(dir, state);
-        });
+    try
+    {
+        runTime_->writeTimeDirectory(
+            [&](TimeDirectoryWriter& dir)
+            {
+                leftOut = sphCase::writeSphCloud(dir, case_.settings.cloudName, c, cells,
+                                                 runTime_->writeOptions());
+                sphCase::writeRunState(dir, state);
+            });
+    }
+    catch (const FatalError& e)
+    {
+        // TimeDirectoryWriter removed its temporary directory: nothing half-written is left.
+        throw FatalError(e.message() + "\n    Time " + runTime_->timeName() +
+                         " was not written (no part of it is left in the case); the time "
+                         "directories written before are intact, and startFrom latestTime "
+                         "restarts from the last of them");
+    }
     std::size_t fluid = 0;
     for (std::int32_t t : c.type)
     {
@@ -399,7 +432,9 @@ int SphRun::run()
         const double dt = engine_->step(time_, maxDeltaT_, stopIn, steps_, first);
         first = false;
         const double endOfStep = time_ + dt;
-        reportExcluded(engine_->takeExcluded(), endOfStep);
+        const std::vector<sph::ExcludedParticle> excluded = engine_->takeExcluded();
+        checkStep(excluded, dt, endOfStep);
+        reportExcluded(excluded, endOfStep);
         time_ = endOfStep;
         ++steps_;
         ++runSteps_;
@@ -421,6 +456,7 @@ int SphRun::run()
         {
             stepCloud.set(writeCurrentTime()); // the functions use the particles just written
         }
+        rememberGoodState();
         if (functions_.size() > 0)
         {
             functionObjects::StepInfo info;
@@ -444,6 +480,268 @@ int SphRun::run()
     }
     summary();
     return 0;
+}
+
+void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device)
+{
+    const sphCase::CaseSettings& s = case_.settings;
+    const sph::Parameters<double>& p = engine_->parameters();
+    stopOnLimits_ = s.onLimit == "stop";
+    const sphCase::DerivedNumbers dn = sphCase::derivedNumbers(p, s.doublePrecision);
+    // A step a thousand times shorter than at rest means accelerations a million times larger
+    // (sqrt(h/|a|)) or a speed of sound a thousand times higher: a blow-up, not a flow.
+    dtFloor_ = p.dtFixed > 0 ? 0.0 : s.dtFloor > 0 ? s.dtFloor : 1e-3 * dn.dtEstimate;
+    // A copy of the particles every step costs about as much as one pass over them on the CPU,
+    // but a transfer over PCIe on the GPU, which is then made every 100 steps.
+    lastGoodEvery_ = std::uint64_t(s.lastGoodEvery > 0 ? s.lastGoodEvery
+                                   : device == "cuda"  ? 100
+                                                       : 1);
+    startSteps_ = steps_;
+    enclosure_ = std::make_unique<sph::WallEnclosure>(initial, p);
+    facts_.dtAtRest = dn.dtEstimate;
+    facts_.dtFloor = dtFloor_;
+    facts_.dtFixed = p.dtFixed;
+    facts_.cfl = p.cfl;
+    facts_.h = p.h;
+    facts_.dp = p.dp;
+    facts_.c0 = p.c0;
+    facts_.rhoMinFactor = p.rhoMinFactor;
+    facts_.rhoMaxFactor = p.rhoMaxFactor;
+    facts_.speedMax = p.speedMax;
+    lastGood_ = initial;
+    lastGoodState_ = currentRunState();
+    lastGoodTime_ = runTime_->control().uniformTime();
+
+    log_ << "Fault checks: particles beyond the limits or out of the domain "
+         << (stopOnLimits_ ? "stop the run" : "are excluded") << " (limits action " << s.onLimit
+         << "); time step floor ";
+    if (dtFloor_ > 0)
+    {
+        log_ << dtFloor_ << " s";
+    }
+    else
+    {
+        log_ << "off (dtFixed)";
+    }
+    log_ << "; last good state kept every " << lastGoodEvery_ << " steps; wall escape check ";
+    if (enclosure_->active())
+    {
+        log_ << "on";
+        std::string open;
+        const char* faces[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+        for (int f = 0; f < 6; ++f)
+        {
+            if (enclosure_->openFace(f))
+            {
+                // Engine faces in case axes: report the case direction.
+                const int k = f / 2;
+                const sph::Vec3<double> e{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0,
+                                          k == 2 ? 1.0 : 0.0};
+                const std::array<double, 3> a = case_.axes.vectorToCase(e);
+                const int c = a[0] != 0 ? 0 : a[1] != 0 ? 1 : 2;
+                open += std::string(open.empty() ? "" : " ") + faces[2 * c + f % 2];
+            }
+        }
+        log_ << (open.empty() ? " (the walls enclose the fluid)"
+                              : " (the fluid's space is open towards " + open + ")");
+    }
+    else
+    {
+        log_ << "off (" << enclosure_->inactiveReason() << ")";
+    }
+    log_ << "\n";
+}
+
+void SphRun::checkStep(const std::vector<sph::ExcludedParticle>& excluded, double dt,
+                       double endOfStep)
+{
+    current_.reset();
+    const auto withReason = [&](int reason)
+    {
+        std::vector<sph::ExcludedParticle> out;
+        for (const sph::ExcludedParticle& e : excluded)
+        {
+            if (e.reason == reason)
+            {
+                out.push_back(e);
+                out.back().time = endOfStep;
+            }
+        }
+        return out;
+    };
+    // A value that is not finite spreads to every neighbour in the next step: always a fault.
+    const std::vector<sph::ExcludedParticle> nonFinite = withReason(sph::exclusionNotFinite);
+    if (!nonFinite.empty())
+    {
+        stopOnFault(sph::FaultKind::notFinite, sph::exclusionNotFinite, nonFinite, dt, endOfStep);
+    }
+    if (stopOnLimits_ && !excluded.empty())
+    {
+        const int reason = excluded.front().reason;
+        stopOnFault(sph::faultOfExclusion(reason), reason, withReason(reason), dt, endOfStep);
+    }
+    const auto asReported = [&](const sph::ParticleSet& ps, std::size_t i)
+    {
+        sph::ExcludedParticle e;
+        e.id = ps.id[i];
+        e.time = endOfStep;
+        e.position = ps.position[i];
+        e.velocity = ps.velocity[i];
+        e.density = ps.density[i];
+        return e;
+    };
+    const StepDiagnostics d = engine_->lastStepDiagnostics();
+    if ((dtFloor_ > 0 && !(d.dtCriteria >= dtFloor_)) || !(dt > 0) || !std::isfinite(dt))
+    {
+        // The fastest particles are the likely seat of the blow-up.
+        current_ = engine_->particles();
+        std::vector<std::size_t> order(current_->size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+        {
+            order[i] = i;
+        }
+        const auto speed2 = [&](std::size_t i)
+        {
+            const sph::Vec3<double>& u = current_->velocity[i];
+            const double s2 = u.x * u.x + u.y * u.y + u.z * u.z;
+            return std::isfinite(s2) ? s2 : 1e300;
+        };
+        const std::size_t n = std::min<std::size_t>(5, order.size());
+        std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(n), order.end(),
+                          [&](std::size_t a, std::size_t b) { return speed2(a) > speed2(b); });
+        std::vector<sph::ExcludedParticle> fastest;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            fastest.push_back(asReported(*current_, order[k]));
+        }
+        stopOnFault(sph::FaultKind::dtCollapse, 0, fastest, dt, endOfStep);
+    }
+    if ((steps_ + 1 - startSteps_) % lastGoodEvery_ == 0)
+    {
+        current_ = engine_->particles();
+    }
+    if (current_ && enclosure_->active())
+    {
+        std::vector<sph::ExcludedParticle> escaped;
+        for (std::size_t i : enclosure_->escaped(*current_))
+        {
+            escaped.push_back(asReported(*current_, i));
+        }
+        if (!escaped.empty() && stopOnLimits_)
+        {
+            stopOnFault(sph::FaultKind::escapedWall, 0, escaped, dt, endOfStep);
+        }
+        for (const sph::ExcludedParticle& e : escaped)
+        {
+            if (escapeReported_.insert(e.id).second)
+            {
+                log_ << "--> ScourSPH Warning : particle " << e.id
+                     << " escaped through the walls at t = " << endOfStep << " s; position "
+                     << vec(case_.axes.pointToCase(e.position)) << ", velocity "
+                     << vec(case_.axes.vectorToCase(e.velocity))
+                     << " (limits { action stop; } stops the run on it)\n";
+            }
+        }
+    }
+}
+
+void SphRun::rememberGoodState()
+{
+    if (!current_)
+    {
+        return;
+    }
+    lastGood_ = std::move(*current_);
+    current_.reset();
+    lastGoodState_ = currentRunState();
+    lastGoodTime_ = runTime_->control().uniformTime();
+}
+
+fs::path SphRun::writeLastGoodState(bool& written)
+{
+    written = false;
+    const fs::path dir = caseDir_ / lastGoodTime_.name;
+    if (fs::is_directory(dir))
+    {
+        // A write time or the start time that is the last good state already: left as it is
+        // (the start time may hold more than the cloud).
+        std::optional<sphCase::RunState> there;
+        try
+        {
+            there = sphCase::readRunState(dir);
+        }
+        catch (const std::exception&)
+        {
+        }
+        if ((there && there->steps == lastGoodState_.steps) ||
+            (!there && lastGoodState_.steps == startSteps_))
+        {
+            return dir;
+        }
+    }
+    const sphCase::SphCloudData c =
+        sphCase::fromEngine(lastGood_, case_.axes, engine_->parameters());
+    TimeDirectoryWriter w(caseDir_, lastGoodTime_.name);
+    writeUniformTime(w, lastGoodTime_, runTime_->writeOptions());
+    sphCase::writeSphCloud(w, case_.settings.cloudName, c, ownerCells(c), runTime_->writeOptions());
+    sphCase::writeRunState(w, lastGoodState_);
+    w.commit();
+    written = true;
+    return dir;
+}
+
+void SphRun::stopOnFault(sph::FaultKind kind, int reason,
+                         const std::vector<sph::ExcludedParticle>& involved, double dt,
+                         double endOfStep)
+{
+    std::ostringstream os;
+    os << std::setprecision(9) << "scourSphFoam stopped: " << sph::faultName(kind)
+       << " at t = " << endOfStep << " s (step " << steps_ + 1 << ", deltaT " << dt << " s)";
+    if (!involved.empty())
+    {
+        os << ", " << involved.size() << (involved.size() == 1 ? " particle" : " particles")
+           << (kind == sph::FaultKind::dtCollapse ? " (the fastest)" : "") << ":";
+    }
+    const std::size_t shown = std::min<std::size_t>(10, involved.size());
+    for (std::size_t k = 0; k < shown; ++k)
+    {
+        const sph::ExcludedParticle& e = involved[k];
+        os << "\n    particle " << e.id << " at " << vec(case_.axes.pointToCase(e.position))
+           << ", velocity " << vec(case_.axes.vectorToCase(e.velocity)) << ", density "
+           << e.density;
+        if (e.reason != sph::exclusionNone)
+        {
+            os << ": " << sph::exclusionReasonName(e.reason);
+        }
+    }
+    if (involved.size() > shown)
+    {
+        os << "\n    ... and " << involved.size() - shown << " more";
+    }
+    sph::StepFacts f = facts_;
+    const StepDiagnostics d = engine_->lastStepDiagnostics();
+    f.dt = dt;
+    f.dtCriteria = d.dtCriteria;
+    f.maxSpeed = d.maxSpeed;
+    f.maxAcceleration = d.maxAcceleration;
+    f.maxSoundSpeed = d.maxSoundSpeed;
+    os << "\n    Likely cause: " << sph::likelyCause(kind, reason, f, involved);
+    try
+    {
+        bool written = false;
+        const fs::path dir = writeLastGoodState(written);
+        os << "\n    The last good state, time " << lastGoodTime_.name << " (step "
+           << lastGoodState_.steps << "), " << (written ? "is written to" : "is in") << " \""
+           << dir.string()
+           << "\": fix the case and restart from it (startFrom latestTime restarts from it)";
+    }
+    catch (const std::exception& e)
+    {
+        os << "\n    The last good state (time " << lastGoodTime_.name
+           << ") could not be written: " << e.what();
+    }
+    log_ << std::endl;
+    throw FatalError(os.str());
 }
 
 bool SphRun::keepRunning()

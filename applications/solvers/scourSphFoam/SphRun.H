@@ -9,6 +9,9 @@
 #include "SphCloud.H"
 #include "SphEngine.H"
 #include "VtpSeries.H"
+#include "diagnostics/FaultReport.H"
+#include "diagnostics/WallEnclosure.H"
+#include "output/UniformTimeWriter.H"
 #include "time/RunTime.H"
 
 #include <RunClocks.H>
@@ -18,6 +21,7 @@
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace scour
@@ -43,6 +47,25 @@ public:
 private:
     // Writes the current time directory (and VTK); returns the particles written.
     sphCase::SphCloudData writeCurrentTime();
+    // The restart state of the current time.
+    sphCase::RunState currentRunState() const;
+    // The owner cells of the cloud's positions (empty without a mesh).
+    std::vector<std::int32_t> ownerCells(const sphCase::SphCloudData& cloud) const;
+
+    // Fault handling (docs/reliability.md).  checkStep looks at the step just taken (not yet
+    // counted: time_ and steps_ are still those before it): values not finite, exclusions under
+    // limits { action stop; }, the time step against dtFloor, particles escaped through the
+    // walls; a fault writes the last good state and throws the report.  rememberGoodState
+    // keeps the state after a good step (every lastGoodEvery steps).
+    void setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device);
+    void checkStep(const std::vector<sph::ExcludedParticle>& excluded, double dt, double endOfStep);
+    void rememberGoodState();
+    [[noreturn]] void stopOnFault(sph::FaultKind kind, int reason,
+                                  const std::vector<sph::ExcludedParticle>& involved, double dt,
+                                  double endOfStep);
+    // Writes the last good state unless its time directory already holds it; returns the
+    // directory and sets "written".
+    std::filesystem::path writeLastGoodState(bool& written);
     void writeVtk(const sphCase::SphCloudData& cloud, double time, std::int64_t index);
     void reportExcluded(const std::vector<sph::ExcludedParticle>& excluded, double time);
     void applyWriteAlignment();
@@ -74,6 +97,19 @@ private:
     double startTime_ = 0;
     std::uint64_t excludedTotal_ = 0;
     double particleSteps_ = 0;
+
+    // Fault handling.
+    bool stopOnLimits_ = false; // sphDict limits { action stop; }
+    double dtFloor_ = 0;        // 0: no floor (dtFixed)
+    std::uint64_t lastGoodEvery_ = 1;
+    std::uint64_t startSteps_ = 0; // steps_ at the start of this run
+    std::unique_ptr<sph::WallEnclosure> enclosure_;
+    std::set<std::uint32_t> escapeReported_;  // under action exclude: warned once per particle
+    sph::StepFacts facts_;                    // the constant part
+    std::optional<sph::ParticleSet> current_; // downloaded in checkStep for this step
+    sph::ParticleSet lastGood_;
+    sphCase::RunState lastGoodState_;
+    UniformTime lastGoodTime_;
 };
 
 } // namespace scour

@@ -278,6 +278,31 @@ void Dictionary::checkKeywords(const std::vector<std::string>& allowed) const
     }
 }
 
+void Dictionary::checkMisspelt(const std::vector<std::string>& read,
+                               const std::vector<std::string>& otherValid,
+                               std::size_t maxDistance) const
+{
+    const auto listed = [](const std::vector<std::string>& v, const std::string& k)
+    { return std::find(v.begin(), v.end(), k) != v.end(); };
+    for (const auto& e : entries_)
+    {
+        if (e->pattern_ || listed(read, e->keyword_) || listed(otherValid, e->keyword_))
+        {
+            continue;
+        }
+        for (const auto& a : read)
+        {
+            // Short keywords are too close to everything to call a misspelling.
+            if (a.size() > maxDistance + 2 && levenshtein(e->keyword_, a) <= maxDistance)
+            {
+                throw FatalIOError("unknown keyword '" + e->keyword_ + "' in dictionary \"" +
+                                       name_ + "\"; did you mean '" + a + "'?",
+                                   e->file(), e->line(), e->keyword_);
+            }
+        }
+    }
+}
+
 void Dictionary::add(std::unique_ptr<Entry> entry, InputMode mode)
 {
     if (entry->dict_)

@@ -190,6 +190,12 @@ public:
     // "unknown keyword 'endTme' in dictionary "..."; did you mean 'endTime'?" (the closest by
     // Levenshtein distance), at the entry's line.
     void checkKeywords(const std::vector<std::string>& allowed) const;
+    // For dictionaries other programs read too (controlDict): a keyword in neither "read" nor
+    // "otherValid" is only rejected, as checkKeywords does, when it lies within "maxDistance"
+    // edits of a keyword in "read" (a misspelling of an entry this program reads); the rest
+    // are left to the other programs.
+    void checkMisspelt(const std::vector<std::string>& read,
+                       const std::vector<std::string>& otherValid, std::size_t maxDistance) const;
 
     // ---- Building -------------------------------------------------------------------------
     // Adds or replaces (in place) a primitive entry.

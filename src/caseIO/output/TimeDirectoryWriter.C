@@ -5,7 +5,9 @@
 #include "streams/FileContents.H"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -35,6 +37,29 @@ void syncDirectory(const fs::path& dir)
     {
         throw FatalError("cannot sync directory \"" + dir.string() +
                          "\": " + std::strerror(reason));
+    }
+}
+
+// Fault injection for the tests of docs/reliability.md: with SCOUR_KILL_AT_FILE=n in the
+// environment, the n-th file written through a TimeDirectoryWriter in this process is left
+// half-written and the process killed with SIGKILL, as a crash in the middle of a write would.
+void killHereIfAsked(const fs::path& file, std::string_view bytes)
+{
+    static const long at = []
+    {
+        const char* e = std::getenv("SCOUR_KILL_AT_FILE");
+        return e ? std::atol(e) : 0L;
+    }();
+    static long count = 0;
+    if (at > 0 && ++count == at)
+    {
+        std::FILE* out = std::fopen(file.c_str(), "wb");
+        if (out)
+        {
+            std::fwrite(bytes.data(), 1, bytes.size() / 2, out);
+            std::fclose(out);
+        }
+        std::raise(SIGKILL);
     }
 }
 
@@ -120,8 +145,10 @@ void TimeDirectoryWriter::writeFile(const fs::path& relativePath, std::string_vi
     if (ec)
     {
         throw FatalError("cannot create directory \"" + file.parent_path().string() +
-                         "\" while writing time " + timeName_ + ": " + ec.message());
+                         "\" while writing time " + timeName_ + ": " + ec.message() +
+                         writeFailureHint(ec.value()));
     }
+    killHereIfAsked(file, bytes);
     writeFileAtomically(file, bytes, compress);
 }
 

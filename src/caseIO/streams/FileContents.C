@@ -115,6 +115,23 @@ FileContents readFileContents(const fs::path& file)
     return result;
 }
 
+std::string writeFailureHint(int reason)
+{
+    if (reason == ENOSPC || reason == EDQUOT)
+    {
+        return ". The disk (or the quota) is full: free space and run again; the file was "
+               "written to a temporary and is left out whole, the earlier one is unchanged";
+    }
+    if (reason == EFBIG)
+    {
+        return ". The file is larger than the file-size limit of this process (ulimit -f, "
+               "RLIMIT_FSIZE) or of the file system: raise the limit, or write binary or "
+               "compressed (writeFormat, writeCompression); the file was left out whole, the "
+               "earlier one is unchanged";
+    }
+    return "";
+}
+
 void writeFileAtomically(const fs::path& file, std::string_view bytes, bool compress)
 {
     const fs::path target = compress ? fs::path(file.string() + ".gz") : file;
@@ -143,7 +160,8 @@ void writeFileAtomically(const fs::path& file, std::string_view bytes, bool comp
         fs::remove(temporary, ignored);
         const int reason = written != bytes.size() ? writeErrno : flushErrno;
         throw FatalError("cannot write file \"" + target.string() + "\" (" +
-                         std::to_string(bytes.size()) + " bytes): " + std::strerror(reason));
+                         std::to_string(bytes.size()) + " bytes): " + std::strerror(reason) +
+                         writeFailureHint(reason));
     }
     std::error_code ec;
     fs::rename(temporary, target, ec);

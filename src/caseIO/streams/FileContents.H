@@ -30,4 +30,9 @@ FileContents readFileContents(const std::filesystem::path& file);
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes,
                          bool compress = false);
 
+// What to do about a failed write with errno "reason", as a sentence that follows the system's
+// message: a full disk or quota (ENOSPC, EDQUOT), a file-size limit (EFBIG: ulimit -f); empty
+// for other reasons.
+std::string writeFailureHint(int reason);
+
 } // namespace scour

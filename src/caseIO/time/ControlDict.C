@@ -54,6 +54,18 @@ double positiveScalar(const Dictionary& dict, const std::string& keyword)
 
 TimeSettings readTimeSettings(const Dictionary& dict)
 {
+    // controlDict is shared with OpenFOAM's tools, so entries they read are left alone; an
+    // entry within two edits of one read here is a misspelling (endTme, writeIntreval) that
+    // would otherwise be ignored silently and the default taken.
+    dict.checkMisspelt(
+        {"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "writeControl",
+         "writeInterval", "writeFrequency", "purgeWrite", "timeFormat", "timePrecision",
+         "writeFormat", "writePrecision", "writeCompression", "runTimeModifiable", "adjustTimeStep",
+         "maxDeltaT", "functions"},
+        {"maxCo", "maxAlphaCo", "maxDi", "maxAcousticCo", "libs", "DebugSwitches", "InfoSwitches",
+         "OptimisationSwitches", "DimensionedConstants", "graphFormat", "cacheTemporaryObjects",
+         "writeOptionalEntries", "fileHandler", "allowSystemOperations", "printExecutionFormat"},
+        2);
     TimeSettings s;
     s.startFrom = readChoice(dict, "startFrom", StartFrom::latestTime, startFromFromName,
                              "startTime, firstTime or latestTime");
