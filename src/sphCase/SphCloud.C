@@ -115,25 +115,29 @@ fs::path existing(const fs::path& f)
     return {};
 }
 
-std::vector<std::array<double, 3>> readVectors(const fs::path& f)
+// The list readers, each list at most "limit" entries long (a corrupt count N of a uniform list
+// N{v} would otherwise allocate N entries before anything else is checked).
+FoamListReader listReader(const fs::path& f, std::int64_t limit)
 {
     FoamListReader r(f);
-    return r.readVectorList();
+    r.limitEntries(limit);
+    return r;
 }
-std::vector<double> readScalars(const fs::path& f)
+std::vector<std::array<double, 3>> readVectors(const fs::path& f, std::int64_t limit)
 {
-    FoamListReader r(f);
-    return r.readScalarList();
+    return listReader(f, limit).readVectorList();
 }
-std::vector<std::int32_t> readLabels(const fs::path& f)
+std::vector<double> readScalars(const fs::path& f, std::int64_t limit)
 {
-    FoamListReader r(f);
-    return r.readLabelList();
+    return listReader(f, limit).readScalarList();
 }
-std::vector<std::array<double, 6>> readSymmTensors(const fs::path& f)
+std::vector<std::int32_t> readLabels(const fs::path& f, std::int64_t limit)
 {
-    FoamListReader r(f);
-    return r.readSymmTensorList();
+    return listReader(f, limit).readLabelList();
+}
+std::vector<std::array<double, 6>> readSymmTensors(const fs::path& f, std::int64_t limit)
+{
+    return listReader(f, limit).readSymmTensorList();
 }
 
 // The symmetric-tensor slot (xx xy xz yy yz zz) of components a, b.
@@ -283,7 +287,73 @@ std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName
     return n - keep.size();
 }
 
-SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName)
+namespace
+{
+
+// The values a run starts from must be numbers, the densities and masses positive: a NaN in a
+// hand-edited 0/ would otherwise spread to every neighbour in the first step.
+void checkValues(const SphCloudData& c, const fs::path& dir)
+{
+    const auto fail = [&](const char* field, std::size_t i, const std::string& what)
+    {
+        throw FatalError("field " + std::string(field) + " of particle " + std::to_string(i) +
+                         " (origId " + std::to_string(c.origId[i]) + ") " + what + " in \"" +
+                         (dir / field).string() + "\"");
+    };
+    const auto finite3 = [](const std::array<double, 3>& v)
+    { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
+    for (std::size_t i = 0; i < c.size(); ++i)
+    {
+        if (!finite3(c.position[i]))
+        {
+            fail("positions", i, "is not finite");
+        }
+        if (!finite3(c.velocity[i]))
+        {
+            fail("U", i, "is not finite");
+        }
+        if (!(c.density[i] > 0) || !std::isfinite(c.density[i]))
+        {
+            fail("rho", i, "is " + std::to_string(c.density[i]) + ", not a positive number");
+        }
+        if (!(c.mass[i] > 0) || !std::isfinite(c.mass[i]))
+        {
+            fail("mass", i, "is " + std::to_string(c.mass[i]) + ", not a positive number");
+        }
+        if (!finite3(c.ghostOffset[i]))
+        {
+            fail("ghostOffset", i, "is not finite");
+        }
+        if (!c.previousVelocity.empty() &&
+            (!finite3(c.previousVelocity[i]) || !std::isfinite(c.previousDensity[i])))
+        {
+            fail("previousU", i, "or previousRho is not finite");
+        }
+        if (!c.stress.empty())
+        {
+            for (double v : c.stress[i])
+            {
+                if (!std::isfinite(v))
+                {
+                    fail("stress", i, "is not finite");
+                }
+            }
+        }
+        if (!c.porePressure.empty() && !std::isfinite(c.porePressure[i]))
+        {
+            fail("porePressure", i, "is not finite");
+        }
+        if (!c.apparentViscosity.empty() && !std::isfinite(c.apparentViscosity[i]))
+        {
+            fail("muApparent", i, "is not finite");
+        }
+    }
+}
+
+} // namespace
+
+SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName,
+                          std::int64_t maxParticles)
 {
     SphCloudData c;
     const fs::path full = timeDir / "uniform" / "lagrangian" / cloudName / particlesDir;
@@ -298,32 +368,34 @@ SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName)
     };
     if (!existing(full / "positions").empty())
     {
-        c.position = readVectors(need(full / "positions"));
-        c.velocity = readVectors(need(full / "U"));
-        c.density = readScalars(need(full / "rho"));
-        c.mass = readScalars(need(full / "mass"));
-        c.ghostOffset = readVectors(need(full / "ghostOffset"));
-        c.phase = readLabels(need(full / "phase"));
-        c.origId = readLabels(need(full / "origId"));
-        c.type = readLabels(need(full / "type"));
+        c.position = readVectors(need(full / "positions"), maxParticles);
+        const auto n = std::int64_t(c.position.size());
+        c.velocity = readVectors(need(full / "U"), n);
+        c.density = readScalars(need(full / "rho"), n);
+        c.mass = readScalars(need(full / "mass"), n);
+        c.ghostOffset = readVectors(need(full / "ghostOffset"), n);
+        c.phase = readLabels(need(full / "phase"), n);
+        c.origId = readLabels(need(full / "origId"), n);
+        c.type = readLabels(need(full / "type"), n);
         if (!existing(full / "previousU").empty())
         {
-            c.previousVelocity = readVectors(full / "previousU");
-            c.previousDensity = readScalars(need(full / "previousRho"));
+            c.previousVelocity = readVectors(full / "previousU", n);
+            c.previousDensity = readScalars(need(full / "previousRho"), n);
         }
         if (!existing(full / "stress").empty())
         {
-            c.stress = readSymmTensors(full / "stress");
+            c.stress = readSymmTensors(full / "stress", n);
         }
         if (!existing(full / "porePressure").empty())
         {
-            c.porePressure = readScalars(full / "porePressure");
+            c.porePressure = readScalars(full / "porePressure", n);
         }
         if (!existing(full / "muApparent").empty())
         {
-            c.apparentViscosity = readScalars(full / "muApparent");
+            c.apparentViscosity = readScalars(full / "muApparent", n);
         }
         c.checkSizes(full.string());
+        checkValues(c, full);
         return c;
     }
     if (existing(lag / "positions").empty())
@@ -334,24 +406,26 @@ SphCloudData readSphCloud(const fs::path& timeDir, const std::string& cloudName)
                          " exists (create it with sphCreateParticles)");
     }
     {
-        FoamListReader r(lag / "positions");
+        FoamListReader r = listReader(lag / "positions", maxParticles);
         for (const CloudPosition& p : r.readCloudPositions())
         {
             c.position.push_back(p.position);
         }
     }
-    const std::size_t n = c.position.size();
-    c.velocity = readVectors(need(lag / "U"));
-    c.density = readScalars(need(lag / "rho"));
-    c.mass = readScalars(need(lag / "mass"));
-    c.type = readLabels(need(lag / "type"));
-    c.origId = readLabels(need(lag / "origId"));
-    c.phase = existing(lag / "phase").empty() ? std::vector<std::int32_t>(n, 0)
-                                              : readLabels(lag / "phase");
+    const std::size_t count = c.position.size();
+    const auto n = std::int64_t(count);
+    c.velocity = readVectors(need(lag / "U"), n);
+    c.density = readScalars(need(lag / "rho"), n);
+    c.mass = readScalars(need(lag / "mass"), n);
+    c.type = readLabels(need(lag / "type"), n);
+    c.origId = readLabels(need(lag / "origId"), n);
+    c.phase = existing(lag / "phase").empty() ? std::vector<std::int32_t>(count, 0)
+                                              : readLabels(lag / "phase", n);
     c.ghostOffset = existing(lag / "ghostOffset").empty()
-                        ? std::vector<std::array<double, 3>>(n, {0, 0, 0})
-                        : readVectors(lag / "ghostOffset");
+                        ? std::vector<std::array<double, 3>>(count, {0, 0, 0})
+                        : readVectors(lag / "ghostOffset", n);
     c.checkSizes(lag.string());
+    checkValues(c, lag);
     return c;
 }
 

@@ -92,8 +92,11 @@ std::size_t writeSphCloud(TimeDirectoryWriter& dir, const std::string& cloudName
                           const WriteOptions& options);
 
 // Reads the cloud of time directory "timeDir" (sphParticles when present, else the lagrangian
-// cloud).  FatalError naming the file when a field is missing or its length is wrong.
-SphCloudData readSphCloud(const std::filesystem::path& timeDir, const std::string& cloudName);
+// cloud).  FatalError naming the file when a field is missing or its length is wrong; a list
+// longer than maxParticles (the positions) or than the positions (the other fields) is a
+// FatalIOError before it is allocated.
+SphCloudData readSphCloud(const std::filesystem::path& timeDir, const std::string& cloudName,
+                          std::int64_t maxParticles = INT32_MAX);
 
 // Case cloud -> engine particles.  In 2-D every position must have the same coordinate normal to
 // the plane (within 1e-9 of the cloud's extent); it is stored in "axes".

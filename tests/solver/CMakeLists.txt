@@ -32,3 +32,6 @@ target_compile_definitions(testReliability PRIVATE SCOUR_SOLVER="$<TARGET_FILE:s
 scour_add_gtest(testReliabilityRuns LABELS physics SOURCES testReliabilityRuns.C LIBS sphCase)
 target_compile_definitions(testReliabilityRuns PRIVATE SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
 add_dependencies(testReliabilityRuns scourSphFoam)
+scour_add_gtest(testSoak LABELS physics SOURCES testSoak.C LIBS sphCase)
+target_compile_definitions(testSoak PRIVATE SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
+add_dependencies(testSoak scourSphFoam)

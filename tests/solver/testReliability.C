@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
+#include <fstream>
 #include <unistd.h>
 
 using namespace scour;
@@ -273,4 +274,92 @@ TEST(MachineFaults, WriteFailureHintsNameTheDiskTheQuotaAndTheFileSizeLimit)
     EXPECT_TRUE(contains(writeFailureHint(EDQUOT), "The disk (or the quota) is full"));
     EXPECT_TRUE(contains(writeFailureHint(EFBIG), "file-size limit"));
     EXPECT_EQ(writeFailureHint(EACCES), "");
+}
+
+// ---- The cloud reader on the fuzz corpus ------------------------------------------------------
+
+namespace
+{
+
+// Writes a corpus file of tests/fuzz/corpus/cloud into time directory "time" the way
+// tests/fuzz/fuzzCloud.C does (first byte: the layout; parts split at "\n@@\n"; an empty part: no
+// file).
+void unpackCloudSeed(const std::string& seed, const fs::path& time)
+{
+    static const std::vector<std::string> lagrangian = {
+        "positions", "U", "rho", "mass", "type", "origId", "phase", "ghostOffset"};
+    static const std::vector<std::string> restart = {
+        "positions", "U",         "rho",         "mass",   "ghostOffset",  "phase",     "origId",
+        "type",      "previousU", "previousRho", "stress", "porePressure", "muApparent"};
+    fs::remove_all(time);
+    const bool restartLayout = (seed[0] & 1) != 0;
+    const fs::path dir = restartLayout ? time / "uniform" / "lagrangian" / "sph" / "sphParticles"
+                                       : time / "lagrangian" / "sph";
+    fs::create_directories(dir);
+    const std::string input = seed.substr(1);
+    std::size_t begin = 0;
+    for (const std::string& name : restartLayout ? restart : lagrangian)
+    {
+        const std::size_t at = input.find("\n@@\n", begin);
+        const std::string part =
+            input.substr(begin, at == std::string::npos ? std::string::npos : at - begin);
+        if (!part.empty())
+        {
+            std::ofstream(dir / name, std::ios::binary) << part;
+        }
+        if (at == std::string::npos)
+        {
+            break;
+        }
+        begin = at + 4;
+    }
+}
+
+} // namespace
+
+TEST(CloudReader, ValidSeedsReadAndEveryMalformedOneIsAFatalErrorNamingTheFile)
+{
+    const fs::path corpus = fs::path(SCOUR_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "cloud";
+    const fs::path time =
+        fs::temp_directory_path() / ("scourCloudCorpus_" + std::to_string(getpid())) / "0";
+    int good = 0, bad = 0;
+    for (const auto& e : fs::directory_iterator(corpus))
+    {
+        const std::string name = e.path().filename().string();
+        SCOPED_TRACE(name);
+        unpackCloudSeed(slurp(e.path()), time);
+        const auto read = [&]
+        {
+            const SphCloudData c = readSphCloud(time, "sph", 1 << 16);
+            CaseAxes axes(2, Plane::xy);
+            return toEngine(c, axes).size();
+        };
+        if (name.compare(0, 4, "bad_") == 0)
+        {
+            ++bad;
+            try
+            {
+                read();
+                ADD_FAILURE() << "read without error";
+            }
+            catch (const FatalIOError& f)
+            {
+                EXPECT_TRUE(contains(f.file(), time.string())) << f.what();
+            }
+            catch (const FatalError& f)
+            {
+                // The reader names the file; toEngine's checks of the codes name the particle.
+                EXPECT_TRUE(contains(f.what(), time.string()) || contains(f.what(), "(origId "))
+                    << f.what();
+            }
+        }
+        else
+        {
+            ++good;
+            EXPECT_EQ(read(), 3u);
+        }
+    }
+    EXPECT_EQ(good, 4);
+    EXPECT_EQ(bad, 8);
+    fs::remove_all(time.parent_path());
 }

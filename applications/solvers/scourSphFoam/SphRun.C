@@ -130,7 +130,18 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
     log_ << "Reading the SPH cloud " << case_.settings.cloudName << " of time " << startName
          << "\n";
     const sphCase::SphCloudData initial = sphCase::readSphCloud(timeDir, case_.settings.cloudName);
-    const sph::ParticleSet particles = sphCase::toEngine(initial, case_.axes);
+    const sph::ParticleSet particles = [&]
+    {
+        try
+        {
+            return sphCase::toEngine(initial, case_.axes);
+        }
+        catch (const FatalError& e)
+        {
+            throw FatalError(e.message() + " (the SPH cloud of time " + startName + " in \"" +
+                             timeDir.string() + "\")");
+        }
+    }();
     sphCase::completeParameters(case_, particles, restart ? &*restart : nullptr);
     if (!restart)
     {
