@@ -161,7 +161,8 @@ inline std::string likelyCause(FaultKind kind, int reason, const StepFacts& f,
            << std::ceil(2 * f.h / f.dp) << " layers for 2h = " << 2 * f.h
            << " m), or that fluid hits faster than the pressure can stop it (fastest " << fastest
            << " m/s, c0 = " << f.c0 << " m/s: c0 >= 10 max|u|); the last step moved them " << reach
-           << " h (over 0.5 h: lower CFL); mDBC walls hold better";
+           << " h" << (reach > 0.5 ? " (more than 0.5 h a step: lower CFL)" : "")
+           << "; mDBC walls hold better";
         break;
     case FaultKind::dtCollapse:
         os << "the stability criteria's time step fell to " << f.dtCriteria
