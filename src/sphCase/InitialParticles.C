@@ -251,8 +251,11 @@ void checkPeriodicWalls(const SphCase& c, const sph::ParticleSet& ps)
         {
             continue;
         }
-        for (const auto& [slab, covered] : wallSlabs)
+        for (const auto& slabCover : wallSlabs)
         {
+            // (Not a structured binding: C++17 lambdas cannot capture those.)
+            const std::int64_t slab = slabCover.first;
+            const std::unordered_set<std::uint64_t>& covered = slabCover.second;
             const bool blocks = std::all_of(fluidBins.begin(), fluidBins.end(),
                                             [&](std::uint64_t b) { return covered.count(b) > 0; });
             if (blocks)

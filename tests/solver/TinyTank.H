@@ -37,6 +37,7 @@ struct TinyTank
     std::string controlDict; // entries added to (or overriding) the defaults below
     std::string sphDict;     // entries added to the defaults below
     std::string sphProperties = "liquid { rho0 1000; coefSound 10; }\n";
+    std::string gravity = "(0 0 -9.81)"; // constant/g value
     // Applied to the particles before they are written (e.g. a particle made fast).
     void (*edit)(sph::ParticleSet&) = nullptr;
 };
@@ -98,7 +99,7 @@ inline void writeTinyTank(const fs::path& dir, const TinyTank& t)
                         foamHeader("dictionary", "constant", "sphProperties") + t.sphProperties);
     writeFileAtomically(dir / "constant" / "g",
                         foamHeader("uniformDimensionedVectorField", "constant", "g") +
-                            "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 -9.81);\n");
+                            "dimensions [0 1 -2 0 0 0 0];\nvalue " + t.gravity + ";\n");
     const sph::ParticleSet ps = tinyTankParticles(t);
     const sphCase::CaseAxes axes(2, sphCase::Plane::xz, 0.0);
     const double c0 = 10 * std::sqrt(9.81 * t.waterDepth);

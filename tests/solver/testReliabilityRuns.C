@@ -96,6 +96,32 @@ TEST(Instability, BlowUpStopsWithTheLastGoodStateWrittenAndRestartsFromIt)
     fs::remove_all(d);
 }
 
+TEST(Instability, InfiniteValuesStopTheRunEvenWhenParticlesAreOnlyExcluded)
+{
+    // Gravity of 1e300 m/s^2 is finite in double but infinite in the engine's float: the first
+    // step makes every fluid velocity and position infinite.  With the default action exclude
+    // this still stops the run (a value that is not finite spreads to every neighbour).
+    const fs::path d = scratch("infinite");
+    test::TinyTank t;
+    t.gravity = "(0 0 -1e300)";
+    t.sphProperties = "liquid { rho0 1000; c0 10; }\n";
+    t.sphDict = "dtFixed 1e-4;\n";
+    test::writeTinyTank(d, t);
+    EXPECT_EQ(test::runSolver(d), 1);
+    const std::string log = slurp(d / "log.scourSphFoam");
+    // (t and deltaT: 1e-4 in float, 9.99999975e-05.)
+    EXPECT_TRUE(contains(log, "scourSphFoam stopped: numerical instability: values not finite at "
+                              "t = 9.99999975e-05 s (step 1, "))
+        << log;
+    EXPECT_TRUE(contains(log, "velocity (0 0 -inf)")) << log;
+    EXPECT_TRUE(contains(log, "50 particles:")) << log; // every fluid particle
+    EXPECT_TRUE(contains(log, ": position, velocity or density not finite")) << log;
+    EXPECT_TRUE(contains(log, "Likely cause: the fixed time step dtFixed = 0.0001 s")) << log;
+    EXPECT_TRUE(contains(log, "The last good state, time 0 (step 0), is in")) << log;
+    EXPECT_FALSE(contains(log, "excluded at t =")) << log; // a fault, not an exclusion
+    fs::remove_all(d);
+}
+
 TEST(Instability, TimeStepBelowTheFloorStopsAtOnceAndLeavesTheStartTimeAlone)
 {
     const fs::path d = scratch("dtFloor");
@@ -322,7 +348,16 @@ TEST(MachineFaults, SigkillWhileWritingLeavesEveryEarlierTimeWholeAndLatestTimeR
         ASSERT_EQ(waitpid(pid, &status, 0), pid);
         ASSERT_TRUE(WIFSIGNALED(status));
         EXPECT_EQ(WTERMSIG(status), SIGKILL);
-        const bool midWrite = stagingDirectories(d).size() > stagedBefore.size();
+        // A staging directory that was not there before (the run removes those left before).
+        bool midWrite = false;
+        for (const std::string& s : stagingDirectories(d))
+        {
+            midWrite = midWrite || stagedBefore.count(s) == 0;
+        }
+        if (k > 0 && !stagedBefore.empty())
+        {
+            EXPECT_TRUE(contains(slurp(d / "log.kill"), "Removed " + *stagedBefore.begin()));
+        }
         killedMidWrite += midWrite ? 1 : 0;
         if (k == 0)
         {

@@ -121,6 +121,10 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
     }
 
     runTime_->start();
+    for (const std::string& stale : removeStaleStagingDirectories(caseDir_))
+    {
+        log_ << "Removed " << stale << ": the unfinished write of a run that was killed\n";
+    }
     startTime_ = runTime_->value();
     const std::string startName = runTime_->timeName();
     const fs::path timeDir = caseDir_ / startName;

@@ -152,6 +152,33 @@ void TimeDirectoryWriter::writeFile(const fs::path& relativePath, std::string_vi
     writeFileAtomically(file, bytes, compress);
 }
 
+std::vector<std::string> removeStaleStagingDirectories(const fs::path& caseDir)
+{
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (fs::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec))
+    {
+        const std::string name = it->path().filename().string();
+        const std::string suffix = ".writing";
+        if (name.size() > suffix.size() + 1 && name.front() == '.' &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+            it->is_directory(ec))
+        {
+            removed.push_back(name);
+        }
+    }
+    for (const std::string& name : removed)
+    {
+        fs::remove_all(caseDir / name, ec);
+        if (ec)
+        {
+            throw FatalError("cannot remove the stale temporary directory \"" +
+                             (caseDir / name).string() + "\": " + ec.message());
+        }
+    }
+    return removed;
+}
+
 void TimeDirectoryWriter::commit()
 {
     if (committed_)

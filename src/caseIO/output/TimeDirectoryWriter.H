@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace scour
 {
@@ -60,5 +61,10 @@ private:
     std::filesystem::path staging_;
     bool committed_ = false;
 };
+
+// Removes the staging directories ".<time>.writing" of "caseDir" that a killed writer left
+// behind (a staging directory is never a complete time: commit() renames it) and returns their
+// names.  Only for a case no other process is writing into.
+std::vector<std::string> removeStaleStagingDirectories(const std::filesystem::path& caseDir);
 
 } // namespace scour
