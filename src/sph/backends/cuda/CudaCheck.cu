@@ -39,6 +39,12 @@ void throwCudaError(cudaError_t error, const char* what, const char* file, int l
     {
         message += ". No usable CUDA device: run on the CPU with `-device cpu`";
     }
+    else
+    {
+        // Kernel faults are reported by the next synchronising call, not by their launch.
+        message += ". The same case runs on the CPU with `-device cpu`; SCOUR_CUDA_SYNC=1 "
+                   "synchronises after every kernel launch so that the failing kernel is named";
+    }
     throw std::runtime_error(message);
 }
 
