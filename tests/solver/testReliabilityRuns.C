@@ -410,3 +410,40 @@ TEST(MachineFaults, FileSizeLimitGivesAClearErrorAndNoHalfWrittenTimeDirectory)
     }
     fs::remove_all(d);
 }
+
+TEST(MachineFaults, ControlDictThatDoesNotReadWhileRunningIsAWarningAndTheRunGoesOn)
+{
+    const fs::path d = scratch("badControlDict");
+    test::TinyTank t;
+    t.controlDict = "endTime 1000;\nrunTimeModifiable yes;\n";
+    test::writeTinyTank(d, t);
+    const fs::path controlDict = d / "system" / "controlDict";
+    const std::string good = slurp(controlDict);
+    const pid_t pid = startSolver(d, "log.modify");
+    ASSERT_GT(pid, 0);
+    const auto waitFor = [&](const std::string& what)
+    {
+        for (int w = 0; w < 1000 && !contains(slurp(d / "log.modify"), what); ++w)
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        return contains(slurp(d / "log.modify"), what);
+    };
+    EXPECT_TRUE(waitFor("step = 20 "));
+    // Half an edit: a value that is not a number.
+    writeFileAtomically(controlDict, good + "endTime soon;\n");
+    EXPECT_TRUE(waitFor("system/controlDict changed but cannot be read; keeping the previous "
+                        "settings"));
+    // The edit completed: stop now, writing the current time.
+    writeFileAtomically(controlDict, good + "stopAt writeNow;\n");
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    const std::string log = slurp(d / "log.modify");
+    ASSERT_TRUE(WIFEXITED(status)) << log;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+    EXPECT_TRUE(contains(log, "expected a scalar") || contains(log, "soon")) << log;
+    const std::vector<std::string> times = test::timeDirectories(d);
+    ASSERT_EQ(times.size(), 2u) << log;
+    EXPECT_TRUE(readRunState(d / times.back()));
+    fs::remove_all(d);
+}
