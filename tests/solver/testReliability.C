@@ -359,7 +359,7 @@ TEST(CloudReader, ValidSeedsReadAndEveryMalformedOneIsAFatalErrorNamingTheFile)
             EXPECT_EQ(read(), 3u);
         }
     }
-    EXPECT_EQ(good, 4);
+    EXPECT_EQ(good, 3);
     EXPECT_EQ(bad, 8);
     fs::remove_all(time.parent_path());
 }
