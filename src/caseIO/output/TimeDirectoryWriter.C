@@ -5,7 +5,9 @@
 #include "streams/FileContents.H"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -35,6 +37,29 @@ void syncDirectory(const fs::path& dir)
     {
         throw FatalError("cannot sync directory \"" + dir.string() +
                          "\": " + std::strerror(reason));
+    }
+}
+
+// Fault injection for the tests of docs/reliability.md: with SCOUR_KILL_AT_FILE=n in the
+// environment, the n-th file written through a TimeDirectoryWriter in this process is left
+// half-written and the process killed with SIGKILL, as a crash in the middle of a write would.
+void killHereIfAsked(const fs::path& file, std::string_view bytes)
+{
+    static const long at = []
+    {
+        const char* e = std::getenv("SCOUR_KILL_AT_FILE");
+        return e ? std::atol(e) : 0L;
+    }();
+    static long count = 0;
+    if (at > 0 && ++count == at)
+    {
+        std::FILE* out = std::fopen(file.c_str(), "wb");
+        if (out)
+        {
+            std::fwrite(bytes.data(), 1, bytes.size() / 2, out);
+            std::fclose(out);
+        }
+        std::raise(SIGKILL);
     }
 }
 
@@ -120,9 +145,38 @@ void TimeDirectoryWriter::writeFile(const fs::path& relativePath, std::string_vi
     if (ec)
     {
         throw FatalError("cannot create directory \"" + file.parent_path().string() +
-                         "\" while writing time " + timeName_ + ": " + ec.message());
+                         "\" while writing time " + timeName_ + ": " + ec.message() +
+                         writeFailureHint(ec.value()));
     }
+    killHereIfAsked(file, bytes);
     writeFileAtomically(file, bytes, compress);
+}
+
+std::vector<std::string> removeStaleStagingDirectories(const fs::path& caseDir)
+{
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (fs::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec))
+    {
+        const std::string name = it->path().filename().string();
+        const std::string suffix = ".writing";
+        if (name.size() > suffix.size() + 1 && name.front() == '.' &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+            it->is_directory(ec))
+        {
+            removed.push_back(name);
+        }
+    }
+    for (const std::string& name : removed)
+    {
+        fs::remove_all(caseDir / name, ec);
+        if (ec)
+        {
+            throw FatalError("cannot remove the stale temporary directory \"" +
+                             (caseDir / name).string() + "\": " + ec.message());
+        }
+    }
+    return removed;
 }
 
 void TimeDirectoryWriter::commit()
