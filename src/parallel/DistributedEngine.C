@@ -107,6 +107,8 @@ public:
 
         const sph::StepReductions<Real> r = evaluateForces();
         double dt = double(sph::timeStepFromCriteria(r, p_));
+        lastCriteria_ = {dt, double(r.maxSpeed), double(r.maxAcceleration),
+                         double(r.maxSoundSpeed)};
         if (dt > a.dtMax)
         {
             dt = a.dtMax;
@@ -192,6 +194,7 @@ public:
     bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
     const sph::Parameters<double>& parameters() const override { return params_; }
     const Decomposition& decomposition() const override { return decomposition_; }
+    std::array<double, 4> lastCriteria() const override { return lastCriteria_; }
 
 private:
     sph::StepReductions<Real> evaluateForces(bool reduce = true)
@@ -235,6 +238,8 @@ private:
             }
         }
     }
+
+    std::array<double, 4> lastCriteria_{};
 
     bool isOwned(std::uint32_t id) const { return id < counted_.size() && counted_[id] != 0; }
 

@@ -47,6 +47,7 @@
 #include "core/ParticleSet.H"
 #include "diagnostics/ParticleExclusion.H"
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -103,6 +104,10 @@ public:
     virtual sph::ParticleSet gather() = 0;
     // Collective: every rank's statistics at rank 0 (empty elsewhere).
     virtual std::vector<RankStatistics> statistics() = 0;
+
+    // The stability criteria of the last step's first force evaluation, the same on all ranks
+    // (the global maxima): {criteria dt, max speed, max acceleration, max sound speed}.
+    virtual std::array<double, 4> lastCriteria() const = 0;
 
     // Rank 0: the particles of all ranks (after the last step).
     virtual std::uint64_t particleCount() const = 0;

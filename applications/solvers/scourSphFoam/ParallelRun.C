@@ -85,6 +85,11 @@ public:
         inCollective_ = false;
         return dt;
     }
+    StepDiagnostics lastStepDiagnostics() const override
+    {
+        const std::array<double, 4> c = engine_->lastCriteria();
+        return {c[0], c[1], c[2], c[3]};
+    }
     std::vector<sph::ExcludedParticle> takeExcluded() override { return engine_->takeExcluded(); }
     sph::ParticleSet particles() const override
     {
