@@ -70,9 +70,23 @@ void checkPhasesHaveParticles(const SphCase& c, const sph::ParticleSet& ps)
                                "the walls; check system/particlesDict and run sphCreateParticles",
                            file, s.phasesLine, "phases");
     }
+    // The first liquid phase may be empty when a sediment phase has particles (a dry granular
+    // case, or a viscoplastic fluid alone): it then only lends the walls its equation of state,
+    // as sphCreateParticles allows.
+    bool sedimentFilled = false;
+    std::size_t firstLiquid = count.size();
     for (std::size_t k = 0; k < count.size(); ++k)
     {
-        if (count[k] == 0)
+        const bool liquid = s.phases[k].type == "liquid";
+        sedimentFilled = sedimentFilled || (!liquid && count[k] > 0);
+        if (liquid && firstLiquid == count.size())
+        {
+            firstLiquid = k;
+        }
+    }
+    for (std::size_t k = 0; k < count.size(); ++k)
+    {
+        if (count[k] == 0 && !(k == firstLiquid && sedimentFilled))
         {
             throw FatalIOError("phase " + s.phases[k].name + " of dictionary \"" + file +
                                    "\" has no particle at the start time: give it a region "
