@@ -14,13 +14,6 @@ namespace fs = std::filesystem;
 namespace
 {
 
-[[noreturn]] void failAt(const Dictionary& d, const std::string& key, const std::string& message)
-{
-    const Entry* e = d.findEntry(key);
-    throw FatalIOError(message + " in dictionary \"" + d.name() + "\"", e ? e->file() : d.file(),
-                       e ? e->line() : d.startLine(), key);
-}
-
 // The slab index along one axis: the k with bounds[k] <= c < bounds[k + 1].
 int slabOf(const std::vector<int>& bounds, int c)
 {
@@ -47,8 +40,8 @@ DecompositionSettings readDecomposeParDict(const fs::path& caseDir, const sphCas
     }
     else
     {
-        failAt(d, "method",
-               "unknown decomposition method " + method + " (ScourSPH: simple, hierarchical)");
+        d.failAt("method",
+                 "unknown decomposition method " + method + " (ScourSPH: simple, hierarchical)");
     }
     // OpenFOAM v1912 reads <method>Coeffs, or the generic coeffs.
     const Dictionary* coeffs = d.findDict(method + "Coeffs");
@@ -58,8 +51,8 @@ DecompositionSettings readDecomposeParDict(const fs::path& caseDir, const sphCas
     }
     if (coeffs == nullptr)
     {
-        failAt(d, method + "Coeffs",
-               "neither " + method + "Coeffs nor coeffs with n (nx ny nz) is defined");
+        d.failAt(method + "Coeffs",
+                 "neither " + method + "Coeffs nor coeffs with n (nx ny nz) is defined");
     }
     const std::array<int, 3> n = coeffs->get<std::array<int, 3>>("n");
     long product = 1;
@@ -67,25 +60,24 @@ DecompositionSettings readDecomposeParDict(const fs::path& caseDir, const sphCas
     {
         if (n[std::size_t(a)] < 1)
         {
-            failAt(*coeffs, "n", "every entry of n must be >= 1");
+            coeffs->failAt("n", "every entry of n must be >= 1");
         }
         product *= n[std::size_t(a)];
     }
     if (product != s.subdomains)
     {
-        failAt(*coeffs, "n",
-               "n (" + std::to_string(n[0]) + " " + std::to_string(n[1]) + " " +
-                   std::to_string(n[2]) + ") makes " + std::to_string(product) +
-                   " subdomains, numberOfSubdomains is " + std::to_string(s.subdomains));
+        coeffs->failAt("n", "n (" + std::to_string(n[0]) + " " + std::to_string(n[1]) + " " +
+                                std::to_string(n[2]) + ") makes " + std::to_string(product) +
+                                " subdomains, numberOfSubdomains is " +
+                                std::to_string(s.subdomains));
     }
     if (axes.dimension() == 2)
     {
         const int normal = axes.normalAxis();
         if (n[std::size_t(normal)] != 1)
         {
-            failAt(*coeffs, "n",
-                   std::string("a 2-D case cannot be split along ") + "xyz"[normal] +
-                       ", the axis normal to its plane: n must be 1 there");
+            coeffs->failAt("n", std::string("a 2-D case cannot be split along ") + "xyz"[normal] +
+                                    ", the axis normal to its plane: n must be 1 there");
         }
         // The engine's x and z are the case's in-plane axes (CaseAxes): map n through the same
         // mapping as a vector (its components are positive: the mapping only permutes).

@@ -44,13 +44,6 @@ int CaseSettings::phaseIndex(const std::string& name) const
 namespace
 {
 
-[[noreturn]] void failAt(const Dictionary& d, const std::string& key, const std::string& message)
-{
-    const Entry* e = d.findEntry(key);
-    throw FatalIOError(message + " in dictionary \"" + d.name() + "\"", e ? e->file() : d.file(),
-                       e ? e->line() : d.startLine(), key);
-}
-
 // A word entry among "valid" (FatalIOError listing them), or the default.
 std::string word(const Dictionary& d, const std::string& key, const std::string& deflt,
                  const std::vector<std::string>& valid)
@@ -72,7 +65,7 @@ const Dictionary& subDictOrEmpty(const Dictionary& d, const std::string& key,
     }
     if (!d.isDict(key))
     {
-        failAt(d, key, "keyword " + key + " must be a sub-dictionary { ... }");
+        d.failAt(key, "keyword " + key + " must be a sub-dictionary { ... }");
     }
     return d.subDict(key);
 }
@@ -114,7 +107,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
     s.plane = plane == "xz" ? Plane::xz : plane == "yz" ? Plane::yz : Plane::xy;
     if (s.dimension == 3 && d.found("plane"))
     {
-        failAt(d, "plane", "keyword plane is only meaningful with dimension 2");
+        d.failAt("plane", "keyword plane is only meaningful with dimension 2");
     }
     c.axes = CaseAxes(s.dimension, s.plane);
 
@@ -203,8 +196,8 @@ void readSphDict(const Dictionary& d, SphCase& c)
         s.domainLine = dd.empty() ? 0 : dd.startLine();
         if (dd.found("min") != dd.found("max"))
         {
-            failAt(dd, dd.found("min") ? "min" : "max",
-                   "domain needs both min and max (or neither: the particles' bounding box)");
+            dd.failAt(dd.found("min") ? "min" : "max",
+                      "domain needs both min and max (or neither: the particles' bounding box)");
         }
         if (dd.found("min"))
         {
@@ -216,7 +209,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
                 const bool inPlane = c.axes.normalAxis() != k;
                 if (inPlane && !(s.domainMax[k] > s.domainMin[k]))
                 {
-                    failAt(dd, "max", "domain max must exceed min along every axis of motion");
+                    dd.failAt("max", "domain max must exceed min along every axis of motion");
                 }
             }
         }
@@ -227,7 +220,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
         {
             if (per.size() != 3)
             {
-                failAt(dd, "periodic", "periodic must list 3 switches, e.g. (no no no)");
+                dd.failAt("periodic", "periodic must list 3 switches, e.g. (no no no)");
             }
             for (std::size_t k = 0; k < 3; ++k)
             {
@@ -238,7 +231,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
             {
                 if (!s.domainGiven)
                 {
-                    failAt(dd, "periodic", "periodic axes need the domain min and max");
+                    dd.failAt("periodic", "periodic axes need the domain min and max");
                 }
             }
         }
@@ -250,12 +243,12 @@ void readSphDict(const Dictionary& d, SphCase& c)
         {
             if (!md.isDict(name))
             {
-                failAt(md, name, "motion " + name + " must be a sub-dictionary");
+                md.failAt(name, "motion " + name + " must be a sub-dictionary");
             }
             if (k >= sph::maxPrescribedMotions)
             {
-                failAt(md, name,
-                       "at most " + std::to_string(sph::maxPrescribedMotions) + " motions");
+                md.failAt(name,
+                          "at most " + std::to_string(sph::maxPrescribedMotions) + " motions");
             }
             const Dictionary& m = md.subDict(name);
             m.checkKeywords({"velocity", "tStart", "tEnd"});
@@ -265,7 +258,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
             p.motion[k].tEnd = m.getOrDefault<double>("tEnd", 1e30);
             if (!(p.motion[k].tEnd > p.motion[k].tStart))
             {
-                failAt(m, "tEnd", "tEnd must exceed tStart");
+                m.failAt("tEnd", "tEnd must exceed tStart");
             }
             s.motionNames.push_back(name);
             ++k;
@@ -279,21 +272,20 @@ void readSphDict(const Dictionary& d, SphCase& c)
         const Eigen::Vector3d f = d.getOrDefault<Eigen::Vector3d>("bodyForce", {0, 0, 0});
         if (!f.allFinite())
         {
-            failAt(d, "bodyForce", "bodyForce must be finite");
+            d.failAt("bodyForce", "bodyForce must be finite");
         }
         const int n = c.axes.normalAxis();
         if (n >= 0 && f[n] != 0)
         {
-            failAt(d, "bodyForce",
-                   "bodyForce has a component normal to the plane of motion " +
-                       std::string(planeName(s.plane)) + " of the 2-D case");
+            d.failAt("bodyForce", "bodyForce has a component normal to the plane of motion " +
+                                      std::string(planeName(s.plane)) + " of the 2-D case");
         }
         p.bodyForce = c.axes.vectorToEngine({f.x(), f.y(), f.z()});
     }
     s.cloudName = d.getOrDefault<std::string>("cloud", "sph");
     if (!isValidFoamWord(s.cloudName))
     {
-        failAt(d, "cloud", "cloud name '" + s.cloudName + "' is not a valid word");
+        d.failAt("cloud", "cloud name '" + s.cloudName + "' is not a valid word");
     }
     s.device = word(d, "device", "cpu", {"cpu", "cuda"});
     s.doublePrecision = word(d, "precision", "single", {"single", "double"}) == "double";
@@ -319,7 +311,7 @@ void readSoundSpeed(const Dictionary& pd, PhaseProperties& ph)
 {
     if (pd.found("c0") && pd.found("coefSound"))
     {
-        failAt(pd, "coefSound", "give either c0 or coefSound, not both");
+        pd.failAt("coefSound", "give either c0 or coefSound, not both");
     }
     ph.c0 = pd.getCheckOrDefault<double>("c0", 0.0, positive(), "> 0");
     ph.coefSound = pd.getCheckOrDefault<double>("coefSound", 10.0, positive(), "> 0");
@@ -327,9 +319,9 @@ void readSoundSpeed(const Dictionary& pd, PhaseProperties& ph)
     ph.followLiquidC0 = ph.type == "sediment" && !pd.found("c0") && !pd.found("coefSound");
     if (ph.followLiquidC0 && pd.found("referenceDepth"))
     {
-        failAt(pd, "referenceDepth",
-               "referenceDepth of a sediment phase needs coefSound (without c0 or coefSound the "
-               "sediment takes the speed of sound of the liquid)");
+        pd.failAt("referenceDepth",
+                  "referenceDepth of a sediment phase needs coefSound (without c0 or coefSound the "
+                  "sediment takes the speed of sound of the liquid)");
     }
 }
 
@@ -362,9 +354,8 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
             {
                 if (rd.found(unused))
                 {
-                    failAt(rd, unused,
-                           std::string("keyword ") + unused +
-                               " is not used by the Bingham rheology (only by HBP)");
+                    rd.failAt(unused, std::string("keyword ") + unused +
+                                          " is not used by the Bingham rheology (only by HBP)");
                 }
             }
         }
@@ -393,25 +384,24 @@ void readPhases(const Dictionary& d, SphCase& c)
     }
     if (names.empty())
     {
-        failAt(d, "phases", "phases must name at least one phase");
+        d.failAt("phases", "phases must name at least one phase");
     }
     if (names.size() > std::size_t(sph::maxPhases))
     {
-        failAt(d, "phases",
-               "phases names " + std::to_string(names.size()) + " phases: at most " +
-                   std::to_string(sph::maxPhases) + " (the engine's maxPhases)");
+        d.failAt("phases", "phases names " + std::to_string(names.size()) + " phases: at most " +
+                               std::to_string(sph::maxPhases) + " (the engine's maxPhases)");
     }
     for (std::size_t i = 0; i < names.size(); ++i)
     {
         if (names[i] == "phases" || names[i] == "porePressure")
         {
-            failAt(d, "phases", "phase name " + names[i] + " is a keyword of sphProperties");
+            d.failAt("phases", "phase name " + names[i] + " is a keyword of sphProperties");
         }
         for (std::size_t j = 0; j < i; ++j)
         {
             if (names[i] == names[j])
             {
-                failAt(d, "phases", "phase " + names[i] + " is listed twice");
+                d.failAt("phases", "phase " + names[i] + " is listed twice");
             }
         }
     }
@@ -455,10 +445,10 @@ void readPhases(const Dictionary& d, SphCase& c)
     // of state of phase 0), and a wall at the sediment's density would push the water away.
     if (s.phases.front().type != "liquid")
     {
-        failAt(d, "phases",
-               "the first phase (" + names.front() +
-                   ") must be of type liquid: the wall particles take the equation of state of "
-                   "the first phase");
+        d.failAt("phases",
+                 "the first phase (" + names.front() +
+                     ") must be of type liquid: the wall particles take the equation of state of "
+                     "the first phase");
     }
     const PhaseProperties& water = s.liquid();
     for (std::size_t k = 0; k < s.phases.size(); ++k)
@@ -473,9 +463,9 @@ void readPhases(const Dictionary& d, SphCase& c)
         // way to state it could only agree by accident of rounding.
         if (pd.found("rho0") && pd.found("grainDensity"))
         {
-            failAt(pd, "grainDensity",
-                   "give either rho0 (the saturated density) or grainDensity (with porosity), "
-                   "not both");
+            pd.failAt("grainDensity",
+                      "give either rho0 (the saturated density) or grainDensity (with porosity), "
+                      "not both");
         }
         // The sediment must be heavier than its pore water, or it would float (negative
         // skeleton pressure everywhere).
@@ -545,14 +535,13 @@ void readGravity(const Dictionary& g, SphCase& c)
     c.settings.gravity = g.getOrDefault<Eigen::Vector3d>("value", {0, -9.81, 0});
     if (!c.settings.gravity.allFinite())
     {
-        failAt(g, "value", "gravity must be finite");
+        g.failAt("value", "gravity must be finite");
     }
     const int n = c.axes.normalAxis();
     if (n >= 0 && c.settings.gravity[n] != 0)
     {
-        failAt(g, "value",
-               "gravity has a component normal to the plane of motion " +
-                   std::string(planeName(c.settings.plane)) + " of the 2-D case");
+        g.failAt("value", "gravity has a component normal to the plane of motion " +
+                              std::string(planeName(c.settings.plane)) + " of the 2-D case");
     }
     const Eigen::Vector3d& v = c.settings.gravity;
     c.parameters.gravity = c.axes.vectorToEngine({v.x(), v.y(), v.z()});

@@ -25,13 +25,6 @@ namespace fs = std::filesystem;
 namespace
 {
 
-[[noreturn]] void failAt(const Dictionary& d, const std::string& key, const std::string& message)
-{
-    const Entry* e = d.findEntry(key);
-    throw FatalIOError(message + " in dictionary \"" + d.name() + "\"", e ? e->file() : d.file(),
-                       e ? e->line() : d.startLine(), key);
-}
-
 Axis axisFromName(const Dictionary& d)
 {
     const std::string a = d.getCheckOrDefault<std::string>(
@@ -58,7 +51,7 @@ SampleSet readSet(const Dictionary& d, const std::string& name)
     s.name = name;
     if (!isValidFoamWord(name))
     {
-        failAt(d, "type", "set name '" + name + "' is not a valid word");
+        d.failAt("type", "set name '" + name + "' is not a valid word");
     }
     const std::string type =
         d.getCheck<std::string>("type", oneOf({"uniform", "cloud"}), "one of (uniform cloud)");
@@ -81,7 +74,7 @@ SampleSet readSet(const Dictionary& d, const std::string& name)
         s.points = d.get<std::vector<Eigen::Vector3d>>("points");
         if (s.points.empty())
         {
-            failAt(d, "points", "a cloud set needs at least one point");
+            d.failAt("points", "a cloud set needs at least one point");
         }
     }
     return s;
@@ -147,7 +140,7 @@ Settings readSettings(const Dictionary& dict)
     s.name = dict.getOrDefault<std::string>("name", "sphBedProfile");
     if (!isValidFoamWord(s.name))
     {
-        failAt(dict, "name", "name '" + s.name + "' is not a valid word");
+        dict.failAt("name", "name '" + s.name + "' is not a valid word");
     }
     s.integral =
         dict.getCheckOrDefault<std::string>("method", "crossing", oneOf({"crossing", "integral"}),
@@ -163,7 +156,7 @@ Settings readSettings(const Dictionary& dict)
             const Entry& se = sets.entry(i);
             if (!se.isDict())
             {
-                failAt(sets, se.keyword(), "set " + se.keyword() + " must be a dictionary");
+                sets.failAt(se.keyword(), "set " + se.keyword() + " must be a dictionary");
             }
             s.sets.push_back(readSet(se.dict(), se.keyword()));
         }
@@ -178,7 +171,7 @@ Settings readSettings(const Dictionary& dict)
                 const std::size_t a = text.find('('), b = text.rfind(')');
                 if (a == std::string::npos || b == std::string::npos || b < a)
                 {
-                    failAt(dict, "sets", "sets must be a list ( name { ... } ... )");
+                    dict.failAt("sets", "sets must be a list ( name { ... } ... )");
                 }
                 return text.substr(a + 1, b - a - 1);
             }(),
@@ -188,14 +181,14 @@ Settings readSettings(const Dictionary& dict)
             const Entry& se = sets.entry(i);
             if (!se.isDict())
             {
-                failAt(dict, "sets", "set " + se.keyword() + " must be a dictionary");
+                dict.failAt("sets", "set " + se.keyword() + " must be a dictionary");
             }
             s.sets.push_back(readSet(se.dict(), se.keyword()));
         }
     }
     if (s.sets.empty())
     {
-        failAt(dict, "sets", "sets must name at least one set");
+        dict.failAt("sets", "sets must name at least one set");
     }
     return s;
 }

@@ -135,6 +135,13 @@ Entry* Dictionary::findLiteral(const std::string& key) const
     return it == index_.end() ? nullptr : it->second;
 }
 
+void Dictionary::failAt(const std::string& key, const std::string& message) const
+{
+    const Entry* e = findEntry(key);
+    throw FatalIOError(message + " in dictionary \"" + name() + "\"", e ? e->file() : file(),
+                       e ? e->line() : startLine(), key);
+}
+
 const Entry* Dictionary::findEntry(const std::string& key, bool patternMatch) const
 {
     if (Entry* e = findLiteral(key))

@@ -158,6 +158,9 @@ public:
     Entry* findEntry(const std::string& key, bool patternMatch = true);
     // As findEntry, FatalIOError "keyword <key> is undefined in dictionary ..." when absent.
     const Entry& lookupEntry(const std::string& key, bool patternMatch = true) const;
+    // FatalIOError "<message> in dictionary "<name>"" at the file and line of entry "key" (of
+    // this dictionary when the entry is absent): the one way a reader rejects an entry's value.
+    [[noreturn]] void failAt(const std::string& key, const std::string& message) const;
     bool found(const std::string& key, bool patternMatch = true) const
     {
         return findEntry(key, patternMatch) != nullptr;
