@@ -146,3 +146,73 @@ def pyplot():
     import matplotlib.pyplot as plt
 
     return plt
+
+
+def startup_channel_report(case, title, table_name, exact, L, scale, scale_name,
+                           times=(0.0225, 0.045, 0.1125, 0.225)):
+    """The start-up channel flows of Morris et al. (1997) (poiseuille, couette): the mean x
+    velocity of each row of fluid particles, taken at the table's heights by the quadratic
+    through the three nearest rows, against the tabulated series at each table time over the
+    interior points 0 < y < L (the wall values are boundary conditions):
+        L2  = sqrt(sum (u - u_exact)^2 / sum u_exact^2),   max = max |u - u_exact| / max u_exact;
+    then the centre-line velocity of the sphProbes function (postProcessing/centreLine/0/U)
+    against exact(L/2, t), relative to "scale" (printed as "scale_name").  exact(y, t) is the
+    series solution.  Writes validation/profileErrors.dat, validation/profiles.png and
+    validation/centreLine.png."""
+    table = read_csv(shared_data_file(table_name))
+    series = read_series()
+    dp = lattice_spacing(read_cloud(at_time(series, 0.0)))
+    y = table["y_m"]
+    interior = (y > 0) & (y < L)
+    rows, profiles = [], []
+    print("%s: %d particles across (dp = %g m)" % (case, round(L / dp), dp))
+    print("%10s %10s %10s" % ("t [s]", "L2 [%]", "max [%]"))
+    for t in times:
+        cloud = read_cloud(at_time(series, t))
+        z, u = row_means(cloud, dp)
+        ex = table["u_t%gs" % t]
+        usph = np.array([quadratic_at(z, u, yy) for yy in y[interior]])
+        e = usph - ex[interior]
+        l2 = float(np.sqrt(np.sum(e**2) / np.sum(ex[interior] ** 2)))
+        emax = float(np.max(np.abs(e)) / np.max(ex))
+        rows.append((t, l2, emax))
+        profiles.append((t, z, u))
+        print("%10g %10.3f %10.3f" % (t, 100 * l2, 100 * emax))
+    write_table("validation/profileErrors.dat", ["t[s]", "L2_relative", "max_relative"], rows)
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(5, 4))
+    fine = np.linspace(0, L, 201)
+    for k, (t, z, u) in enumerate(profiles):
+        c = "C%d" % k
+        ax.plot(exact(fine, t) * 1e6, fine * 1e3, "-", color=c, label="series, t = %g s" % t)
+        ax.plot(u * 1e6, z * 1e3, "o", color=c, ms=3, mfc="none")
+    ax.set_xlabel("u [um/s]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title("%s start-up: SPH rows (o), %d across" % (title, round(L / dp)))
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("validation/profiles.png", dpi=80)
+
+    probe = "postProcessing/centreLine/0/U"
+    if os.path.isfile(probe):
+        tc, uc = [], []
+        for line in open(probe):
+            if line.startswith("#"):
+                continue
+            w = line.replace("(", " ").replace(")", " ").split()
+            tc.append(float(w[0]))
+            uc.append(float(w[1]))
+        tc, uc = np.array(tc), np.array(uc)
+        ex = np.array([exact(np.array([L / 2]), t)[0] for t in tc])
+        print("centre line: max |u - u_exact| / %s = %.3f %%"
+              % (scale_name, 100 * np.max(np.abs(uc - ex)) / scale))
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        ax.plot(tc, ex * 1e6, "-k", label="series")
+        ax.plot(tc[::4], uc[::4] * 1e6, "o", ms=3, mfc="none", label="SPH (sphProbes)")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("u(L/2) [um/s]")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig("validation/centreLine.png", dpi=80)
+    print("wrote validation/profileErrors.dat, validation/profiles.png, validation/centreLine.png")
