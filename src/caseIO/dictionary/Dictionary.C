@@ -410,18 +410,15 @@ Dictionary& Dictionary::subDictOrAdd(const std::string& key)
 
 std::size_t Dictionary::remove(const std::string& key, bool patternMatch)
 {
-    std::shared_ptr<const std::regex> re;
+    std::shared_ptr<const KeyPattern> re;
     if (patternMatch)
     {
         re = compileKeyPattern(key, pos_, key);
     }
     const std::size_t before = entries_.size();
     entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                  [&](const std::unique_ptr<Entry>& e)
-                                  {
-                                      return e->keyword_ == key ||
-                                             (re && e->keyword_.size() <= 1000 &&
-                                              std::regex_match(e->keyword_, *re));
+                                  [&](const std::unique_ptr<Entry>& e) {
+                                      return e->keyword_ == key || (re && re->matches(e->keyword_));
                                   }),
                    entries_.end());
     rebuildIndex();

@@ -29,7 +29,6 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -37,6 +36,8 @@
 
 namespace scour
 {
+
+class KeyPattern; // dictionary/KeyPattern.H
 
 class Dictionary;
 
@@ -52,7 +53,8 @@ public:
     ~Entry();
 
     const std::string& keyword() const { return keyword_; }
-    // True for a quoted key ("alpha.water.*"), matched as an ECMAScript regex against look-ups.
+    // True for a quoted key ("alpha.water.*"), matched as a POSIX extended regex against look-ups
+    // (as OpenFOAM).
     bool isPattern() const { return pattern_; }
     bool isDict() const { return dict_ != nullptr; }
 
@@ -74,7 +76,7 @@ private:
     friend class Dictionary;
     std::string keyword_;
     bool pattern_ = false;
-    std::shared_ptr<const std::regex> regex_;
+    std::shared_ptr<const KeyPattern> regex_;
     std::vector<Token> tokens_;
     std::unique_ptr<Dictionary> dict_;
     SourcePos pos_;

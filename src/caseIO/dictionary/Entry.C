@@ -57,8 +57,7 @@ bool Entry::matches(const std::string& key) const
     {
         return true;
     }
-    // std::regex matches recursively, one level per character: no real keyword is this long.
-    return pattern_ && regex_ && key.size() <= 1000 && std::regex_match(key, *regex_);
+    return pattern_ && regex_ && regex_->matches(key);
 }
 
 } // namespace scour

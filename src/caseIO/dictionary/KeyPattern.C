@@ -7,79 +7,97 @@
 namespace scour
 {
 
-std::shared_ptr<const std::regex>
-compileKeyPattern(const std::string& pattern, const SourcePos& pos, const std::string& keyword)
+KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const std::string& keyword)
 {
-    // std::regex compiles recursively: bound the pattern so that hostile input cannot exhaust
-    // the stack (real keys are short, e.g. "(U|k|epsilon).*").
-    int depth = 0;
-    int maxDepth = 0;
-    for (const char c : pattern)
+    const auto fail = [&](const std::string& why)
     {
-        if (c == '(')
+        throw FatalIOError("invalid regular expression key \"" + pattern.substr(0, 40) +
+                               (pattern.size() > 40 ? "...\": " : "\": ") + why,
+                           pos.fileName(), pos.line, keyword);
+    };
+    if (pattern.size() > 1000)
+    {
+        fail("longer than 1000 characters");
+    }
+    for (std::size_t i = 0; i + 1 < pattern.size(); ++i)
+    {
+        // Back-references are the one construct for which regexec backtracks; no OpenFOAM key
+        // uses them.
+        if (pattern[i] == '\\' && pattern[i + 1] >= '1' && pattern[i + 1] <= '9')
         {
-            maxDepth = std::max(maxDepth, ++depth);
+            fail("back-references (\\1 ... \\9) are not supported in keys");
         }
-        else if (c == ')')
+        if (pattern[i] == '\\')
         {
-            --depth;
+            ++i; // an escaped backslash is not the start of a back-reference
         }
     }
-    // Back-reference numbers and {n,m} counts are parsed by std::regex without an overflow
-    // check, and large counts expand into huge automata: allow at most 3 digits there.
-    bool badCount = false;
+    // regcomp expands {n,m} by copying its operand: bound the product of the counts (as if all
+    // were nested), which keeps the automaton small; real keys have none.
+    double expansion = 1;
     for (std::size_t i = 0; i < pattern.size(); ++i)
     {
-        const bool counted = pattern[i] == '{' || (pattern[i] == '\\' && i + 1 < pattern.size() &&
-                                                   pattern[i + 1] >= '0' && pattern[i + 1] <= '9');
-        if (!counted)
+        if (pattern[i] != '{')
         {
             continue;
         }
-        std::size_t digits = 0;
-        for (std::size_t j = i + 1; j < pattern.size() && digits <= 3; ++j)
+        double largest = 0, value = 0;
+        for (std::size_t j = i + 1; j < pattern.size() && pattern[j] != '}'; ++j)
         {
-            const char c = pattern[j];
-            if (c >= '0' && c <= '9')
+            if (pattern[j] >= '0' && pattern[j] <= '9')
             {
-                ++digits;
-            }
-            else if (c == ',' && pattern[i] == '{')
-            {
-                digits = 0;
+                value = 10 * value + (pattern[j] - '0');
+                largest = std::max(largest, value);
             }
             else
             {
-                break;
+                value = 0;
             }
         }
-        badCount = badCount || digits > 3;
+        expansion *= std::max(1.0, largest);
     }
-    // Each quantifier multiplies std::regex's work: real keys have a few.
-    const auto quantifiers =
-        std::count_if(pattern.begin(), pattern.end(),
-                      [](char c) { return c == '?' || c == '*' || c == '+' || c == '{'; });
-    if (pattern.size() > 1000 || maxDepth > 32 || badCount || quantifiers > 32)
+    if (expansion > 1e4)
     {
-        throw FatalIOError("regular expression key \"" + pattern.substr(0, 40) +
-                               "...\" is too long, too complex or has a too large count",
-                           pos.fileName(), pos.line, keyword);
+        fail("its {n,m} counts would expand it beyond 10000 copies");
     }
-    try
+    int flags = REG_EXTENDED | REG_NOSUB;
+    std::string body = pattern;
+    if (body.rfind("(?i)", 0) == 0)
     {
-        // A leading "(?i)" makes the match case-insensitive, as in OpenFOAM's regExp.
-        if (pattern.rfind("(?i)", 0) == 0)
-        {
-            return std::make_shared<const std::regex>(pattern.substr(4),
-                                                      std::regex::ECMAScript | std::regex::icase);
-        }
-        return std::make_shared<const std::regex>(pattern, std::regex::ECMAScript);
+        flags |= REG_ICASE;
+        body = body.substr(4);
     }
-    catch (const std::regex_error& e)
+    // Anchored: a key pattern matches the whole look-up keyword.
+    const std::string anchored = "^(" + body + ")$";
+    const int rc = regcomp(&compiled_, anchored.c_str(), flags);
+    if (rc != 0)
     {
-        throw FatalIOError("invalid regular expression key \"" + pattern + "\": " + e.what(),
-                           pos.fileName(), pos.line, keyword);
+        char message[256];
+        regerror(rc, &compiled_, message, sizeof message);
+        regfree(&compiled_);
+        fail(message);
     }
+}
+
+KeyPattern::~KeyPattern()
+{
+    regfree(&compiled_);
+}
+
+bool KeyPattern::matches(const std::string& key) const
+{
+    // regexec reads a C string: a keyword with an embedded NUL never matches.
+    if (key.find('\0') != std::string::npos)
+    {
+        return false;
+    }
+    return regexec(&compiled_, key.c_str(), 0, nullptr, 0) == 0;
+}
+
+std::shared_ptr<const KeyPattern>
+compileKeyPattern(const std::string& pattern, const SourcePos& pos, const std::string& keyword)
+{
+    return std::make_shared<const KeyPattern>(pattern, pos, keyword);
 }
 
 } // namespace scour

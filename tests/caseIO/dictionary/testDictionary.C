@@ -282,6 +282,24 @@ solvers
     EXPECT_EQ(s.findEntry("T", false), nullptr);
 }
 
+// Found by fuzz_dictionary: with std::regex (backtracking) a nested quantifier took minutes on
+// a 40-character look-up.  The POSIX matcher is polynomial: the whole look-up series must take
+// well under a second (measured ~1 ms; 2 s leaves room for a loaded sanitizer build).
+TEST(Dictionary, NestedQuantifierKeysMatchInPolynomialTime)
+{
+    const Dictionary d =
+        Dictionary::parse("\"((a*)*)*b\" 1;\n\"(a|aa|a*)*c\" 2;\n\"(?i)U.*\" 3;\n");
+    const auto start = std::chrono::steady_clock::now();
+    const std::string many(40, 'a');
+    EXPECT_EQ(d.findEntry(many + "d"), nullptr);
+    EXPECT_EQ(d.get<int>(many + "b"), 1);
+    EXPECT_EQ(d.get<int>(many + "c"), 2);
+    EXPECT_EQ(d.get<int>("uFinal"), 3); // (?i): case-insensitive, as OpenFOAM's regExp
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 2.0);
+}
+
 TEST(Dictionary, MacrosAndScopes)
 {
     const Dictionary d = Dictionary::parse(R"(
