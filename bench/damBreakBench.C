@@ -16,12 +16,13 @@
 // card's memory would hold at the measured bytes per particle.
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
-//                      [-real float|double] [-cell h|2h] [-variant 0|1|2] [-prune 1|0]
+//                      [-real float|double] [-cell h|2h] [-variant 0|1|2 (default 2)] [-prune 1|0]
 //                      [-sediment 0|1]
 
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
+#include "interaction/ComputeInteraction.H"
 #include "solver/Simulation.H"
 
 #if defined(SCOUR_HAVE_CUDA)
@@ -54,7 +55,7 @@ struct Options
     int warmup = 10;
     bool doublePrecision = false;
     CellSizeMode cell = CellSizeMode::H;
-    int variant = 0;
+    int variant = 2; // the CUDA backend's default
     bool prune = true;
     bool sediment = false;
 };
@@ -167,10 +168,14 @@ template <class Real> int run(const Options& o)
     const double setupS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+    // The lean interaction path (ComputeInteraction.H): the CPU backend takes it whenever it
+    // applies, the CUDA backend too unless SCOUR_CUDA_LEAN=0.
+    bool lean = leanInteractionApplies(sim.parametersReal());
 #if defined(SCOUR_HAVE_CUDA)
     auto* cuda = dynamic_cast<gpu::CudaBackend<Real>*>(&sim.backend());
     if (cuda != nullptr)
     {
+        lean = cuda->lean();
         cuda->setInteractionVariant(o.variant);
         cuda->setWallPruning(o.prune);
         cuda->enableProfiling(true);
@@ -303,10 +308,11 @@ template <class Real> int run(const Options& o)
     }
     std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
                 "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
-                "%.3f/%.3f/%.3f  variant %d prune %d%s\n",
+                "%.3f/%.3f/%.3f  variant %d prune %d%s%s\n",
                 o.device.c_str(), sizeof(Real) == 4 ? "float" : "double", o.dp, active, med,
                 nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
-                splitU, o.variant, o.prune ? 1 : 0, o.sediment ? "  sediment" : "");
+                splitU, o.variant, o.prune ? 1 : 0, lean ? "  lean" : "",
+                o.sediment ? "  sediment" : "");
     return 0;
 }
 

@@ -5,6 +5,8 @@
 scour_add_gtest(testSphKernels LABELS unit SOURCES testSphKernels.C LIBS sph)
 scour_add_gtest(testNeighbourWalk LABELS unit SOURCES testNeighbourWalk.C LIBS sph)
 target_include_directories(testNeighbourWalk PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+scour_add_gtest(testLeanInteraction LABELS unit SOURCES testLeanInteraction.C LIBS sph)
+target_include_directories(testLeanInteraction PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 scour_add_gtest(testSphEngine LABELS unit SOURCES testSphEngine.C LIBS sph)
 scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)
 scour_add_gtest(testSphRestart LABELS unit SOURCES testSphRestart.C LIBS sph)

@@ -1,13 +1,13 @@
-// The CUDA backend's neighbour walk (forEachNeighbourOfPointDevice, NeighbourIteration.H: cells
-// beyond the support skipped, each row of cells along x walked as one index range over a cell
-// table with every cell filled) against the plain walk of the (2 range + 1)^3 cells one by one
-// (what the device walked before) and the host walk of the CPU backend, on the SPHERIC #2 dam
-// break (bench/SphericDamBreak.H) at dp = 0.05 m.  The device walk is compiled for the host here,
-// with the same float arithmetic: all three must hand the pair function the same sequence of
+// The CUDA backend's neighbour walk (forEachNeighbourOfPointDevice, NeighbourIteration.H: the
+// (2 range + 1)^3 cells one by one, over the CUDA backend's cell table in which every cell is
+// filled) against the host walk of the CPU backend (cells beyond the support skipped, candidates
+// filtered in SSE2 batches, over the CPU backend's table), on the SPHERIC #2 dam break
+// (bench/SphericDamBreak.H) at dp = 0.05 m.  The device walk is compiled for the host here, with
+// the same float arithmetic: both must hand the pair function the same sequence of
 // (j, r_ij, |r_ij|^2), bit for bit (the CPU/CUDA agreement and the exact antisymmetry of the pair
 // forces rest on it).  Searched: each particle's own neighbourhood, the range-0 search of the
 // wall pruning, and points moved by up to 6 cells (partly outside the grid, as mDBC ghost
-// nodes are); with the x axis also made periodic (the device walk's cell-by-cell branch).
+// nodes are); with the x axis also made periodic.
 
 #include "SphericDamBreak.H"
 #include "core/FinaliseParameters.H"
@@ -104,26 +104,7 @@ Counts compareWalks(bool periodicX)
         zeroTable.cellEnd = end0.data();
         filledTable.cellBegin = begin1.data();
         filledTable.cellEnd = end1.data();
-        std::vector<Hit> plain, host, device;
-        forEachSearchCell(
-            cx, cy, cz, zeroTable,
-            [&](std::uint32_t cell, int dx, int dy, int dz)
-            {
-                const Vec3<float> shift{float(dx) * g.cellSizeReal.x, float(dy) * g.cellSizeReal.y,
-                                        float(dz) * g.cellSizeReal.z};
-                for (std::uint32_t j = begin0[cell]; j < end0[cell]; ++j)
-                {
-                    const Real4<float> pj = relPosMass[j];
-                    const Vec3<float> r{(rel.x - pj.x) - shift.x, (rel.y - pj.y) - shift.y,
-                                        (rel.z - pj.z) - shift.z};
-                    const float rr = norm2(r);
-                    if (rr < support2)
-                    {
-                        plain.push_back({j, r.x, r.y, r.z, rr});
-                    }
-                }
-                return true;
-            });
+        std::vector<Hit> host, device;
         const auto record = [](std::vector<Hit>& out)
         {
             return [&out](unsigned j, const Vec3<float>& r, float rr) {
@@ -133,8 +114,8 @@ Counts compareWalks(bool periodicX)
         forEachNeighbourOfPointHost(rel, cx, cy, cz, v, zeroTable, support2, record(host));
         forEachNeighbourOfPointDevice(rel, cx, cy, cz, v, filledTable, support2, record(device));
         ++counts.searches;
-        counts.hits += static_cast<long long>(plain.size());
-        counts.mismatches += same(plain, host) && same(plain, device) ? 0 : 1;
+        counts.hits += static_cast<long long>(device.size());
+        counts.mismatches += same(host, device) ? 0 : 1;
     };
     for (unsigned i = 0; i < n; ++i)
     {
@@ -155,7 +136,7 @@ Counts compareWalks(bool periodicX)
     return counts;
 }
 
-TEST(NeighbourWalk, RowWalkMatchesTheCellWalkBitForBit)
+TEST(NeighbourWalk, DeviceWalkMatchesTheHostWalkBitForBit)
 {
     const Counts c = compareWalks(false);
     // 27 292 particles, three searches each; a fluid particle has about 270 neighbours within
@@ -165,7 +146,7 @@ TEST(NeighbourWalk, RowWalkMatchesTheCellWalkBitForBit)
     EXPECT_EQ(c.mismatches, 0);
 }
 
-TEST(NeighbourWalk, RowWalkMatchesWithPeriodicX)
+TEST(NeighbourWalk, DeviceWalkMatchesTheHostWalkWithPeriodicX)
 {
     const Counts c = compareWalks(true);
     EXPECT_GT(c.hits, 50 * c.searches);

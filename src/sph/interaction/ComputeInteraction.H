@@ -51,10 +51,23 @@
 namespace scour::sph
 {
 
-template <bool Multiphase, class Real>
+// The lean path: computeInteraction with the options of the common single-phase run fixed at
+// compile time (artificial viscosity, no SPS, no shifting), so that the registers of the unused
+// accumulators (SPS strain and stress, shifting gradient, laminar terms) are not held: on sm_90
+// in float 83 registers instead of 108 uncapped, 40 B of spills instead of 224 at the 64-register
+// cap (ptxas -v, 2026-12-13).  The same operations on the same values: the results are those of
+// the general path.  Both backends take it when it applies.
+template <class Real> SPH_HD bool leanInteractionApplies(const Parameters<Real>& p)
+{
+    return p.multiphase == 0 && p.viscosity == ViscosityModel::Artificial &&
+           p.shifting == ShiftingModel::None;
+}
+
+template <bool Multiphase, bool Lean = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p)
 {
+    static_assert(!(Multiphase && Lean), "the lean path is single-phase");
     const std::uint32_t ti = v.type[i];
     const bool fluidI = isFluid(ti);
     const Real4<Real> vri = v.velRho[i];
@@ -83,9 +96,9 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const LaminarViscosity<Real> laminar{p.nu, p.eta2};
     const ParticleShifting<Real> shifting(p);
     const bool useDiffusion = p.diffusion != DensityDiffusionModel::None;
-    const bool useArtificial = p.viscosity == ViscosityModel::Artificial;
-    const bool useSps = p.viscosity == ViscosityModel::LaminarSps;
-    const bool useShifting = p.shifting != ShiftingModel::None;
+    const bool useArtificial = Lean || p.viscosity == ViscosityModel::Artificial;
+    const bool useSps = !Lean && p.viscosity == ViscosityModel::LaminarSps;
+    const bool useShifting = !Lean && p.shifting != ShiftingModel::None;
     const bool monaghanForm = p.pressureGradient == PressureGradientForm::Monaghan;
 
     const Vec3<Real> ui = vri.xyz();

@@ -78,7 +78,7 @@ SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& 
 
 // Squared distance from a point (at rel in its cell [0, size]) to the cell at offset d along one
 // axis (that cell spans [d size, (d + 1) size]): summed over the axes, a lower bound of |r_ij|^2
-// for every particle of that cell.  Both walks skip the cells whose bound exceeds the support.
+// for every particle of that cell.  The host walk skips the cells whose bound exceeds the support.
 template <class Real> SPH_HD Real cellGapAlong(int d, Real rel, Real size)
 {
     const Real gap = d > 0 ? Real(d) * size - rel : (d < 0 ? rel - Real(d + 1) * size : Real(0));
@@ -269,131 +269,42 @@ void forEachNeighbourOfPointHost(const Vec3<Real>& relPos, int cx, int cy, int c
 }
 #endif
 
-// The device (CUDA backend) walk: the cells of forEachSearchCell in its order and, within a cell,
+// The device (CUDA backend) walk: the cells of forEachSearchCell one by one and, within a cell,
 // the sorted particles, with the r_ij arithmetic of the host walk, so f sees the same
-// (j, r, rr) sequence bit for bit.  Two changes against a walk of the 125 cells one by one
-// (bench/NOTES.md, CUDA backend):
-// (1) a cell whose nearest point lies beyond the support is not visited (as on the host: the
-//     same lower bound and 0.1% margin), so at cell = h a row of 5 cells shrinks to 3 or 4 and
-//     the rows of the block's corners drop out;
-// (2) the cells of a row along x are consecutive keys, so their particles are one contiguous
-//     range of the sorted arrays: the row is walked as one loop (25 loops instead of 125 at cell
-//     h), the x offset of the pair (shift) advancing at each cell end.  The warp's threads then
-//     wait for the longest row rather than for the longest cell of each of the 125.
-// This needs every cell's [cellBegin, cellEnd) filled, empty cells included (begin = end = the
-// first particle of a later cell), which the CUDA backend's cell table provides; a periodic x
-// axis (a wrapped row is not contiguous) is walked cell by cell.  Compiled for the host too: the
-// unit test testNeighbourWalk compares it with the host walk and the plain 125-cell walk.
+// (j, r, rr) sequence bit for bit.  Plain on purpose: measured on an H100 (2026-12-13,
+// docs/performance.md), a walk that skips the cells beyond the support (as the host does) gained
+// under 1%, and one that walks each row of cells along x as one index range was 4-12% slower
+// (the extra live registers of the row bookkeeping cost more occupancy, or more spills under
+// the register cap, than the 100 fewer loop heads saved).  Compiled for the host too: the unit
+// test testNeighbourWalk compares it with the host walk.
 template <class Real, class F>
 SPH_HD void forEachNeighbourOfPointDevice(const Vec3<Real>& relPos, int cx, int cy, int cz,
                                           const ParticleView<Real>& v, const CellGridView<Real>& g,
                                           Real support2, F&& f)
 {
-    const Real farGap2 = support2 * Real(1.001);
-    const int R = g.range;
-    const int yLo = g.dimension == 2 ? 0 : -R;
-    const int yHi = g.dimension == 2 ? 0 : R;
-    // The x extent of the row, clipped to the grid (periodic x: cell by cell below).
-    int dxFirst = -R, dxLast = R;
-    if (!g.periodicX)
-    {
-        dxFirst = cx - R < 0 ? -cx : -R;
-        dxLast = cx + R >= g.nx ? g.nx - 1 - cx : R;
-    }
-    for (int dz = -R; dz <= R; ++dz)
-    {
-        int kz = cz + dz;
-        if (g.periodicZ)
+    forEachSearchCell(
+        cx, cy, cz, g,
+        [&](std::uint32_t cell, int dx, int dy, int dz)
         {
-            kz = (kz + g.nz) % g.nz;
-        }
-        else if (kz < 0 || kz >= g.nz)
-        {
-            continue;
-        }
-        const Real gapZ2 = cellGapAlong(dz, relPos.z, g.cellSizeReal.z);
-        for (int dy = yLo; dy <= yHi; ++dy)
-        {
-            int ky = cy + dy;
-            if (g.periodicY)
+            // Offset of the neighbour cell's origin from the point's cell origin.
+            const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x, Real(dy) * g.cellSizeReal.y,
+                                   Real(dz) * g.cellSizeReal.z};
+            const std::uint32_t end = g.cellEnd[cell];
+            for (std::uint32_t j = g.cellBegin[cell]; j < end; ++j)
             {
-                ky = (ky + g.ny) % g.ny;
-            }
-            else if (ky < 0 || ky >= g.ny)
-            {
-                continue;
-            }
-            const Real gapYZ2 = gapZ2 + cellGapAlong(dy, relPos.y, g.cellSizeReal.y);
-            if (!(gapYZ2 < farGap2))
-            {
-                continue;
-            }
-            const std::uint32_t rowKey =
-                std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
-            const Real shiftY = Real(dy) * g.cellSizeReal.y;
-            const Real shiftZ = Real(dz) * g.cellSizeReal.z;
-            // The cells of the row within the support: an interval around dx = 0 (the bound
-            // grows with |dx|), clipped to the grid.
-            int lo = dxFirst, hi = dxLast;
-            while (lo < 0 && !(gapYZ2 + cellGapAlong(lo, relPos.x, g.cellSizeReal.x) < farGap2))
-            {
-                ++lo;
-            }
-            while (hi > 0 && !(gapYZ2 + cellGapAlong(hi, relPos.x, g.cellSizeReal.x) < farGap2))
-            {
-                --hi;
-            }
-            if (lo > hi) // no cell of the row in the grid (a point outside it: mDBC ghosts)
-            {
-                continue;
-            }
-            if (g.periodicX)
-            {
-                for (int dx = lo; dx <= hi; ++dx)
-                {
-                    const std::uint32_t cell = rowKey + std::uint32_t((cx + dx + g.nx) % g.nx);
-                    const Real shiftX = Real(dx) * g.cellSizeReal.x;
-                    const std::uint32_t end = g.cellEnd[cell];
-                    for (std::uint32_t j = g.cellBegin[cell]; j < end; ++j)
-                    {
-                        const Real4<Real> pj = v.relPosMass[j];
-                        const Vec3<Real> r{(relPos.x - pj.x) - shiftX, (relPos.y - pj.y) - shiftY,
-                                           (relPos.z - pj.z) - shiftZ};
-                        const Real rr = norm2(r);
-                        if (rr < support2)
-                        {
-                            f(j, r, rr);
-                        }
-                    }
-                }
-                continue;
-            }
-            const std::uint32_t first = rowKey + std::uint32_t(cx + lo);
-            const std::uint32_t end = g.cellEnd[first + std::uint32_t(hi - lo)];
-            int dx = lo;
-            std::uint32_t cellStop = g.cellEnd[first]; // end of the cell at dx
-            Real shiftX = Real(dx) * g.cellSizeReal.x;
-            for (std::uint32_t j = g.cellBegin[first]; j < end; ++j)
-            {
-                while (j >= cellStop) // the next non-empty cell of the row
-                {
-                    ++dx;
-                    cellStop = g.cellEnd[first + std::uint32_t(dx - lo)];
-                    shiftX = Real(dx) * g.cellSizeReal.x;
-                }
                 const Real4<Real> pj = v.relPosMass[j];
                 // (x_i - x_j) - shift: bitwise the negative of what j computes for i, so the
                 // pair forces are exactly antisymmetric (momentum conserved to round-off).
-                const Vec3<Real> r{(relPos.x - pj.x) - shiftX, (relPos.y - pj.y) - shiftY,
-                                   (relPos.z - pj.z) - shiftZ};
+                const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
+                                   (relPos.z - pj.z) - shift.z};
                 const Real rr = norm2(r);
                 if (rr < support2)
                 {
                     f(j, r, rr);
                 }
             }
-        }
-    }
+            return true;
+        });
 }
 
 // Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos

@@ -21,6 +21,7 @@
 #include "backends/BackendFactory.H"
 #include "backends/cuda/CudaBackend.H"
 #include "core/FinaliseParameters.H"
+#include "interaction/ComputeInteraction.H"
 #include "neighbours/CellGrid.H"
 
 #include <gtest/gtest.h>
@@ -269,6 +270,47 @@ TEST(CudaBackend, SmallWallPruningIsBitIdentical)
     on.cuda->downloadParticles(a);
     off.cuda->downloadParticles(b);
     expectSameParticles(a, b, 0.0);
+}
+
+TEST(CudaBackend, SmallLeanPathIsBitIdentical)
+{
+    // The lean interaction path is the general one with the dam break's options fixed at compile
+    // time: the same operations on the same values, so every output must be bit-identical.
+    Pair<float> lean = makePair<float>(0.05);
+    Pair<float> general = makePair<float>(0.05);
+    ASSERT_TRUE(leanInteractionApplies(lean.params));
+    auto& a = dynamic_cast<gpu::CudaBackend<float>&>(*lean.cuda);
+    auto& b = dynamic_cast<gpu::CudaBackend<float>&>(*general.cuda);
+    a.setLeanInteraction(true);
+    b.setLeanInteraction(false);
+    EXPECT_TRUE(a.lean());
+    EXPECT_FALSE(b.lean());
+    for (int s = 0; s < 3; ++s)
+    {
+        symplecticStep<float>(a, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(b, 2e-4f, 2e-4 * s);
+    }
+    a.sortParticles();
+    b.sortParticles();
+    a.computeInteraction();
+    b.computeInteraction();
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
+                          accA[i].z == accB[i].z && accA[i].w == accB[i].w &&
+                          shiftA[i].w == shiftB[i].w;
+        differing += same ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
 }
 
 TEST(CudaBackend, SmallProfileMemoryAndPairCount)

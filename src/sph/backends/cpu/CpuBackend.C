@@ -36,7 +36,7 @@ constexpr int interactionChunk = 256;
 // its own cell, which holds no fluid either); otherwise the grid "walls", whose cell table
 // leaves out the cells that hold no fluid.  Either way only wall-wall candidates are dropped,
 // so the outputs are bit-identical to the full search.
-template <bool Multiphase, class Real>
+template <bool Multiphase, bool Lean, class Real>
 [[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
                                        const CellGridView<Real>& g, const CellGridView<Real>& walls,
                                        const CellGridView<Real>& own, const std::uint8_t* fluidNear,
@@ -49,7 +49,7 @@ template <bool Multiphase, class Real>
         {
             gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
         }
-        computeInteraction<Multiphase>(unsigned(i), v, *gi, p);
+        computeInteraction<Multiphase, Lean>(unsigned(i), v, *gi, p);
     }
 }
 
@@ -427,6 +427,7 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const int count = int(n);
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
+    const bool lean = leanAllowed_ && leanInteractionApplies(p);
 #pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
     for (int c = 0; c < chunks; ++c)
     {
@@ -434,11 +435,15 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         const int end = std::min(count, begin + interactionChunk);
         if (p.multiphase)
         {
-            interactionRange<true>(begin, end, v, g, walls, own, fluidNear, p);
+            interactionRange<true, false>(begin, end, v, g, walls, own, fluidNear, p);
+        }
+        else if (lean)
+        {
+            interactionRange<false, true>(begin, end, v, g, walls, own, fluidNear, p);
         }
         else
         {
-            interactionRange<false>(begin, end, v, g, walls, own, fluidNear, p);
+            interactionRange<false, false>(begin, end, v, g, walls, own, fluidNear, p);
         }
     }
 }

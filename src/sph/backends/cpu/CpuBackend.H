@@ -55,6 +55,9 @@ public:
     // Wall pruning (default on; the results do not depend on it, only the time).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
+    // The lean interaction path (ComputeInteraction.H) where it applies (default); off: always
+    // the general path (the test of their equality).
+    void setLeanInteraction(bool on) { leanAllowed_ = on; }
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
     // pairs excluded, as there): the count behind "pair interactions per second".
     std::uint64_t countPairs() const;
@@ -102,6 +105,7 @@ private:
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
     std::vector<std::uint32_t> cellEndWalls_;
     bool pruneWalls_ = true;
+    bool leanAllowed_ = true;
     bool profiling_ = false;
     mutable CpuProfile profile_{};
 };

@@ -81,6 +81,10 @@ public:
     // environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
     void setInteractionVariant(int variant);
     int interactionVariant() const { return variant_; }
+    bool lean() const; // the lean interaction path (ComputeInteraction.H) is taken
+    // The lean path where it applies (default; SCOUR_CUDA_LEAN=0 turns it off); off: always
+    // the general path (benchmarks, the test of their equality).
+    void setLeanInteraction(bool on) { leanAllowed_ = on; }
     // Wall pruning (default on; SCOUR_CUDA_PRUNE_WALLS=0 turns it off): DBC wall particles with no
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
@@ -130,8 +134,12 @@ private:
     std::uint32_t countExcluded() const; // flagged among the n_ particles; synchronises
 
     cudaStream_t stream_ = nullptr;
-    int variant_ = 0;
+    // The register cap of the interaction (selectInteractionKernel): 2 (64 registers, 8 blocks of
+    // 128 a SM) was the fastest measured on an H100 and an H200 in both paths
+    // (docs/performance.md).
+    int variant_ = 2;
     bool pruneWalls_ = true;
+    bool leanAllowed_ = true; // SCOUR_CUDA_LEAN=0: never the lean interaction path
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

@@ -143,9 +143,9 @@ __device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std:
 }
 
 // The cell table, one thread a cell: [cellBegin, cellEnd) of every cell, empty cells included
-// (begin = end = the position of the first later particle): the device walk of
-// NeighbourIteration.H reads a row of cells as one range.  The same ranges as markCellRange for
-// the cells that hold particles.  fluidCell: 1 when the cell holds a fluid particle (the wall
+// (begin = end = the position of the first later particle; the device walk reads only the
+// cells' own ranges, so a zeroed empty cell would do as well).  The same ranges as markCellRange
+// for the cells that hold particles.  fluidCell: 1 when the cell holds a fluid particle (the wall
 // pruning of the interaction reads it).
 __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
                                 const std::uint32_t* __restrict__ type, std::uint32_t numCells,
@@ -212,7 +212,7 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
 // fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
 // computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
 // candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
-template <class Real, int MinBlocks, bool Multiphase>
+template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -227,7 +227,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
         {
             gi.range = 0;
         }
-        computeInteraction<Multiphase>(i, v, gi, p);
+        computeInteraction<Multiphase, Lean>(i, v, gi, p);
     }
 }
 
@@ -235,9 +235,11 @@ template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
                                    const std::uint8_t*);
 
-// The multiphase interaction (more registers) is compiled once, without a register cap.
+// The multiphase interaction (more registers) is compiled once, without a register cap; the
+// single-phase one in its general and lean paths (leanInteractionApplies), each with the
+// variant's register cap.
 template <class Real>
-InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase = false)
+InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean)
 {
     if (multiphase)
     {
@@ -246,11 +248,11 @@ InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase = f
     switch (variant)
     {
     case 1:
-        return interactionKernel<Real, 6, false>;
+        return lean ? interactionKernel<Real, 6, false, true> : interactionKernel<Real, 6, false>;
     case 2:
-        return interactionKernel<Real, 8, false>;
+        return lean ? interactionKernel<Real, 8, false, true> : interactionKernel<Real, 8, false>;
     default:
-        return interactionKernel<Real, 1, false>;
+        return lean ? interactionKernel<Real, 1, false, true> : interactionKernel<Real, 1, false>;
     }
 }
 
@@ -581,15 +583,26 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         pruneWalls_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_LEAN"))
+    {
+        leanAllowed_ = std::atoi(env) != 0; // 0: the general path always (benchmarks)
+    }
     // The interaction uses no shared memory: all of the unified cache goes to L1, where the
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
-    for (int v = 0; v <= 3; ++v)
+    for (int v = 0; v <= 2; ++v)
     {
-        SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v, v == 3),
-                                              cudaFuncAttributePreferredSharedMemoryCarveout,
-                                              int(cudaSharedmemCarveoutMaxL1)),
-                         "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+        for (const bool lean : {false, true})
+        {
+            SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v, false, lean),
+                                                  cudaFuncAttributePreferredSharedMemoryCarveout,
+                                                  int(cudaSharedmemCarveoutMaxL1)),
+                             "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+        }
     }
+    SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(0, true, false),
+                                          cudaFuncAttributePreferredSharedMemoryCarveout,
+                                          int(cudaSharedmemCarveoutMaxL1)),
+                     "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
     SCOUR_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking),
                      "cudaStreamCreate for the CUDA backend");
     SCOUR_CUDA_CHECK(cudaMallocHost(&pinned_, 64), "pinned host memory for the read-backs");
@@ -962,7 +975,8 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         return;
     }
     beginPhase(phaseInteraction);
-    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_, multiphase());
+    const InteractionKernel<Real> kernel =
+        selectInteractionKernel<Real>(variant_, multiphase(), lean());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
         view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr);
     SCOUR_CUDA_LAUNCHED("computeInteraction");
@@ -1156,6 +1170,11 @@ template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
     profiling_ = on;
 }
 
+template <class Real> bool CudaBackend<Real>::lean() const
+{
+    return leanAllowed_ && leanInteractionApplies(params_);
+}
+
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
 {
     variant_ = variant >= 0 && variant <= 2 ? variant : 0;
@@ -1216,7 +1235,8 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
     cudaDeviceProp prop{};
     SCOUR_CUDA_CHECK(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
     cudaFuncAttributes a{};
-    const InteractionKernel<Real> kernel = selectInteractionKernel<Real>(variant_, multiphase());
+    const InteractionKernel<Real> kernel =
+        selectInteractionKernel<Real>(variant_, multiphase(), lean());
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
     int blocksPerSm = 0;
@@ -1230,14 +1250,15 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                      "cudaFuncGetAttributes (integrateParticle)");
     char text[640];
     std::snprintf(text, sizeof text,
-                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s> variant %d, wall "
-                  "pruning %s: %d registers, "
+                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s>%s variant %d, "
+                  "wall pruning %s: %d registers, "
                   "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%); "
                   "integrateParticle: %d registers, %zu bytes local",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
-                  sizeof(Real) == 4 ? "float" : "double", variant_, pruneWalls_ ? "on" : "off",
-                  a.numRegs, a.localSizeBytes, interactionBlock, blocksPerSm,
+                  sizeof(Real) == 4 ? "float" : "double", lean() ? " lean" : "", variant_,
+                  pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes, interactionBlock,
+                  blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,
                   integrate.numRegs, integrate.localSizeBytes);
     return text;
