@@ -235,24 +235,27 @@ template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
                                    const std::uint8_t*);
 
-// The multiphase interaction (more registers) is compiled once, without a register cap; the
-// single-phase one in its general and lean paths (leanInteractionApplies), each with the
-// variant's register cap.
+// The interaction kernels: the single-phase one in its general and lean paths
+// (leanInteractionApplies), and the multiphase one, each with the variant's register cap
+// (__launch_bounds__ minimum blocks a SM: 0 none, 1 six blocks of 128, 80 registers, 2 eight
+// blocks, 64 registers).
 template <class Real>
 InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean)
 {
-    if (multiphase)
-    {
-        return interactionKernel<Real, 1, true>;
-    }
     switch (variant)
     {
     case 1:
-        return lean ? interactionKernel<Real, 6, false, true> : interactionKernel<Real, 6, false>;
+        return multiphase ? interactionKernel<Real, 6, true>
+               : lean     ? interactionKernel<Real, 6, false, true>
+                          : interactionKernel<Real, 6, false>;
     case 2:
-        return lean ? interactionKernel<Real, 8, false, true> : interactionKernel<Real, 8, false>;
+        return multiphase ? interactionKernel<Real, 8, true>
+               : lean     ? interactionKernel<Real, 8, false, true>
+                          : interactionKernel<Real, 8, false>;
     default:
-        return lean ? interactionKernel<Real, 1, false, true> : interactionKernel<Real, 1, false>;
+        return multiphase ? interactionKernel<Real, 1, true>
+               : lean     ? interactionKernel<Real, 1, false, true>
+                          : interactionKernel<Real, 1, false>;
     }
 }
 
@@ -591,18 +594,18 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
     for (int v = 0; v <= 2; ++v)
     {
-        for (const bool lean : {false, true})
+        for (const bool multi : {false, true})
         {
-            SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(v, false, lean),
-                                                  cudaFuncAttributePreferredSharedMemoryCarveout,
-                                                  int(cudaSharedmemCarveoutMaxL1)),
-                             "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+            for (const bool lean : {false, true})
+            {
+                SCOUR_CUDA_CHECK(
+                    cudaFuncSetAttribute(selectInteractionKernel<Real>(v, multi, lean),
+                                         cudaFuncAttributePreferredSharedMemoryCarveout,
+                                         int(cudaSharedmemCarveoutMaxL1)),
+                    "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+            }
         }
     }
-    SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectInteractionKernel<Real>(0, true, false),
-                                          cudaFuncAttributePreferredSharedMemoryCarveout,
-                                          int(cudaSharedmemCarveoutMaxL1)),
-                     "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
     SCOUR_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking),
                      "cudaStreamCreate for the CUDA backend");
     SCOUR_CUDA_CHECK(cudaMallocHost(&pinned_, 64), "pinned host memory for the read-backs");
