@@ -17,6 +17,12 @@ option(SCOUR_BUILD_TESTS "Build the GoogleTest suite" ON)
 # For bare GPU machines (bench/deviceCheck): only the engine (src/sph), its tests and the
 # benchmarks, which need no VTK, Eigen or zlib; caseIO is added when Eigen and zlib are found.
 option(SCOUR_ENGINE_ONLY "Build only the SPH engine, its tests and bench/" OFF)
+# VTK is optional for the applications: without it (a bare GPU machine, bench/deviceTutorial)
+# scourSphFoam writes no VTK/*.vtp (it says so in its log; the OpenFOAM time directories with
+# the lagrangian cloud are written as always) and sphCreateParticles reads no STL/OBJ surface and
+# fills no polyMeshPatches wall (a FatalError says that VTK is needed); the tests that read VTK
+# files back are left out.  ON: use VTK when find_package finds it; OFF: never.
+option(SCOUR_ENABLE_VTK "Use VTK (.vtp output, STL/OBJ surfaces) when it is found" ON)
 set(SCOUR_CUDA_ARCHITECTURES "90" CACHE STRING "CUDA architectures to build for (semicolon list)")
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -55,8 +61,18 @@ else()
     find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 endif()
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-if(NOT SCOUR_ENGINE_ONLY)
-    find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOGeometry FiltersCore)
+set(SCOUR_HAVE_VTK OFF)
+if(NOT SCOUR_ENGINE_ONLY AND SCOUR_ENABLE_VTK)
+    find_package(VTK COMPONENTS CommonCore CommonDataModel IOXML IOGeometry FiltersCore)
+    if(VTK_FOUND)
+        set(SCOUR_HAVE_VTK ON)
+        message(STATUS "ScourSPH: VTK ON (${VTK_VERSION}): .vtp output, STL/OBJ surfaces")
+    endif()
+endif()
+if(NOT SCOUR_ENGINE_ONLY AND NOT SCOUR_HAVE_VTK)
+    message(STATUS "ScourSPH: VTK not found or disabled (SCOUR_ENABLE_VTK=${SCOUR_ENABLE_VTK}): "
+        "no VTK/*.vtp output, no STL/OBJ surfaces or polyMeshPatches walls, no tests that read "
+        "VTK files (Debian: apt-get install libvtk9-dev)")
 endif()
 find_package(Threads REQUIRED)
 

@@ -37,6 +37,16 @@ endif()
 if(SCOUR_ENGINE_ONLY)
     return()
 endif()
+# Without VTK (SCOUR_HAVE_VTK off: top CMakeLists.txt) the tests that read VTK files back or make
+# surfaces with VTK are left out; the application library's tests and the tutorials' (which run
+# the applications and read their OpenFOAM output) still build (docs/validation.md, "Without VTK").
+if(NOT SCOUR_HAVE_VTK)
+    message(STATUS "ScourSPH: no VTK: only the tests of tests/sph, tests/application and "
+        "tests/tutorials are built")
+    add_subdirectory(application)
+    add_subdirectory(tutorials)
+    return()
+endif()
 add_subdirectory(caseIO)
 add_subdirectory(application)
 add_subdirectory(solver)

@@ -2,6 +2,7 @@
 
 #include "errors/FatalError.H"
 
+#ifdef SCOUR_HAVE_VTK
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -14,6 +15,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <unistd.h>
+#endif
 
 namespace scour::vtkIO
 {
@@ -57,6 +59,24 @@ void PointCloud::addLabel(const std::string& name, std::vector<std::int32_t> val
     fields.push_back(Field{name, 1, {}, std::move(values)});
 }
 
+bool vtpWriterBuilt()
+{
+#ifdef SCOUR_HAVE_VTK
+    return true;
+#else
+    return false;
+#endif
+}
+
+#ifndef SCOUR_HAVE_VTK
+void writeVtp(const fs::path& file, const PointCloud&)
+{
+    throw FatalError("cannot write \"" + file.string() +
+                     "\": this ScourSPH was built without VTK (VTK not found or "
+                     "SCOUR_ENABLE_VTK=OFF at configure time); foamToVTK -lagrangian converts "
+                     "the time directories instead");
+}
+#else
 void writeVtp(const fs::path& file, const PointCloud& cloud)
 {
     const vtkIdType n = static_cast<vtkIdType>(cloud.points.size());
@@ -142,5 +162,6 @@ void writeVtp(const fs::path& file, const PointCloud& cloud)
                          "\": " + ec.message());
     }
 }
+#endif
 
 } // namespace scour::vtkIO

@@ -34,6 +34,10 @@ struct PointCloud
     void addLabel(const std::string& name, std::vector<std::int32_t> values);
 };
 
+// False in a build without VTK (VTK not found or SCOUR_ENABLE_VTK=OFF at configure time), where
+// writeVtp raises a FatalError saying so (callers check this first: scourSphFoam's writeVTK).
+bool vtpWriterBuilt();
+
 // FatalError when VTK fails to write.
 void writeVtp(const std::filesystem::path& file, const PointCloud& cloud);
 

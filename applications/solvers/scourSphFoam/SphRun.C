@@ -253,7 +253,15 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
             : makeSphEngine(device, case_.settings.doublePrecision, p, particles);
     setUpFaultChecks(particles, device);
 
-    if (case_.settings.writeVTK)
+    if (case_.settings.writeVTK && !vtkIO::vtpWriterBuilt())
+    {
+        // A build without VTK (a bare GPU machine: bench/deviceTutorial) still writes the
+        // OpenFOAM time directories, from which foamToVTK makes the VTK files elsewhere.
+        log_ << "--> ScourSPH Warning : writeVTK (system/sphDict) is on, but this scourSphFoam "
+                "was built without VTK: no VTK/*.vtp is written; the time directories hold the "
+                "particles (foamToVTK -lagrangian converts them; writeVTK off silences this)\n";
+    }
+    else if (case_.settings.writeVTK)
     {
         const std::string& name = case_.settings.cloudName;
         series_ = std::make_unique<vtkIO::VtpSeries>(caseDir_ / "VTK" / (name + ".vtp.series"));

@@ -1,11 +1,15 @@
 #include "surface/SurfaceDistance.H"
 
+#include "errors/FatalError.H"
+
+#ifdef SCOUR_HAVE_VTK
 #include <vtkCellArray.h>
 #include <vtkCellLocator.h>
 #include <vtkGenericCell.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#endif
 
 #include <cmath>
 #include <mutex>
@@ -13,6 +17,32 @@
 namespace scour::geometry
 {
 
+#ifndef SCOUR_HAVE_VTK
+// A build without VTK has no locator: the constructor says so (nothing else can be reached).
+struct SurfaceDistance::Impl
+{
+};
+
+SurfaceDistance::SurfaceDistance(const TriangleSurface& surface)
+{
+    throw FatalError("the distance to surface " + surface.name() +
+                     " (vtkCellLocator) needs VTK, and this ScourSPH was built without it (VTK "
+                     "not found or SCOUR_ENABLE_VTK=OFF at configure time): rebuild with VTK "
+                     "(Debian: libvtk9-dev)");
+}
+
+SurfaceDistance::~SurfaceDistance() = default;
+
+SurfaceDistance::Nearest SurfaceDistance::nearest(const Point&) const
+{
+    return {};
+}
+
+SurfaceDistance::Nearest SurfaceDistance::nearestWithin(const Point&, double) const
+{
+    return {};
+}
+#else
 struct SurfaceDistance::Impl
 {
     vtkSmartPointer<vtkPolyData> poly;
@@ -80,5 +110,6 @@ SurfaceDistance::Nearest SurfaceDistance::nearestWithin(const Point& p, double r
     n.distance = std::sqrt(d2);
     return n;
 }
+#endif
 
 } // namespace scour::geometry

@@ -2,6 +2,7 @@
 
 #include "errors/FatalError.H"
 
+#ifdef SCOUR_HAVE_VTK
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
 #include <vtkFeatureEdges.h>
@@ -12,6 +13,7 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -26,6 +28,7 @@ namespace scour::geometry
 namespace
 {
 
+#ifdef SCOUR_HAVE_VTK
 vtkSmartPointer<vtkPolyData> toPolyData(const std::vector<Point>& points,
                                         const std::vector<TriangleSurface::Triangle>& tris)
 {
@@ -80,8 +83,27 @@ std::string lowerExtension(const std::filesystem::path& file)
                    [](unsigned char c) { return char(std::tolower(c)); });
     return ext;
 }
+#else
+// The FatalError of the steps that need VTK in a build without it.
+[[noreturn]] void needsVtk(const std::string& what)
+{
+    throw FatalError(what + " needs VTK, and this ScourSPH was built without it (VTK not found or "
+                            "SCOUR_ENABLE_VTK=OFF at configure time): describe the geometry "
+                            "with the primitive shapes (box, cylinder, sphere, halfSpace, "
+                            "extrudedPolygon), or rebuild with VTK (Debian: libvtk9-dev)");
+}
+#endif
 
 } // namespace
+
+bool surfacesSupported()
+{
+#ifdef SCOUR_HAVE_VTK
+    return true;
+#else
+    return false;
+#endif
+}
 
 TriangleSurface::TriangleSurface(std::vector<Point> points, std::vector<Triangle> triangles,
                                  std::string name)
@@ -107,6 +129,9 @@ TriangleSurface TriangleSurface::read(const std::filesystem::path& file)
     {
         throw FatalError("cannot read surface file \"" + file.string() + "\": no such file");
     }
+#ifndef SCOUR_HAVE_VTK
+    needsVtk("reading the surface file \"" + file.string() + "\"");
+#else
     const std::string ext = lowerExtension(file);
     vtkSmartPointer<vtkPolyData> raw;
     if (ext == ".stl")
@@ -161,6 +186,7 @@ TriangleSurface TriangleSurface::read(const std::filesystem::path& file)
         throw FatalError("surface file \"" + file.string() + "\" has no triangles (unreadable?)");
     }
     return TriangleSurface(std::move(points), std::move(tris), file.string());
+#endif
 }
 
 BoundBox TriangleSurface::bounds() const
@@ -185,6 +211,9 @@ void TriangleSurface::flip()
 
 SurfaceCheck TriangleSurface::check() const
 {
+#ifndef SCOUR_HAVE_VTK
+    needsVtk("checking surface " + name_ + " (vtkFeatureEdges)");
+#else
     SurfaceCheck c;
     c.points = points_.size();
     c.triangles = triangles_.size();
@@ -275,6 +304,7 @@ SurfaceCheck TriangleSurface::check() const
     }
     c.signedVolume = v6 / 6;
     return c;
+#endif
 }
 
 std::string SurfaceCheck::describe() const

@@ -42,6 +42,11 @@ struct SurfaceCheck
     std::string describe() const;
 };
 
+// False in a build without VTK (VTK not found or SCOUR_ENABLE_VTK=OFF at configure time):
+// TriangleSurface::read, TriangleSurface::check and SurfaceDistance then raise a FatalError
+// that says so (the rest works without VTK).
+bool surfacesSupported();
+
 class TriangleSurface
 {
 public:
