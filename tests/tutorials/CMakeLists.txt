@@ -49,3 +49,14 @@ target_compile_definitions(testSoilCollapse PRIVATE
     SCOUR_SPHCREATEPARTICLES="$<TARGET_FILE:sphCreateParticles>"
     SCOUR_SPHBEDPROFILE="$<TARGET_FILE:sphBedProfile>")
 add_dependencies(testSoilCollapse scourSphFoam sphCreateParticles sphBedProfile)
+
+# --- granularCollapse3D (novtk): Allrun -coarse, a = 0.5 at 8 particles across R0 ---------------
+scour_add_gtest(testGranularCollapse3D LABELS physics SOURCES testGranularCollapse3D.C LIBS sphCase
+    TIMEOUT 300)
+target_include_directories(testGranularCollapse3D PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+target_compile_definitions(testGranularCollapse3D PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>"
+    SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>")
+add_dependencies(testGranularCollapse3D scourSphFoam sphCreateParticles sphProbes)
+# --- end of granularCollapse3D ------------------------------------------------------------------
