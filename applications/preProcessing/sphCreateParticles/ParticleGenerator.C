@@ -110,6 +110,16 @@ GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::
                                        " of type polyMeshPatches needs a mesh in constant/polyMesh",
                                    wall.file, wall.line, wall.name);
             }
+            if (!geometry::surfacesSupported())
+            {
+                // The distance to the patches is VTK's vtkCellLocator (geometry/surface).
+                throw FatalIOError("wall " + wall.name +
+                                       " of type polyMeshPatches needs VTK, and this ScourSPH was "
+                                       "built without it (VTK not found or SCOUR_ENABLE_VTK=OFF "
+                                       "at configure time): describe the walls with the primitive "
+                                       "shapes, or rebuild with VTK (Debian: libvtk9-dev)",
+                                   wall.file, wall.line, wall.name);
+            }
             std::vector<std::string> patches = wall.patches;
             if (patches.empty())
             {
