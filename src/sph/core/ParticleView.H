@@ -37,10 +37,6 @@ template <class Real> struct ParticleView
     // multiphase: the apparent viscosity mu [Pa s] of the previous force evaluation (liquid: rho0
     // nu), read by the neighbours in the viscous term of the next one (ComputeInteraction.H).
     Real* viscosity = nullptr;
-    // multiphase: the rest of the SPH velocity gradient G of the previous force evaluation, beyond
-    // its strain rate (stress holds 2 mu D'): xyz the spin W = (G - G^T)/2 as {W_yz, W_xz, W_xy},
-    // w the divergence tr G; the neighbours read it in the next one (ApparentViscosityTerm.H).
-    Real4<Real>* spinDiv = nullptr;
     int* exclusion = nullptr; // ExclusionReason, 0 while the particle is in
 
     // --- per step
@@ -54,9 +50,6 @@ template <class Real> struct ParticleView
     // strain-rate magnitude |gammaDot|} and sets yielded (1: yielded sediment).
     Real4<Real>* sediment = nullptr;
     std::uint8_t* yielded = nullptr;
-    // multiphase only: computeInteraction writes the spin {W_yz, W_xz, W_xy} of the velocity
-    // gradient, which updateSedimentState stores into spinDiv with tr D.
-    Vec3<Real>* spin = nullptr;
 };
 
 // Copies the persistent state of particle s of view src to slot d of view dst (the permutation
@@ -84,10 +77,6 @@ SPH_HD void copyParticle(const ParticleView<Real>& dst, unsigned d, const Partic
     if (src.viscosity != nullptr)
     {
         dst.viscosity[d] = src.viscosity[s];
-    }
-    if (src.spinDiv != nullptr)
-    {
-        dst.spinDiv[d] = src.spinDiv[s];
     }
     dst.exclusion[d] = src.exclusion[s];
 }

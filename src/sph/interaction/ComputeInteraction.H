@@ -67,7 +67,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         {
             v.strain[i] = zeroSymTensor<Real>();
             v.sediment[i] = {0, 0, 0, 0};
-            v.spin[i] = {0, 0, 0};
         }
         return;
     }
@@ -95,13 +94,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real ci = eos.soundSpeed(rhoi);
     const SymTensor<Real> taui = useSps ? v.stress[i] : zeroSymTensor<Real>();
     const Real muI = Multiphase ? v.viscosity[i] : Real(0);
-    // Sediment pairs: S_i = mu_i (G_i^T - (2/d) tr G_i I) of the previous evaluation
-    // (ApparentViscosityTerm.H), the second part of div(2 mu D') next to the Morris term.
-    const TransposedGradientStress<Real> transposedI =
-        Multiphase && fluidI
-            ? TransposedGradientStress<Real>(v.stress[i], muI, v.spinDiv[i], p.dimension)
-            : TransposedGradientStress<Real>(zeroSymTensor<Real>(), Real(0),
-                                             Real4<Real>{0, 0, 0, 0}, p.dimension);
 
     Vec3<Real> acc{0, 0, 0};
     Real continuity = 0; // sum_j V_j u_ij . grad_i W_ij
@@ -110,7 +102,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Real divr = 0;
     Real viscMax = 0;
     SymTensor<Real> strain = zeroSymTensor<Real>();
-    Vec3<Real> spin{0, 0, 0};
     // Multiphase sums: c_v (sediment and all fluid kernel volumes) and the pore-pressure sweep,
     // both starting with particle i itself (W(0)).
     const Real selfVolumeKernel = Multiphase ? v.relPosMass[i].w / rhoi * kernel.value(Real(0)) : 0;
@@ -184,20 +175,12 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             if constexpr (Multiphase)
             {
                 SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
-                addSpin(spin, volumej, F, rij, -uij);
                 if (sedimentI || sedimentJ)
                 {
-                    // A wall neighbour carries the viscosity and the stress S of i
-                    // (ApparentViscosityTerm.H); the sphDict viscosity boundaryFactor scales them
-                    // as it does the other wall terms.
+                    // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
+                    // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
-                    const TransposedGradientStress<Real> transposedJ =
-                        fluidJ ? TransposedGradientStress<Real>(v.stress[j], muj, v.spinDiv[j],
-                                                                p.dimension)
-                               : transposedI;
-                    acc += (apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) +
-                            transposedGradientTerm(massj, rhoi, rhoj, F, rij, transposedI,
-                                                   transposedJ)) *
+                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
                            viscFactor;
                 }
                 else if (!useArtificial)
@@ -259,7 +242,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         {
             const Real porePressure = sedimentI ? pore.value() : Real(0);
             v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, 0};
-            v.spin[i] = spin;
         }
     }
     else
@@ -274,7 +256,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         if constexpr (Multiphase)
         {
             v.sediment[i] = {0, 0, 0, 0};
-            v.spin[i] = {0, 0, 0};
         }
     }
 }
@@ -308,7 +289,6 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
         v.viscosity[i] = 0;
         v.sediment[i] = {0, 0, 0, 0};
         v.yielded[i] = 0;
-        v.spinDiv[i] = {0, 0, 0, 0};
         return;
     }
     const PhaseParameters<Real>& ph = p.phase[phaseIndex(type)];
@@ -340,9 +320,6 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
     }
     v.stress[i] = scaled(d, Real(2) * mu);
     v.viscosity[i] = mu;
-    const Vec3<Real> w = v.spin[i];
-    const SymTensor<Real>& D = v.strain[i];
-    v.spinDiv[i] = {w.x, w.y, w.z, D.xx + D.yy + D.zz};
     v.sediment[i] = {skeleton, mu, cv, gammaDot};
     v.yielded[i] = yielded;
 }

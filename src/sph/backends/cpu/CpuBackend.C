@@ -170,7 +170,6 @@ template <class Real> void CpuBackend<Real>::State::resize(std::size_t n)
     stress.resize(n);
     porePressure.resize(n);
     viscosity.resize(n);
-    spinDiv.resize(n);
     exclusion.resize(n);
 }
 
@@ -189,7 +188,6 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.stress = s.stress.data();
     v.porePressure = s.porePressure.data();
     v.viscosity = s.viscosity.data();
-    v.spinDiv = s.spinDiv.data();
     v.exclusion = s.exclusion.data();
     v.cellKey = cellKey_.data();
     v.accDrho = accDrho_.data();
@@ -198,7 +196,6 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.viscDt = viscDt_.data();
     v.sediment = sediment_.data();
     v.yielded = yielded_.data();
-    v.spin = spin_.data();
     return v;
 }
 
@@ -239,7 +236,6 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     viscDt_.assign(n, Real(0));
     sediment_.assign(n, Real4<Real>{0, 0, 0, 0});
     yielded_.assign(n, 0);
-    spin_.assign(n, Vec3<Real>{0, 0, 0});
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     const bool hasStress = ps.stress.size() == n;
     const bool hasPore = ps.porePressure.size() == n;
@@ -267,7 +263,6 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
         state_.stress[i] = hasStress ? convertSymTensor<Real>(ps.stress[i]) : zeroSymTensor<Real>();
         state_.porePressure[i] = hasPore ? Real(ps.porePressure[i]) : Real(0);
         state_.viscosity[i] = hasViscosity ? Real(ps.apparentViscosity[i]) : Real(0);
-        state_.spinDiv[i] = {0, 0, 0, 0};
         state_.exclusion[i] = 0;
     }
 }

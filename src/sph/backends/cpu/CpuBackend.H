@@ -75,7 +75,6 @@ private:
         std::vector<SymTensor<Real>> stress;
         std::vector<Real> porePressure;
         std::vector<Real> viscosity;
-        std::vector<Real4<Real>> spinDiv;
         std::vector<int> exclusion;
         void resize(std::size_t n);
     };
@@ -98,7 +97,6 @@ private:
     std::vector<Real> viscDt_;
     std::vector<Real4<Real>> sediment_;
     std::vector<std::uint8_t> yielded_;
-    std::vector<Vec3<Real>> spin_;
     // Per cell (DBC wall pruning): 1 when the cell holds fluid; 1 when some cell of its search
     // block does; the end of its range in the wall walk's cell table (its begin when no fluid).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
