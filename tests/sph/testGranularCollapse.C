@@ -17,7 +17,9 @@
 // asserted, because the model does not meet them: the run-outs, 40% short of the law at a = 0.5
 // and 2 (57% at a = 6), and the a = 6 column (its height 18% high, still moving at 5 T; 2-4 min
 // on one core; tutorials/granularCollapse2D runs it).  The doc gives the measurements, the
-// viscous operators tried and the cost of resolution.
+// viscous operators tried (sessions 3 and 4: the full div(2 mu D') from the neighbours' lagged
+// velocity gradients lengthens the run-outs but lowers the a = 2 height below 15%) and the cost
+// of resolution.
 #include "SphTestCases.H"
 
 #include "setup/LayeredHydrostatic.H"
