@@ -173,10 +173,12 @@ void readSphDict(const Dictionary& d, SphCase& c)
     }
     {
         const Dictionary& wd = subDictOrEmpty(d, "wallTreatment", empty);
-        wd.checkKeywords({"model", "noSlip"});
+        wd.checkKeywords({"model", "noSlip", "ghostSystem"});
         const std::string m = word(wd, "model", "DBC", {"DBC", "mDBC"});
         p.boundary = m == "mDBC" ? sph::BoundaryModel::Mdbc : sph::BoundaryModel::Dbc;
         p.mdbcNoSlip = wd.getOrDefault<bool>("noSlip", false) ? 1 : 0;
+        p.mdbcScaledSystem =
+            word(wd, "ghostSystem", "dimensional", {"dimensional", "scaled"}) == "scaled" ? 1 : 0;
     }
     {
         const Dictionary& ld = subDictOrEmpty(d, "limits", empty);

@@ -109,7 +109,8 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
 {
     const SphCase c =
         parse("dimension 3; dp 0.02; kernel cubicSpline; CFL 0.1; timeScheme verlet;"
-              "viscosity { model laminar; } wallTreatment { model mDBC; noSlip yes; } "
+              "viscosity { model laminar; } "
+              "wallTreatment { model mDBC; noSlip yes; ghostSystem scaled; } "
               "pressureGradient monaghan;"
               "densityDiffusion { model MolteniColagrossi; delta 0.05; }"
               "motions { gate { velocity (0 0 1.5); tEnd 0.2; } }"
@@ -123,6 +124,7 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
     EXPECT_EQ(c.parameters.viscosity, sph::ViscosityModel::Laminar);
     EXPECT_EQ(c.parameters.boundary, sph::BoundaryModel::Mdbc);
     EXPECT_EQ(c.parameters.mdbcNoSlip, 1);
+    EXPECT_EQ(c.parameters.mdbcScaledSystem, 1);
     EXPECT_EQ(c.parameters.pressureGradient, sph::PressureGradientForm::Monaghan);
     EXPECT_EQ(c.parameters.diffusion, sph::DensityDiffusionModel::MolteniColagrossi);
     EXPECT_DOUBLE_EQ(c.parameters.delta, 0.05);
@@ -322,6 +324,7 @@ TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
     EXPECT_EQ(p.freeSurfaceThreshold, q.freeSurfaceThreshold);
     EXPECT_EQ(p.boundary, q.boundary);
     EXPECT_EQ(p.mdbcNoSlip, q.mdbcNoSlip);
+    EXPECT_EQ(p.mdbcScaledSystem, q.mdbcScaledSystem);
     EXPECT_EQ(p.rhoMinFactor, q.rhoMinFactor);
     EXPECT_EQ(p.rhoMaxFactor, q.rhoMaxFactor);
     EXPECT_EQ(p.speedMax, q.speedMax);

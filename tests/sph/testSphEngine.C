@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -440,6 +441,95 @@ TEST(SphEngine, MdbcExtrapolatesLinearDensityExactly)
         ++walls;
     }
     EXPECT_EQ(walls, 60u);
+}
+
+namespace
+{
+
+// The wall particles of a floor under a fluid sheared as u_x = gamma z (z = 0 the wall surface,
+// fluid density rho0 + a linear term) after one mDBC pass with the no-slip velocity, on the
+// lattice of MdbcExtrapolatesLinearDensityExactly scaled to the spacing dp.  Returns the largest
+// error of the wall velocities against the shear continued linearly, gamma z_b (the no-slip
+// point on the wall surface, NoSlipWall.H), relative to gamma dp, over the first wall layer
+// (z_b = -dp/2) or over all three; and the largest error of the densities relative to rho0.
+struct WallFit
+{
+    double firstLayerVelocity = 0, velocity = 0, density = 0;
+};
+
+WallFit noSlipWallFit(double dp, int scaledSystem)
+{
+    Case c;
+    Parameters<double>& p = c.params;
+    p.dp = dp;
+    p.boundary = BoundaryModel::Mdbc;
+    p.mdbcNoSlip = 1;
+    p.mdbcScaledSystem = scaledSystem;
+    p.periodic[0] = 1;
+    p.domainMin = {0, 0, -5 * dp};
+    p.domainMax = {20 * dp, 0, 20 * dp};
+    const double gamma = 0.1 / dp; // 1 m/s over ten spacings, whatever dp
+    // The density of MdbcExtrapolatesLinearDensityExactly, 1000 (1.01 - 0.05 z) at dp = 1 cm,
+    // here in units of dp.
+    auto field = [&](double z) { return 1000 * (1.01 - 0.0005 * z / dp); };
+    fillBox(c.particles, {0, 0, 0}, {20 * dp, 0, 15 * dp}, dp, 2, p.rho0, kindFluid,
+            [&](const Vec3<double>& x) { return field(x.z); });
+    for (std::size_t i = 0; i < c.particles.size(); ++i)
+    {
+        c.particles.velocity[i] = {gamma * c.particles.position[i].z, 0, 0};
+    }
+    TankWalls floor;
+    floor.xMin = floor.xMax = false;
+    addTankWalls(c.particles, {0, 0, 0}, {20 * dp, 0, 15 * dp}, dp, 3, 2, p.rho0, kindFixedBoundary,
+                 floor);
+    Simulation<double> sim(testBackend(), p, c.particles);
+    sim.evaluateForces();
+    const ParticleSet ps = sim.particles();
+    WallFit fit;
+    std::size_t walls = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (isFluid(ps.type[i]))
+        {
+            continue;
+        }
+        const double z = ps.position[i].z;
+        const double eu = std::fabs(ps.velocity[i].x - gamma * z) / (gamma * dp);
+        fit.velocity = std::max(fit.velocity, eu);
+        if (z > -dp)
+        {
+            fit.firstLayerVelocity = std::max(fit.firstLayerVelocity, eu);
+        }
+        fit.density = std::max(fit.density, std::fabs(ps.density[i] - field(z)) / 1000);
+        ++walls;
+    }
+    EXPECT_EQ(walls, 60u);
+    return fit;
+}
+
+} // namespace
+
+// The no-slip wall velocity of mDBC (u_b = 2 u_w - u_ghost) with the ghost-node system in units
+// of h (Parameters::mdbcScaledSystem = 1) continues a shear layer exactly (round-off: 1e-9 of
+// gamma dp in double) at dp = 1 cm and at dp = 0.1 mm, as it continues the density.  The
+// dimensional system (the default) is exact at 1 cm but at 0.1 mm rejects the first layer's
+// extrapolation (its last pivot, 0.62 dp, is below the tolerance 1e-3: ModifiedDynamicBoundary.H)
+// and takes the Shepard value: the first wall layer's velocity is then -0.86 gamma dp instead of
+// -0.5 gamma dp (the Shepard average of the fluid around the ghost node, dp/2 above the wall, sits
+// at the kernel-weighted mean height 0.863 dp of the rows 0.5, 1.5, 2.5 dp, by a hand sum of the
+// Wendland weights; within 0.005), the drag that slowed the first rows of the viscoplastic
+// channel (docs/sedimentModel.md, "No-slip walls").
+TEST(SphEngine, MdbcNoSlipWallContinuesAShearLayerAtAnySpacing)
+{
+    for (const double dp : {0.01, 1e-4})
+    {
+        const WallFit scaled = noSlipWallFit(dp, 1);
+        EXPECT_LT(scaled.velocity, 1e-9) << "dp = " << dp;
+        EXPECT_LT(scaled.density, 1e-9) << "dp = " << dp;
+    }
+    EXPECT_LT(noSlipWallFit(0.01, 0).velocity, 1e-9);
+    const WallFit fine = noSlipWallFit(1e-4, 0);
+    EXPECT_NEAR(fine.firstLayerVelocity, 0.863 - 0.5, 0.005);
 }
 
 // Free-surface detection by div(r): on a block of fluid, about 2 inside (2-D; within 2%: the

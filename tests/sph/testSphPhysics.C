@@ -214,10 +214,12 @@ double channelProfileError(const ParticleSet& ps, double dp, const Csv& csv, con
     return std::sqrt(num / den);
 }
 
-void runMorrisChannel(bool couette, const std::string& csvName, bool doublePrecision)
+void runMorrisChannel(bool couette, const std::string& csvName, bool doublePrecision,
+                      int scaledGhostSystem = 0)
 {
     const Csv csv = readValidationCsv(csvName);
     Case c = morrisChannel(couette, 40, 16);
+    c.params.mdbcScaledSystem = scaledGhostSystem;
     auto solver = makeSolver({testBackend(), doublePrecision}, c.params, c.particles);
     for (const char* col : {"u_t0.0225s", "u_t0.045s", "u_t0.1125s", "u_t0.225s"})
     {
@@ -245,6 +247,25 @@ TEST(SphPhysics, PoiseuilleStartUpMorris1997)
 TEST(SphPhysics, CouetteStartUpMorris1997)
 {
     runMorrisChannel(true, "analytic_couette_transient_morris1997.csv", false);
+}
+
+// The same two channels with the mDBC ghost-node system in units of h (sphDict wallTreatment
+// { ghostSystem scaled; }): at dp = 25 um the default dimensional system takes the Shepard value
+// for the first two wall layers (ModifiedDynamicBoundary.H), the scaled one the first-order
+// extrapolation, which puts the no-slip point on the wall surface.  Tolerance: the same 2%.
+// Measured (2026-12-13, float, at the four tabulated times): Poiseuille 0.41, 0.44, 0.77, 1.21%
+// (default: 0.62, 0.70, 0.76, 0.79%), Couette 0.88, 0.74, 0.61, 0.35% (default: 1.47, 1.00,
+// 0.59, 0.45%).  The steady Poiseuille profile comes out 1.2% fast with the exact wall: the
+// Morris operator's eta^2 = 0.01 h^2 makes its lattice Laplacian 1.5% weak at h = 1.5 dp, which
+// the Shepard wall's drag had offset (docs/sedimentModel.md, "No-slip walls").
+TEST(SphPhysics, PoiseuilleStartUpMorris1997ScaledGhostSystem)
+{
+    runMorrisChannel(false, "analytic_poiseuille_transient_morris1997.csv", false, 1);
+}
+
+TEST(SphPhysics, CouetteStartUpMorris1997ScaledGhostSystem)
+{
+    runMorrisChannel(true, "analytic_couette_transient_morris1997.csv", false, 1);
 }
 
 // The Poiseuille case with laminar + SPS turbulence: at Re = 0.025 the eddy viscosity

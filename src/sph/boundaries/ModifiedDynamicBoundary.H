@@ -12,8 +12,19 @@
 // fluid particle is near.  As in DBC, the result is not allowed below rho0.
 // Velocity: by default the wall keeps its prescribed velocity (English et al. 2022); with
 // Parameters::mdbcNoSlip the wall particle gets u_b = 2 u_wall - u_g (u_g interpolated at the ghost
-// node the same way), the no-slip variant of DualSPHysics 5.2, which puts the no-slip point on
-// the wall surface instead of on the first layer of wall particles.
+// node the same way; NoSlipWall.H), the no-slip variant of DualSPHysics 5.2, which puts the
+// no-slip point on the wall surface instead of on the first layer of wall particles.
+// The system's units (Parameters::mdbcScaledSystem): its entries mix O(1) (the kernel sums and
+// the gradient block), O(h) (sum V W (x_j - x_g)) and O(1/h) (sum V grad W), so with the gradient
+// in SI units the last pivot of the elimination is O(h) (0.62 dp for the ghost node of the first
+// wall layer, dp/2 from the wall, 10.7 dp for the second, at h = 1.5 dp in 2-D) and the absolute
+// tolerance 1e-3 rejects the linear extrapolation of the first layer where dp < 1.6 mm and of
+// the second where dp < 0.1 mm: those layers get the Shepard value, for the density and the
+// no-slip velocity, and the results depend on the unit of length.  mdbcScaledSystem = 1 solves
+// for (value, h grad value) instead, a system of O(1) entries whose pivots the tolerance
+// measures in the same way at every resolution; 0 (the default) keeps the SI form of the first
+// engine, whose fallback the tests and tutorials were tuned with (docs/sedimentModel.md, "No-slip
+// walls").
 // Several phases (Parameters::multiphase): the density jumps between phases (water 1000, sand
 // 1600-2000 kg/m^3) but the pressure is continuous, so the pressure of each fluid neighbour's own
 // EOS is extrapolated in place of the density, and the wall takes the density of the walls' EOS
@@ -21,6 +32,7 @@
 // density through the water EOS (25 B_w for sand of 1590 kg/m^3: the bed blows apart).
 
 #include "boundaries/DynamicBoundary.H"
+#include "boundaries/NoSlipWall.H"
 #include "core/CellGridView.H"
 #include "core/HostDevice.H"
 #include "core/Parameters.H"
@@ -74,6 +86,9 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
     const SmoothingKernel<Real> kernel(p);
     const bool threeD = g.dimension == 3;
     const bool noSlip = p.mdbcNoSlip != 0;
+    // Length unit of the gradient unknowns: h (scaled system) or 1 m (the first engine's form).
+    const Real unit = p.mdbcScaledSystem != 0 ? p.h : Real(1);
+    const Real inverseUnit = Real(1) / unit;
     // Unknowns (rows): the value at the ghost node, then its gradient (x, z) in 2-D or (x, y, z)
     // in 3-D.  Right-hand sides (columns): density, then u_x, u_y, u_z when no-slip.
     Real A[4][4] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
@@ -92,10 +107,12 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
             const Real d = std::sqrt(rr);
             const Real W = kernel.value(d);
             const Real F = kernel.gradF(d);
-            // Test functions W_gj and grad_g W_gj = F r; Taylor offsets x_j -
-            // x_g = -r.
-            Real t[4] = {W, F * r.x, threeD ? F * r.y : F * r.z, F * r.z};
-            Real e[4] = {1, -r.x, threeD ? -r.y : -r.z, -r.z};
+            // Test functions W_gj and grad_g W_gj = F r; Taylor offsets x_j - x_g = -r; the
+            // gradient unknowns in units of `unit` (h grad in the scaled system).
+            const Real Fu = F * unit;
+            Real t[4] = {W, Fu * r.x, threeD ? Fu * r.y : Fu * r.z, Fu * r.z};
+            Real e[4] = {1, -r.x * inverseUnit, threeD ? -r.y * inverseUnit : -r.z * inverseUnit,
+                         -r.z * inverseUnit};
             const int n = threeD ? 4 : 3;
             // Multiphase: the pressure of each phase's own EOS is
             // extrapolated (the density jumps between phases, the pressure
@@ -139,9 +156,9 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
     if (shepardSum > Real(0.5) && solveSmallSystem(n, nrhs, Ac, Bc, X, Real(1e-3)))
     {
         // rho_b = rho_g + (x_b - x_g) . grad rho_g, x_b - x_g = -offset.
-        const Real gx = X[1][0];
-        const Real gy = threeD ? X[2][0] : Real(0);
-        const Real gz = threeD ? X[3][0] : X[2][0];
+        const Real gx = X[1][0] * inverseUnit;
+        const Real gy = threeD ? X[2][0] * inverseUnit : Real(0);
+        const Real gz = threeD ? X[3][0] * inverseUnit : X[2][0] * inverseUnit;
         rho = X[0][0] - (offset.x * gx + offset.y * gy + offset.z * gz);
         ug = {X[0][1], X[0][2], X[0][3]};
     }
@@ -160,10 +177,10 @@ SPH_HD void computeMdbcDensity(unsigned i, const ParticleView<Real>& v, const Ce
     if (noSlip)
     {
         // velRho0 holds the wall's own (prescribed) velocity for mDBC walls.
-        const Real4<Real> uw = v.velRho0[i];
-        vr.x = Real(2) * uw.x - ug.x;
-        vr.y = Real(2) * uw.y - ug.y;
-        vr.z = Real(2) * uw.z - ug.z;
+        const Vec3<Real> ub = noSlipWallVelocity(v.velRho0[i].xyz(), ug);
+        vr.x = ub.x;
+        vr.y = ub.y;
+        vr.z = ub.z;
     }
     v.velRho[i] = vr;
 }

@@ -207,6 +207,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.freeSurfaceThreshold = To(s.freeSurfaceThreshold);
     d.boundary = s.boundary;
     d.mdbcNoSlip = s.mdbcNoSlip;
+    d.mdbcScaledSystem = s.mdbcScaledSystem;
     d.numMotions = s.numMotions;
     for (int k = 0; k < maxPrescribedMotions; ++k)
     {

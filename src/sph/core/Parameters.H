@@ -190,6 +190,11 @@ template <class Real> struct Parameters
     // velocity set to 2 u_wall - u_ghost so that the velocity vanishes (relative to the wall) at
     // the wall surface, midway between particle and ghost node.
     int mdbcNoSlip = 0;
+    // mDBC only: 1 solves the ghost node's corrected interpolation for (value, h grad value), a
+    // system whose pivots do not depend on the unit of length; 0 (default) in SI units, which
+    // falls back to the Shepard value in the first wall layer where dp < 1.6 mm
+    // (ModifiedDynamicBoundary.H).
+    int mdbcScaledSystem = 0;
     int numMotions = 0;
     PrescribedMotion<Real> motion[maxPrescribedMotions];
 
