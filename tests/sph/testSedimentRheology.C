@@ -245,6 +245,13 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // shear rate is within 1-3% of (G/mu_p)(|y| - y0); the plug, +3.0%, is that offset plus 1.5% of
 // creep (mu_max = 100 mu_p) and about 2% of shear in the rows next to the yield surface.
 //
+// Session 4 (docs/sedimentModel.md, "No-slip walls"): that wall offset is the Shepard fallback of
+// the mDBC ghost node of the first wall layer, whose SI-unit system fails its pivot test below
+// dp = 1.6 mm (here 0.67 mm); with the system in units of h (wallTreatment { ghostSystem
+// scaled; }) the first row is within 0.3% but the plug runs 6.7% fast at 0.06 s and still
+// drifting: the Shepard drag had hidden the eta^2 bias of the Morris operator (its Laplacian 1.5%
+// weak on the lattice, x3 in u_max at xi = 0.5 through y0).  The default wall is kept here.
+//
 // Tolerances: 3% (the issue's) for the profile and y0 at xi = 0.25, Bingham and HB; at xi = 0.5,
 // where 30 particles across leave 7.5 dp of sheared layer and 3% is not reached, 5%.
 //
