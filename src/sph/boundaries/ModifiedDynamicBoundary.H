@@ -16,8 +16,9 @@
 // no-slip point on the wall surface instead of on the first layer of wall particles.
 // The system's units (Parameters::mdbcScaledSystem): its entries mix O(1) (the kernel sums and
 // the gradient block), O(h) (sum V W (x_j - x_g)) and O(1/h) (sum V grad W), so with the gradient
-// in SI units the last pivot of the elimination is O(h) (0.62 dp for the ghost node of the first
-// wall layer, dp/2 from the wall, 10.7 dp for the second, at h = 1.5 dp in 2-D) and the absolute
+// in SI units the last pivot of the elimination is O(h) (0.62 dp / 1 m for the ghost node of the
+// first wall layer, dp/2 from the wall, 10.7 dp / 1 m for the second, at h = 1.5 dp in 2-D; a
+// hand elimination of the lattice sums, checked by testSphEngine) and the absolute
 // tolerance 1e-3 rejects the linear extrapolation of the first layer where dp < 1.6 mm and of
 // the second where dp < 0.1 mm: those layers get the Shepard value, for the density and the
 // no-slip velocity, and the results depend on the unit of length.  mdbcScaledSystem = 1 solves
