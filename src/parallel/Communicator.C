@@ -49,6 +49,12 @@ Communicator::Communicator(MPI_Comm comm) : comm_(comm)
 {
     check(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
     check(MPI_Comm_size(comm_, &size_), "MPI_Comm_size");
+    MPI_Comm local = MPI_COMM_NULL;
+    check(MPI_Comm_split_type(comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &local),
+          "MPI_Comm_split_type");
+    check(MPI_Comm_rank(local, &localRank_), "MPI_Comm_rank");
+    check(MPI_Comm_size(local, &localSize_), "MPI_Comm_size");
+    MPI_Comm_free(&local);
 }
 
 void Communicator::timedBcast(void* data, int bytes, int root)
@@ -103,49 +109,133 @@ std::vector<double> Communicator::allGather(double value)
 
 std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vector<char>>& send)
 {
-    const CallTimer t(seconds_);
-    if (int(send.size()) != size_)
+    PendingExchange x(*this, send);
+    x.complete();
+    std::vector<std::vector<char>> out(static_cast<std::size_t>(size_));
+    for (int r = 0; r < size_; ++r)
+    {
+        out[std::size_t(r)] = x.received(r);
+    }
+    return out;
+}
+
+PendingExchange::PendingExchange(Communicator& comm, std::vector<std::vector<char>> send)
+    : comm_(comm), send_(std::move(send))
+{
+    const CallTimer t(comm_.seconds_);
+    const int size = comm_.size_;
+    if (int(send_.size()) != size)
     {
         throw std::logic_error("Communicator::exchange: one buffer per rank expected");
     }
-    const std::size_t ranks = std::size_t(size_);
-    std::vector<int> sendCount(ranks, 0), recvCount(ranks, 0);
-    for (int r = 0; r < size_; ++r)
+    const std::size_t ranks = std::size_t(size);
+    sendCount_.assign(ranks, 0);
+    recvCount_.assign(ranks, 0);
+    recv_.resize(ranks);
+    handed_.assign(ranks, false);
+    for (int r = 0; r < size; ++r)
     {
-        sendCount[std::size_t(r)] = int(send[std::size_t(r)].size());
-    }
-    check(MPI_Alltoall(sendCount.data(), 1, MPI_INT, recvCount.data(), 1, MPI_INT, comm_),
-          "MPI_Alltoall");
-    std::vector<std::vector<char>> recv(ranks);
-    std::vector<MPI_Request> requests;
-    requests.reserve(2 * std::size_t(size_));
-    for (int r = 0; r < size_; ++r)
-    {
-        std::vector<char>& in = recv[std::size_t(r)];
-        in.resize(std::size_t(recvCount[std::size_t(r)]));
-        if (r == rank_)
+        if (r != comm_.rank_)
         {
-            in = send[std::size_t(r)];
+            sendCount_[std::size_t(r)] = int(send_[std::size_t(r)].size());
         }
-        else if (!in.empty())
+    }
+    check(MPI_Ialltoall(sendCount_.data(), 1, MPI_INT, recvCount_.data(), 1, MPI_INT, comm_.comm_,
+                        &sizes_),
+          "MPI_Ialltoall");
+    // A message to itself is not sent: it is handed over.
+    recv_[std::size_t(comm_.rank_)].swap(send_[std::size_t(comm_.rank_)]);
+    selfPending_ = !recv_[std::size_t(comm_.rank_)].empty();
+}
+
+void PendingExchange::post()
+{
+    if (posted_)
+    {
+        return;
+    }
+    const CallTimer t(comm_.seconds_);
+    check(MPI_Wait(&sizes_, MPI_STATUS_IGNORE), "MPI_Wait (MPI_Ialltoall)");
+    const int size = comm_.size_;
+    for (int r = 0; r < size; ++r)
+    {
+        std::vector<char>& in = recv_[std::size_t(r)];
+        if (r != comm_.rank_ && recvCount_[std::size_t(r)] > 0)
         {
-            requests.emplace_back();
-            check(MPI_Irecv(in.data(), int(in.size()), MPI_BYTE, r, 17, comm_, &requests.back()),
+            in.resize(std::size_t(recvCount_[std::size_t(r)]));
+            recvRequests_.emplace_back();
+            recvRank_.push_back(r);
+            check(MPI_Irecv(in.data(), int(in.size()), MPI_BYTE, r, 17, comm_.comm_,
+                            &recvRequests_.back()),
                   "MPI_Irecv");
         }
     }
-    for (int r = 0; r < size_; ++r)
+    for (int r = 0; r < size; ++r)
     {
-        const std::vector<char>& out = send[std::size_t(r)];
-        if (r != rank_ && !out.empty())
+        const std::vector<char>& out = send_[std::size_t(r)];
+        if (r != comm_.rank_ && !out.empty())
         {
-            requests.emplace_back();
-            check(MPI_Isend(out.data(), int(out.size()), MPI_BYTE, r, 17, comm_, &requests.back()),
+            sendRequests_.emplace_back();
+            check(MPI_Isend(out.data(), int(out.size()), MPI_BYTE, r, 17, comm_.comm_,
+                            &sendRequests_.back()),
                   "MPI_Isend");
         }
     }
-    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-    return recv;
+    posted_ = true;
+}
+
+int PendingExchange::next()
+{
+    if (selfPending_)
+    {
+        selfPending_ = false;
+        return comm_.rank_;
+    }
+    post();
+    if (!done_)
+    {
+        const CallTimer t(comm_.seconds_);
+        int index = MPI_UNDEFINED;
+        if (!recvRequests_.empty())
+        {
+            check(MPI_Waitany(int(recvRequests_.size()), recvRequests_.data(), &index,
+                              MPI_STATUS_IGNORE),
+                  "MPI_Waitany");
+        }
+        if (index != MPI_UNDEFINED)
+        {
+            const int r = recvRank_[std::size_t(index)];
+            handed_[std::size_t(r)] = true;
+            return r;
+        }
+        check(MPI_Waitall(int(sendRequests_.size()), sendRequests_.data(), MPI_STATUSES_IGNORE),
+              "MPI_Waitall");
+        done_ = true;
+    }
+    // After complete(): the messages not handed out yet.
+    for (int r : recvRank_)
+    {
+        if (!handed_[std::size_t(r)])
+        {
+            handed_[std::size_t(r)] = true;
+            return r;
+        }
+    }
+    return -1;
+}
+
+void PendingExchange::complete()
+{
+    post();
+    if (!done_)
+    {
+        const CallTimer t(comm_.seconds_);
+        check(MPI_Waitall(int(recvRequests_.size()), recvRequests_.data(), MPI_STATUSES_IGNORE),
+              "MPI_Waitall");
+        check(MPI_Waitall(int(sendRequests_.size()), sendRequests_.data(), MPI_STATUSES_IGNORE),
+              "MPI_Waitall");
+        done_ = true;
+    }
 }
 
 std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& bytes, int root)

@@ -8,7 +8,9 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace scour::parallel
@@ -22,6 +24,41 @@ public:
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;
+};
+
+class Communicator;
+
+// A personalised all-to-all in flight (Communicator::startExchange), in three non-blocking parts
+// so that the caller works while the messages travel: the constructor posts the sizes
+// (MPI_Ialltoall); post() waits for them and posts the messages (MPI_Irecv, MPI_Isend, only where
+// the size is not zero); next() waits for any message (MPI_Waitany) and returns the rank it came
+// from, or -1 once all have arrived, been handed out and the sends are complete (after
+// complete(), next() hands out the messages already received).  The time inside these calls is
+// the communicator's (seconds()).  A message to this rank itself is handed back first by next().
+// An exception between the parts leaves requests pending: the run then ends with MPI_Abort (the
+// callers' rule for errors inside a step), so the destructor does not wait for them.
+class PendingExchange
+{
+public:
+    PendingExchange(Communicator& comm, std::vector<std::vector<char>> send);
+    PendingExchange(const PendingExchange&) = delete;
+    PendingExchange& operator=(const PendingExchange&) = delete;
+
+    void post();
+    int next();
+    const std::vector<char>& received(int rank) const { return recv_[std::size_t(rank)]; }
+    // Waits for everything (post and next until -1): the blocking exchange.
+    void complete();
+
+private:
+    Communicator& comm_;
+    std::vector<std::vector<char>> send_, recv_;
+    std::vector<int> sendCount_, recvCount_;
+    MPI_Request sizes_ = MPI_REQUEST_NULL;
+    std::vector<MPI_Request> recvRequests_, sendRequests_;
+    std::vector<int> recvRank_; // the rank of each receive request
+    std::vector<bool> handed_;  // by rank: handed out by next()
+    bool posted_ = false, selfPending_ = false, done_ = false;
 };
 
 class Communicator
@@ -54,6 +91,15 @@ public:
     // rank sent to this one.  Sizes first (MPI_Alltoall), then non-blocking point-to-point
     // messages (only where the size is not zero), then a wait for all.
     std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& send);
+    // The same exchange, not waited for (PendingExchange above).
+    std::unique_ptr<PendingExchange> startExchange(std::vector<std::vector<char>> send)
+    {
+        return std::make_unique<PendingExchange>(*this, std::move(send));
+    }
+    // This rank's place on its host (MPI_Comm_split_type, MPI_COMM_TYPE_SHARED): the ranks that
+    // share its memory, and its index among them (rank-local device selection).
+    int localRank() const { return localRank_; }
+    int localSize() const { return localSize_; }
 
     // The bytes of every rank at the root (empty vectors elsewhere).
     std::vector<std::vector<char>> gather(const std::vector<char>& bytes, int root = 0);
@@ -66,11 +112,14 @@ public:
     void resetSeconds() { seconds_ = 0; }
 
 private:
+    friend class PendingExchange;
     void timedBcast(void* data, int bytes, int root);
 
     MPI_Comm comm_;
     int rank_ = 0;
     int size_ = 1;
+    int localRank_ = 0;
+    int localSize_ = 1;
     double seconds_ = 0;
 };
 

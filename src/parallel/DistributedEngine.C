@@ -2,7 +2,9 @@
 
 #include "ParticlePacking.H"
 
-#include "backends/cpu/CpuBackend.H"
+#include "RankDevice.H"
+
+#include "backends/BackendFactory.H"
 #include "core/FinaliseParameters.H"
 #include "errors/FatalError.H"
 #include "neighbours/CellGrid.H"
@@ -27,6 +29,8 @@ struct InitHeader
     int ok = 0;
     int doublePrecision = 0;
     int balanceEvery = 0;
+    int cuda = 0;    // the backend: 1 cuda (one GPU per rank), 0 cpu
+    int overlap = 1; // the exchange overlapped with the local work (EngineSetup)
     double balanceTolerance = 0.1;
     std::uint32_t idLimit = 0; // max id + 1
     sph::Parameters<double> params;
@@ -61,11 +65,12 @@ template <class Real> class EngineImpl final : public DistributedEngine
 public:
     EngineImpl(Communicator& comm, const InitHeader& h, const EngineSetup* setup,
                const Decomposition& decomposition, const sph::CellGridView<Real>& grid,
-               const sph::Parameters<Real>& p)
+               const sph::Parameters<Real>& p, std::vector<std::string> placement)
         : comm_(comm), params_(h.params), p_(p), grid_(grid), decomposition_(decomposition),
-          balanceEvery_(h.balanceEvery), balanceTolerance_(h.balanceTolerance)
+          placement_(std::move(placement)), overlap_(h.overlap != 0), balanceEvery_(h.balanceEvery),
+          balanceTolerance_(h.balanceTolerance)
     {
-        backend_ = std::make_unique<sph::CpuBackend<Real>>();
+        backend_ = sph::makeBackend<Real>(h.cuda != 0 ? "cuda" : "cpu");
         backend_->setParameters(p_, grid_);
         counted_.assign(h.idLimit, 0);
 
@@ -94,7 +99,7 @@ public:
         int hp = hasPrevious_ ? 1 : 0;
         comm_.broadcastValue(hp);
         hasPrevious_ = hp != 0;
-        receive(comm_.exchange(send), false);
+        receive(comm_.exchange(send));
         globalCount_ = comm_.sumAll(std::uint64_t(ownedCount_));
     }
 
@@ -195,6 +200,8 @@ public:
     const sph::Parameters<double>& parameters() const override { return params_; }
     const Decomposition& decomposition() const override { return decomposition_; }
     std::array<double, 4> lastCriteria() const override { return lastCriteria_; }
+    std::string backendName() const override { return backend_->name(); }
+    const std::vector<std::string>& placement() const override { return placement_; }
 
 private:
     sph::StepReductions<Real> evaluateForces(bool reduce = true)
@@ -289,83 +296,118 @@ private:
         return order;
     }
 
-    // The new local set from the exchange: owned and ghosts in tag order, uploaded.
-    void receive(const std::vector<std::vector<char>>& messages, bool migration)
+    // The particles a rank receives in an exchange (its own share first, then the messages as
+    // they arrive), installed once all are in.
+    struct Incoming
     {
         sph::ParticleSet owned, ghosts;
         std::vector<std::uint64_t> ownedTags, ghostTags;
-        std::uint64_t total = 0;
-        for (std::size_t r = 0; r < messages.size(); ++r)
-        {
-            const std::vector<char>& m = messages[r];
-            if (m.empty())
-            {
-                continue; // at the start only rank 0 sends
-            }
-            ByteReader in(m);
-            const std::size_t before = owned.size();
-            unpackBlock(in, owned, ownedTags);
-            if (migration && int(r) != comm_.rank())
-            {
-                stats_.migratedIn += owned.size() - before;
-            }
-            unpackBlock(in, ghosts, ghostTags);
-            if (migration && comm_.master())
-            {
-                total += in.get<std::uint64_t>();
-                const auto n = std::size_t(in.get<std::uint64_t>());
-                for (std::size_t k = 0; k < n; ++k)
-                {
-                    excludedAtRoot_.push_back(in.get<sph::ExcludedParticle>());
-                }
-            }
-        }
-        if (migration && comm_.master())
-        {
-            globalCount_ = total;
-        }
-        // The gather before the first step sees the owned particles as received.
-        const std::vector<std::size_t> ownedOrder = tagOrder(ownedTags);
-        lastOwned_ = selectRows(owned, ownedOrder);
-        lastOwnedTags_.resize(ownedTags.size());
-        for (std::size_t k = 0; k < ownedOrder.size(); ++k)
-        {
-            lastOwnedTags_[k] = ownedTags[ownedOrder[k]];
-        }
+        std::uint64_t total = 0; // rank 0: the particles all ranks sent to their owners
+        // Rank 0: the exclusions reported by each rank (kept in rank order for the log).
+        std::vector<std::vector<sph::ExcludedParticle>> excluded;
+    };
+
+    // Starts the next local set: ids no longer owned, no start positions.
+    void beginIncoming()
+    {
         std::fill(counted_.begin(), counted_.end(), std::uint8_t(0));
-        for (std::uint32_t id : owned.id)
+        startPosition_.clear();
+        startPosition_.reserve(std::size_t(1.25 * double(ownedCount_)) + 16);
+    }
+
+    // Marks the owned particles in.owned from row "from" on (ids counted, start positions kept).
+    void markOwned(const Incoming& in, std::size_t from)
+    {
+        for (std::size_t k = from; k < in.owned.size(); ++k)
         {
+            const std::uint32_t id = in.owned.id[k];
             if (id >= counted_.size())
             {
                 throw std::logic_error("parallel: particle id beyond the id range");
             }
             counted_[id] = 1;
+            startPosition_.emplace(id, in.owned.position[k]);
         }
-        ownedCount_ = owned.size();
-        ghostCount_ = ghosts.size();
-        startPosition_.clear();
-        startPosition_.reserve(owned.size());
-        for (std::size_t k = 0; k < owned.size(); ++k)
+    }
+
+    // One message of the exchange, from rank "from": its owned and ghost blocks and, at rank 0
+    // after a step, the sender's count sent to owners and its exclusions.
+    void absorb(Incoming& in, const std::vector<char>& m, int from, bool migration)
+    {
+        if (m.empty())
         {
-            startPosition_.emplace(owned.id[k], owned.position[k]);
+            return; // at the start only rank 0 sends
         }
+        ByteReader r(m);
+        const std::size_t before = in.owned.size();
+        unpackBlock(r, in.owned, in.ownedTags);
+        if (migration && from != comm_.rank())
+        {
+            stats_.migratedIn += in.owned.size() - before;
+        }
+        markOwned(in, before);
+        unpackBlock(r, in.ghosts, in.ghostTags);
+        if (migration && comm_.master())
+        {
+            in.total += r.get<std::uint64_t>();
+            const auto n = std::size_t(r.get<std::uint64_t>());
+            in.excluded.resize(std::size_t(comm_.size()));
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                in.excluded[std::size_t(from)].push_back(r.get<sph::ExcludedParticle>());
+            }
+        }
+    }
+
+    // The new local set: owned and ghosts in tag order, uploaded.
+    void install(Incoming& in, bool migration)
+    {
+        if (migration && comm_.master())
+        {
+            globalCount_ = in.total;
+            for (const std::vector<sph::ExcludedParticle>& e : in.excluded)
+            {
+                excludedAtRoot_.insert(excludedAtRoot_.end(), e.begin(), e.end());
+            }
+        }
+        // The gather before the next step sees the owned particles in tag order.
+        const std::vector<std::size_t> ownedOrder = tagOrder(in.ownedTags);
+        lastOwned_ = selectRows(in.owned, ownedOrder);
+        lastOwnedTags_.resize(in.ownedTags.size());
+        for (std::size_t k = 0; k < ownedOrder.size(); ++k)
+        {
+            lastOwnedTags_[k] = in.ownedTags[ownedOrder[k]];
+        }
+        ownedCount_ = in.owned.size();
+        ghostCount_ = in.ghosts.size();
 
         // One set, owned then ghosts, uploaded in tag order.
-        std::vector<std::uint64_t> tags = ownedTags;
-        tags.insert(tags.end(), ghostTags.begin(), ghostTags.end());
-        sph::ParticleSet local = owned;
-        if (ghosts.size() > 0)
+        std::vector<std::uint64_t> tags = std::move(in.ownedTags);
+        tags.insert(tags.end(), in.ghostTags.begin(), in.ghostTags.end());
+        sph::ParticleSet local = std::move(in.owned);
+        if (in.ghosts.size() > 0)
         {
             if (local.size() == 0)
             {
-                local = ghosts;
+                local = std::move(in.ghosts);
             }
             else
             {
-                appendAll(local, ghosts);
+                appendAll(local, in.ghosts);
             }
         }
         backend_->uploadParticles(selectRows(local, tagOrder(tags)));
+    }
+
+    void receive(const std::vector<std::vector<char>>& messages)
+    {
+        Incoming in;
+        beginIncoming();
+        for (std::size_t r = 0; r < messages.size(); ++r)
+        {
+            absorb(in, messages[r], int(r), false);
+        }
+        install(in, false);
     }
 
     static void appendAll(sph::ParticleSet& a, const sph::ParticleSet& b)
@@ -396,6 +438,12 @@ private:
     // After the step: the particles owned at its start, in the order of the next step's sort
     // (stable by the cell of the new positions: what the serial sort will do), tagged with
     // (cell, index within the cell), migrate to their new owners and are copied to the halos.
+    //
+    // The messages travel while the rank prepares its own share of the next local set (the
+    // particles it keeps and the ghosts it makes of its own particles), checks the movement and
+    // unpacks the messages that have arrived (PendingExchange: sizes, then the messages, then
+    // each as it arrives).  With overlap off, each part is waited for as soon as it is posted
+    // (the measurement of what the overlap saves; the results are the same).
     void exchange(double start, double comm0, const std::vector<sph::ExcludedParticle>& excluded)
     {
         sph::ParticleSet all;
@@ -420,6 +468,7 @@ private:
                          [&](std::size_t a, std::size_t b) { return keyOf[a] < keyOf[b]; });
         std::vector<std::uint64_t> tagOfRow(all.size(), 0);
         std::vector<std::array<int, 3>> cellOfRow(all.size());
+        std::vector<std::size_t> mine;
         for (std::size_t k = 0; k < rows.size(); ++k)
         {
             const std::size_t i = rows[k];
@@ -431,52 +480,15 @@ private:
             }
             tagOfRow[i] = (std::uint64_t(key) << 32) | within;
             cellOfRow[i] = cellOf(key, grid_);
-        }
-
-        // The halo assumes a particle moves less than half a cell along each axis per step.
-        std::vector<std::size_t> mine;
-        for (std::size_t i : rows)
-        {
             if (isOwned(all.id[i]))
             {
                 mine.push_back(i);
-                sph::Vec3<double> d = all.position[i] - startPosition_.find(all.id[i])->second;
-                // Across a periodic boundary the position jumps by the period.
-                const auto unwrap = [](double& v, int periodic, int n, double size)
-                {
-                    if (periodic != 0)
-                    {
-                        const double length = double(n) * size;
-                        v -= length * std::round(v / length);
-                    }
-                };
-                unwrap(d.x, grid_.periodicX, grid_.nx, grid_.cellSize.x);
-                unwrap(d.y, grid_.periodicY, grid_.ny, grid_.cellSize.y);
-                unwrap(d.z, grid_.periodicZ, grid_.nz, grid_.cellSize.z);
-                if (std::fabs(d.x) > 0.5 * grid_.cellSize.x ||
-                    std::fabs(d.y) > 0.5 * grid_.cellSize.y ||
-                    std::fabs(d.z) > 0.5 * grid_.cellSize.z)
-                {
-                    std::ostringstream os;
-                    os << "parallel: particle " << all.id[i]
-                       << " moved more than half a cell of the neighbour search in one step; "
-                          "the halo of the domain decomposition assumes less (lower the CFL "
-                          "number)";
-                    throw FatalError(os.str());
-                }
             }
         }
-        lastOwned_ = selectRows(all, mine);
-        lastOwnedTags_.resize(mine.size());
-        for (std::size_t k = 0; k < mine.size(); ++k)
-        {
-            lastOwnedTags_[k] = tagOfRow[mine[k]];
-        }
 
-        // Dynamic load balancing by the measured compute time since the last rebalance.
-        const double compute = (MPI_Wtime() - start) - (comm_.seconds() - comm0);
-        stats_.computeSeconds += compute;
-        balanceSeconds_ += compute;
+        // Dynamic load balancing by the measured compute time since the last rebalance (up to
+        // here: the force evaluations and integration, the download and the tags).
+        balanceSeconds_ += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
         ++stats_.steps;
         if (balanceEvery_ > 0 && stats_.steps % std::uint64_t(balanceEvery_) == 0)
         {
@@ -503,28 +515,115 @@ private:
                 std::to_string(ownedCount_) + " particles - " + std::to_string(excluded.size()) +
                 " excluded != " + std::to_string(mine.size()) + " sent to their owners");
         }
+        // The messages to the other ranks; this rank's own share is not packed.
+        const auto me = std::size_t(comm_.rank());
         std::vector<std::vector<char>> send(std::size_t(comm_.size()));
-        packAll(all, tagOfRow, owned, ghosts, send);
-        // Rank 0's message carries the exclusions and the count sent to owners: the global count
-        // and the exclusion report without another collective.
+        for (std::size_t r = 0; r < send.size(); ++r)
         {
-            ByteWriter w;
-            w.bytes().swap(send[0]);
-            w.put(std::uint64_t(mine.size()));
-            w.put(std::uint64_t(excluded.size()));
-            for (const sph::ExcludedParticle& e : excluded)
+            if (r == me)
             {
-                w.put(e);
+                continue;
             }
-            w.bytes().swap(send[0]);
+            ByteWriter w;
+            packRows(w, all, tagOfRow, owned[r]);
+            packRows(w, all, tagOfRow, ghosts[r]);
+            // Rank 0's message carries the exclusions and the count sent to owners: the global
+            // count and the exclusion report without another collective.
+            if (r == 0)
+            {
+                w.put(std::uint64_t(mine.size()));
+                w.put(std::uint64_t(excluded.size()));
+                for (const sph::ExcludedParticle& e : excluded)
+                {
+                    w.put(e);
+                }
+            }
+            send[r].swap(w.bytes());
         }
         const double beforeExchange = comm_.seconds();
-        std::vector<std::vector<char>> received = comm_.exchange(send);
+        const std::unique_ptr<PendingExchange> x = comm_.startExchange(std::move(send));
+        if (!overlap_)
+        {
+            x->complete();
+        }
+
+        // While the sizes travel: the movement check, and this rank's own share.
+        checkMovement(all, mine);
+        Incoming in;
+        in.owned = selectRows(all, owned[me]);
+        in.ownedTags = tagsOf(tagOfRow, owned[me]);
+        in.ghosts = selectRows(all, ghosts[me]);
+        in.ghostTags = tagsOf(tagOfRow, ghosts[me]);
+        if (comm_.master())
+        {
+            in.total = mine.size();
+            in.excluded.resize(std::size_t(comm_.size()));
+            in.excluded[0] = excluded;
+        }
+        x->post();
+
+        // While the messages travel: the ids and start positions of the particles it keeps.
+        beginIncoming();
+        markOwned(in, 0);
+        for (int from = x->next(); from >= 0; from = x->next())
+        {
+            absorb(in, x->received(from), from, true);
+        }
         stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
-        receive(received, true);
+        install(in, true);
         stats_.ownedSum += double(ownedCount_);
         stats_.ghostSum += double(ghostCount_);
         stats_.commSeconds += comm_.seconds() - comm0;
+        stats_.computeSeconds += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
+    }
+
+    static std::vector<std::uint64_t> tagsOf(const std::vector<std::uint64_t>& tagOfRow,
+                                             const std::vector<std::size_t>& rows)
+    {
+        std::vector<std::uint64_t> tags(rows.size());
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            tags[k] = tagOfRow[rows[k]];
+        }
+        return tags;
+    }
+
+    static void packRows(ByteWriter& w, const sph::ParticleSet& ps,
+                         const std::vector<std::uint64_t>& tagOfRow,
+                         const std::vector<std::size_t>& rows)
+    {
+        packBlock(w, ps, rows, tagsOf(tagOfRow, rows));
+    }
+
+    // The halo assumes a particle moves less than half a cell along each axis per step.
+    void checkMovement(const sph::ParticleSet& all, const std::vector<std::size_t>& mine) const
+    {
+        for (std::size_t i : mine)
+        {
+            sph::Vec3<double> d = all.position[i] - startPosition_.find(all.id[i])->second;
+            // Across a periodic boundary the position jumps by the period.
+            const auto unwrap = [](double& v, int periodic, int n, double size)
+            {
+                if (periodic != 0)
+                {
+                    const double length = double(n) * size;
+                    v -= length * std::round(v / length);
+                }
+            };
+            unwrap(d.x, grid_.periodicX, grid_.nx, grid_.cellSize.x);
+            unwrap(d.y, grid_.periodicY, grid_.ny, grid_.cellSize.y);
+            unwrap(d.z, grid_.periodicZ, grid_.nz, grid_.cellSize.z);
+            if (std::fabs(d.x) > 0.5 * grid_.cellSize.x ||
+                std::fabs(d.y) > 0.5 * grid_.cellSize.y || std::fabs(d.z) > 0.5 * grid_.cellSize.z)
+            {
+                std::ostringstream os;
+                os << "parallel: particle " << all.id[i]
+                   << " moved more than half a cell of the neighbour search in one step; "
+                      "the halo of the domain decomposition assumes less (lower the CFL "
+                      "number)";
+                throw FatalError(os.str());
+            }
+        }
     }
 
     Communicator& comm_;
@@ -532,7 +631,9 @@ private:
     sph::Parameters<Real> p_;
     sph::CellGridView<Real> grid_;
     Decomposition decomposition_;
-    std::unique_ptr<sph::CpuBackend<Real>> backend_;
+    std::vector<std::string> placement_; // rank 0: one line per rank
+    bool overlap_ = true;
+    std::unique_ptr<sph::Backend<Real>> backend_;
     std::vector<std::uint8_t> counted_; // by id: owned by this rank
     std::size_t ownedCount_ = 0, ghostCount_ = 0;
     std::uint64_t globalCount_ = 0;
@@ -550,7 +651,8 @@ private:
 
 template <class Real>
 std::unique_ptr<DistributedEngine> makeOf(Communicator& comm, const InitHeader& h,
-                                          const EngineSetup* setup)
+                                          const EngineSetup* setup,
+                                          std::vector<std::string> placement)
 {
     sph::Parameters<Real> p = sph::convertParameters<Real>(h.params);
     sph::finaliseParameters(p);
@@ -607,7 +709,7 @@ std::unique_ptr<DistributedEngine> makeOf(Communicator& comm, const InitHeader& 
         return nullptr; // rank 0 failed to decompose
     }
     return std::make_unique<EngineImpl<Real>>(comm, h, setup, Decomposition::deserialize(data),
-                                              grid, p);
+                                              grid, p, std::move(placement));
 }
 
 } // namespace
@@ -622,6 +724,8 @@ std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
         h.doublePrecision = setup->doublePrecision ? 1 : 0;
         h.balanceEvery = setup->balanceEvery;
         h.balanceTolerance = setup->balanceTolerance;
+        h.cuda = setup->backend == "cuda" ? 1 : 0;
+        h.overlap = setup->overlapExchange ? 1 : 0;
         h.params = setup->params;
         std::uint32_t maxId = 0;
         for (std::uint32_t id : setup->particles.id)
@@ -635,7 +739,15 @@ std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
     {
         return nullptr;
     }
-    return h.doublePrecision != 0 ? makeOf<double>(comm, h, setup) : makeOf<float>(comm, h, setup);
+    // Each rank takes its device (cuda: its GPU, before the backend is made) and says where it
+    // runs; a rank that cannot stops all of them, with every rank's reason at rank 0.
+    std::vector<std::string> placement;
+    if (!placeRanks(comm, h.cuda != 0, placement))
+    {
+        return nullptr;
+    }
+    return h.doublePrecision != 0 ? makeOf<double>(comm, h, setup, std::move(placement))
+                                  : makeOf<float>(comm, h, setup, std::move(placement));
 }
 
 } // namespace scour::parallel

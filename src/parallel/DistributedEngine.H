@@ -38,8 +38,17 @@
 // double), whatever the number of ranks, and restarts cross between serial and parallel runs.
 //
 // Output: gather() collects every particle at rank 0 in the serial order (the serial layout of
-// the time directories is written there).  Only the CPU backend is available (one GPU per rank
-// is future work: reduceCounted is CPU-only).
+// the time directories is written there).
+//
+// Backends: cpu, or cuda with one GPU per rank (RankDevice.H selects it).  The engine uses only
+// the Backend interface (upload, download, the phases and reduceCounted), so both run the same
+// code; the exchange goes through the host (download, pack, upload) on either.
+//
+// The exchange is non-blocking (PendingExchange): while the sizes and then the messages travel,
+// the rank checks the movement, selects the particles it keeps and the ghosts it makes for
+// itself, marks its owned ids and unpacks each message as it arrives; it then uploads the new
+// local set.  The interior forces are not computed behind the exchange: that needs a force
+// evaluation over a subset of the cells (docs/parallel.md, "What is not in").
 
 #include "Communicator.H"
 #include "Decomposition.H"
@@ -65,6 +74,8 @@ struct EngineSetup
     DecompositionSettings decomposition;
     int balanceEvery = 0;          // dynamic load balancing every N steps (0: off)
     double balanceTolerance = 0.1; // a slab boundary moves when one side is 10% slower
+    std::string backend = "cpu";   // or "cuda": one GPU per rank (RankDevice.H)
+    bool overlapExchange = true;   // the exchange travels while the rank does its local share
 };
 
 struct StepArguments
@@ -80,7 +91,7 @@ struct StepArguments
 struct RankStatistics
 {
     std::uint64_t steps = 0;
-    double computeSeconds = 0;    // the backend's phases and the packing of the exchange
+    double computeSeconds = 0;    // outside MPI calls: the phases, the exchange's host work
     double commSeconds = 0;       // inside MPI calls (including the wait for the other ranks)
     double reduceSeconds = 0;     // of which the global dt (waits for the slowest force evaluation)
     double exchangeSeconds = 0;   // of which migration and halo (the all-to-all)
@@ -114,10 +125,15 @@ public:
     virtual bool doublePrecision() const = 0;
     virtual const sph::Parameters<double>& parameters() const = 0;
     virtual const Decomposition& decomposition() const = 0;
+    // "cpu" or "cuda".
+    virtual std::string backendName() const = 0;
+    // Rank 0: where each rank runs (host, local rank, device), one line per rank.
+    virtual const std::vector<std::string>& placement() const = 0;
 };
 
 // Collective: rank 0 passes the setup, the other ranks nullptr.  FatalError (on rank 0, before
-// anything is sent) for a decomposition that does not fit the grid.
+// anything is sent) for a decomposition that does not fit the grid; FatalError on rank 0 naming
+// the ranks when a rank found no GPU for -device cuda (nullptr on the other ranks).
 std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
                                                          const EngineSetup* setup);
 

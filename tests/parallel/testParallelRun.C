@@ -72,7 +72,7 @@ void setEntry(const fs::path& file, const std::string& key, const std::string& v
 }
 
 void writeDecomposeParDict(const fs::path& d, int n, const std::string& method,
-                           const std::string& slabs)
+                           const std::string& slabs, const std::string& extra = "")
 {
     std::ostringstream os;
     os << "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
@@ -81,7 +81,8 @@ void writeDecomposeParDict(const fs::path& d, int n, const std::string& method,
        << "; }\n"
        // Rebalance often, so that the slab boundaries move (and particles migrate) during the
        // short runs of the tests; the results must not depend on it.
-       << "loadBalancing { every 25; tolerance 0.05; }\n";
+       << "loadBalancing { every 25; tolerance 0.05; }\n"
+       << extra;
     writeFileAtomically(d / "system" / "decomposeParDict", os.str());
 }
 
@@ -238,11 +239,26 @@ TEST_F(ParallelRun, DamBreakOnTwoAndThreeRanksEqualsTheSerialRunAndRestartsCross
     const fs::path s = makeCase("damBreakSerial", fill, endTime, endTime / 2);
     const fs::path p2 = copyCase(s, "damBreakNp2");
     const fs::path p3 = copyCase(s, "damBreakNp3");
-    writeDecomposeParDict(p2, 2, "simple", "(2 1 1)");
+    // np 2 with the exchange waited for as soon as it is posted, np 3 overlapped (the default):
+    // the order of the local work around the messages must not change a bit.
+    writeDecomposeParDict(p2, 2, "simple", "(2 1 1)", "overlapExchange no;\n");
     writeDecomposeParDict(p3, 3, "hierarchical", "(3 1 1)");
     ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
     ASSERT_EQ(parallel(p2, 2, "np2"), 0) << slurp(p2 / "log.np2");
     ASSERT_EQ(parallel(p3, 3, "np3"), 0) << slurp(p3 / "log.np3");
+    EXPECT_NE(slurp(p2 / "log.np2").find("exchange not overlapped"), std::string::npos);
+    // Every rank says where it runs: its place on the host (MPI_Comm_split_type: the 3 ranks
+    // share this machine) and its backend.
+    for (int r = 0; r < 3; ++r)
+    {
+        const std::string line = "rank " + std::to_string(r) + ": host ";
+        const std::string where =
+            ", local rank " + std::to_string(r) + " of 3, cpu backend, 1 OpenMP thread\n";
+        const std::string log = slurp(p3 / "log.np3");
+        const std::size_t at = log.find(line);
+        ASSERT_NE(at, std::string::npos) << log;
+        EXPECT_NE(log.find(where, at), std::string::npos) << log;
+    }
 
     const std::string end = "0.072", half = "0.036";
     const auto state = sphCase::readRunState(s / end);
@@ -384,10 +400,10 @@ TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePre
 TEST_F(ParallelRun, BadSetupsStopAllRanksWithAClearError)
 {
     const fs::path d = makeCase("bad", "(0 0 -1) (0.1461 0.292 1)", 0.01, 0.01);
-    const auto run = [&](int np, const std::string& extra)
+    const auto run = [&](int np, const std::string& extra, const std::string& env = "")
     {
         return runIn(d,
-                     "timeout 120 " + std::string(SCOUR_MPIRUN) + " --oversubscribe -np " +
+                     env + "timeout 120 " + std::string(SCOUR_MPIRUN) + " --oversubscribe -np " +
                          std::to_string(np) + " " + SCOUR_SOLVER + " -parallel " + extra,
                      "bad");
     };
@@ -401,8 +417,22 @@ TEST_F(ParallelRun, BadSetupsStopAllRanksWithAClearError)
     EXPECT_NE(log().find("numberOfSubdomains 2 is not the number of MPI ranks, 3"),
               std::string::npos)
         << log();
-    EXPECT_EQ(run(2, "-device cuda"), 1);
-    EXPECT_NE(log().find("use the cpu backend"), std::string::npos) << log();
+    // -device cuda with no GPU visible (CUDA_VISIBLE_DEVICES empty, so also on a GPU machine):
+    // with CUDA built, every rank tries to take its GPU and the error at rank 0 names both; a
+    // build without CUDA refuses the backend itself (the same start of the message).
+    EXPECT_EQ(run(2, "-device cuda", "CUDA_VISIBLE_DEVICES= "), 1);
+    EXPECT_NE(log().find("--> FOAM FATAL ERROR"), std::string::npos) << log();
+    EXPECT_NE(log().find("-device cuda with -parallel: "), std::string::npos) << log();
+#if defined(SCOUR_HAVE_CUDA)
+    for (const char* rank : {"rank 0: host ", "rank 1: host "})
+    {
+        const std::size_t at = log().find(rank);
+        ASSERT_NE(at, std::string::npos) << log();
+        EXPECT_NE(log().find("no GPU: cudaGetDeviceCount", at), std::string::npos) << log();
+    }
+#endif
+    EXPECT_EQ(run(2, "-device cpu -gpu 1"), 1);
+    EXPECT_NE(log().find("-gpu with -parallel"), std::string::npos) << log();
     EXPECT_FALSE(fs::exists(d / "0.01"));
 }
 

@@ -6,6 +6,7 @@
 #include "Communicator.H"
 #include "Decomposition.H"
 #include "DistributedEngine.H"
+#include "backends/BackendFactory.H"
 #include "dictionary/Dictionary.H"
 
 #include <Banner.H>
@@ -100,7 +101,7 @@ public:
         return ps;
     }
     unsigned particleCount() const override { return unsigned(engine_->particleCount()); }
-    std::string backendName() const override { return "cpu"; }
+    std::string backendName() const override { return engine_->backendName(); }
     bool doublePrecision() const override { return engine_->doublePrecision(); }
     const sph::Parameters<double>& parameters() const override { return engine_->parameters(); }
 
@@ -112,9 +113,10 @@ private:
     std::unique_ptr<parallel::DistributedEngine> engine_;
 };
 
-// The load balancing entries ScourSPH adds to decomposeParDict (OpenFOAM's tools ignore them):
-//   loadBalancing { every 100; tolerance 0.2; }   // every: steps between rebalances, 0: off
-void readLoadBalancing(const std::filesystem::path& caseDir, parallel::EngineSetup& s)
+// The entries ScourSPH adds to decomposeParDict (OpenFOAM's tools ignore them):
+//   loadBalancing   { every 100; tolerance 0.2; }   // every: steps between rebalances, 0: off
+//   overlapExchange yes;   // the halo exchange travels while the rank does its local share
+void readScourEntries(const std::filesystem::path& caseDir, parallel::EngineSetup& s)
 {
     const Dictionary d = Dictionary::read(caseDir / "system" / "decomposeParDict");
     s.balanceEvery = 100;
@@ -127,6 +129,7 @@ void readLoadBalancing(const std::filesystem::path& caseDir, parallel::EngineSet
         s.balanceTolerance = lb->getCheckOrDefault<double>(
             "tolerance", s.balanceTolerance, [](double v) { return v > 0; }, "> 0");
     }
+    s.overlapExchange = d.getOrDefault<bool>("overlapExchange", true);
 }
 
 void printStatistics(std::ostream& log, const std::vector<parallel::RankStatistics>& all)
@@ -164,10 +167,12 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
                              const sph::ParticleSet& particles,
                              const sphCase::CaseAxes& axes) -> std::unique_ptr<SphEngine>
     {
-        if (backend != "cpu")
+        const std::vector<std::string> available = sph::availableBackends();
+        if (std::find(available.begin(), available.end(), backend) == available.end())
         {
-            throw FatalError("-parallel: the MPI runs use the cpu backend (one GPU per rank, "
-                             "-device cuda, is not available yet); run with -device cpu");
+            throw FatalError("-device " + backend +
+                             " with -parallel: this scourSphFoam was built without that "
+                             "backend (CUDA is built when nvcc is found)");
         }
         parallel::EngineSetup setup;
         setup.decomposition = parallel::readDecomposeParDict(caseDir, axes);
@@ -179,7 +184,8 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
                              " (mpirun -np " + std::to_string(setup.decomposition.subdomains) +
                              ")");
         }
-        readLoadBalancing(caseDir, setup);
+        readScourEntries(caseDir, setup);
+        setup.backend = backend;
         setup.doublePrecision = doublePrecision;
         setup.params = params;
         setup.particles = particles;
@@ -190,11 +196,21 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
                   << (setup.balanceEvery > 0
                           ? "every " + std::to_string(setup.balanceEvery) + " steps"
                           : std::string("off"))
+                  << "; exchange " << (setup.overlapExchange ? "overlapped" : "not overlapped")
                   << "\n";
+        for (const std::string& line : engine->engine().placement())
+        {
+            std::cout << "    " << line << "\n";
+        }
         return e;
     };
     try
     {
+        if (options.gpu)
+        {
+            throw FatalError("-gpu with -parallel: each rank takes GPU (local rank modulo the "
+                             "number of GPUs); restrict them with CUDA_VISIBLE_DEVICES");
+        }
         printBanner(std::cout, args, comm.size());
         int rc = 0;
         {

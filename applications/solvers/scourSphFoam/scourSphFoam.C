@@ -29,7 +29,7 @@ int main(int argc, char* argv[])
                            "cores)");
             args.addBoolOption("parallel",
                                "Run in parallel with MPI: mpirun -np N scourSphFoam -parallel "
-                               "(system/decomposeParDict; cpu backend)");
+                               "(system/decomposeParDict; -device cuda: one GPU per rank)");
             args.addBoolOption("noFunctionObjects",
                                "Do not execute the function objects of system/controlDict");
             args.addNote("SIGINT and SIGTERM write the next time step and stop cleanly.");

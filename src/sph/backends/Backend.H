@@ -15,6 +15,7 @@
 #include "integration/IntegrationStage.H"
 #include "integration/TimeStepCriteria.H"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,12 @@ public:
 
     // Max over particles of reductionTerms (combineReductions).
     virtual StepReductions<Real> reduce() const = 0;
+
+    // reduce() over the particles whose id is marked (counted[id] != 0; ids at or beyond
+    // counted.size() are not counted): a rank of a parallel run (src/parallel) leaves out the
+    // ghost copies of its neighbours' particles, whose outputs near the edge of the halo are
+    // computed from incomplete neighbourhoods and must not decide the global time step.
+    virtual StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const = 0;
 
     // integrateParticle over all particles; time is t^n, the start of the step.
     virtual void integrate(IntegrationStage stage, Real dt, double time) = 0;

@@ -43,6 +43,7 @@ public:
     void updateSpsStress() override;
     void updateSedimentState() override;
     StepReductions<Real> reduce() const override;
+    StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
     void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
@@ -58,11 +59,6 @@ public:
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
     // pairs excluded, as there): the count behind "pair interactions per second".
     std::uint64_t countPairs() const;
-    // reduce() over the particles whose id is marked (counted[id] != 0; ids at or beyond
-    // counted.size() are not counted): a rank of a parallel run (src/parallel) leaves out the
-    // ghost copies of its neighbours' particles, whose outputs near the edge of the halo are
-    // computed from incomplete neighbourhoods and must not decide the global time step.
-    StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const;
 
 private:
     // One copy of the persistent arrays (two of them: the sort permutes from one to the other).

@@ -64,6 +64,7 @@ public:
     void updateSpsStress() override;
     void updateSedimentState() override;
     StepReductions<Real> reduce() const override;
+    StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
     void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
@@ -174,6 +175,7 @@ private:
     // Reductions (const methods: scratch is mutable).
     mutable DeviceBuffer<std::uint8_t> reduceTemp_{"reduction temporary storage"};
     mutable DeviceBuffer<std::uint8_t> reduceResult_{"reduction result"};
+    mutable DeviceBuffer<std::uint8_t> counted_{"counted particles by id (parallel ranks)"};
     void* pinned_ = nullptr; // page-locked host word(s) for the read-backs
     mutable bool nonFiniteSeen_ = false;
     // Flagged particles counted by collectExcluded since the last integrate (known: the next sort

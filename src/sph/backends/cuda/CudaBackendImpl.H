@@ -321,6 +321,24 @@ template <class Real> struct CombineFlagged
     }
 };
 
+// The terms of the particles whose id is marked (reduceCounted: a parallel rank's own
+// particles); the others give the identity of combineReductions.
+template <class Real> struct CountedReductionTerms
+{
+    ParticleReductionTerms<Real> terms;
+    const std::uint8_t* counted;
+    std::uint32_t marks;
+    __device__ FlaggedReductions<Real> operator()(unsigned i) const
+    {
+        const std::uint32_t id = terms.v.id[i];
+        if (id >= marks || counted[id] == 0)
+        {
+            return {StepReductions<Real>{}, 0};
+        }
+        return terms(i);
+    }
+};
+
 struct IsFlagged
 {
     const int* exclusion;
@@ -1008,6 +1026,39 @@ template <class Real> StepReductions<Real> CudaBackend<Real>::reduce() const
                     ParticleReductionTerms<Real>{view(), deviceParams_.data()},
                     CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
                     "cub::DeviceReduce::TransformReduce (time-step maxima)");
+    SCOUR_CUDA_CHECK(
+        cudaMemcpyAsync(pinned_, result, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
+        "read back of the time-step maxima");
+    endPhase();
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "time-step maxima");
+    harvestPhases();
+    const Flagged host = *static_cast<const Flagged*>(pinned_);
+    if (host.nonFinite != 0)
+    {
+        nonFiniteSeen_ = true;
+    }
+    return host.r;
+}
+
+template <class Real>
+StepReductions<Real>
+CudaBackend<Real>::reduceCounted(const std::vector<std::uint8_t>& counted) const
+{
+    if (n_ == 0)
+    {
+        return StepReductions<Real>{};
+    }
+    beginPhase(phaseUpdate);
+    // The marks change with every exchange of a parallel run (once a step): copied each call.
+    counted_.upload(counted.data(), counted.size(), stream_);
+    using Flagged = FlaggedReductions<Real>;
+    auto* result = reinterpret_cast<Flagged*>(reduceResult_.data());
+    transformReduce(
+        reduceTemp_, result, n_,
+        CountedReductionTerms<Real>{ParticleReductionTerms<Real>{view(), deviceParams_.data()},
+                                    counted_.data(), std::uint32_t(counted.size())},
+        CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
+        "cub::DeviceReduce::TransformReduce (time-step maxima of counted particles)");
     SCOUR_CUDA_CHECK(
         cudaMemcpyAsync(pinned_, result, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
         "read back of the time-step maxima");
