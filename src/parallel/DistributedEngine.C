@@ -541,6 +541,7 @@ private:
             send[r].swap(w.bytes());
         }
         const double beforeExchange = comm_.seconds();
+        const double windowStart = MPI_Wtime();
         const std::unique_ptr<PendingExchange> x = comm_.startExchange(std::move(send));
         if (!overlap_)
         {
@@ -570,6 +571,8 @@ private:
             absorb(in, x->received(from), from, true);
         }
         stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
+        stats_.windowWorkSeconds +=
+            (MPI_Wtime() - windowStart) - (comm_.seconds() - beforeExchange);
         install(in, true);
         stats_.ownedSum += double(ownedCount_);
         stats_.ghostSum += double(ghostCount_);

@@ -91,10 +91,13 @@ struct StepArguments
 struct RankStatistics
 {
     std::uint64_t steps = 0;
-    double computeSeconds = 0;    // outside MPI calls: the phases, the exchange's host work
-    double commSeconds = 0;       // inside MPI calls (including the wait for the other ranks)
-    double reduceSeconds = 0;     // of which the global dt (waits for the slowest force evaluation)
-    double exchangeSeconds = 0;   // of which migration and halo (the all-to-all)
+    double computeSeconds = 0;  // outside MPI calls: the phases, the exchange's host work
+    double commSeconds = 0;     // inside MPI calls (including the wait for the other ranks)
+    double reduceSeconds = 0;   // of which the global dt (waits for the slowest force evaluation)
+    double exchangeSeconds = 0; // of which migration and halo (the all-to-all)
+    // The local work between the start of the exchange and the last message (overlapped with
+    // the messages when overlapExchange; done after them otherwise).
+    double windowWorkSeconds = 0;
     double ownedSum = 0;          // owned particles summed over steps
     double ghostSum = 0;          // ghosts summed over steps
     std::uint64_t migratedIn = 0; // particles that came from another rank's box

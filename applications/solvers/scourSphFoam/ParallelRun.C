@@ -142,12 +142,12 @@ void printStatistics(std::ostream& log, const std::vector<parallel::RankStatisti
         const parallel::RankStatistics& s = all[r];
         const double steps = s.steps > 0 ? double(s.steps) : 1.0;
         log << "    rank " << r << ": compute " << std::setprecision(4)
-            << 1e3 * s.computeSeconds / steps << " ms, communication "
-            << 1e3 * s.commSeconds / steps << " ms (dt " << 1e3 * s.reduceSeconds / steps
-            << ", exchange " << 1e3 * s.exchangeSeconds / steps << "), owned "
-            << std::setprecision(6) << std::lround(s.ownedSum / steps) << ", ghosts "
-            << std::lround(s.ghostSum / steps) << ", migrated in " << s.migratedIn
-            << ", rebalances " << s.rebalances << "\n";
+            << 1e3 * s.computeSeconds / steps << " ms (" << 1e3 * s.windowWorkSeconds / steps
+            << " of it in the exchange window), communication " << 1e3 * s.commSeconds / steps
+            << " ms (dt " << 1e3 * s.reduceSeconds / steps << ", exchange "
+            << 1e3 * s.exchangeSeconds / steps << "), owned " << std::setprecision(6)
+            << std::lround(s.ownedSum / steps) << ", ghosts " << std::lround(s.ghostSum / steps)
+            << ", migrated in " << s.migratedIn << ", rebalances " << s.rebalances << "\n";
         comm += s.commSeconds / steps;
         compute += s.computeSeconds / steps;
     }

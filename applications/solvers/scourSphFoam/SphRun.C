@@ -251,7 +251,7 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
         options.makeEngine
             ? options.makeEngine(device, case_.settings.doublePrecision, p, particles, case_.axes)
             : makeSphEngine(device, case_.settings.doublePrecision, p, particles);
-    setUpFaultChecks(particles, device);
+    setUpFaultChecks(particles, device, bool(options.makeEngine));
 
     if (case_.settings.writeVTK)
     {
@@ -500,7 +500,8 @@ int SphRun::run()
     return 0;
 }
 
-void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device)
+void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device,
+                              bool parallel)
 {
     const sphCase::CaseSettings& s = case_.settings;
     const sph::Parameters<double>& p = engine_->parameters();
@@ -510,10 +511,11 @@ void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string
     // (sqrt(h/|a|)) or a speed of sound a thousand times higher: a blow-up, not a flow.
     dtFloor_ = p.dtFixed > 0 ? 0.0 : s.dtFloor > 0 ? s.dtFloor : 1e-3 * dn.dtEstimate;
     // A copy of the particles every step costs about as much as one pass over them on the CPU,
-    // but a transfer over PCIe on the GPU, which is then made every 100 steps.
-    lastGoodEvery_ = std::uint64_t(s.lastGoodEvery > 0 ? s.lastGoodEvery
-                                   : device == "cuda"  ? 100
-                                                       : 1);
+    // but a transfer over PCIe on the GPU, or a gather of all ranks' particles to rank 0 in a
+    // parallel run, which are then made every 100 steps.
+    lastGoodEvery_ = std::uint64_t(s.lastGoodEvery > 0            ? s.lastGoodEvery
+                                   : device == "cuda" || parallel ? 100
+                                                                  : 1);
     startSteps_ = steps_;
     enclosure_ = std::make_unique<sph::WallEnclosure>(initial, p);
     facts_.dtAtRest = dn.dtEstimate;

@@ -64,7 +64,9 @@ private:
     // limits { action stop; }, the time step against dtFloor, particles escaped through the
     // walls; a fault writes the last good state and throws the report.  rememberGoodState
     // keeps the state after a good step (every lastGoodEvery steps).
-    void setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device);
+    // parallel: a copy of the particles is a gather to rank 0 (-parallel).
+    void setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device,
+                          bool parallel);
     void checkStep(const std::vector<sph::ExcludedParticle>& excluded, double dt, double endOfStep);
     void rememberGoodState();
     [[noreturn]] void stopOnFault(sph::FaultKind kind, int reason,
