@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <vector>
 
@@ -187,6 +188,9 @@ ChannelResult runChannel(const ChannelFlow& f, int across, double t1)
         res.drift = std::max(res.drift, std::fabs(r2[k].u - r1[k].u) / umax);
     }
     res.plugHalfWidth = plugHalfWidth(r2, f.n);
+    std::printf("xi = %g, n = %g: profile error %.2f%%, drift %.2f%%, y0 %+.1f%%\n", f.xi, f.n,
+                100 * res.profileError, 100 * res.drift,
+                100 * (res.plugHalfWidth / (f.xi * halfWidth) - 1));
     return res;
 }
 
@@ -251,6 +255,10 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // scaled; }) the first row is within 0.3% but the plug runs 6.7% fast at 0.06 s and still
 // drifting: the Shepard drag had hidden the eta^2 bias of the Morris operator (its Laplacian 1.5%
 // weak on the lattice, x3 in u_max at xi = 0.5 through y0).  The default wall is kept here.
+// Second pass: the scaled wall with the sediment term's guard at 1e-4 h^2 gives 2.86% at t2
+// (drift 0.35%) but 3.54% at 0.06 s (drift 0.42%): under 3% only before the relaxation from the
+// closed form is over (the rest is the yield-surface smoothing over a support), and the smaller
+// guard moves the 42-degree wedge of testSedimentBed.C; not adopted, 5% kept.
 //
 // Tolerances: 3% (the issue's) for the profile and y0 at xi = 0.25, Bingham and HB; at xi = 0.5,
 // where 30 particles across leave 7.5 dp of sheared layer and 3% is not reached, 5%.
