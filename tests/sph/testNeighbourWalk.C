@@ -53,22 +53,24 @@ Counts compareWalks(bool periodicX)
     const auto n = unsigned(c.particles.size());
 
     // Sorted by cell (stable, as both backends sort), the two kinds of cell table.
+    // Cell keys and offsets as the backends' upload splits the positions.
     std::vector<std::uint32_t> key(n);
+    std::vector<Vec3<float>> offset(n);
     for (unsigned i = 0; i < n; ++i)
     {
-        key[i] = cellKeyOfPosition(c.particles.position[i], g);
+        key[i] = splitPosition(c.particles.position[i], g, offset[i]);
     }
     std::vector<unsigned> order(n);
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(),
                      [&](unsigned a, unsigned b) { return key[a] < key[b]; });
     std::vector<std::uint32_t> sortedKey(n);
-    std::vector<Vec3<double>> pos(n);
     std::vector<Real4<float>> relPosMass(n);
     for (unsigned d = 0; d < n; ++d)
     {
         sortedKey[d] = key[order[d]];
-        pos[d] = c.particles.position[order[d]];
+        const Vec3<float>& o = offset[order[d]];
+        relPosMass[d] = {o.x, o.y, o.z, 0};
     }
     // markCellRange (CPU backend: empty cells [0, 0)) and the CUDA backend's filled table.
     std::vector<std::uint32_t> begin0(g.numCells, 0), end0(g.numCells, 0);
@@ -86,13 +88,8 @@ Counts compareWalks(bool periodicX)
     }
     ParticleView<float> v;
     v.n = n;
-    v.pos = pos.data();
     v.relPosMass = relPosMass.data();
     v.cellKey = sortedKey.data();
-    for (unsigned i = 0; i < n; ++i)
-    {
-        updateRelativePosition(i, v, g);
-    }
 
     const float support2 = p.support * p.support;
     Counts counts;

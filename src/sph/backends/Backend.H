@@ -34,9 +34,10 @@ public:
     // change.
     virtual void setParameters(const Parameters<Real>& params, const CellGridView<Real>& grid) = 0;
 
-    // Copies particles in (converted to Real; replaces any earlier set; the start-of-step copies
-    // pos0/velRho0 are initialised to the same state, or velRho0 to previousVelocity/Density when
-    // given (Verlet restart); exclusion flags to 0; the lagged stress and the pore pressure to
+    // Copies particles in (converted to Real; the positions split into cell key and offset by
+    // splitPositions, backends/PositionTransfer.H; replaces any earlier set; the start-of-step
+    // copies pos0/velRho0 are initialised to the same state, or velRho0 to previousVelocity/Density
+    // when given (Verlet restart); exclusion flags to 0; the lagged stress and the pore pressure to
     // the given ones, or 0).
     virtual void uploadParticles(const ParticleSet& particles) = 0;
 
@@ -48,10 +49,10 @@ public:
     // Active particles (excluded ones are removed by the next sortParticles).
     virtual unsigned particleCount() const = 0;
 
-    // Cell keys (computeCellKey), stable sort by key (CUB radix sort on the GPU, a counting sort
-    // on the CPU: both stable, so both backends keep the same order), permutation of the
-    // persistent arrays (copyParticle), removal of the excluded particles (they sort last),
-    // cell ranges (markCellRange) and positions relative to the cells (updateRelativePosition).
+    // Cell keys (computeCellKey: re-bins the particles whose offsets left their cells, wraps
+    // periodic axes), stable sort by key (CUB radix sort on the GPU, a counting sort on the CPU:
+    // both stable, so both backends keep the same order), permutation of the persistent arrays
+    // (copyParticle), removal of the excluded particles (they sort last), cell ranges.
     virtual void sortParticles() = 0;
 
     // mDBC: computeMdbcDensity over all particles (only walls do work).

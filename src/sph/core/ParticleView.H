@@ -22,12 +22,16 @@ template <class Real> struct ParticleView
     unsigned n = 0; // active particles
 
     // --- persistent
-    Vec3<double>* pos = nullptr;       // global position (double: 30 m at dp = 1 mm)
-    Real4<Real>* relPosMass = nullptr; // xyz: position relative to the origin of its cell; w: mass
+    // The position is the cell (cellKey) and the offset from the cell's origin (relPosMass.xyz,
+    // Real): no global position is stored (neighbours/CellGrid.H: cellPosition, splitPosition;
+    // a 30 m domain at dp = 1 mm keeps float accuracy, the offset being < one cell).
+    Real4<Real>* relPosMass = nullptr; // xyz: offset from the origin of its cell; w: mass
     Real4<Real>* velRho = nullptr;     // xyz: velocity; w: density
     std::uint32_t* type = nullptr;     // ParticleType code
     std::uint32_t* id = nullptr;       // original particle number
-    Vec3<double>* pos0 = nullptr;      // Symplectic: start of step; Verlet: unused
+    // Symplectic: offset at the start of the step, from the origin of the same cell as relPosMass
+    // (the sort between predictor and corrector re-bins both together); Verlet: null.
+    Vec3<Real>* pos0 = nullptr;
     Real4<Real>* velRho0 = nullptr;    // Symplectic: start of step; Verlet: previous step (n-1)
     Vec3<Real>* ghostOffset = nullptr; // mDBC: ghost node minus particle position (walls only)
     // The stress of the previous force evaluation: the SPS stress (laminarSPS) or the viscous
@@ -39,10 +43,14 @@ template <class Real> struct ParticleView
     Real* viscosity = nullptr;
     int* exclusion = nullptr; // ExclusionReason, 0 while the particle is in
 
+    // --- persistent too, sorted as the sort's keys (not by copyParticle)
+    std::uint32_t* cellKey = nullptr; // cell of the particle (numCells: excluded)
+
     // --- per step
-    std::uint32_t* cellKey = nullptr;  // cell of the particle (numCells: excluded)
-    Real4<Real>* accDrho = nullptr;    // xyz: acceleration; w: drho/dt
-    Real4<Real>* shiftDivr = nullptr;  // xyz: shifting concentration gradient; w: div(r)
+    Real4<Real>* accDrho = nullptr; // xyz: acceleration; w: drho/dt
+    // xyz: shifting concentration gradient; w: div(r).  Null when shifting is off (nothing reads
+    // it then; computeInteraction writes it only when non-null: 16 B a particle less).
+    Real4<Real>* shiftDivr = nullptr;
     SymTensor<Real>* strain = nullptr; // strain rate (laminarSPS and multiphase only)
     Real* viscDt = nullptr;            // max_j |u_ij . r_ij| / (r_ij^2 + eta^2) (time step)
     // multiphase only: computeInteraction writes {next pore pressure, 0, c_v, 0};
@@ -58,12 +66,14 @@ template <class Real>
 SPH_HD void copyParticle(const ParticleView<Real>& dst, unsigned d, const ParticleView<Real>& src,
                          unsigned s)
 {
-    dst.pos[d] = src.pos[s];
     dst.relPosMass[d] = src.relPosMass[s];
     dst.velRho[d] = src.velRho[s];
     dst.type[d] = src.type[s];
     dst.id[d] = src.id[s];
-    dst.pos0[d] = src.pos0[s];
+    if (src.pos0 != nullptr)
+    {
+        dst.pos0[d] = src.pos0[s];
+    }
     dst.velRho0[d] = src.velRho0[s];
     dst.ghostOffset[d] = src.ghostOffset[s];
     if (src.stress != nullptr)

@@ -2,11 +2,16 @@
 // The per-particle update of one integration stage: fluid particles by the selected scheme
 // (Symplectic.H, Verlet.H) plus particle shifting in the last stage of a step; DBC walls only
 // their density (kept >= rho0); walls with a prescribed motion move by its exact displacement;
-// mDBC walls get their density from computeMdbcDensity.  Then periodic wrapping and the
-// exclusion check (diagnostics/ParticleExclusion.H).
+// mDBC walls get their density from computeMdbcDensity.  Then the exclusion check
+// (diagnostics/ParticleExclusion.H) at the global position, in double, rebuilt from the cell
+// and the offset.
+//
+// Positions are cell + offset (core/ParticleView.H): the update advances the offset (Real) from
+// the origin of the particle's cell and never changes the cell; the next sort re-bins a particle
+// that left its cell and wraps periodic axes (neighbours/CellGrid.H: computeCellKey).  In 2-D
+// the y offset stays 0.
 
 #include "boundaries/DynamicBoundary.H"
-#include "boundaries/Periodicity.H"
 #include "boundaries/PrescribedMotion.H"
 #include "core/CellGridView.H"
 #include "core/HostDevice.H"
@@ -32,7 +37,8 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
                               double time)
 {
     const std::uint32_t type = v.type[i];
-    Vec3<double> x = v.pos[i];
+    Real4<Real> rm = v.relPosMass[i];
+    Vec3<Real> x = rm.xyz(); // offset from the origin of cell v.cellKey[i]
     Real4<Real> vr = v.velRho[i];
     const Real4<Real> ad = v.accDrho[i];
     const bool symplectic = stage == IntegrationStage::SymplecticPredictor ||
@@ -48,7 +54,7 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
     const bool heldStill = p.multiphase && isFluid(type) &&
                            p.phase[phaseIndex(type)].kind == PhaseKind::Sediment &&
                            p.phase[phaseIndex(type)].holdUnyielded != 0 && v.yielded[i] == 0;
-    const Vec3<double> xStart = x;
+    const Vec3<Real> xStart = x;
     if (isFluid(type))
     {
         if (stage == IntegrationStage::SymplecticPredictor)
@@ -74,9 +80,7 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
             const bool surface = FreeSurfaceDetection::isFreeSurface(sd.w, p.freeSurfaceDivr);
             const Real speed = std::sqrt(vr.x * vr.x + vr.y * vr.y + vr.z * vr.z);
             const Vec3<Real> dr = shifting.displacement(sd.xyz(), surface, speed, dt);
-            x.x += double(dr.x);
-            x.y += double(dr.y);
-            x.z += double(dr.z);
+            x += dr;
         }
         if (heldStill)
         {
@@ -114,7 +118,7 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
             {
                 v.pos0[i] = x;
                 const Vec3<double> d = motion.displacement(time, 0.5 * double(dt));
-                x += d;
+                x = {Real(double(x.x) + d.x), Real(double(x.y) + d.y), Real(double(x.z) + d.z)};
                 const Vec3<Real> u = motion.velocityAt(time + 0.5 * double(dt));
                 vr.x = u.x;
                 vr.y = u.y;
@@ -127,8 +131,10 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
             }
             else
             {
-                const Vec3<double> base = symplectic ? v.pos0[i] : x;
-                x = base + motion.displacement(time, double(dt));
+                const Vec3<Real> base = symplectic ? v.pos0[i] : x;
+                const Vec3<double> d = motion.displacement(time, double(dt));
+                x = {Real(double(base.x) + d.x), Real(double(base.y) + d.y),
+                     Real(double(base.z) + d.z)};
                 const Vec3<Real> u = motion.velocityAt(time + double(dt));
                 vr.x = u.x;
                 vr.y = u.y;
@@ -141,10 +147,17 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
         }
     }
 
-    x = wrapPosition(x, p);
-    v.pos[i] = x;
+    if (g.dimension == 2)
+    {
+        x.y = 0; // the plane: r_ij.y stays 0
+    }
+    rm.x = x.x;
+    rm.y = x.y;
+    rm.z = x.z;
+    v.relPosMass[i] = rm;
     v.velRho[i] = vr;
-    const int reason = checkExclusion(type, x, vr, g, p);
+    // Not wrapped yet along periodic axes (the sort does it): checkExclusion does not bound them.
+    const int reason = checkExclusion(type, cellPosition(v.cellKey[i], x, g), vr, g, p);
     if (reason != exclusionNone)
     {
         v.exclusion[i] = reason;

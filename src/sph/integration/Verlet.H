@@ -14,15 +14,16 @@ namespace scour::sph
 
 struct Verlet
 {
-    // vr: state at n (overwritten with n+1); vrPrev: state at n-1 (overwritten with n).
+    // x: offset from the particle's cell origin; vr: state at n (overwritten with n+1); vrPrev:
+    // state at n-1 (overwritten with n).
     template <class Real>
-    SPH_HD static void step(Vec3<double>& x, Real4<Real>& vr, Real4<Real>& vrPrev,
+    SPH_HD static void step(Vec3<Real>& x, Real4<Real>& vr, Real4<Real>& vrPrev,
                             const Real4<Real>& accDrho, Real dt, bool euler)
     {
         const Real hdt2 = Real(0.5) * dt * dt;
-        x.x += double(dt * vr.x + hdt2 * accDrho.x);
-        x.y += double(dt * vr.y + hdt2 * accDrho.y);
-        x.z += double(dt * vr.z + hdt2 * accDrho.z);
+        x.x += dt * vr.x + hdt2 * accDrho.x;
+        x.y += dt * vr.y + hdt2 * accDrho.y;
+        x.z += dt * vr.z + hdt2 * accDrho.z;
         const Real4<Real> base = euler ? vr : vrPrev;
         const Real f = euler ? dt : Real(2) * dt;
         vrPrev = vr;

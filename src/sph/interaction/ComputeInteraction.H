@@ -61,7 +61,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     if (!fluidI && p.boundary == BoundaryModel::Mdbc)
     {
         v.accDrho[i] = {0, 0, 0, 0};
-        v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        }
         v.viscDt[i] = 0;
         if constexpr (Multiphase)
         {
@@ -232,7 +235,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     {
         acc += bodyAcceleration(p);
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
-        v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
+        }
         v.viscDt[i] = viscMax;
         if (useSps || Multiphase)
         {
@@ -247,7 +253,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     else
     {
         v.accDrho[i] = {0, 0, 0, rhoi * continuity};
-        v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        }
         v.viscDt[i] = 0;
         if (useSps || Multiphase)
         {

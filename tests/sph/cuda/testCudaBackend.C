@@ -284,15 +284,16 @@ TEST(CudaBackend, SmallProfileMemoryAndPairCount)
     EXPECT_GT(prof.neighbourMs, 0.0);
     EXPECT_GT(prof.interactionMs, 0.0);
     EXPECT_GT(prof.updateMs, 0.0);
-    // Float, DBC, Symplectic: the persistent arrays once (pos, pos0 24 B each, relPosMass,
-    // velRho, velRho0 16 B each, type, id, exclusion 4 B each: 108 B), the cell keys 4 B and the
-    // evaluation pool 36 B (accDrho, shiftDivr, viscDt; the sort's buffers and scratch live in
-    // it): 148 B, plus the cell table (9 B a cell: about 5 B a particle at this coarse dp) and
-    // CUB's storage.  Between 140 and 200 bytes a particle (it was 300 with a second copy of the
-    // persistent arrays for the sort).
+    // Float, DBC, Symplectic, no shifting: the persistent arrays once, positions as cell + offset
+    // (relPosMass, velRho, velRho0 16 B each, pos0 a float3 offset 12 B, type, id, exclusion,
+    // cellKey 4 B each: 76 B) and the evaluation pool 20 B (accDrho, viscDt; no shiftDivr without
+    // shifting; the sort's buffers and scratch live in it): 96 B, plus the cell table (9 B a cell:
+    // about 5 B a particle at this coarse dp) and CUB's storage.  Above 96 (the arrays alone) and
+    // below 120 bytes a particle, the target (it was 152 with double positions and
+    // shiftDivr, 300 with a second copy of the persistent arrays).
     const double perParticle = double(cuda.deviceBytes()) / cuda.particleCount();
-    EXPECT_GT(perParticle, 140.0);
-    EXPECT_LT(perParticle, 200.0);
+    EXPECT_GT(perParticle, 96.0);
+    EXPECT_LT(perParticle, 120.0);
     // Pairs: a fluid particle inside the lattice has about 4/3 pi 4^3 = 268 neighbours within
     // the support 2h = 4 dp (fluid or wall), fewer at the free surface; each fluid-wall pair is
     // also counted from the wall's side, wall-wall pairs never.  So the count per fluid particle

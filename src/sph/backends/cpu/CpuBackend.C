@@ -1,6 +1,7 @@
 #include "backends/cpu/CpuBackend.H"
 
 #include "backends/OptionalState.H"
+#include "backends/PositionTransfer.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
@@ -159,7 +160,6 @@ void dilateAxis(const std::uint8_t* in, std::uint8_t* out, std::uint32_t numCell
 
 template <class Real> void CpuBackend<Real>::State::resize(std::size_t n)
 {
-    pos.resize(n);
     pos0.resize(n);
     relPosMass.resize(n);
     velRho.resize(n);
@@ -177,8 +177,7 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
 {
     ParticleView<Real> v;
     v.n = n_;
-    v.pos = s.pos.data();
-    v.pos0 = s.pos0.data();
+    v.pos0 = params_.integrator == TimeIntegrator::Symplectic ? s.pos0.data() : nullptr;
     v.relPosMass = s.relPosMass.data();
     v.velRho = s.velRho.data();
     v.velRho0 = s.velRho0.data();
@@ -191,7 +190,7 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.exclusion = s.exclusion.data();
     v.cellKey = cellKey_.data();
     v.accDrho = accDrho_.data();
-    v.shiftDivr = shiftDivr_.data();
+    v.shiftDivr = shiftDivr_.empty() ? nullptr : shiftDivr_.data(); // shifting only
     v.strain = strain_.data();
     v.viscDt = viscDt_.data();
     v.sediment = sediment_.data();
@@ -219,6 +218,15 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     cellEndWalls_.assign(grid_.numCells, 0);
     fluidNear_.assign(grid_.numCells, 0);
     fluidNearTmp_.assign(grid_.numCells, 0);
+    // The shifting gradient and div(r) only when shifting is on (as the CUDA backend).
+    if (params_.shifting == ShiftingModel::None)
+    {
+        shiftDivr_ = {};
+    }
+    else if (shiftDivr_.size() != state_.velRho.size())
+    {
+        shiftDivr_.assign(state_.velRho.size(), Real4<Real>{0, 0, 0, 0});
+    }
 }
 
 template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& ps)
@@ -227,11 +235,17 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     n_ = unsigned(n);
     state_.resize(n);
     other_.resize(n);
-    cellKey_.assign(n, 0);
     sortedKey_.assign(n, 0);
     order_.assign(n, 0);
     accDrho_.assign(n, Real4<Real>{0, 0, 0, 0});
-    shiftDivr_.assign(n, Real4<Real>{0, 0, 0, 0});
+    if (params_.shifting != ShiftingModel::None)
+    {
+        shiftDivr_.assign(n, Real4<Real>{0, 0, 0, 0});
+    }
+    else
+    {
+        shiftDivr_ = {};
+    }
     strain_.assign(n, zeroSymTensor<Real>());
     viscDt_.assign(n, Real(0));
     sediment_.assign(n, Real4<Real>{0, 0, 0, 0});
@@ -240,10 +254,11 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     const bool hasStress = ps.stress.size() == n;
     const bool hasPore = ps.porePressure.size() == n;
     const bool hasViscosity = ps.apparentViscosity.size() == n;
+    const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, state_.relPosMass, planeY_);
+    cellKey_.assign(keys.begin(), keys.end());
     for (std::size_t i = 0; i < n; ++i)
     {
-        state_.pos[i] = ps.position[i];
-        state_.pos0[i] = ps.position[i];
+        state_.pos0[i] = state_.relPosMass[i].xyz();
         const Vec3<double>& u = ps.velocity[i];
         state_.velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
         if (hasPrevious)
@@ -255,7 +270,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
         {
             state_.velRho0[i] = state_.velRho[i];
         }
-        state_.relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
+        state_.relPosMass[i].w = Real(ps.mass[i]);
         state_.type[i] = ps.type[i];
         state_.id[i] = ps.id[i];
         const Vec3<double>& go = ps.ghostOffset[i];
@@ -272,7 +287,7 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
     ps.resize(n_);
     for (std::size_t i = 0; i < n_; ++i)
     {
-        ps.position[i] = state_.pos[i];
+        ps.position[i] = globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_);
         const Real4<Real>& vr = state_.velRho[i];
         ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
         ps.density[i] = double(vr.w);
@@ -334,8 +349,6 @@ template <class Real> void CpuBackend<Real>::sortParticles()
 
     std::fill(cellBegin_.begin(), cellBegin_.end(), 0u);
     std::fill(cellEnd_.begin(), cellEnd_.end(), 0u);
-    const ParticleView<Real> s = view();
-    const CellGridView<Real> gs = grid();
     std::uint32_t* begin = cellBegin_.data();
     std::uint32_t* end = cellEnd_.data();
     const std::uint32_t* keys = cellKey_.data();
@@ -344,7 +357,6 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     for (unsigned i = 0; i < active; ++i)
     {
         markCellRange(i, keys, active, numCells, begin, end);
-        updateRelativePosition(i, s, gs);
     }
     if (pruneWalls_ && params_.boundary == BoundaryModel::Dbc)
     {
@@ -573,7 +585,7 @@ template <class Real> std::vector<ExcludedParticle> CpuBackend<Real>::collectExc
         {
             ExcludedParticle e;
             e.id = state_.id[i];
-            e.position = state_.pos[i];
+            e.position = globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_);
             const Real4<Real>& vr = state_.velRho[i];
             e.velocity = {double(vr.x), double(vr.y), double(vr.z)};
             e.density = double(vr.w);
@@ -589,7 +601,15 @@ void CpuBackend<Real>::downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                                            std::vector<Real4<Real>>& shiftDivr) const
 {
     accDrho.assign(accDrho_.begin(), accDrho_.begin() + n_);
-    shiftDivr.assign(shiftDivr_.begin(), shiftDivr_.begin() + n_);
+    if (shiftDivr_.empty())
+    {
+        // Shifting off: what computeInteraction would have written (no gradient, div(r) = d).
+        shiftDivr.assign(n_, Real4<Real>{0, 0, 0, Real(grid_.dimension)});
+    }
+    else
+    {
+        shiftDivr.assign(shiftDivr_.begin(), shiftDivr_.begin() + n_);
+    }
 }
 
 template class CpuBackend<float>;

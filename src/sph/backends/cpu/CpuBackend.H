@@ -68,7 +68,7 @@ private:
     // One copy of the persistent arrays (two of them: the sort permutes from one to the other).
     struct State
     {
-        std::vector<Vec3<double>> pos, pos0;
+        std::vector<Vec3<Real>> pos0; // Symplectic start of step (offset; ParticleView)
         std::vector<Real4<Real>> relPosMass, velRho, velRho0;
         std::vector<std::uint32_t> type, id;
         std::vector<Vec3<Real>> ghostOffset;
@@ -90,7 +90,10 @@ private:
     CellGridView<Real> grid_{};
     unsigned n_ = 0;
     State state_, other_;
+    // cellKey_ is persistent: with relPosMass.xyz it is the position (cell + offset; permuted by
+    // the sort as its keys).  planeY_: the y of every particle in 2-D (not stored per particle).
     std::vector<std::uint32_t> cellKey_, sortedKey_, order_, cellCount_;
+    double planeY_ = 0;
     std::vector<std::uint32_t> cellBegin_, cellEnd_;
     std::vector<Real4<Real>> accDrho_, shiftDivr_;
     std::vector<SymTensor<Real>> strain_;

@@ -7,7 +7,9 @@
 //
 // Neighbour search as DualSPHysics: every sort computes the cell keys, radix-sorts (key, index)
 // with CUB (CellSort), permutes the persistent arrays into the second copy (copyParticle) and
-// builds the cell table in one pass (markCellRange, updateRelativePosition).
+// builds the cell table in one pass.  Positions are cell + offset (core/ParticleView.H): the
+// cell keys are persistent (the key kernel re-bins the particles that left their cells) and the
+// global positions exist only on the host, in double, after a download.
 //
 // Synchronisation: the host waits for the device only where it needs a number: reduce() (the
 // time step), collectExcluded() (how many particles were flagged), and the first sort after an
@@ -96,7 +98,8 @@ private:
     // other through a scratch region of the evaluation pool (below), not into a second copy.
     struct State
     {
-        DeviceBuffer<Vec3<double>> pos{"positions"}, pos0{"start-of-step positions"};
+        // Symplectic only: the start-of-step offsets (the positions are cellKey_ + relPosMass.xyz).
+        DeviceBuffer<Vec3<Real>> pos0{"start-of-step offsets (Symplectic)"};
         DeviceBuffer<Real4<Real>> relPosMass{"cell-relative positions and masses"},
             velRho{"velocities and densities"}, velRho0{"start-of-step velocities and densities"};
         DeviceBuffer<std::uint32_t> type{"particle types"}, id{"particle ids"};
@@ -105,7 +108,8 @@ private:
         DeviceBuffer<Real> porePressure{"pore pressures (multiphase)"};
         DeviceBuffer<Real> viscosity{"lagged apparent viscosities (multiphase)"};
         DeviceBuffer<int> exclusion{"exclusion flags"};
-        void resize(std::size_t n, bool stressNeeded, bool multiphase, bool ghostNeeded);
+        void resize(std::size_t n, bool stressNeeded, bool multiphase, bool ghostNeeded,
+                    bool symplectic);
         std::size_t bytes() const;
     };
 
@@ -127,6 +131,7 @@ private:
     bool multiphase() const { return params_.multiphase != 0; }
     // The lagged stress and the strain rate: SPS or the multiphase rheology.
     bool useStress() const { return useSps() || multiphase(); }
+    bool symplectic() const { return params_.integrator == TimeIntegrator::Symplectic; }
     std::uint32_t countExcluded() const; // flagged among the n_ particles; synchronises
 
     cudaStream_t stream_ = nullptr;
@@ -145,15 +150,18 @@ private:
     // back: under DBC nothing reads or changes them.
     bool ghostNeeded_ = false;
     std::vector<std::pair<std::uint32_t, Vec3<Real>>> hostGhost_; // sorted by id
+    double planeY_ = 0; // 2-D: the y of every particle (not stored per particle)
+    // cellKey_ is persistent (with relPosMass.xyz, the position), sorted in place by the sort.
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
-    // The evaluation pool: accDrho, shiftDivr and viscDt (outputs of computeInteraction, read
-    // until the next sort) in one allocation; during the sort, when they are dead, the same bytes
-    // hold the radix sort's second key and index buffers, the permutation and the gather scratch
-    // (gatherWords_ 4-byte words a particle).  Layout in makePool().
+    // The evaluation pool: accDrho, shiftDivr (with shifting only) and viscDt (outputs of
+    // computeInteraction, read until the next sort) in one allocation; during the sort, when they
+    // are dead, the same bytes hold the radix sort's second key and index buffers, the permutation
+    // and the gather scratch (gatherWords_ 4-byte words a particle).  Layout in makePool().
     DeviceBuffer<std::uint8_t> pool_{"evaluation pool (derivatives; sort scratch)"};
     std::size_t poolCapacity_ = 0; // particles the pool is laid out for
+    bool poolShifting_ = false;    // the pool holds shiftDivr (particle shifting on)
     Real4<Real>* accDrho_ = nullptr;
     Real4<Real>* shiftDivr_ = nullptr;
     Real* viscDt_ = nullptr;

@@ -4,6 +4,7 @@
 // the CUDA build compile in parallel.
 
 #include "backends/OptionalState.H"
+#include "backends/PositionTransfer.H"
 #include "backends/cuda/CudaBackend.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
@@ -166,17 +167,6 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
             fluid = isFluid(type[j]) ? 1 : 0;
         }
         fluidCell[c] = fluid;
-    }
-}
-
-// After the permutation: the positions relative to the particles' (sorted) cells.
-template <class Real>
-__global__ void relativePositionKernel(const ParticleView<Real> v, const CellGridView<Real> g)
-{
-    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
-    {
-        updateRelativePosition(i, v, g);
     }
 }
 
@@ -417,10 +407,11 @@ template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* da
 
 template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
 {
-    // The derivatives: accDrho, shiftDivr, viscDt (dead from the integration to the next force
-    // evaluation, so the sort may use their bytes).
+    // The derivatives: accDrho, shiftDivr (only with shifting: nothing else reads it), viscDt
+    // (dead from the integration to the next force evaluation, so the sort may use their bytes).
+    poolShifting_ = params_.shifting != ShiftingModel::None;
     const std::size_t acc = poolRegion(n * sizeof(Real4<Real>));
-    const std::size_t shift = poolRegion(n * sizeof(Real4<Real>));
+    const std::size_t shift = poolShifting_ ? poolRegion(n * sizeof(Real4<Real>)) : 0;
     const std::size_t visc = poolRegion(n * sizeof(Real));
     const std::size_t evaluation = acc + shift + visc;
     // The sort: the gather scratch first (keysAlt and indicesAlt at its start, dead once the
@@ -436,7 +427,7 @@ template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
     gatherWords_ = unsigned(words);
     std::uint8_t* base = pool_.data();
     accDrho_ = reinterpret_cast<Real4<Real>*>(base);
-    shiftDivr_ = reinterpret_cast<Real4<Real>*>(base + acc);
+    shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base + acc) : nullptr;
     viscDt_ = reinterpret_cast<Real*>(base + acc + shift);
     gatherScratch_ = reinterpret_cast<std::uint32_t*>(base);
     sortKeysAlt_ = reinterpret_cast<std::uint32_t*>(base);
@@ -461,12 +452,14 @@ void CudaBackend<Real>::permuteState(const std::uint32_t* permutation, unsigned 
     }
     // The persistent arrays of copyParticle that this run holds.
     std::vector<GatherSegment> arrays;
-    addGatherArray(arrays, state_.pos.data());
     addGatherArray(arrays, state_.relPosMass.data());
     addGatherArray(arrays, state_.velRho.data());
     addGatherArray(arrays, state_.type.data());
     addGatherArray(arrays, state_.id.data());
-    addGatherArray(arrays, state_.pos0.data());
+    if (symplectic())
+    {
+        addGatherArray(arrays, state_.pos0.data());
+    }
     addGatherArray(arrays, state_.velRho0.data());
     if (ghostNeeded_)
     {
@@ -522,10 +515,16 @@ void CudaBackend<Real>::permuteState(const std::uint32_t* permutation, unsigned 
 
 template <class Real>
 void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool multiphase,
-                                      bool ghostNeeded)
+                                      bool ghostNeeded, bool symplectic)
 {
-    pos.resize(n);
-    pos0.resize(n);
+    if (symplectic)
+    {
+        pos0.resize(n);
+    }
+    else
+    {
+        pos0.release();
+    }
     relPosMass.resize(n);
     velRho.resize(n);
     velRho0.resize(n);
@@ -562,10 +561,10 @@ void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool mul
 
 template <class Real> std::size_t CudaBackend<Real>::State::bytes() const
 {
-    return pos.capacityBytes() + pos0.capacityBytes() + relPosMass.capacityBytes() +
-           velRho.capacityBytes() + velRho0.capacityBytes() + type.capacityBytes() +
-           id.capacityBytes() + ghostOffset.capacityBytes() + stress.capacityBytes() +
-           porePressure.capacityBytes() + viscosity.capacityBytes() + exclusion.capacityBytes();
+    return pos0.capacityBytes() + relPosMass.capacityBytes() + velRho.capacityBytes() +
+           velRho0.capacityBytes() + type.capacityBytes() + id.capacityBytes() +
+           ghostOffset.capacityBytes() + stress.capacityBytes() + porePressure.capacityBytes() +
+           viscosity.capacityBytes() + exclusion.capacityBytes();
 }
 
 // --- construction
@@ -626,8 +625,7 @@ template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s)
     CudaBackend& self = const_cast<CudaBackend&>(*this);
     ParticleView<Real> v;
     v.n = n_;
-    v.pos = m.pos.data();
-    v.pos0 = m.pos0.data();
+    v.pos0 = symplectic() ? m.pos0.data() : nullptr;
     v.relPosMass = m.relPosMass.data();
     v.velRho = m.velRho.data();
     v.velRho0 = m.velRho0.data();
@@ -672,6 +670,19 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
     fluidCell_.fillBytes(0, stream_);
+    if ((params_.shifting != ShiftingModel::None) != poolShifting_ && n_ > 0)
+    {
+        // Shifting switched on or off after the upload: the pool with or without shiftDivr.
+        makePool(poolCapacity_);
+        pool_.fillBytes(0, stream_);
+    }
+    if (symplectic() && state_.pos0.size() < n_)
+    {
+        // Symplectic chosen after the upload: the start-of-step offsets (written by the first
+        // predictor before anything reads them).
+        state_.pos0.resize(n_);
+        state_.pos0.fillBytes(0, stream_);
+    }
     if (useStress() && !hadStress && n_ > 0)
     {
         // SPS or multiphase switched on after the upload: stresses start at zero, as
@@ -736,7 +747,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
             ghostNeeded_ = true;
         }
     }
-    state_.resize(n, stressNeeded, multi, ghostNeeded_);
+    state_.resize(n, stressNeeded, multi, ghostNeeded_, symplectic());
     cellKey_.resize(n);
     makePool(n);
     if (stressNeeded)
@@ -750,8 +761,10 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     }
 
     // Convert on the host, as the CPU backend does, then one copy per array.
-    std::vector<Vec3<double>> pos(ps.position.begin(), ps.position.end());
-    std::vector<Real4<Real>> velRho(n), relPosMass(n);
+    // Cell keys and offsets (the positions), as the CPU backend splits them.
+    std::vector<Real4<Real>> velRho(n), relPosMass;
+    const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, relPosMass, planeY_);
+    std::vector<Vec3<Real>> pos0(symplectic() ? n : 0);
     std::vector<Vec3<Real>> ghost(ghostNeeded_ ? n : 0);
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     std::vector<Real4<Real>> velRho0(hasPrevious ? n : 0);
@@ -764,15 +777,22 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
             const Vec3<double>& u0 = ps.previousVelocity[i];
             velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
         }
-        relPosMass[i] = {0, 0, 0, Real(ps.mass[i])};
+        relPosMass[i].w = Real(ps.mass[i]);
+        if (symplectic())
+        {
+            pos0[i] = relPosMass[i].xyz();
+        }
         if (ghostNeeded_)
         {
             const Vec3<double>& go = ps.ghostOffset[i];
             ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
         }
     }
-    state_.pos.upload(pos.data(), n, stream_);
-    state_.pos0.upload(pos.data(), n, stream_);
+    cellKey_.upload(keys.data(), n, stream_);
+    if (symplectic())
+    {
+        state_.pos0.upload(pos0.data(), n, stream_);
+    }
     state_.velRho.upload(velRho.data(), n, stream_);
     state_.velRho0.upload(hasPrevious ? velRho0.data() : velRho.data(), n, stream_);
     state_.relPosMass.upload(relPosMass.data(), n, stream_);
@@ -834,10 +854,10 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
 template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps) const
 {
     const unsigned n = n_;
-    std::vector<Vec3<double>> pos;
+    std::vector<std::uint32_t> keys;
     std::vector<Real4<Real>> velRho, relPosMass;
     std::vector<Vec3<Real>> ghost;
-    downloadVector(state_.pos, pos, n, stream_);
+    downloadVector(cellKey_, keys, n, stream_);
     downloadVector(state_.velRho, velRho, n, stream_);
     downloadVector(state_.relPosMass, relPosMass, n, stream_);
     if (ghostNeeded_)
@@ -849,7 +869,7 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
     downloadVector(state_.id, ps.id, n, stream_);
     for (unsigned i = 0; i < n; ++i)
     {
-        ps.position[i] = pos[i];
+        ps.position[i] = globalPosition(keys[i], relPosMass[i], grid_, planeY_);
         const Real4<Real>& vr = velRho[i];
         ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
         ps.density[i] = double(vr.w);
@@ -934,9 +954,6 @@ template <class Real> void CudaBackend<Real>::sortParticles()
             cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
             cellEnd_.data(), fluidCell_.data());
         SCOUR_CUDA_LAUNCHED("cellTable (cell ranges, fluid flags)");
-        relativePositionKernel<Real>
-            <<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(view(), grid());
-        SCOUR_CUDA_LAUNCHED("updateRelativePosition");
     }
     endPhase();
     ++sorts_;
@@ -1069,11 +1086,12 @@ template <class Real> std::vector<ExcludedParticle> CudaBackend<Real>::collectEx
     // Rare (a particle leaves or blows up): download what the report needs.
     std::vector<int> exclusion;
     std::vector<std::uint32_t> id;
-    std::vector<Vec3<double>> pos;
-    std::vector<Real4<Real>> velRho;
+    std::vector<std::uint32_t> keys;
+    std::vector<Real4<Real>> velRho, relPosMass;
     downloadVector(state_.exclusion, exclusion, n_, stream_);
     downloadVector(state_.id, id, n_, stream_);
-    downloadVector(state_.pos, pos, n_, stream_);
+    downloadVector(cellKey_, keys, n_, stream_);
+    downloadVector(state_.relPosMass, relPosMass, n_, stream_);
     downloadVector(state_.velRho, velRho, n_, stream_);
     for (unsigned i = 0; i < n_; ++i)
     {
@@ -1081,7 +1099,7 @@ template <class Real> std::vector<ExcludedParticle> CudaBackend<Real>::collectEx
         {
             ExcludedParticle e;
             e.id = id[i];
-            e.position = pos[i];
+            e.position = globalPosition(keys[i], relPosMass[i], grid_, planeY_);
             e.velocity = {double(velRho[i].x), double(velRho[i].y), double(velRho[i].z)};
             e.density = double(velRho[i].w);
             e.reason = exclusion[i];
@@ -1096,7 +1114,15 @@ void CudaBackend<Real>::downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                                             std::vector<Real4<Real>>& shiftDivr) const
 {
     downloadRaw(accDrho_, accDrho, n_, stream_);
-    downloadRaw(shiftDivr_, shiftDivr, n_, stream_);
+    if (shiftDivr_ != nullptr)
+    {
+        downloadRaw(shiftDivr_, shiftDivr, n_, stream_);
+    }
+    else
+    {
+        // Shifting off: what computeInteraction would have written (no gradient, div(r) = d).
+        shiftDivr.assign(n_, Real4<Real>{0, 0, 0, Real(grid_.dimension)});
+    }
 }
 
 // --- diagnostics
