@@ -59,18 +59,20 @@ DerivedNumbers derivedNumbers(const sph::Parameters<double>& p, bool doublePreci
     const std::size_t r = doublePrecision ? sizeof(double) : sizeof(float);
     const bool sps = p.viscosity == sph::ViscosityModel::LaminarSps;
     const bool multi = p.multiphase != 0;
-    const std::size_t persistent = sizeof(sph::Vec3<double>) * 2 // pos, pos0
-                                   + 4 * r * 3                   // relPosMass, velRho, velRho0
-                                   + 3 * r                       // ghostOffset
-                                   + (sps || multi ? 6 * r : 0)  // stress
-                                   + (multi ? r : 0)             // porePressure
-                                   + 4 + 4 + 4;                  // type, id, exclusion
-    const std::size_t perStep = 4                                // cellKey
-                                + 4 * r * 2                      // accDrho, shiftDivr
-                                + r                              // viscDt
-                                + (sps || multi ? 6 * r : 0)     // strain
-                                + (multi ? 4 * r + 1 : 0)        // sediment, yielded
-                                + 8;                             // sort key and index
+    const bool shifting = p.shifting != sph::ShiftingModel::None;
+    // Positions are cell + Real offset (core/ParticleView.H): pos0 is a Real offset.
+    const std::size_t persistent = 3 * r                        // pos0
+                                   + 4 * r * 3                  // relPosMass, velRho, velRho0
+                                   + 3 * r                      // ghostOffset
+                                   + (sps || multi ? 6 * r : 0) // stress
+                                   + (multi ? r : 0)            // porePressure
+                                   + 4 + 4 + 4;                 // type, id, exclusion
+    const std::size_t perStep = 4                               // cellKey
+                                + 4 * r * (shifting ? 2 : 1)    // accDrho, shiftDivr
+                                + r                             // viscDt
+                                + (sps || multi ? 6 * r : 0)    // strain
+                                + (multi ? 4 * r + 1 : 0)       // sediment, yielded
+                                + 8;                            // sort key and index
     d.bytesPerParticle = 2 * persistent + perStep;
     return d;
 }

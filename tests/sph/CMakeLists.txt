@@ -5,6 +5,7 @@
 scour_add_gtest(testSphKernels LABELS unit SOURCES testSphKernels.C LIBS sph)
 scour_add_gtest(testNeighbourWalk LABELS unit SOURCES testNeighbourWalk.C LIBS sph)
 scour_add_gtest(testCellPosition LABELS unit SOURCES testCellPosition.C LIBS sph)
+target_include_directories(testCellPosition PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_include_directories(testNeighbourWalk PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 scour_add_gtest(testSphEngine LABELS unit SOURCES testSphEngine.C LIBS sph)
 scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)

@@ -6,7 +6,11 @@
 // of the coordinate), so they are checked explicitly, with lattices aligned to the cells and a
 // negative origin.  The re-binning must move a particle to the cell it is in, wrap periodic axes
 // and keep the step's displacement offset - pos0 (the Symplectic corrector adds to pos0).
+#include "SphericDamBreak.H"
+#include "backends/BackendFactory.H"
 #include "core/CellGridView.H"
+#include "core/FinaliseParameters.H"
+#include "core/ParticleType.H"
 #include "core/ParticleView.H"
 #include "neighbours/CellGrid.H"
 
@@ -14,6 +18,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -185,6 +190,53 @@ TEST(CellPosition, RebinMovesWrapsAndKeepsTheDisplacement)
     rel[0] = {0.01f, 0.01f, float(-0.1 * size), 1};
     computeCellKey(0, v, g);
     EXPECT_EQ(key[0], g.numCells);
+}
+
+// Through a backend (the CPU one; the CUDA backend shares PositionTransfer.H): the SPHERIC dam
+// break at dp 0.05 (27 292 particles, walls on lattices) uploaded and downloaded.  Fixed walls
+// come back bitwise as uploaded (they never move; the rebuilt offset would be off by up to half
+// a float ulp of a cell); fluid within that rounding, 2^-24 of the cell size per axis; and a
+// second upload of the downloaded set downloads bitwise the same (the split's fixed point).
+TEST(CellPosition, BackendDownloadGivesFixedWallsBackExactlyAndRoundTrips)
+{
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> g = makeCellGrid(p);
+    auto backend = makeBackend<float>("cpu");
+    backend->setParameters(p, g);
+    backend->uploadParticles(c.particles);
+    ParticleSet once, twice;
+    backend->downloadParticles(once);
+    backend->uploadParticles(once);
+    backend->downloadParticles(twice);
+    ASSERT_EQ(once.size(), c.particles.size());
+    const double bound = std::ldexp(g.cellSize.x, -24);
+    std::size_t walls = 0, fluid = 0, moved = 0;
+    for (std::size_t i = 0; i < once.size(); ++i)
+    {
+        const Vec3<double>& a = c.particles.position[i];
+        const Vec3<double>& b = once.position[i];
+        if (particleKind(once.type[i]) == kindFixedBoundary)
+        {
+            ++walls;
+            EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "wall " << once.id[i];
+        }
+        else
+        {
+            ++fluid;
+            moved += a.x != b.x || a.y != b.y || a.z != b.z ? 1 : 0;
+            EXPECT_LE(std::fabs(a.x - b.x), bound);
+            EXPECT_LE(std::fabs(a.y - b.y), bound);
+            EXPECT_LE(std::fabs(a.z - b.z), bound);
+        }
+    }
+    EXPECT_GT(walls, 1000u);
+    EXPECT_GT(fluid, 1000u);
+    EXPECT_GT(moved, 0u); // the fluid does see the rounding (the wall check is not vacuous)
+    EXPECT_EQ(std::memcmp(once.position.data(), twice.position.data(),
+                          once.size() * sizeof(Vec3<double>)),
+              0);
 }
 
 } // namespace

@@ -5,12 +5,15 @@
 
 #include "core/CellGridView.H"
 #include "core/ParticleSet.H"
+#include "core/ParticleType.H"
 #include "core/Real4.H"
 #include "neighbours/CellGrid.H"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace scour::sph
@@ -77,5 +80,52 @@ Vec3<double> globalPosition(std::uint32_t key, const Real4<Real>& relPosMass,
     }
     return x;
 }
+
+// The fixed walls' global positions as uploaded, on the host by id.  A fixed wall never moves
+// (integrateParticle changes the offset of fluid and moving walls only), but its offset is the
+// uploaded position rounded to Real: rebuilt, a wall laid on the mesh boundary would come back
+// up to half a float ulp of a cell (~1e-9 m at a 2 cm cell) outside it, and the application's
+// owner-cell location (tolerance 1e-9 of the mesh diagonal) would lose it.  The download gives
+// the uploaded double back instead: what the run was given, which the upload splits into the
+// same cell and offset again (restarts stay bitwise).  Host memory only (28 B a wall particle);
+// not used when ids repeat (the rebuilt positions are given then).
+class FixedWallPositions
+{
+public:
+    void capture(const ParticleSet& ps)
+    {
+        byId_.clear();
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (particleKind(ps.type[i]) == kindFixedBoundary)
+            {
+                byId_.push_back({ps.id[i], ps.position[i]});
+            }
+        }
+        std::sort(byId_.begin(), byId_.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
+        if (std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end())
+        {
+            byId_.clear();
+        }
+    }
+
+    // The uploaded position of particle id when it is a fixed wall, else rebuilt.
+    Vec3<double> position(std::uint32_t id, std::uint32_t type, const Vec3<double>& rebuilt) const
+    {
+        if (particleKind(type) != kindFixedBoundary)
+        {
+            return rebuilt;
+        }
+        const auto it = std::lower_bound(byId_.begin(), byId_.end(), id,
+                                         [](const std::pair<std::uint32_t, Vec3<double>>& a,
+                                            std::uint32_t b) { return a.first < b; });
+        return it != byId_.end() && it->first == id ? it->second : rebuilt;
+    }
+
+private:
+    std::vector<std::pair<std::uint32_t, Vec3<double>>> byId_; // sorted by id
+};
 
 } // namespace scour::sph

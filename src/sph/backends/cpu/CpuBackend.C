@@ -256,6 +256,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     const bool hasViscosity = ps.apparentViscosity.size() == n;
     const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, state_.relPosMass, planeY_);
     cellKey_.assign(keys.begin(), keys.end());
+    fixedWalls_.capture(ps);
     for (std::size_t i = 0; i < n; ++i)
     {
         state_.pos0[i] = state_.relPosMass[i].xyz();
@@ -287,7 +288,9 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
     ps.resize(n_);
     for (std::size_t i = 0; i < n_; ++i)
     {
-        ps.position[i] = globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_);
+        ps.position[i] =
+            fixedWalls_.position(state_.id[i], state_.type[i],
+                                 globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_));
         const Real4<Real>& vr = state_.velRho[i];
         ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
         ps.density[i] = double(vr.w);

@@ -6,6 +6,7 @@
 // bit-identical to the full search); the other walls skip the cells that hold no fluid.
 
 #include "backends/Backend.H"
+#include "backends/PositionTransfer.H"
 #include "core/ParticleView.H"
 
 #include <cstdint>
@@ -94,6 +95,7 @@ private:
     // the sort as its keys).  planeY_: the y of every particle in 2-D (not stored per particle).
     std::vector<std::uint32_t> cellKey_, sortedKey_, order_, cellCount_;
     double planeY_ = 0;
+    FixedWallPositions fixedWalls_; // the fixed walls' uploaded positions (download)
     std::vector<std::uint32_t> cellBegin_, cellEnd_;
     std::vector<Real4<Real>> accDrho_, shiftDivr_;
     std::vector<SymTensor<Real>> strain_;

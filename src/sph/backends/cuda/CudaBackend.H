@@ -22,6 +22,7 @@
 // This header compiles with the host compiler too (no kernels in it): benchmarks and tests use it.
 
 #include "backends/Backend.H"
+#include "backends/PositionTransfer.H"
 #include "backends/cuda/CellSort.H"
 #include "backends/cuda/DeviceMemory.H"
 #include "core/ParticleView.H"
@@ -150,7 +151,8 @@ private:
     // back: under DBC nothing reads or changes them.
     bool ghostNeeded_ = false;
     std::vector<std::pair<std::uint32_t, Vec3<Real>>> hostGhost_; // sorted by id
-    double planeY_ = 0; // 2-D: the y of every particle (not stored per particle)
+    double planeY_ = 0;             // 2-D: the y of every particle (not stored per particle)
+    FixedWallPositions fixedWalls_; // host: the fixed walls' uploaded positions (download)
     // cellKey_ is persistent (with relPosMass.xyz, the position), sorted in place by the sort.
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};

@@ -764,6 +764,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     // Cell keys and offsets (the positions), as the CPU backend splits them.
     std::vector<Real4<Real>> velRho(n), relPosMass;
     const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, relPosMass, planeY_);
+    fixedWalls_.capture(ps);
     std::vector<Vec3<Real>> pos0(symplectic() ? n : 0);
     std::vector<Vec3<Real>> ghost(ghostNeeded_ ? n : 0);
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
@@ -869,7 +870,8 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
     downloadVector(state_.id, ps.id, n, stream_);
     for (unsigned i = 0; i < n; ++i)
     {
-        ps.position[i] = globalPosition(keys[i], relPosMass[i], grid_, planeY_);
+        ps.position[i] = fixedWalls_.position(
+            ps.id[i], ps.type[i], globalPosition(keys[i], relPosMass[i], grid_, planeY_));
         const Real4<Real>& vr = velRho[i];
         ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
         ps.density[i] = double(vr.w);
