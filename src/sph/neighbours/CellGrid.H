@@ -164,6 +164,17 @@ SPH_HD Vec3<double> cellPosition(std::uint32_t key, const Vec3<Real>& offset,
             cellOriginAlong(iz, g.origin.z, g.cellSize.z) + double(offset.z)};
 }
 
+// True when an offset from the origin of a cell of the grid is at most 2 lengths of the grid
+// along every axis: the re-binning accepts it (splitAlongOnce refuses more, along periodic axes
+// too), so integrateParticle flags a particle beyond it instead of letting the sort drop it.
+template <class Real>
+SPH_HD bool offsetInRange(const Vec3<Real>& offset, const CellGridView<Real>& g)
+{
+    return std::fabs(offset.x) <= Real(2 * g.nx) * g.cellSizeReal.x &&
+           std::fabs(offset.y) <= Real(2 * g.ny) * g.cellSizeReal.y &&
+           std::fabs(offset.z) <= Real(2 * g.nz) * g.cellSizeReal.z;
+}
+
 // The cell key and offset of global position x; grid.numCells (offset unspecified) when x is
 // outside the grid.
 template <class Real>
