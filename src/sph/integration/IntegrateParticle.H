@@ -157,11 +157,8 @@ SPH_HD void integrateParticle(unsigned i, const ParticleView<Real>& v, const Cel
     v.relPosMass[i] = rm;
     v.velRho[i] = vr;
     // Not wrapped yet along periodic axes (the sort does it): checkExclusion does not bound them.
-    int reason = checkExclusion(type, cellPosition(v.cellKey[i], x, g), vr, g, p);
-    if (reason == exclusionNone && !offsetInRange(x, g))
-    {
-        reason = exclusionOutOfDomain; // more than two periodic lengths in one step
-    }
+    // (cellKeyOfPosition there is the sort's split: a particle it keeps is never dropped.)
+    const int reason = checkExclusion(type, cellPosition(v.cellKey[i], x, g), vr, g, p);
     if (reason != exclusionNone)
     {
         v.exclusion[i] = reason;

@@ -17,42 +17,6 @@
 namespace scour::sph
 {
 
-// Cell index along one axis, or -1 when outside a non-periodic axis.
-SPH_HD int cellIndexAlong(double x, double origin, double size, int n, int periodic)
-{
-    const double f = std::floor((x - origin) / size);
-    if (!(f == f))
-    {
-        return -1; // NaN: no cell (the particle is excluded as not finite)
-    }
-    int c = f < -1.0 ? -2 : (f > double(n) ? n + 1 : int(f));
-    if (periodic)
-    {
-        c = ((c % n) + n) % n;
-    }
-    else if (c == n && x <= origin + size * double(n))
-    {
-        c = n - 1; // a particle exactly on domainMax belongs to the last cell
-    }
-    return (c < 0 || c >= n) ? -1 : c;
-}
-
-// Cell key of a global position; grid.numCells when the position is outside the domain.
-template <class Real>
-SPH_HD std::uint32_t cellKeyOfPosition(const Vec3<double>& x, const CellGridView<Real>& g)
-{
-    const int ix = cellIndexAlong(x.x, g.origin.x, g.cellSize.x, g.nx, g.periodicX);
-    const int iy =
-        g.dimension == 2 ? 0 : cellIndexAlong(x.y, g.origin.y, g.cellSize.y, g.ny, g.periodicY);
-    const int iz = cellIndexAlong(x.z, g.origin.z, g.cellSize.z, g.nz, g.periodicZ);
-    if (ix < 0 || iy < 0 || iz < 0)
-    {
-        return g.numCells;
-    }
-    return std::uint32_t(ix) +
-           std::uint32_t(g.nx) * (std::uint32_t(iy) + std::uint32_t(g.ny) * std::uint32_t(iz));
-}
-
 template <class Real>
 SPH_HD void cellCoordinates(std::uint32_t key, const CellGridView<Real>& g, int& ix, int& iy,
                             int& iz)
@@ -78,9 +42,9 @@ SPH_HD double cellOriginAlong(long long c, double origin, double size)
 
 // One axis of a split: the cell whose origins bracket x (c, possibly outside [0, n) along a
 // periodic axis before the wrap) and the offset from its origin, rounded to Real.  False when x
-// is not finite or outside a non-periodic axis (as cellIndexAlong: a coordinate on the far end
-// belongs to the last cell).  A periodic coordinate further than 2 lengths away (a
-// particle that blew up, excluded by the speed limit long before) is also refused.
+// is not finite or outside a non-periodic axis (a coordinate on the far end belongs to the
+// last cell).  A periodic coordinate further than 2 lengths away (a particle that blew up) is
+// also refused: checkExclusion, which splits with this, flags it before a sort would drop it.
 template <class Real>
 SPH_HD bool splitAlongOnce(double x, double origin, double size, int n, int periodic, int& c,
                            Real& offset)
@@ -164,17 +128,6 @@ SPH_HD Vec3<double> cellPosition(std::uint32_t key, const Vec3<Real>& offset,
             cellOriginAlong(iz, g.origin.z, g.cellSize.z) + double(offset.z)};
 }
 
-// True when an offset from the origin of a cell of the grid is at most 2 lengths of the grid
-// along every axis: the re-binning accepts it (splitAlongOnce refuses more, along periodic axes
-// too), so integrateParticle flags a particle beyond it instead of letting the sort drop it.
-template <class Real>
-SPH_HD bool offsetInRange(const Vec3<Real>& offset, const CellGridView<Real>& g)
-{
-    return std::fabs(offset.x) <= Real(2 * g.nx) * g.cellSizeReal.x &&
-           std::fabs(offset.y) <= Real(2 * g.ny) * g.cellSizeReal.y &&
-           std::fabs(offset.z) <= Real(2 * g.nz) * g.cellSizeReal.z;
-}
-
 // The cell key and offset of global position x; grid.numCells (offset unspecified) when x is
 // outside the grid.
 template <class Real>
@@ -192,6 +145,16 @@ SPH_HD std::uint32_t splitPosition(const Vec3<double>& x, const CellGridView<Rea
     }
     return std::uint32_t(ix) +
            std::uint32_t(g.nx) * (std::uint32_t(iy) + std::uint32_t(g.ny) * std::uint32_t(iz));
+}
+
+// Cell key of a global position (splitPosition's: the host code that orders or places particles
+// by cell, the exclusion check and the engine's sort agree on every cell boundary);
+// grid.numCells when the position is outside the grid.
+template <class Real>
+SPH_HD std::uint32_t cellKeyOfPosition(const Vec3<double>& x, const CellGridView<Real>& g)
+{
+    Vec3<Real> offset;
+    return splitPosition(x, g, offset);
 }
 
 // Phase 1 of the sort: the key of particle i (numCells once excluded, so it sorts to the end),
