@@ -74,7 +74,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     if (!fluidI && p.boundary == BoundaryModel::Mdbc)
     {
         v.accDrho[i] = {0, 0, 0, 0};
-        v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        }
         v.viscDt[i] = 0;
         if constexpr (Multiphase)
         {
@@ -245,7 +248,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     {
         acc += bodyAcceleration(p);
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
-        v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = makeReal4(gradC, useShifting ? divr : Real(g.dimension));
+        }
         v.viscDt[i] = viscMax;
         if (useSps || Multiphase)
         {
@@ -260,7 +266,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     else
     {
         v.accDrho[i] = {0, 0, 0, rhoi * continuity};
-        v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        if (v.shiftDivr != nullptr)
+        {
+            v.shiftDivr[i] = {0, 0, 0, Real(g.dimension)};
+        }
         v.viscDt[i] = 0;
         if (useSps || Multiphase)
         {

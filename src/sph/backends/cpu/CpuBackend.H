@@ -6,6 +6,7 @@
 // bit-identical to the full search); the other walls skip the cells that hold no fluid.
 
 #include "backends/Backend.H"
+#include "backends/PositionTransfer.H"
 #include "core/ParticleView.H"
 
 #include <cstdint>
@@ -67,7 +68,7 @@ private:
     // One copy of the persistent arrays (two of them: the sort permutes from one to the other).
     struct State
     {
-        std::vector<Vec3<double>> pos, pos0;
+        std::vector<Vec3<Real>> pos0; // Symplectic start of step (offset; ParticleView)
         std::vector<Real4<Real>> relPosMass, velRho, velRho0;
         std::vector<std::uint32_t> type, id;
         std::vector<Vec3<Real>> ghostOffset;
@@ -89,7 +90,11 @@ private:
     CellGridView<Real> grid_{};
     unsigned n_ = 0;
     State state_, other_;
+    // cellKey_ is persistent: with relPosMass.xyz it is the position (cell + offset; permuted by
+    // the sort as its keys).  planeY_: the y of every particle in 2-D (not stored per particle).
     std::vector<std::uint32_t> cellKey_, sortedKey_, order_, cellCount_;
+    double planeY_ = 0;
+    FixedWallPositions fixedWalls_; // the fixed walls' uploaded positions (download)
     std::vector<std::uint32_t> cellBegin_, cellEnd_;
     std::vector<Real4<Real>> accDrho_, shiftDivr_;
     std::vector<SymTensor<Real>> strain_;

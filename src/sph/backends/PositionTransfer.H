@@ -1,0 +1,131 @@
+#pragma once
+// Host side of the cell + offset positions (core/ParticleView.H, neighbours/CellGrid.H): the
+// upload splits every global position into its cell key and offset, the download rebuilds the
+// global position in double.  Both backends use these, so that their states are the same bits.
+
+#include "core/CellGridView.H"
+#include "core/ParticleSet.H"
+#include "core/ParticleType.H"
+#include "core/Real4.H"
+#include "neighbours/CellGrid.H"
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace scour::sph
+{
+
+// The cell keys of the particles (grid.numCells outside the grid: the first sort drops them, as
+// it drops flagged particles) and their offsets into relPosMass.xyz (resized to the particle
+// count; w left to the caller).  A particle outside the grid keeps its offset from the grid's
+// origin, so that a download before the first sort still gives its position back.  In 2-D the
+// offsets' y is 0 and planeY is the particles' common y (an error when they differ: the 2-D
+// engine has no y).
+template <class Real>
+std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridView<Real>& g,
+                                          std::vector<Real4<Real>>& relPosMass, double& planeY)
+{
+    const std::size_t n = ps.size();
+    std::vector<std::uint32_t> keys(n);
+    relPosMass.resize(n);
+    planeY = n > 0 ? ps.position[0].y : 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3<double>& x = ps.position[i];
+        if (g.dimension == 2 && !(x.y == planeY))
+        {
+            throw std::invalid_argument("sph: particle " + std::to_string(ps.id[i]) +
+                                        " of a 2-D run is at y = " + std::to_string(x.y) +
+                                        ", not in the plane y = " + std::to_string(planeY) +
+                                        " of the others");
+        }
+        Vec3<Real> offset;
+        keys[i] = splitPosition(x, g, offset);
+        if (keys[i] >= g.numCells)
+        {
+            offset = {Real(x.x - g.origin.x), g.dimension == 2 ? Real(0) : Real(x.y - g.origin.y),
+                      Real(x.z - g.origin.z)};
+        }
+        Real4<Real>& r = relPosMass[i];
+        r.x = offset.x;
+        r.y = offset.y;
+        r.z = offset.z;
+    }
+    return keys;
+}
+
+// The global position of a particle in cell key at relPosMass.xyz (key numCells: from the
+// grid's origin, as splitPositions left it).
+template <class Real>
+Vec3<double> globalPosition(std::uint32_t key, const Real4<Real>& relPosMass,
+                            const CellGridView<Real>& g, double planeY)
+{
+    Vec3<double> x;
+    if (key < g.numCells)
+    {
+        x = cellPosition(key, relPosMass.xyz(), g);
+    }
+    else
+    {
+        x = {g.origin.x + double(relPosMass.x), g.origin.y + double(relPosMass.y),
+             g.origin.z + double(relPosMass.z)};
+    }
+    if (g.dimension == 2)
+    {
+        x.y = planeY;
+    }
+    return x;
+}
+
+// The fixed walls' global positions as uploaded, on the host by id.  A fixed wall never moves
+// (integrateParticle changes the offset of fluid and moving walls only), but its offset is the
+// uploaded position rounded to Real: rebuilt, a wall laid on the mesh boundary would come back
+// up to half a float ulp of a cell (~1e-9 m at a 2 cm cell) outside it, and the application's
+// owner-cell location (tolerance 1e-9 of the mesh diagonal) would lose it.  The download gives
+// the uploaded double back instead: what the run was given, which the upload splits into the
+// same cell and offset again (restarts stay bitwise).  Host memory only (28 B a wall particle);
+// not used when ids repeat (the rebuilt positions are given then).
+class FixedWallPositions
+{
+public:
+    void capture(const ParticleSet& ps)
+    {
+        byId_.clear();
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (particleKind(ps.type[i]) == kindFixedBoundary)
+            {
+                byId_.push_back({ps.id[i], ps.position[i]});
+            }
+        }
+        std::sort(byId_.begin(), byId_.end(),
+                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
+        if (std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end())
+        {
+            byId_.clear();
+        }
+    }
+
+    // The uploaded position of particle id when it is a fixed wall, else rebuilt.
+    Vec3<double> position(std::uint32_t id, std::uint32_t type, const Vec3<double>& rebuilt) const
+    {
+        if (particleKind(type) != kindFixedBoundary)
+        {
+            return rebuilt;
+        }
+        const auto it = std::lower_bound(byId_.begin(), byId_.end(), id,
+                                         [](const std::pair<std::uint32_t, Vec3<double>>& a,
+                                            std::uint32_t b) { return a.first < b; });
+        return it != byId_.end() && it->first == id ? it->second : rebuilt;
+    }
+
+private:
+    std::vector<std::pair<std::uint32_t, Vec3<double>>> byId_; // sorted by id
+};
+
+} // namespace scour::sph
