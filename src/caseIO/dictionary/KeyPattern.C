@@ -7,6 +7,125 @@
 namespace scour
 {
 
+namespace
+{
+
+// The size of the tree regcomp builds for an extended regular expression, written by hand (no
+// library estimates it): a recursive descent over alternation, concatenation, quantified atoms
+// and groups, where x+ counts 2 |x| + 1, x{n,m} counts max(n, m, 1) |x| and x* or x? |x| + 1.
+// Malformed patterns are left to regcomp, which reports them.
+class PatternSize
+{
+public:
+    explicit PatternSize(const std::string& p) : p_(p) {}
+    double nodes()
+    {
+        const double n = alternation();
+        return pos_ < p_.size() ? n + double(p_.size()) : n; // unbalanced ')': regcomp refuses
+    }
+
+private:
+    const std::string& p_;
+    std::size_t pos_ = 0;
+
+    bool more() const { return pos_ < p_.size(); }
+    double alternation()
+    {
+        double n = concatenation();
+        while (more() && p_[pos_] == '|')
+        {
+            ++pos_;
+            n += concatenation() + 1;
+        }
+        return n;
+    }
+    double concatenation()
+    {
+        double n = 0;
+        while (more() && p_[pos_] != '|' && p_[pos_] != ')')
+        {
+            n += quantified();
+        }
+        return n;
+    }
+    double quantified()
+    {
+        double n = atom();
+        while (more())
+        {
+            const char c = p_[pos_];
+            if (c == '*' || c == '?')
+            {
+                n += 1;
+                ++pos_;
+            }
+            else if (c == '+')
+            {
+                n = 2 * n + 1;
+                ++pos_;
+            }
+            else if (c == '{')
+            {
+                double largest = 1, value = 0;
+                for (++pos_; more() && p_[pos_] != '}'; ++pos_)
+                {
+                    value = p_[pos_] >= '0' && p_[pos_] <= '9' ? 10 * value + (p_[pos_] - '0') : 0;
+                    largest = std::max(largest, value);
+                }
+                pos_ += more() ? 1 : 0;
+                n *= largest;
+            }
+            else
+            {
+                break;
+            }
+            n = std::min(n, 1e30); // no overflow; far above any bound
+        }
+        return n;
+    }
+    double atom()
+    {
+        const char c = p_[pos_++];
+        if (c == '\\')
+        {
+            pos_ += more() ? 1 : 0;
+        }
+        else if (c == '[')
+        {
+            // A bracket expression is one node: skip to its closing ']' (a ']' first, or after
+            // '^', is a member; [:class:] and the like hold no ']').
+            if (more() && p_[pos_] == '^')
+            {
+                ++pos_;
+            }
+            if (more() && p_[pos_] == ']')
+            {
+                ++pos_;
+            }
+            while (more() && p_[pos_] != ']')
+            {
+                if (p_[pos_] == '[' && pos_ + 1 < p_.size() &&
+                    (p_[pos_ + 1] == ':' || p_[pos_ + 1] == '.' || p_[pos_ + 1] == '='))
+                {
+                    const std::size_t close = p_.find(']', pos_ + 2);
+                    pos_ = close == std::string::npos ? p_.size() : close;
+                }
+                ++pos_;
+            }
+            pos_ += more() ? 1 : 0;
+        }
+        else if (c == '(')
+        {
+            const double n = alternation() + 1;
+            pos_ += more() ? 1 : 0; // the ')'
+            return n;
+        }
+        return 1;
+    }
+};
+
+} // namespace
+
 KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const std::string& keyword)
 {
     const auto fail = [&](const std::string& why)
@@ -32,33 +151,12 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
             ++i; // an escaped backslash is not the start of a back-reference
         }
     }
-    // regcomp expands {n,m} by copying its operand: bound the product of the counts (as if all
-    // were nested), which keeps the automaton small; real keys have none.
-    double expansion = 1;
-    for (std::size_t i = 0; i < pattern.size(); ++i)
+    // regcomp expands x+ into x x* and x{n,m} into m copies of x, nested ones multiplied (the
+    // fuzzer found "1++++...": each + doubles the tree, gigabytes by 30 of them), so the size of
+    // the expanded tree is estimated first (PatternSize below) and bounded; real keys are tiny.
+    if (PatternSize(pattern).nodes() > 1e5)
     {
-        if (pattern[i] != '{')
-        {
-            continue;
-        }
-        double largest = 0, value = 0;
-        for (std::size_t j = i + 1; j < pattern.size() && pattern[j] != '}'; ++j)
-        {
-            if (pattern[j] >= '0' && pattern[j] <= '9')
-            {
-                value = 10 * value + (pattern[j] - '0');
-                largest = std::max(largest, value);
-            }
-            else
-            {
-                value = 0;
-            }
-        }
-        expansion *= std::max(1.0, largest);
-    }
-    if (expansion > 1e4)
-    {
-        fail("its {n,m} counts would expand it beyond 10000 copies");
+        fail("its quantifiers (+, {n,m}) would expand it beyond 100000 nodes");
     }
     int flags = REG_EXTENDED | REG_NOSUB;
     std::string body = pattern;

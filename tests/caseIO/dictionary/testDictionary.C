@@ -285,6 +285,18 @@ solvers
 // Found by fuzz_dictionary: with std::regex (backtracking) a nested quantifier took minutes on
 // a 40-character look-up.  The POSIX matcher is polynomial: the whole look-up series must take
 // well under a second (measured ~1 ms; 2 s leaves room for a loaded sanitizer build).
+TEST(Dictionary, QuantifiedKeysOfRealCasesCompile)
+{
+    // The expansion bound refuses only what regcomp would blow up: keys as OpenFOAM cases
+    // write them, and moderate counts, still compile and match.
+    const Dictionary d = Dictionary::parse("\"(U|k|epsilon|omega)Final\" 1;\n\"p_rgh.*\" 2;\n"
+                                           "\"a{2,5}b+[[:digit:]]?\" 3;\n\"(x+y+)+z\" 4;\n");
+    EXPECT_EQ(d.get<int>("kFinal"), 1);
+    EXPECT_EQ(d.get<int>("p_rghFinal"), 2);
+    EXPECT_EQ(d.get<int>("aaabb7"), 3);
+    EXPECT_EQ(d.get<int>("xxyxyz"), 4);
+}
+
 TEST(Dictionary, NestedQuantifierKeysMatchInPolynomialTime)
 {
     const Dictionary d =
@@ -516,7 +528,7 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
 {
     struct Case
     {
-        const char* text;
+        std::string text;
         int line;
         const char* keyword; // "" when none applies
         const char* what;
@@ -551,6 +563,20 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         // Found by fuzz_dictionary: std::regex overflows on long back-reference numbers.
         {"a 1;\n\"(1)\\55555555555555555555\" 1;\n", 2, "", "huge regex back-reference"},
         {"a 1;\n\"x{1000000}\" 1;\n", 2, "", "huge regex count"},
+        // Found by fuzz_dictionary: regcomp doubles its tree for each stacked or nested '+'.
+        {"a 1;\n\"(1)|1" + std::string(90, '+') + ")|uu{\" 1;\n", 2, "", "stacked '+'"},
+        {"a 1;\n\"" + std::string(30, '(') + "a" +
+             []
+             {
+                 std::string s;
+                 for (int i = 0; i < 30; ++i)
+                 {
+                     s += "+)";
+                 }
+                 return s;
+             }() +
+             "\" 1;\n",
+         2, "", "nested '+'"},
     };
     for (const Case& c : cases)
     {
