@@ -18,15 +18,12 @@ class PatternSize
 {
 public:
     explicit PatternSize(const std::string& p) : p_(p) {}
-    double nodes()
-    {
-        const double n = alternation();
-        return pos_ < p_.size() ? n + double(p_.size()) : n; // unbalanced ')': regcomp refuses
-    }
+    double nodes() { return alternation(); }
 
 private:
     const std::string& p_;
     std::size_t pos_ = 0;
+    int depth_ = 0; // open groups: a ')' outside any is an ordinary character (glibc's ERE)
 
     bool more() const { return pos_ < p_.size(); }
     double alternation()
@@ -42,7 +39,7 @@ private:
     double concatenation()
     {
         double n = 0;
-        while (more() && p_[pos_] != '|' && p_[pos_] != ')')
+        while (more() && p_[pos_] != '|' && !(p_[pos_] == ')' && depth_ > 0))
         {
             n += quantified();
         }
@@ -116,7 +113,9 @@ private:
         }
         else if (c == '(')
         {
+            ++depth_;
             const double n = alternation() + 1;
+            --depth_;
             pos_ += more() ? 1 : 0; // the ')'
             return n;
         }
@@ -153,10 +152,11 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
     }
     // regcomp expands x+ into x x* and x{n,m} into m copies of x, nested ones multiplied (the
     // fuzzer found "1++++...": each + doubles the tree, gigabytes by 30 of them), so the size of
-    // the expanded tree is estimated first (PatternSize below) and bounded; real keys are tiny.
-    if (PatternSize(pattern).nodes() > 1e5)
+    // the expanded tree is estimated first (PatternSize below) and bounded: "x{1,9999}" still made
+    // regexec take 1.5 GB; the keys of real cases have tens of nodes.
+    if (PatternSize(pattern).nodes() > 1e3)
     {
-        fail("its quantifiers (+, {n,m}) would expand it beyond 100000 nodes");
+        fail("its quantifiers (+, {n,m}) would expand it beyond 1000 nodes");
     }
     int flags = REG_EXTENDED | REG_NOSUB;
     std::string body = pattern;

@@ -563,8 +563,11 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         // Found by fuzz_dictionary: std::regex overflows on long back-reference numbers.
         {"a 1;\n\"(1)\\55555555555555555555\" 1;\n", 2, "", "huge regex back-reference"},
         {"a 1;\n\"x{1000000}\" 1;\n", 2, "", "huge regex count"},
+        {"a 1;\n\"x{1,9999}\" 1;\n", 2, "", "regex interval whose automaton takes gigabytes"},
         // Found by fuzz_dictionary: regcomp doubles its tree for each stacked or nested '+'.
         {"a 1;\n\"(1)|1" + std::string(90, '+') + ")|uu{\" 1;\n", 2, "", "stacked '+'"},
+        {"a 1;\n\"(1)\\(G1)|1" + std::string(90, '+') + "\" 1;\n", 2, "",
+         "stacked '+' after an unmatched ')'"},
         {"a 1;\n\"" + std::string(30, '(') + "a" +
              []
              {
