@@ -129,6 +129,7 @@ private:
     void beginPhase(Phase phase) const;
     void endPhase() const;
     void harvestPhases() const;
+    StepReductions<Real> readReduction(const void* deviceResult) const;
 
     ParticleView<Real> view(const State& s) const;
     ParticleView<Real> view() const { return view(state_); }

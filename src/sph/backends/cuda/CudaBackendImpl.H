@@ -1062,8 +1062,17 @@ template <class Real> StepReductions<Real> CudaBackend<Real>::reduce() const
                     ParticleReductionTerms<Real>{view(), deviceParams_.data()},
                     CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
                     "cub::DeviceReduce::TransformReduce (time-step maxima)");
+    return readReduction(result);
+}
+
+// The end of reduce and reduceCounted: the reduction's result (device) read back, the update
+// phase closed, a non-finite term remembered.
+template <class Real>
+StepReductions<Real> CudaBackend<Real>::readReduction(const void* deviceResult) const
+{
+    using Flagged = FlaggedReductions<Real>;
     SCOUR_CUDA_CHECK(
-        cudaMemcpyAsync(pinned_, result, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
+        cudaMemcpyAsync(pinned_, deviceResult, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
         "read back of the time-step maxima");
     endPhase();
     SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "time-step maxima");
@@ -1095,18 +1104,7 @@ CudaBackend<Real>::reduceCounted(const std::vector<std::uint8_t>& counted) const
                                     counted_.data(), std::uint32_t(counted.size())},
         CombineFlagged<Real>{}, Flagged{StepReductions<Real>{}, 0}, stream_,
         "cub::DeviceReduce::TransformReduce (time-step maxima of counted particles)");
-    SCOUR_CUDA_CHECK(
-        cudaMemcpyAsync(pinned_, result, sizeof(Flagged), cudaMemcpyDeviceToHost, stream_),
-        "read back of the time-step maxima");
-    endPhase();
-    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "time-step maxima");
-    harvestPhases();
-    const Flagged host = *static_cast<const Flagged*>(pinned_);
-    if (host.nonFinite != 0)
-    {
-        nonFiniteSeen_ = true;
-    }
-    return host.r;
+    return readReduction(result);
 }
 
 template <class Real>
