@@ -80,6 +80,15 @@ public:
     // integrateParticle over all particles; time is t^n, the start of the step.
     virtual void integrate(IntegrationStage stage, Real dt, double time) = 0;
 
+    // Restricts computeInteraction, updateSpsStress, updateSedimentState and integrate to the
+    // particles whose cell is marked (cells[key] != 0, key of the last sortParticles: integrate
+    // moves a particle without changing its key; cells.size() == numCells); an empty vector
+    // lifts the restriction (the default; uploadParticles and setParameters lift it too).  The
+    // other particles keep what they hold.  A parallel rank (src/parallel) evaluates and
+    // integrates the particles near its subdomain's boundary first, sends them, and does the
+    // rest while the messages travel; the per-particle results do not depend on the split.
+    virtual void restrictToCells(const std::vector<std::uint8_t>& cells) = 0;
+
     // The particles flagged by integrate since the last call (not yet removed), with time left 0
     // for the caller to fill; the order is that of the sorted arrays.
     virtual std::vector<ExcludedParticle> collectExcluded() const = 0;

@@ -37,14 +37,19 @@ constexpr int interactionChunk = 256;
 // its own cell, which holds no fluid either); otherwise the grid "walls", whose cell table
 // leaves out the cells that hold no fluid.  Either way only wall-wall candidates are dropped,
 // so the outputs are bit-identical to the full search.
+// active non-null (restrictToCells): only the particles of the marked cells.
 template <bool Multiphase, bool Lean, class Real>
 [[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
                                        const CellGridView<Real>& g, const CellGridView<Real>& walls,
                                        const CellGridView<Real>& own, const std::uint8_t* fluidNear,
-                                       const Parameters<Real>& p)
+                                       const std::uint8_t* active, const Parameters<Real>& p)
 {
     for (int i = begin; i < end; ++i)
     {
+        if (active != nullptr && active[v.cellKey[i]] == 0)
+        {
+            continue;
+        }
         const CellGridView<Real>* gi = &g;
         if (fluidNear != nullptr && !isFluid(v.type[i]))
         {
@@ -211,6 +216,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
 {
     params_ = params;
     grid_ = grid;
+    activeCells_.clear();
     cellBegin_.assign(grid_.numCells, 0);
     cellEnd_.assign(grid_.numCells, 0);
     cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
@@ -233,6 +239,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
 {
     const std::size_t n = ps.size();
     n_ = unsigned(n);
+    activeCells_.clear();
     state_.resize(n);
     other_.resize(n);
     sortedKey_.assign(n, 0);
@@ -443,6 +450,7 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     const int count = int(n);
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
     const bool lean = leanAllowed_ && leanInteractionApplies(p);
+    const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
 #pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
     for (int c = 0; c < chunks; ++c)
     {
@@ -450,15 +458,15 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         const int end = std::min(count, begin + interactionChunk);
         if (p.multiphase)
         {
-            interactionRange<true, false>(begin, end, v, g, walls, own, fluidNear, p);
+            interactionRange<true, false>(begin, end, v, g, walls, own, fluidNear, active, p);
         }
         else if (lean)
         {
-            interactionRange<false, true>(begin, end, v, g, walls, own, fluidNear, p);
+            interactionRange<false, true>(begin, end, v, g, walls, own, fluidNear, active, p);
         }
         else
         {
-            interactionRange<false, false>(begin, end, v, g, walls, own, fluidNear, p);
+            interactionRange<false, false>(begin, end, v, g, walls, own, fluidNear, active, p);
         }
     }
 }
@@ -497,10 +505,14 @@ template <class Real> void CpuBackend<Real>::updateSpsStress()
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
+    const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
 #pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
-        scour::sph::updateSpsStress(i, v, p);
+        if (active == nullptr || active[v.cellKey[i]] != 0)
+        {
+            scour::sph::updateSpsStress(i, v, p);
+        }
     }
 }
 
@@ -514,10 +526,14 @@ template <class Real> void CpuBackend<Real>::updateSedimentState()
     const ParticleView<Real> v = view();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
+    const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
 #pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
-        scour::sph::updateSedimentState(i, v, p);
+        if (active == nullptr || active[v.cellKey[i]] != 0)
+        {
+            scour::sph::updateSedimentState(i, v, p);
+        }
     }
 }
 
@@ -577,11 +593,24 @@ template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, R
     const CellGridView<Real> g = grid();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
+    const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
 #pragma omp parallel for schedule(static) if (n >= minParallelParticles)
     for (unsigned i = 0; i < n; ++i)
     {
-        integrateParticle(i, v, g, p, stage, dt, time);
+        if (active == nullptr || active[v.cellKey[i]] != 0)
+        {
+            integrateParticle(i, v, g, p, stage, dt, time);
+        }
     }
+}
+
+template <class Real> void CpuBackend<Real>::restrictToCells(const std::vector<std::uint8_t>& cells)
+{
+    if (!cells.empty() && cells.size() != grid_.numCells)
+    {
+        throw std::logic_error("CpuBackend::restrictToCells: the mask is not one entry a cell");
+    }
+    activeCells_ = cells;
 }
 
 template <class Real> std::vector<ExcludedParticle> CpuBackend<Real>::collectExcluded() const

@@ -46,6 +46,7 @@ public:
     StepReductions<Real> reduce() const override;
     StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
+    void restrictToCells(const std::vector<std::uint8_t>& cells) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
     void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                              std::vector<Real4<Real>>& shiftDivr) const override;
@@ -105,6 +106,8 @@ private:
     // block does; the end of its range in the wall walk's cell table (its begin when no fluid).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
     std::vector<std::uint32_t> cellEndWalls_;
+    // restrictToCells: the marked cells (empty: all particles).
+    std::vector<std::uint8_t> activeCells_;
     bool pruneWalls_ = true;
     bool leanAllowed_ = true;
     bool profiling_ = false;

@@ -69,6 +69,7 @@ public:
     StepReductions<Real> reduce() const override;
     StepReductions<Real> reduceCounted(const std::vector<std::uint8_t>& counted) const override;
     void integrate(IntegrationStage stage, Real dt, double time) override;
+    void restrictToCells(const std::vector<std::uint8_t>& cells) override;
     std::vector<ExcludedParticle> collectExcluded() const override;
     void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                              std::vector<Real4<Real>>& shiftDivr) const override;
@@ -167,6 +168,10 @@ private:
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
+    // restrictToCells: one flag a cell, used when restricted_.
+    DeviceBuffer<std::uint8_t> activeCells_{"active cells (restrictToCells)"};
+    bool restricted_ = false;
+    const std::uint8_t* activeCells() const { return restricted_ ? activeCells_.data() : nullptr; }
     // The evaluation pool: accDrho, shiftDivr (with shifting only) and viscDt (outputs of
     // computeInteraction, read until the next sort) in one allocation; during the sort, when they
     // are dead, the same bytes hold the radix sort's second key and index buffers, the permutation

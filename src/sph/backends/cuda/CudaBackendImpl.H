@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -185,6 +186,12 @@ __device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& 
         cx, cy, cz, g, [&](std::uint32_t cell, int, int, int) { return fluidCell[cell] == 0; });
 }
 
+// restrictToCells: active null (all particles) or one flag a cell, read at the particle's key.
+__device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std::uint32_t key)
+{
+    return active == nullptr || active[key] != 0;
+}
+
 template <class Real>
 __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                                   const __grid_constant__ Parameters<Real> p)
@@ -206,10 +213,11 @@ template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
-                      const std::uint8_t* __restrict__ fluidCell)
+                      const std::uint8_t* __restrict__ fluidCell,
+                      const std::uint8_t* __restrict__ active)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
+    if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
         CellGridView<Real> gi = g;
         if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
@@ -223,7 +231,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
 
 template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
-                                   const std::uint8_t*);
+                                   const std::uint8_t*, const std::uint8_t*);
 
 // The interaction kernels: the single-phase one in its general and lean paths
 // (leanInteractionApplies), and the multiphase one, each with the variant's register cap
@@ -251,10 +259,11 @@ InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bo
 
 template <class Real>
 __global__ void spsStressKernel(const ParticleView<Real> v,
-                                const __grid_constant__ Parameters<Real> p)
+                                const __grid_constant__ Parameters<Real> p,
+                                const std::uint8_t* __restrict__ active)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
+    if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
         updateSpsStress(i, v, p);
     }
@@ -262,10 +271,11 @@ __global__ void spsStressKernel(const ParticleView<Real> v,
 
 template <class Real>
 __global__ void sedimentStateKernel(const ParticleView<Real> v,
-                                    const __grid_constant__ Parameters<Real> p)
+                                    const __grid_constant__ Parameters<Real> p,
+                                    const std::uint8_t* __restrict__ active)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
+    if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
         updateSedimentState(i, v, p);
     }
@@ -274,10 +284,10 @@ __global__ void sedimentStateKernel(const ParticleView<Real> v,
 template <class Real>
 __global__ void integrateKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                                 const __grid_constant__ Parameters<Real> p, IntegrationStage stage,
-                                Real dt, double time)
+                                Real dt, double time, const std::uint8_t* __restrict__ active)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
+    if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
         integrateParticle(i, v, g, p, stage, dt, time);
     }
@@ -696,6 +706,7 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     const bool hadMultiphase = multiphase();
     params_ = params;
     grid_ = grid;
+    restricted_ = false;
     deviceParams_.upload(&params_, 1, stream_);
     excludedKnown_ = false; // a new grid may leave particles outside: the next sort counts
     cellBegin_.resize(grid_.numCells);
@@ -759,6 +770,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
 {
     const auto n = static_cast<unsigned>(ps.size());
     n_ = n;
+    restricted_ = false;
     const bool stressNeeded = useStress();
     const bool multi = multiphase();
     // Ghost offsets on the device for mDBC; else a host copy by id (unless ids repeat).
@@ -1018,7 +1030,7 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     const InteractionKernel<Real> kernel =
         selectInteractionKernel<Real>(variant_, multiphase(), lean());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
-        view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr);
+        view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr, activeCells());
     SCOUR_CUDA_LAUNCHED("computeInteraction");
     endPhase();
     ++interactions_;
@@ -1031,7 +1043,8 @@ template <class Real> void CudaBackend<Real>::updateSpsStress()
         return;
     }
     beginPhase(phaseInteraction);
-    spsStressKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_);
+    spsStressKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_,
+                                                                                activeCells());
     SCOUR_CUDA_LAUNCHED("updateSpsStress");
     endPhase();
 }
@@ -1044,7 +1057,7 @@ template <class Real> void CudaBackend<Real>::updateSedimentState()
     }
     beginPhase(phaseInteraction);
     sedimentStateKernel<Real>
-        <<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_);
+        <<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_, activeCells());
     SCOUR_CUDA_LAUNCHED("updateSedimentState");
     endPhase();
 }
@@ -1117,9 +1130,25 @@ void CudaBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
     }
     beginPhase(phaseUpdate);
     integrateKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(
-        view(), grid(), params_, stage, dt, time);
+        view(), grid(), params_, stage, dt, time, activeCells());
     SCOUR_CUDA_LAUNCHED("integrateParticle");
     endPhase();
+}
+
+template <class Real>
+void CudaBackend<Real>::restrictToCells(const std::vector<std::uint8_t>& cells)
+{
+    if (!cells.empty() && cells.size() != grid_.numCells)
+    {
+        throw std::logic_error("CudaBackend::restrictToCells: the mask is not one entry a cell");
+    }
+    restricted_ = !cells.empty();
+    if (restricted_)
+    {
+        activeCells_.upload(cells.data(), cells.size(), stream_);
+        // The host vector may die at return: wait for the copy.
+        SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the active cells");
+    }
 }
 
 template <class Real> std::uint32_t CudaBackend<Real>::countExcluded() const
