@@ -29,8 +29,9 @@ struct InitHeader
     int ok = 0;
     int doublePrecision = 0;
     int balanceEvery = 0;
-    int cuda = 0;    // the backend: 1 cuda (one GPU per rank), 0 cpu
-    int overlap = 1; // the exchange overlapped with the local work (EngineSetup)
+    int cuda = 0;     // the backend: 1 cuda (one GPU per rank), 0 cpu
+    int overlap = 1;  // the exchange overlapped with the local work (EngineSetup)
+    int interior = 1; // and with the interior corrector (EngineSetup::overlapInterior)
     double balanceTolerance = 0.1;
     std::uint32_t idLimit = 0; // max id + 1
     sph::Parameters<double> params;
@@ -67,8 +68,10 @@ public:
                const Decomposition& decomposition, const sph::CellGridView<Real>& grid,
                const sph::Parameters<Real>& p, std::vector<std::string> placement)
         : comm_(comm), params_(h.params), p_(p), grid_(grid), decomposition_(decomposition),
-          placement_(std::move(placement)), overlap_(h.overlap != 0), balanceEvery_(h.balanceEvery),
-          balanceTolerance_(h.balanceTolerance)
+          placement_(std::move(placement)), overlap_(h.overlap != 0),
+          interior_(h.overlap != 0 && h.interior != 0 &&
+                    p.integrator == sph::TimeIntegrator::Symplectic && comm.size() > 1),
+          balanceEvery_(h.balanceEvery), balanceTolerance_(h.balanceTolerance)
     {
         backend_ = sph::makeBackend<Real>(h.cuda != 0 ? "cuda" : "cpu");
         backend_->setParameters(p_, grid_);
@@ -131,6 +134,11 @@ public:
         {
             backend_->integrate(sph::IntegrationStage::SymplecticPredictor, dtr, a.time);
             collect(excluded);
+            if (interior_)
+            {
+                correctAndExchange(dtr, a.time, start, comm0, excluded);
+                return dt == a.stopIn ? a.stopIn : double(dtr);
+            }
             evaluateForces(false);
             backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dtr, a.time);
         }
@@ -332,7 +340,8 @@ private:
 
     // One message of the exchange, from rank "from": its owned and ghost blocks and, at rank 0
     // after a step, the sender's count sent to owners and its exclusions.
-    void absorb(Incoming& in, const std::vector<char>& m, int from, bool migration)
+    void absorb(Incoming& in, const std::vector<char>& m, int from, bool migration,
+                bool withTail = true)
     {
         if (m.empty())
         {
@@ -347,15 +356,9 @@ private:
         }
         markOwned(in, before);
         unpackBlock(r, in.ghosts, in.ghostTags);
-        if (migration && comm_.master())
+        if (migration && withTail && comm_.master())
         {
-            in.total += r.get<std::uint64_t>();
-            const auto n = std::size_t(r.get<std::uint64_t>());
-            in.excluded.resize(std::size_t(comm_.size()));
-            for (std::size_t k = 0; k < n; ++k)
-            {
-                in.excluded[std::size_t(from)].push_back(r.get<sph::ExcludedParticle>());
-            }
+            readTail(in, r, from);
         }
     }
 
@@ -435,6 +438,295 @@ private:
         cat(a.yielded, b.yielded);
     }
 
+    // Dynamic load balancing by the measured compute time since the last rebalance (up to the
+    // call); counts the step.
+    void balance(double start, double comm0)
+    {
+        balanceSeconds_ += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
+        ++stats_.steps;
+        if (balanceEvery_ > 0 && stats_.steps % std::uint64_t(balanceEvery_) == 0)
+        {
+            if (decomposition_.rebalance(comm_.allGather(balanceSeconds_), balanceTolerance_))
+            {
+                ++stats_.rebalances;
+                zonesFor_ = -1;
+            }
+            balanceSeconds_ = 0;
+        }
+    }
+
+    // The particles' order tags before the next sort (see exchange): rows (in-grid, not
+    // excluded, with key < numCells) stably sorted by the cell of their position, tagged
+    // (cell << 32) | index within the cell; "mine": the owned ones, in that order.  Only the
+    // rows whose cell passes "take" are considered (the cell's particles are all taken or none).
+    struct Tags
+    {
+        std::vector<std::uint32_t> keyOf;
+        std::vector<std::uint64_t> tagOfRow;
+        std::vector<std::array<int, 3>> cellOfRow;
+        std::vector<std::size_t> mine;
+    };
+    template <class Take> Tags tagRows(const sph::ParticleSet& all, Take take) const
+    {
+        Tags t;
+        t.keyOf.assign(all.size(), grid_.numCells);
+        std::vector<std::size_t> rows;
+        rows.reserve(all.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+        {
+            // Excluded by the corrector: still in the arrays, dropped by the next sort.
+            if (lastExcludedIds_.count(all.id[i]) != 0)
+            {
+                continue;
+            }
+            const std::uint32_t key = sph::cellKeyOfPosition(all.position[i], grid_);
+            if (key < grid_.numCells && take(key))
+            {
+                t.keyOf[i] = key;
+                rows.push_back(i);
+            }
+        }
+        std::stable_sort(rows.begin(), rows.end(),
+                         [&](std::size_t a, std::size_t b) { return t.keyOf[a] < t.keyOf[b]; });
+        t.tagOfRow.assign(all.size(), 0);
+        t.cellOfRow.resize(all.size());
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            const std::size_t i = rows[k];
+            const std::uint32_t key = t.keyOf[i];
+            std::uint64_t within = 0;
+            if (k > 0 && t.keyOf[rows[k - 1]] == key)
+            {
+                within = (t.tagOfRow[rows[k - 1]] & 0xffffffffu) + 1;
+            }
+            t.tagOfRow[i] = (std::uint64_t(key) << 32) | within;
+            t.cellOfRow[i] = cellOf(key, grid_);
+            if (isOwned(all.id[i]))
+            {
+                t.mine.push_back(i);
+            }
+        }
+        return t;
+    }
+
+    // The zones of the overlapped corrector (correctAndExchange), per cell key, from the
+    // Chebyshev distance d of the cell to the nearest other rank's box (H: the halo width,
+    // r: the search range): "send" d <= H + 1, "zone" d <= H + 1 + r, "rest" the others.
+    void makeZones()
+    {
+        if (zonesFor_ == 0)
+        {
+            return;
+        }
+        const int halo = decomposition_.haloCells();
+        const int send = halo + 1, zone = halo + 1 + grid_.range;
+        sendCells_.assign(grid_.numCells, 0);
+        zoneCells_.assign(grid_.numCells, 0);
+        restCells_.assign(grid_.numCells, 0);
+        notSendCells_.assign(grid_.numCells, 0);
+        nearCells_.assign(grid_.numCells, 0);
+        for (std::uint32_t key = 0; key < grid_.numCells; ++key)
+        {
+            const std::array<int, 3> c = cellOf(key, grid_);
+            int d = 1 << 30;
+            for (int r = 0; r < comm_.size(); ++r)
+            {
+                if (r != comm_.rank())
+                {
+                    d = std::min(d, decomposition_.distance(r, c));
+                }
+            }
+            sendCells_[key] = d <= send ? 1 : 0;
+            notSendCells_[key] = d <= send ? 0 : 1;
+            zoneCells_[key] = d <= zone ? 1 : 0;
+            restCells_[key] = d <= zone ? 0 : 1;
+            nearCells_[key] = d <= halo ? 1 : 0;
+        }
+        zonesFor_ = 0;
+    }
+
+    // Symplectic's second force evaluation and corrector, overlapped with the exchange.  The
+    // particles that other ranks receive are those that end within H cells of their boxes
+    // (migrants and ghosts).  They start the corrector within H + 1 cells (a particle moves
+    // less than a cell in the corrector: checked below), the "send" zone.  So the rank
+    // evaluates the forces of the "zone" (the send zone and r cells more: every particle that
+    // reads a send-zone neighbour), updates the SPS stress and sediment state of the send zone
+    // and corrects it, downloads, and sends what the other ranks need.  While the sizes and
+    // then the messages travel it evaluates the forces of the rest (which read no particle of
+    // the send zone, so they see the neighbours' state of the predictor, as in serial) and
+    // corrects it, then prepares its own share and unpacks the messages.  Every particle is
+    // computed exactly as in the non-overlapped step: the results are bitwise the same.
+    // The exclusions of the step and the count sent to owners, known only at the end, reach
+    // rank 0 in a second small exchange.
+    void correctAndExchange(Real dt, double time, double start, double comm0,
+                            std::vector<sph::ExcludedParticle>& excluded)
+    {
+        balance(start, comm0);
+        makeZones();
+        backend_->sortParticles();
+        backend_->computeBoundaryDensity(); // walls only; read by both parts
+        backend_->restrictToCells(zoneCells_);
+        backend_->computeInteraction();
+        backend_->restrictToCells(sendCells_);
+        backend_->updateSpsStress();
+        backend_->updateSedimentState();
+        backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dt, time);
+        backend_->restrictToCells({});
+        collect(excluded);
+
+        // The particles that end within H cells of another box: final now (the others there
+        // hold their predicted state, in cells more than H + 1 away).
+        sph::ParticleSet early;
+        backend_->downloadParticles(early);
+        const auto near = [&](std::uint32_t key) { return nearCells_[key] != 0; };
+        const Tags t = tagRows(early, near);
+        std::size_t interior = 0;
+        for (const sph::Vec3<double>& x : early.position)
+        {
+            const std::uint32_t key = sph::cellKeyOfPosition(x, grid_);
+            interior += key < grid_.numCells && restCells_[key] != 0 ? 1 : 0;
+        }
+        std::vector<std::vector<std::size_t>> owned(std::size_t(comm_.size())),
+            ghosts(std::size_t(comm_.size()));
+        for (std::size_t i : t.mine)
+        {
+            route(i, t.cellOfRow[i], owned, ghosts);
+        }
+        const auto me = std::size_t(comm_.rank());
+        std::vector<std::vector<char>> send(std::size_t(comm_.size()));
+        for (std::size_t r = 0; r < send.size(); ++r)
+        {
+            if (r != me)
+            {
+                ByteWriter w;
+                packRows(w, early, t.tagOfRow, owned[r]);
+                packRows(w, early, t.tagOfRow, ghosts[r]);
+                send[r].swap(w.bytes());
+            }
+        }
+        const double beforeExchange = comm_.seconds();
+        const double windowStart = MPI_Wtime();
+        const std::unique_ptr<PendingExchange> x = comm_.startExchange(std::move(send));
+
+        // While the sizes travel: the forces of the rest.
+        const double interiorStart = MPI_Wtime();
+        backend_->restrictToCells(restCells_);
+        backend_->computeInteraction();
+        stats_.interiorSeconds += MPI_Wtime() - interiorStart;
+        x->post();
+        // While the messages travel: the rest of the corrector, and this rank's own share.
+        backend_->restrictToCells(notSendCells_);
+        backend_->updateSpsStress();
+        backend_->updateSedimentState();
+        backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dt, time);
+        backend_->restrictToCells({});
+        collect(excluded);
+        sph::ParticleSet all;
+        backend_->downloadParticles(all);
+        const Tags a = tagRows(all, [](std::uint32_t) { return true; });
+        const auto same = [](const sph::Vec3<double>& u, const sph::Vec3<double>& v)
+        { return u.x == v.x && u.y == v.y && u.z == v.z; };
+        // What was sent must be final: a particle ending within H cells of another box was
+        // corrected before the download (the same position, row by row: no sort between).
+        for (std::size_t i = 0; i < all.size(); ++i)
+        {
+            if (a.keyOf[i] < grid_.numCells && nearCells_[a.keyOf[i]] != 0 &&
+                !same(early.position[i], all.position[i]))
+            {
+                std::ostringstream os;
+                os << "parallel: particle " << all.id[i]
+                   << " moved more than a cell of the neighbour search in the corrector; the "
+                      "overlapped halo exchange assumes less (lower the CFL number, or set "
+                      "overlapInterior no in decomposeParDict)";
+                throw FatalError(os.str());
+            }
+        }
+        std::vector<std::vector<std::size_t>> ownedAll(std::size_t(comm_.size())),
+            ghostsAll(std::size_t(comm_.size()));
+        for (std::size_t i : a.mine)
+        {
+            route(i, a.cellOfRow[i], ownedAll, ghostsAll);
+        }
+        checkSent(excluded, a.mine);
+        checkMovement(all, a.mine);
+        Incoming in;
+        in.owned = selectRows(all, ownedAll[me]);
+        in.ownedTags = tagsOf(a.tagOfRow, ownedAll[me]);
+        in.ghosts = selectRows(all, ghostsAll[me]);
+        in.ghostTags = tagsOf(a.tagOfRow, ghostsAll[me]);
+        // Rank 0: the count sent to owners and the exclusions of every rank (the tail).
+        std::vector<std::vector<char>> tail(std::size_t(comm_.size()));
+        if (comm_.master())
+        {
+            in.total = a.mine.size();
+            in.excluded.resize(std::size_t(comm_.size()));
+            in.excluded[0] = excluded;
+        }
+        else
+        {
+            ByteWriter w;
+            w.put(std::uint64_t(a.mine.size()));
+            w.put(std::uint64_t(excluded.size()));
+            for (const sph::ExcludedParticle& e : excluded)
+            {
+                w.put(e);
+            }
+            tail[0].swap(w.bytes());
+        }
+        const std::unique_ptr<PendingExchange> y = comm_.startExchange(std::move(tail));
+        beginIncoming();
+        markOwned(in, 0);
+        for (int from = x->next(); from >= 0; from = x->next())
+        {
+            absorb(in, x->received(from), from, true, false);
+        }
+        for (int from = y->next(); from >= 0; from = y->next())
+        {
+            const std::vector<char>& m = y->received(from);
+            if (!m.empty())
+            {
+                ByteReader r(m);
+                readTail(in, r, from);
+            }
+        }
+        stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
+        stats_.windowWorkSeconds +=
+            (MPI_Wtime() - windowStart) - (comm_.seconds() - beforeExchange);
+        stats_.interiorSum += double(interior);
+        install(in, true);
+        stats_.ownedSum += double(ownedCount_);
+        stats_.ghostSum += double(ghostCount_);
+        stats_.commSeconds += comm_.seconds() - comm0;
+        stats_.computeSeconds += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
+    }
+
+    // Rank 0: a rank's count sent to owners and its exclusions.
+    void readTail(Incoming& in, ByteReader& r, int from)
+    {
+        in.total += r.get<std::uint64_t>();
+        const auto n = std::size_t(r.get<std::uint64_t>());
+        in.excluded.resize(std::size_t(comm_.size()));
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            in.excluded[std::size_t(from)].push_back(r.get<sph::ExcludedParticle>());
+        }
+    }
+
+    // Conservation through migration: every particle owned at the start of the step is sent
+    // to exactly one owner (itself included), unless it was excluded.  Checked on each rank;
+    // the exchange delivers what was sent.
+    void checkSent(const std::vector<sph::ExcludedParticle>& excluded,
+                   const std::vector<std::size_t>& mine) const
+    {
+        if (ownedCount_ - excluded.size() != mine.size())
+        {
+            throw std::logic_error(
+                "parallel: rank " + std::to_string(comm_.rank()) + ": " +
+                std::to_string(ownedCount_) + " particles - " + std::to_string(excluded.size()) +
+                " excluded != " + std::to_string(mine.size()) + " sent to their owners");
+        }
+    }
+
     // After the step: the particles owned at its start, in the order of the next step's sort
     // (stable by the cell of the new positions: what the serial sort will do), tagged with
     // (cell, index within the cell), migrate to their new owners and are copied to the halos.
@@ -488,16 +780,7 @@ private:
 
         // Dynamic load balancing by the measured compute time since the last rebalance (up to
         // here: the force evaluations and integration, the download and the tags).
-        balanceSeconds_ += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
-        ++stats_.steps;
-        if (balanceEvery_ > 0 && stats_.steps % std::uint64_t(balanceEvery_) == 0)
-        {
-            if (decomposition_.rebalance(comm_.allGather(balanceSeconds_), balanceTolerance_))
-            {
-                ++stats_.rebalances;
-            }
-            balanceSeconds_ = 0;
-        }
+        balance(start, comm0);
 
         std::vector<std::vector<std::size_t>> owned(std::size_t(comm_.size())),
             ghosts(std::size_t(comm_.size()));
@@ -505,16 +788,7 @@ private:
         {
             route(i, cellOfRow[i], owned, ghosts);
         }
-        // Conservation through migration: every particle owned at the start of the step is
-        // sent to exactly one owner (itself included), unless it was excluded.  Checked here on
-        // each rank; the exchange delivers what was sent.
-        if (ownedCount_ - excluded.size() != mine.size())
-        {
-            throw std::logic_error(
-                "parallel: rank " + std::to_string(comm_.rank()) + ": " +
-                std::to_string(ownedCount_) + " particles - " + std::to_string(excluded.size()) +
-                " excluded != " + std::to_string(mine.size()) + " sent to their owners");
-        }
+        checkSent(excluded, mine);
         // The messages to the other ranks; this rank's own share is not packed.
         const auto me = std::size_t(comm_.rank());
         std::vector<std::vector<char>> send(std::size_t(comm_.size()));
@@ -636,6 +910,10 @@ private:
     Decomposition decomposition_;
     std::vector<std::string> placement_; // rank 0: one line per rank
     bool overlap_ = true;
+    bool interior_ = true; // correctAndExchange
+    // Its zones by cell key (makeZones; zonesFor_ != 0: to be made for the decomposition).
+    std::vector<std::uint8_t> sendCells_, notSendCells_, zoneCells_, restCells_, nearCells_;
+    int zonesFor_ = -1;
     std::unique_ptr<sph::Backend<Real>> backend_;
     std::vector<std::uint8_t> counted_; // by id: owned by this rank
     std::size_t ownedCount_ = 0, ghostCount_ = 0;
@@ -729,6 +1007,7 @@ std::unique_ptr<DistributedEngine> makeDistributedEngine(Communicator& comm,
         h.balanceTolerance = setup->balanceTolerance;
         h.cuda = setup->backend == "cuda" ? 1 : 0;
         h.overlap = setup->overlapExchange ? 1 : 0;
+        h.interior = setup->overlapInterior ? 1 : 0;
         h.params = setup->params;
         std::uint32_t maxId = 0;
         for (std::uint32_t id : setup->particles.id)

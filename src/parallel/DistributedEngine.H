@@ -76,6 +76,8 @@ struct EngineSetup
     double balanceTolerance = 0.1; // a slab boundary moves when one side is 10% slower
     std::string backend = "cpu";   // or "cuda": one GPU per rank (RankDevice.H)
     bool overlapExchange = true;   // the exchange travels while the rank does its local share
+    // ... and while it evaluates and corrects its interior (Symplectic; with overlapExchange)
+    bool overlapInterior = true;
 };
 
 struct StepArguments
@@ -98,6 +100,10 @@ struct RankStatistics
     // The local work between the start of the exchange and the last message (overlapped with
     // the messages when overlapExchange; done after them otherwise).
     double windowWorkSeconds = 0;
+    // Of which the interior forces (overlapInterior): the interaction of the particles more
+    // than H + 1 + r cells from the other boxes, computed while the sizes travel.
+    double interiorSeconds = 0;
+    double interiorSum = 0;       // those particles summed over steps
     double ownedSum = 0;          // owned particles summed over steps
     double ghostSum = 0;          // ghosts summed over steps
     std::uint64_t migratedIn = 0; // particles that came from another rank's box

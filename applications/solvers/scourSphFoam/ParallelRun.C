@@ -116,6 +116,7 @@ private:
 // The entries ScourSPH adds to decomposeParDict (OpenFOAM's tools ignore them):
 //   loadBalancing   { every 100; tolerance 0.2; }   // every: steps between rebalances, 0: off
 //   overlapExchange yes;   // the halo exchange travels while the rank does its local share
+//   overlapInterior yes;   // ... and while it evaluates and corrects its interior (Symplectic)
 void readScourEntries(const std::filesystem::path& caseDir, parallel::EngineSetup& s)
 {
     const Dictionary d = Dictionary::read(caseDir / "system" / "decomposeParDict");
@@ -130,6 +131,7 @@ void readScourEntries(const std::filesystem::path& caseDir, parallel::EngineSetu
             "tolerance", s.balanceTolerance, [](double v) { return v > 0; }, "> 0");
     }
     s.overlapExchange = d.getOrDefault<bool>("overlapExchange", true);
+    s.overlapInterior = d.getOrDefault<bool>("overlapInterior", true);
 }
 
 void printStatistics(std::ostream& log, const std::vector<parallel::RankStatistics>& all)
@@ -143,11 +145,13 @@ void printStatistics(std::ostream& log, const std::vector<parallel::RankStatisti
         const double steps = s.steps > 0 ? double(s.steps) : 1.0;
         log << "    rank " << r << ": compute " << std::setprecision(4)
             << 1e3 * s.computeSeconds / steps << " ms (" << 1e3 * s.windowWorkSeconds / steps
-            << " of it in the exchange window), communication " << 1e3 * s.commSeconds / steps
-            << " ms (dt " << 1e3 * s.reduceSeconds / steps << ", exchange "
-            << 1e3 * s.exchangeSeconds / steps << "), owned " << std::setprecision(6)
-            << std::lround(s.ownedSum / steps) << ", ghosts " << std::lround(s.ghostSum / steps)
-            << ", migrated in " << s.migratedIn << ", rebalances " << s.rebalances << "\n";
+            << " of it in the exchange window, " << 1e3 * s.interiorSeconds / steps
+            << " interior forces), communication " << 1e3 * s.commSeconds / steps << " ms (dt "
+            << 1e3 * s.reduceSeconds / steps << ", exchange " << 1e3 * s.exchangeSeconds / steps
+            << "), owned " << std::setprecision(6) << std::lround(s.ownedSum / steps) << ", ghosts "
+            << std::lround(s.ghostSum / steps) << ", interior "
+            << std::lround(s.interiorSum / steps) << ", migrated in " << s.migratedIn
+            << ", rebalances " << s.rebalances << "\n";
         comm += s.commSeconds / steps;
         compute += s.computeSeconds / steps;
     }
@@ -196,7 +200,13 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
                   << (setup.balanceEvery > 0
                           ? "every " + std::to_string(setup.balanceEvery) + " steps"
                           : std::string("off"))
-                  << "; exchange " << (setup.overlapExchange ? "overlapped" : "not overlapped")
+                  << "; exchange "
+                  << (!setup.overlapExchange ? "not overlapped"
+                      : setup.overlapInterior &&
+                              setup.params.integrator == sph::TimeIntegrator::Symplectic &&
+                              comm.size() > 1
+                          ? "overlapped with the interior corrector"
+                          : "overlapped")
                   << "\n";
         for (const std::string& line : engine->engine().placement())
         {

@@ -1043,8 +1043,8 @@ template <class Real> void CudaBackend<Real>::updateSpsStress()
         return;
     }
     beginPhase(phaseInteraction);
-    spsStressKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_,
-                                                                                activeCells());
+    spsStressKernel<Real>
+        <<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(view(), params_, activeCells());
     SCOUR_CUDA_LAUNCHED("updateSpsStress");
     endPhase();
 }
