@@ -26,6 +26,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <tuple>
 #include <unistd.h>
 #include <vector>
 
@@ -556,3 +557,59 @@ TEST_F(ParallelRun, SedimentBedUnderADamBreakOnThreeRanksEqualsTheSerialRun)
 }
 
 } // namespace
+
+// overlapInterior (docs/parallel.md, "Overlap"): Symplectic's second force evaluation and
+// corrector split into the send zone, done before the exchange is posted, and the interior, done
+// while the messages travel.  Each particle is computed as in the non-overlapped step, so the
+// runs must agree bitwise (the difference asserted is 0, not 1e-6), on 2 ranks (simple) and on
+// 3 (hierarchical, rebalanced every 25 steps: the zones follow the moving slab boundaries).
+// The dam break's water column (x < 0.146 m) lies in the interior of rank 0 on 2 ranks (its box
+// is about 11 cells of 2h wide, the zone 6): the interior share must not be empty there.
+TEST_F(ParallelRun, InteriorOverlapIsBitwiseTheNonOverlappedStepOnTwoAndThreeRanks)
+{
+    const double endTime = 0.03;
+    const fs::path base = makeCase("interiorBase", "(0 0 -1) (0.1461 0.292 1)", endTime, endTime);
+    const std::string end = "0.03";
+    for (const auto& [np, method, slabs] :
+         {std::tuple{2, "simple", "(2 1 1)"}, std::tuple{3, "hierarchical", "(3 1 1)"}})
+    {
+        const std::string n = std::to_string(np);
+        const fs::path yes = copyCase(base, "interiorYesNp" + n);
+        const fs::path no = copyCase(base, "interiorNoNp" + n);
+        writeDecomposeParDict(yes, np, method, slabs, "overlapInterior yes;\n");
+        writeDecomposeParDict(no, np, method, slabs, "overlapInterior no;\n");
+        ASSERT_EQ(parallel(yes, np, "yes"), 0) << slurp(yes / "log.yes");
+        ASSERT_EQ(parallel(no, np, "no"), 0) << slurp(no / "log.no");
+        const std::string logYes = slurp(yes / "log.yes"), logNo = slurp(no / "log.no");
+        EXPECT_NE(logYes.find("exchange overlapped with the interior corrector"), std::string::npos)
+            << logYes;
+        EXPECT_EQ(logNo.find("interior corrector"), std::string::npos) << logNo;
+        const auto ry = sphCase::readRunState(yes / end), rn = sphCase::readRunState(no / end);
+        ASSERT_TRUE(ry && rn);
+        EXPECT_EQ(ry->steps, rn->steps);
+        EXPECT_EQ(ry->time, rn->time);
+        const Difference d = compareClouds(no / end, yes / end, 0.584);
+        EXPECT_EQ(d.missing, 0u);
+        EXPECT_EQ(d.position, 0.0);
+        EXPECT_EQ(d.velocity, 0.0);
+        EXPECT_EQ(d.density, 0.0);
+        std::cout << "[ parallel ] overlapInterior yes vs no, np " << np
+                  << ": max relative difference position " << d.position << ", velocity "
+                  << d.velocity << ", density " << d.density << "\n";
+        // The interior share: particles per step evaluated behind the messages, per rank.
+        const std::regex interior("rank ([0-9]+): compute .* interior ([0-9]+), migrated");
+        std::uint64_t total = 0, ranks = 0;
+        for (auto it = std::sregex_iterator(logYes.begin(), logYes.end(), interior);
+             it != std::sregex_iterator(); ++it)
+        {
+            total += std::stoull((*it)[2].str());
+            ++ranks;
+            std::cout << "[ parallel ] np " << np << " " << (*it)[0].str() << "\n";
+        }
+        EXPECT_EQ(ranks, std::uint64_t(np)) << logYes;
+        if (np == 2)
+        {
+            EXPECT_GT(total, 0u) << logYes;
+        }
+    }
+}
