@@ -242,12 +242,13 @@ private:
 
     // Exclusions of an integration stage: those of owned particles are reported (a ghost's is
     // its owner's to report); all leave the local arrays.
+    // A particle flagged stays in the arrays until the next sort, so a second collect before it
+    // (correctAndExchange: the send zone, then the rest) returns it again: it counts once.
     void collect(std::vector<sph::ExcludedParticle>& excluded)
     {
         for (const sph::ExcludedParticle& e : backend_->collectExcluded())
         {
-            lastExcludedIds_.insert(e.id);
-            if (isOwned(e.id))
+            if (lastExcludedIds_.insert(e.id).second && isOwned(e.id))
             {
                 excluded.push_back(e);
             }

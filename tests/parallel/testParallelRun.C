@@ -612,4 +612,41 @@ TEST_F(ParallelRun, InteriorOverlapIsBitwiseTheNonOverlappedStepOnTwoAndThreeRan
             EXPECT_GT(total, 0u) << logYes;
         }
     }
+    // Exclusions in both parts of the corrector (a speed limit below the collapse's speeds):
+    // the same particles, reported once each with the same lines, as without the overlap.
+    const fs::path limited = makeCase("interiorLimited", "(0 0 -1) (0.1461 0.292 1)", endTime,
+                                      endTime, "precision double;\nlimits { speedMax 0.15; }\n");
+    const fs::path yes = copyCase(limited, "interiorLimitedYes");
+    const fs::path no = copyCase(limited, "interiorLimitedNo");
+    writeDecomposeParDict(yes, 2, "simple", "(2 1 1)", "overlapInterior yes;\n");
+    writeDecomposeParDict(no, 2, "simple", "(2 1 1)", "overlapInterior no;\n");
+    ASSERT_EQ(parallel(yes, 2, "yes"), 0) << slurp(yes / "log.yes");
+    ASSERT_EQ(parallel(no, 2, "no"), 0) << slurp(no / "log.no");
+    const Difference d = compareClouds(no / end, yes / end, 0.584);
+    EXPECT_EQ(d.missing, 0u);
+    EXPECT_EQ(d.position, 0.0);
+    EXPECT_EQ(d.velocity, 0.0);
+    EXPECT_EQ(d.density, 0.0);
+    const auto exclusions = [](const fs::path& f)
+    {
+        std::vector<std::string> lines;
+        std::istringstream in(slurp(f));
+        for (std::string l; std::getline(in, l);)
+        {
+            if (l.find("excluded at t =") != std::string::npos)
+            {
+                lines.push_back(l);
+            }
+        }
+        // Within a step the ranks' lines come in rank order, and a rank's in the order of its
+        // arrays (the zones first with the overlap): compared as sets of lines.
+        std::sort(lines.begin(), lines.end());
+        return lines;
+    };
+    const std::vector<std::string> ex = exclusions(no / "log.no");
+    EXPECT_GT(ex.size(), 0u);
+    EXPECT_EQ(exclusions(yes / "log.yes"), ex);
+    std::cout << "[ parallel ] overlapInterior with a speed limit, np 2: " << ex.size()
+              << " exclusions, the same lines; max relative difference position " << d.position
+              << "\n";
 }
