@@ -47,8 +47,16 @@
 // The exchange is non-blocking (PendingExchange): while the sizes and then the messages travel,
 // the rank checks the movement, selects the particles it keeps and the ghosts it makes for
 // itself, marks its owned ids and unpacks each message as it arrives; it then uploads the new
-// local set.  The interior forces are not computed behind the exchange: that needs a force
-// evaluation over a subset of the cells (docs/parallel.md, "What is not in").
+// local set.  With Symplectic and overlapInterior (the default) the exchange also hides the
+// interior's second force evaluation and corrector: the rank evaluates and corrects first the
+// "send zone" (cells within H + 1 of another box: what the others receive ends within H, and a
+// particle moves less than a cell in the corrector, checked); the forces are evaluated first for
+// the send zone and r cells more (every particle that reads a send-zone particle, so that the
+// send zone's SPS stress and sediment state may then be updated).  It sends, and evaluates and
+// corrects the rest while the messages travel (Backend::restrictToCells; docs/parallel.md,
+// "Overlap").  The rest reads no send-zone particle, so every particle is computed as in the
+// non-overlapped step.  The step's exclusions and count reach rank 0 in a second, small
+// exchange.
 
 #include "Communicator.H"
 #include "Decomposition.H"
