@@ -1,8 +1,11 @@
-// Backend::reduceCounted, the one engine phase the parallel runs add (src/parallel: a rank's time
-// step maxima over the particles it owns, not its ghosts), on the backend SCOUR_TEST_BACKEND:
-// "cpu" here (label unit), "cuda" in testCountedReductionCuda (label cuda, a GPU machine; no MPI
-// needed).  The marks are by particle id, and the sort has moved the particles away from their
+// The two backend phases the parallel runs add, on the backend SCOUR_TEST_BACKEND: "cpu" here
+// (label unit), "cuda" in testCountedReductionCuda (label cuda, a GPU machine; no MPI needed).
+// Backend::reduceCounted (src/parallel: a rank's time step maxima over the particles it owns, not
+// its ghosts): the marks are by particle id, and the sort has moved the particles away from their
 // upload order, so a mask read by array index fails the single-particle checks.
+// Backend::restrictToCells (the overlap of the interior with the exchange): the interaction and
+// the integration done in two parts, a set of cells and then the others, give bitwise what one
+// pass over all particles gives, and a part leaves the other cells' particles untouched.
 #include "../sph/SphTestCases.H"
 
 #include "backends/BackendFactory.H"
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 using namespace scour::sph;
@@ -33,7 +37,9 @@ struct Evaluated
     std::unique_ptr<Backend<float>> backend;
 };
 
-Evaluated evaluated()
+// The dam break of SphTestCases with deterministic random velocities and densities, uploaded
+// and sorted (no force evaluation yet).
+Evaluated evaluated(bool evaluate = true)
 {
     Case c = damBreak(0.1, 0.01, 0.5, BoundaryModel::Dbc);
     std::uint64_t s = 2026;
@@ -59,7 +65,10 @@ Evaluated evaluated()
     e.backend->setParameters(e.p, makeCellGrid(e.p));
     e.backend->uploadParticles(c.particles);
     e.backend->sortParticles();
-    e.backend->computeInteraction();
+    if (evaluate)
+    {
+        e.backend->computeInteraction();
+    }
     return e;
 }
 
@@ -132,4 +141,83 @@ TEST(CountedReduction, AllNoneHalvesAndSingleParticles)
         ++checked;
     }
     EXPECT_EQ(checked, 5);
+}
+
+// One pass (a) against two (b): the even columns of cells, then the odd ones; for
+// computeInteraction, then for Symplectic's predictor.  Bitwise: each particle's outputs depend
+// only on the sorted arrays, not on which particles a pass covers.
+TEST(RestrictToCells, TwoPartsGiveBitwiseTheSinglePass)
+{
+    const Evaluated a = evaluated(false);
+    const Evaluated b = evaluated(false);
+    const CellGridView<float> g = makeCellGrid(a.p);
+    std::vector<std::uint8_t> even(g.numCells, 0), odd(g.numCells, 0);
+    for (std::uint32_t key = 0; key < g.numCells; ++key)
+    {
+        int cx = 0, cy = 0, cz = 0;
+        cellCoordinates(key, g, cx, cy, cz);
+        (cx % 2 == 0 ? even : odd)[key] = 1;
+    }
+    a.backend->computeInteraction();
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.backend->downloadDerivatives(accA, shiftA);
+
+    b.backend->restrictToCells(even);
+    b.backend->computeInteraction();
+    b.backend->downloadDerivatives(accB, shiftB);
+    // The even columns only: the odd ones still hold the upload's zero derivatives.
+    ParticleSet sorted;
+    b.backend->downloadParticles(sorted);
+    ASSERT_EQ(sorted.size(), accA.size());
+    std::size_t inEven = 0, untouched = 0;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+    {
+        const bool isEven = even[cellKeyOfPosition(sorted.position[i], g)] != 0;
+        inEven += isEven ? 1 : 0;
+        if (!isEven && isFluid(sorted.type[i]) && accA[i].z != 0.0f)
+        {
+            EXPECT_EQ(accB[i].z, 0.0f) << "particle " << i << " outside the restriction";
+            ++untouched;
+        }
+    }
+    EXPECT_GT(inEven, 0u);
+    EXPECT_GT(untouched, 0u);
+    b.backend->restrictToCells(odd);
+    b.backend->computeInteraction();
+    b.backend->restrictToCells({});
+    b.backend->downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accB.size(), accA.size());
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        EXPECT_EQ(accA[i].x, accB[i].x) << i;
+        EXPECT_EQ(accA[i].y, accB[i].y) << i;
+        EXPECT_EQ(accA[i].z, accB[i].z) << i;
+        EXPECT_EQ(accA[i].w, accB[i].w) << i;
+    }
+
+    const float dt = 1e-4f;
+    a.backend->integrate(IntegrationStage::SymplecticPredictor, dt, 0.0);
+    b.backend->restrictToCells(odd);
+    b.backend->integrate(IntegrationStage::SymplecticPredictor, dt, 0.0);
+    b.backend->restrictToCells(even);
+    b.backend->integrate(IntegrationStage::SymplecticPredictor, dt, 0.0);
+    b.backend->restrictToCells({});
+    ParticleSet pa, pb;
+    a.backend->downloadParticles(pa);
+    b.backend->downloadParticles(pb);
+    ASSERT_EQ(pa.size(), pb.size());
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        EXPECT_EQ(pa.id[i], pb.id[i]);
+        EXPECT_EQ(pa.position[i].x, pb.position[i].x) << i;
+        EXPECT_EQ(pa.position[i].z, pb.position[i].z) << i;
+        EXPECT_EQ(pa.velocity[i].x, pb.velocity[i].x) << i;
+        EXPECT_EQ(pa.velocity[i].z, pb.velocity[i].z) << i;
+        EXPECT_EQ(pa.density[i], pb.density[i]) << i;
+        moved += pa.position[i].x != sorted.position[i].x ? 1 : 0;
+    }
+    EXPECT_GT(moved, 0u); // the predictor moved the fluid
+    // The mask has one entry a cell.
+    EXPECT_THROW(b.backend->restrictToCells(std::vector<std::uint8_t>(3, 1)), std::logic_error);
 }
