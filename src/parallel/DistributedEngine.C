@@ -450,7 +450,7 @@ private:
             if (decomposition_.rebalance(comm_.allGather(balanceSeconds_), balanceTolerance_))
             {
                 ++stats_.rebalances;
-                zonesFor_ = -1;
+                zonesValid_ = false;
             }
             balanceSeconds_ = 0;
         }
@@ -515,7 +515,7 @@ private:
     // r: the search range): "send" d <= H + 1, "zone" d <= H + 1 + r, "rest" the others.
     void makeZones()
     {
-        if (zonesFor_ == 0)
+        if (zonesValid_)
         {
             return;
         }
@@ -543,7 +543,7 @@ private:
             restCells_[key] = d <= zone ? 0 : 1;
             nearCells_[key] = d <= halo ? 1 : 0;
         }
-        zonesFor_ = 0;
+        zonesValid_ = true;
     }
 
     // Symplectic's second force evaluation and corrector, overlapped with the exchange.  The
@@ -741,43 +741,9 @@ private:
     {
         sph::ParticleSet all;
         backend_->downloadParticles(all);
-        std::vector<std::size_t> rows;
-        std::vector<std::uint32_t> keyOf(all.size(), grid_.numCells);
-        rows.reserve(all.size());
-        for (std::size_t i = 0; i < all.size(); ++i)
-        {
-            // Excluded by the corrector: still in the arrays, dropped by the next sort.
-            if (lastExcludedIds_.count(all.id[i]) != 0)
-            {
-                continue;
-            }
-            keyOf[i] = sph::cellKeyOfPosition(all.position[i], grid_);
-            if (keyOf[i] < grid_.numCells)
-            {
-                rows.push_back(i);
-            }
-        }
-        std::stable_sort(rows.begin(), rows.end(),
-                         [&](std::size_t a, std::size_t b) { return keyOf[a] < keyOf[b]; });
-        std::vector<std::uint64_t> tagOfRow(all.size(), 0);
-        std::vector<std::array<int, 3>> cellOfRow(all.size());
-        std::vector<std::size_t> mine;
-        for (std::size_t k = 0; k < rows.size(); ++k)
-        {
-            const std::size_t i = rows[k];
-            const std::uint32_t key = keyOf[i];
-            std::uint64_t within = 0;
-            if (k > 0 && keyOf[rows[k - 1]] == key)
-            {
-                within = (tagOfRow[rows[k - 1]] & 0xffffffffu) + 1;
-            }
-            tagOfRow[i] = (std::uint64_t(key) << 32) | within;
-            cellOfRow[i] = cellOf(key, grid_);
-            if (isOwned(all.id[i]))
-            {
-                mine.push_back(i);
-            }
-        }
+        const Tags t = tagRows(all, [](std::uint32_t) { return true; });
+        const std::vector<std::uint64_t>& tagOfRow = t.tagOfRow;
+        const std::vector<std::size_t>& mine = t.mine;
 
         // Dynamic load balancing by the measured compute time since the last rebalance (up to
         // here: the force evaluations and integration, the download and the tags).
@@ -787,7 +753,7 @@ private:
             ghosts(std::size_t(comm_.size()));
         for (std::size_t i : mine)
         {
-            route(i, cellOfRow[i], owned, ghosts);
+            route(i, t.cellOfRow[i], owned, ghosts);
         }
         checkSent(excluded, mine);
         // The messages to the other ranks; this rank's own share is not packed.
@@ -912,9 +878,9 @@ private:
     std::vector<std::string> placement_; // rank 0: one line per rank
     bool overlap_ = true;
     bool interior_ = true; // correctAndExchange
-    // Its zones by cell key (makeZones; zonesFor_ != 0: to be made for the decomposition).
+    // Its zones by cell key (makeZones; made again when the decomposition changes).
     std::vector<std::uint8_t> sendCells_, notSendCells_, zoneCells_, restCells_, nearCells_;
-    int zonesFor_ = -1;
+    bool zonesValid_ = false;
     std::unique_ptr<sph::Backend<Real>> backend_;
     std::vector<std::uint8_t> counted_; // by id: owned by this rank
     std::size_t ownedCount_ = 0, ghostCount_ = 0;
