@@ -35,6 +35,9 @@ if(TARGET sphCuda AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/cuda/CMakeLists.txt
     add_subdirectory(sph/cuda)
 endif()
 if(SCOUR_ENGINE_ONLY)
+    # tests/parallel's engine tests (testCountedReduction, and its CUDA twin): Backend phases of
+    # the parallel runs that need no MPI (the rest needs the parallel library, not built here).
+    add_subdirectory(parallel)
     return()
 endif()
 # Without VTK (SCOUR_HAVE_VTK off: top CMakeLists.txt) the tests that read VTK files back or make
