@@ -148,6 +148,19 @@ void expectSame(const fs::path& a, const fs::path& b, const std::string& what,
               << ", velocity " << d.velocity << ", density " << d.density << "\n";
 }
 
+// The parallel summary's interior particles per step (overlapInterior), summed over the ranks.
+std::uint64_t interiorParticles(const std::string& log)
+{
+    const std::regex interior("rank [0-9]+: compute .* interior ([0-9]+), migrated");
+    std::uint64_t total = 0;
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), interior);
+         it != std::sregex_iterator(); ++it)
+    {
+        total += std::stoull((*it)[1].str());
+    }
+    return total;
+}
+
 class ParallelRun : public ::testing::Test
 {
 protected:
@@ -517,6 +530,9 @@ TEST_F(ParallelRun, SedimentBedUnderADamBreakOnThreeRanksEqualsTheSerialRun)
     ASSERT_EQ(serial(s), 0) << slurp(s / "log.serial");
     ASSERT_EQ(parallel(p, 3, "np3"), 0) << slurp(p / "log.np3");
     expectSame(s / "0.02", p / "0.02", "dam break on a sediment bed, np 3 vs serial");
+    // The outer slabs' interior (the first and last columns of cells) took the overlapped
+    // corrector's second part: the sediment state split in two is the serial one.
+    EXPECT_GT(interiorParticles(slurp(p / "log.np3")), 0u);
 
     const sphCase::SphCloudData a = sphCase::readSphCloud(s / "0.02", "sph");
     const sphCase::SphCloudData b = sphCase::readSphCloud(p / "0.02", "sph");
@@ -613,9 +629,12 @@ TEST_F(ParallelRun, InteriorOverlapIsBitwiseTheNonOverlappedStepOnTwoAndThreeRan
         }
     }
     // Exclusions in both parts of the corrector (a speed limit below the collapse's speeds):
-    // the same particles, reported once each with the same lines, as without the overlap.
-    const fs::path limited = makeCase("interiorLimited", "(0 0 -1) (0.1461 0.292 1)", endTime,
-                                      endTime, "precision double;\nlimits { speedMax 0.15; }\n");
+    // the same particles, reported once each with the same lines, as without the overlap; with
+    // the SPS stress (updated in two parts) and shifting.
+    const fs::path limited =
+        makeCase("interiorLimited", "(0 0 -1) (0.1461 0.292 1)", endTime, endTime,
+                 "precision double;\nlimits { speedMax 0.15; }\nviscosity { model laminarSPS; "
+                 "}\nshifting { model Lind; }\n");
     const fs::path yes = copyCase(limited, "interiorLimitedYes");
     const fs::path no = copyCase(limited, "interiorLimitedNo");
     writeDecomposeParDict(yes, 2, "simple", "(2 1 1)", "overlapInterior yes;\n");
@@ -627,6 +646,7 @@ TEST_F(ParallelRun, InteriorOverlapIsBitwiseTheNonOverlappedStepOnTwoAndThreeRan
     EXPECT_EQ(d.position, 0.0);
     EXPECT_EQ(d.velocity, 0.0);
     EXPECT_EQ(d.density, 0.0);
+    EXPECT_GT(interiorParticles(slurp(yes / "log.yes")), 0u);
     const auto exclusions = [](const fs::path& f)
     {
         std::vector<std::string> lines;
