@@ -44,10 +44,12 @@ endif()
 # surfaces with VTK are left out; the application library's tests and the tutorials' (which run
 # the applications and read their OpenFOAM output) still build (docs/validation.md, "Without VTK").
 if(NOT SCOUR_HAVE_VTK)
-    message(STATUS "ScourSPH: no VTK: only the tests of tests/sph, tests/application and "
-        "tests/tutorials are built")
+    message(STATUS "ScourSPH: no VTK: only the tests of tests/sph, tests/application, "
+        "tests/tutorials and tests/parallel are built")
     add_subdirectory(application)
     add_subdirectory(tutorials)
+    # tests/parallel reads no VTK files: the GPU machine's MPI runs and testCountedReductionCuda.
+    add_subdirectory(parallel)
     return()
 endif()
 add_subdirectory(caseIO)
