@@ -165,7 +165,9 @@ TEST(RestrictToCells, TwoPartsGiveBitwiseTheSinglePass)
     b.backend->restrictToCells(even);
     b.backend->computeInteraction();
     b.backend->downloadDerivatives(accB, shiftB);
-    // The even columns only: the odd ones still hold the upload's zero derivatives.
+    // The even columns only: their particles have the single pass's derivatives, the odd ones
+    // whatever the derivative storage held before (zeros on the CPU; on the GPU the same bytes
+    // serve the sort as scratch), which is not what the single pass computed.
     ParticleSet sorted;
     b.backend->downloadParticles(sorted);
     ASSERT_EQ(sorted.size(), accA.size());
@@ -174,14 +176,17 @@ TEST(RestrictToCells, TwoPartsGiveBitwiseTheSinglePass)
     {
         const bool isEven = even[cellKeyOfPosition(sorted.position[i], g)] != 0;
         inEven += isEven ? 1 : 0;
-        if (!isEven && isFluid(sorted.type[i]) && accA[i].z != 0.0f)
+        if (isEven)
         {
-            EXPECT_EQ(accB[i].z, 0.0f) << "particle " << i << " outside the restriction";
+            EXPECT_EQ(accA[i].z, accB[i].z) << "particle " << i << " inside the restriction";
+        }
+        else if (isFluid(sorted.type[i]) && accA[i].z != accB[i].z)
+        {
             ++untouched;
         }
     }
     EXPECT_GT(inEven, 0u);
-    EXPECT_GT(untouched, 0u);
+    EXPECT_GT(untouched, 0u) << "the restriction to the even columns evaluated the odd ones";
     b.backend->restrictToCells(odd);
     b.backend->computeInteraction();
     b.backend->restrictToCells({});
