@@ -35,16 +35,21 @@ if(TARGET sphCuda AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sph/cuda/CMakeLists.txt
     add_subdirectory(sph/cuda)
 endif()
 if(SCOUR_ENGINE_ONLY)
+    # tests/parallel's engine tests (testCountedReduction, and its CUDA twin): Backend phases of
+    # the parallel runs that need no MPI (the rest needs the parallel library, not built here).
+    add_subdirectory(parallel)
     return()
 endif()
 # Without VTK (SCOUR_HAVE_VTK off: top CMakeLists.txt) the tests that read VTK files back or make
 # surfaces with VTK are left out; the application library's tests and the tutorials' (which run
 # the applications and read their OpenFOAM output) still build (docs/validation.md, "Without VTK").
 if(NOT SCOUR_HAVE_VTK)
-    message(STATUS "ScourSPH: no VTK: only the tests of tests/sph, tests/application and "
-        "tests/tutorials are built")
+    message(STATUS "ScourSPH: no VTK: only the tests of tests/sph, tests/application, "
+        "tests/tutorials and tests/parallel are built")
     add_subdirectory(application)
     add_subdirectory(tutorials)
+    # tests/parallel reads no VTK files: the GPU machine's MPI runs and testCountedReductionCuda.
+    add_subdirectory(parallel)
     return()
 endif()
 add_subdirectory(caseIO)

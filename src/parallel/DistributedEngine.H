@@ -47,8 +47,16 @@
 // The exchange is non-blocking (PendingExchange): while the sizes and then the messages travel,
 // the rank checks the movement, selects the particles it keeps and the ghosts it makes for
 // itself, marks its owned ids and unpacks each message as it arrives; it then uploads the new
-// local set.  The interior forces are not computed behind the exchange: that needs a force
-// evaluation over a subset of the cells (docs/parallel.md, "What is not in").
+// local set.  With Symplectic and overlapInterior (the default) the exchange also hides the
+// interior's second force evaluation and corrector: the rank evaluates and corrects first the
+// "send zone" (cells within H + 1 of another box: what the others receive ends within H, and a
+// particle moves less than a cell in the corrector, checked); the forces are evaluated first for
+// the send zone and r cells more (every particle that reads a send-zone particle, so that the
+// send zone's SPS stress and sediment state may then be updated).  It sends, and evaluates and
+// corrects the rest while the messages travel (Backend::restrictToCells; docs/parallel.md,
+// "Overlap").  The rest reads no send-zone particle, so every particle is computed as in the
+// non-overlapped step.  The step's exclusions and count reach rank 0 in a second, small
+// exchange.
 
 #include "Communicator.H"
 #include "Decomposition.H"
@@ -76,6 +84,8 @@ struct EngineSetup
     double balanceTolerance = 0.1; // a slab boundary moves when one side is 10% slower
     std::string backend = "cpu";   // or "cuda": one GPU per rank (RankDevice.H)
     bool overlapExchange = true;   // the exchange travels while the rank does its local share
+    // ... and while it evaluates and corrects its interior (Symplectic; with overlapExchange)
+    bool overlapInterior = true;
 };
 
 struct StepArguments
@@ -98,6 +108,10 @@ struct RankStatistics
     // The local work between the start of the exchange and the last message (overlapped with
     // the messages when overlapExchange; done after them otherwise).
     double windowWorkSeconds = 0;
+    // Of which the interior forces (overlapInterior): the interaction of the particles more
+    // than H + 1 + r cells from the other boxes, computed while the sizes travel.
+    double interiorSeconds = 0;
+    double interiorSum = 0;       // those particles summed over steps
     double ownedSum = 0;          // owned particles summed over steps
     double ghostSum = 0;          // ghosts summed over steps
     std::uint64_t migratedIn = 0; // particles that came from another rank's box
