@@ -170,7 +170,7 @@ template <class Real> int run(const Options& o)
 
     // The lean interaction path (ComputeInteraction.H): the CPU backend takes it whenever it
     // applies, the CUDA backend too unless SCOUR_CUDA_LEAN=0.
-    bool lean = leanInteractionApplies(sim.parametersReal());
+    bool lean = leanPathApplies(sim.parametersReal());
 #if defined(SCOUR_HAVE_CUDA)
     auto* cuda = dynamic_cast<gpu::CudaBackend<Real>*>(&sim.backend());
     if (cuda != nullptr)

@@ -63,11 +63,33 @@ template <class Real> SPH_HD bool leanInteractionApplies(const Parameters<Real>&
            p.shifting == ShiftingModel::None;
 }
 
+// The lean multiphase path (Multiphase = Lean = true): the options of the erodible runs
+// (artificial viscosity, no shifting; SPS is never used with phases) fixed at compile time as
+// above, and at most two phases whose Tait exponent is 7, so that a neighbour's EOS constants
+// are selected between the two phases' (held once per particle) by its phase bit instead of
+// indexed in the phase table at every pair: the general path reads p.phase[phase_j] with a
+// per-pair index (on the GPU a divergent index into the kernel's parameter space), divides
+// 1 / rho0 again at every pair and carries the pow branches of the EOS for gamma != 7.  The same
+// operations on the same values: the results are those of the general multiphase path
+// (tests LeanInteraction.*).
+template <class Real> SPH_HD bool leanMultiphaseApplies(const Parameters<Real>& p)
+{
+    return p.multiphase != 0 && p.numPhases >= 1 && p.numPhases <= 2 &&
+           p.viscosity == ViscosityModel::Artificial && p.shifting == ShiftingModel::None &&
+           p.phase[0].gamma == Real(7) && (p.numPhases < 2 || p.phase[1].gamma == Real(7));
+}
+
+// Whether a backend may take the lean path of the interaction for these parameters (the
+// single-phase or the multiphase one, by p.multiphase).
+template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
+{
+    return p.multiphase != 0 ? leanMultiphaseApplies(p) : leanInteractionApplies(p);
+}
+
 template <bool Multiphase, bool Lean = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p)
 {
-    static_assert(!(Multiphase && Lean), "the lean path is single-phase");
     const std::uint32_t ti = v.type[i];
     const bool fluidI = isFluid(ti);
     const Real4<Real> vri = v.velRho[i];
@@ -110,6 +132,11 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real ci = eos.soundSpeed(rhoi);
     const SymTensor<Real> taui = useSps ? v.stress[i] : zeroSymTensor<Real>();
     const Real muI = Multiphase ? v.viscosity[i] : Real(0);
+    // Lean multiphase (leanMultiphaseApplies): 1 / rho0 of the two phases, once per particle;
+    // the other constants a neighbour's phase selects are read from p directly.
+    const Real invRho0Phase0 = Multiphase && Lean ? Real(1) / p.phase[0].rho0 : Real(0);
+    const Real invRho0Phase1 =
+        Multiphase && Lean && p.numPhases > 1 ? Real(1) / p.phase[1].rho0 : Real(0);
 
     Vec3<Real> acc{0, 0, 0};
     Real continuity = 0; // sum_j V_j u_ij . grad_i W_ij
@@ -161,7 +188,20 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             std::uint32_t phaseJ = 0;
             bool sedimentJ = false;
             Real Pj, cj;
-            if constexpr (Multiphase)
+            if constexpr (Multiphase && Lean)
+            {
+                // Phase 0 or 1, both gamma = 7: the same values as the general branch below.
+                phaseJ = phaseIndex(tj);
+                const bool second = phaseJ != 0;
+                sedimentJ =
+                    fluidJ && (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
+                const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;
+                Pj = TaitEquationOfState<Real>::pressureGamma7(second ? p.phase[1].B : p.phase[0].B,
+                                                               invRho0J, rhoj);
+                cj = TaitEquationOfState<Real>::soundSpeedGamma7(
+                    second ? p.phase[1].c0 : p.phase[0].c0, invRho0J, rhoj);
+            }
+            else if constexpr (Multiphase)
             {
                 phaseJ = phaseIndex(tj);
                 const PhaseParameters<Real>& phJ = p.phase[phaseJ];
@@ -218,8 +258,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     }
                     if (sedimentI != sedimentJ)
                     {
-                        const Real K =
-                            sedimentI ? phI.seepageCoefficient : p.phase[phaseJ].seepageCoefficient;
+                        const Real K = sedimentI ? phI.seepageCoefficient
+                                       : Lean    ? (phaseJ != 0 ? p.phase[1].seepageCoefficient
+                                                                : p.phase[0].seepageCoefficient)
+                                                 : p.phase[phaseJ].seepageCoefficient;
                         if (K > Real(0))
                         {
                             acc += seepageTerm(massj, rhoi, rhoj, K, W, uij);

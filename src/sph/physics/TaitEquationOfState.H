@@ -32,24 +32,38 @@ template <class Real> struct TaitEquationOfState
 
     SPH_HD Real pressure(Real rho) const
     {
-        const Real x = rho * invRho0;
         if (gamma7)
         {
-            const Real x2 = x * x;
-            const Real x3 = x2 * x;
-            return B * (x3 * x3 * x - Real(1));
+            return pressureGamma7(B, invRho0, rho);
         }
+        const Real x = rho * invRho0;
         return B * (std::pow(x, gamma) - Real(1));
     }
 
     SPH_HD Real soundSpeed(Real rho) const
     {
-        const Real x = rho * invRho0;
         if (gamma7)
         {
-            return c0 * x * x * x;
+            return soundSpeedGamma7(c0, invRho0, rho);
         }
+        const Real x = rho * invRho0;
         return c0 * std::pow(x, Real(0.5) * (gamma - Real(1)));
+    }
+
+    // The gamma = 7 branches on their own (the same operations), for callers that hold the
+    // constants of several phases and select them per neighbour (the lean multiphase interaction).
+    SPH_HD static Real pressureGamma7(Real B, Real invRho0, Real rho)
+    {
+        const Real x = rho * invRho0;
+        const Real x2 = x * x;
+        const Real x3 = x2 * x;
+        return B * (x3 * x3 * x - Real(1));
+    }
+
+    SPH_HD static Real soundSpeedGamma7(Real c0, Real invRho0, Real rho)
+    {
+        const Real x = rho * invRho0;
+        return c0 * x * x * x;
     }
 
     // Inverse: the density giving pressure P (hydrostatic initialisation, Fourtakas correction).

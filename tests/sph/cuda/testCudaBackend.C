@@ -313,6 +313,115 @@ TEST(CudaBackend, SmallLeanPathIsBitIdentical)
     expectSameParticles(pa, pb, 0.0);
 }
 
+TEST(CudaBackend, SmallCellTablePerParticleIsBitIdentical)
+{
+    // The cell table from one pass over the sorted particles against the per-cell binary
+    // searches: the same ranges for every cell that holds particles (empty cells [0, 0) instead
+    // of [next, next), both read as empty) and the same fluid flags, so every output of three
+    // Symplectic steps must be bit-identical (wall pruning on: the flags are read).
+    Pair<float> one = makePair<float>(0.05);
+    Pair<float> per = makePair<float>(0.05);
+    auto& a = dynamic_cast<gpu::CudaBackend<float>&>(*one.cuda);
+    auto& b = dynamic_cast<gpu::CudaBackend<float>&>(*per.cuda);
+    a.setCellTablePerParticle(true);
+    b.setCellTablePerParticle(false);
+    a.setWallPruning(true);
+    b.setWallPruning(true);
+    for (int s = 0; s < 3; ++s)
+    {
+        symplecticStep<float>(a, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(b, 2e-4f, 2e-4 * s);
+    }
+    a.sortParticles();
+    b.sortParticles();
+    a.computeInteraction();
+    b.computeInteraction();
+    EXPECT_EQ(a.countPairs(), b.countPairs());
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
+                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
+        differing += same ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
+}
+
+TEST(CudaBackend, SmallLeanMultiphasePathIsBitIdentical)
+{
+    // The multiphase lean path (leanMultiphaseApplies) against the general multiphase path on
+    // the dam break over the 0.1 m saturated bed at dp 0.05 m (two bed layers: every phase
+    // pairing occurs), with the sediment state updated after each force evaluation: the same
+    // operations on the same values (the selected phase constants instead of the indexed ones),
+    // so every output must be bit-identical, as the CPU test LeanInteraction.Cpu... checks there.
+    bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(leanMultiphaseApplies(p));
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    a.setLeanInteraction(true);
+    b.setLeanInteraction(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setParameters(p, grid);
+        x->uploadParticles(c.particles);
+        for (int s = 0; s < 3; ++s)
+        {
+            const float dt = 1e-4f;
+            x->sortParticles();
+            x->computeInteraction();
+            x->updateSedimentState();
+            x->integrate(IntegrationStage::SymplecticPredictor, dt, double(dt) * s);
+            x->sortParticles();
+            x->computeInteraction();
+            x->updateSedimentState();
+            x->integrate(IntegrationStage::SymplecticCorrector, dt, double(dt) * s);
+        }
+        x->sortParticles();
+        x->computeInteraction();
+        x->updateSedimentState();
+    }
+    EXPECT_TRUE(a.lean());
+    EXPECT_FALSE(b.lean());
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
+                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
+        differing += same ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
+    ASSERT_EQ(pa.porePressure.size(), pa.size());
+    ASSERT_EQ(pb.apparentViscosity.size(), pb.size());
+    std::size_t stateDiffering = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        stateDiffering += pa.porePressure[i] == pb.porePressure[i] &&
+                                  pa.apparentViscosity[i] == pb.apparentViscosity[i] &&
+                                  pa.density[i] == pb.density[i]
+                              ? 0
+                              : 1;
+    }
+    EXPECT_EQ(stateDiffering, 0u);
+}
+
 TEST(CudaBackend, SmallProfileMemoryAndPairCount)
 {
     Pair<float> pair = makePair<float>(0.05);

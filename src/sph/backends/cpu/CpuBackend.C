@@ -442,13 +442,17 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const int count = int(n);
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
-    const bool lean = leanAllowed_ && leanInteractionApplies(p);
+    const bool lean = leanAllowed_ && leanPathApplies(p);
 #pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
     for (int c = 0; c < chunks; ++c)
     {
         const int begin = c * interactionChunk;
         const int end = std::min(count, begin + interactionChunk);
-        if (p.multiphase)
+        if (p.multiphase && lean)
+        {
+            interactionRange<true, true>(begin, end, v, g, walls, own, fluidNear, p);
+        }
+        else if (p.multiphase)
         {
             interactionRange<true, false>(begin, end, v, g, walls, own, fluidNear, p);
         }

@@ -93,6 +93,10 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
+    // The cell table built in one pass over the sorted particles (default) or per cell with two
+    // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
+    // bit-identical results.
+    void setCellTablePerParticle(bool on) { cellTablePerParticle_ = on; }
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -147,7 +151,8 @@ private:
     // (docs/performance.md).
     int variant_ = 2;
     bool pruneWalls_ = true;
-    bool leanAllowed_ = true; // SCOUR_CUDA_LEAN=0: never the lean interaction path
+    bool leanAllowed_ = true;          // SCOUR_CUDA_LEAN=0: never the lean interaction path
+    bool cellTablePerParticle_ = true; // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

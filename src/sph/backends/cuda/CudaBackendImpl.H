@@ -170,6 +170,32 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
     }
 }
 
+// The cell table in one pass over the sorted particles (the default; cellTableKernel above with
+// SCOUR_CUDA_CELL_TABLE=0): a particle whose key differs from its predecessor's begins its cell,
+// one whose key differs from its successor's ends it (markCellRange, as the CPU backend), and the
+// first fluid particle of each run of fluid in a cell flags the cell.  The three tables are zeroed
+// before (empty cells: [0, 0), which the device walk reads as empty as it did the per-cell
+// kernel's [first later particle, same)).  Reads 3 words a particle, coalesced, where the per-cell
+// kernel made two binary searches of ~21 dependent loads per cell and a scan of its types.
+__global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
+                                const std::uint32_t* __restrict__ type, std::uint32_t numCells,
+                                std::uint32_t* __restrict__ cellBegin,
+                                std::uint32_t* __restrict__ cellEnd,
+                                std::uint8_t* __restrict__ fluidCell)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        markCellRange(i, sortedKeys, n, numCells, cellBegin, cellEnd);
+        const std::uint32_t key = sortedKeys[i];
+        if (key < numCells && isFluid(type[i]) &&
+            (i == 0 || sortedKeys[i - 1] != key || !isFluid(type[i - 1])))
+        {
+            fluidCell[key] = 1;
+        }
+    }
+}
+
 // Wall pruning (neighbour search only, no physics): a DBC wall particle interacts with fluid
 // particles only (computeInteraction skips wall-wall pairs), so when none of the cells its search
 // visits holds fluid its sums are empty.  The cells are those forEachNeighbour visits: the block
@@ -225,8 +251,8 @@ template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
                                    const std::uint8_t*);
 
-// The interaction kernels: the single-phase one in its general and lean paths
-// (leanInteractionApplies), and the multiphase one, each with the variant's register cap
+// The interaction kernels: the single-phase and the multiphase one, each in its general and lean
+// paths (leanInteractionApplies, leanMultiphaseApplies), each with the variant's register cap
 // (__launch_bounds__ minimum blocks a SM: 0 none, 1 six blocks of 128, 80 registers, 2 eight
 // blocks, 64 registers).
 template <class Real>
@@ -235,15 +261,18 @@ InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bo
     switch (variant)
     {
     case 1:
-        return multiphase ? interactionKernel<Real, 6, true>
+        return multiphase ? (lean ? interactionKernel<Real, 6, true, true>
+                                  : interactionKernel<Real, 6, true>)
                : lean     ? interactionKernel<Real, 6, false, true>
                           : interactionKernel<Real, 6, false>;
     case 2:
-        return multiphase ? interactionKernel<Real, 8, true>
+        return multiphase ? (lean ? interactionKernel<Real, 8, true, true>
+                                  : interactionKernel<Real, 8, true>)
                : lean     ? interactionKernel<Real, 8, false, true>
                           : interactionKernel<Real, 8, false>;
     default:
-        return multiphase ? interactionKernel<Real, 1, true>
+        return multiphase ? (lean ? interactionKernel<Real, 1, true, true>
+                                  : interactionKernel<Real, 1, true>)
                : lean     ? interactionKernel<Real, 1, false, true>
                           : interactionKernel<Real, 1, false>;
     }
@@ -606,6 +635,11 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     if (const char* env = std::getenv("SCOUR_CUDA_LEAN"))
     {
         leanAllowed_ = std::atoi(env) != 0; // 0: the general path always (benchmarks)
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
+    {
+        // 0: the cell table per cell (binary searches), 1 (default): per particle (benchmarks).
+        cellTablePerParticle_ = std::atoi(env) != 0;
     }
     // The interaction uses no shared memory: all of the unified cache goes to L1, where the
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
@@ -984,6 +1018,16 @@ template <class Real> void CudaBackend<Real>::sortParticles()
         cellEnd_.fillBytes(0, stream_);
         fluidCell_.fillBytes(0, stream_);
     }
+    else if (cellTablePerParticle_)
+    {
+        cellBegin_.fillBytes(0, stream_);
+        cellEnd_.fillBytes(0, stream_);
+        fluidCell_.fillBytes(0, stream_);
+        cellRangeKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
+            cellEnd_.data(), fluidCell_.data());
+        SCOUR_CUDA_LAUNCHED("cellRange (cell ranges, fluid flags)");
+    }
     else
     {
         cellTableKernel<<<blocksFor(grid_.numCells, lightBlock), lightBlock, 0, stream_>>>(
@@ -1252,7 +1296,7 @@ template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
 
 template <class Real> bool CudaBackend<Real>::lean() const
 {
-    return leanAllowed_ && leanInteractionApplies(params_);
+    return leanAllowed_ && leanPathApplies(params_);
 }
 
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
