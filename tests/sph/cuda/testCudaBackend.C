@@ -355,6 +355,59 @@ TEST(CudaBackend, SmallCellTablePerParticleIsBitIdentical)
     expectSameParticles(pa, pb, 0.0);
 }
 
+TEST(CudaBackend, SmallGatherSwapIsBitIdentical)
+{
+    // The permutation of the three float4 arrays by gather-and-swap against the gather scratch
+    // (there and back): the same copies, so the particles of three Symplectic steps must be
+    // bit-identical, in the same order, and match the CPU backend's order.
+    Pair<float> swapped = makePair<float>(0.05);
+    Pair<float> scratch = makePair<float>(0.05);
+    auto& a = dynamic_cast<gpu::CudaBackend<float>&>(*swapped.cuda);
+    auto& b = dynamic_cast<gpu::CudaBackend<float>&>(*scratch.cuda);
+    a.setGatherSwap(true);
+    b.setGatherSwap(false);
+    for (int s = 0; s < 3; ++s)
+    {
+        symplecticStep<float>(a, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(b, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(*swapped.cpu, 2e-4f, 2e-4 * s);
+    }
+    a.sortParticles();
+    b.sortParticles();
+    swapped.cpu->sortParticles();
+    a.computeInteraction();
+    b.computeInteraction();
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
+                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
+        differing += same ? 0 : 1;
+    }
+    EXPECT_EQ(differing, 0u);
+    ParticleSet pa, pb, pc;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    swapped.cpu->downloadParticles(pc);
+    expectSameParticles(pa, pb, 0.0);
+    std::size_t other = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        other += pa.velocity[i].x == pb.velocity[i].x && pa.density[i] == pb.density[i] &&
+                         pa.mass[i] == pb.mass[i]
+                     ? 0
+                     : 1;
+    }
+    EXPECT_EQ(other, 0u);
+    // The CPU backend: the same order of ids (expectSameParticles checks them first) and the
+    // positions within the agreement tests' float tolerance (1e-4 dp after 10 steps).
+    expectSameParticles(pa, pc, 1e-4 * 0.05);
+}
+
 TEST(CudaBackend, SmallLeanMultiphasePathIsBitIdentical)
 {
     // The multiphase lean path (leanMultiphaseApplies) against the general multiphase path on

@@ -86,8 +86,9 @@ public:
     void setInteractionVariant(int variant);
     int interactionVariant() const { return variant_; }
     bool lean() const; // the lean interaction path (ComputeInteraction.H) is taken
-    // The lean path where it applies (default; SCOUR_CUDA_LEAN=0 turns it off); off: always
-    // the general path (benchmarks, the test of their equality).
+    // The lean path where it applies (default; SCOUR_CUDA_LEAN=0 turns it off, and
+    // SCOUR_CUDA_LEAN_MULTIPHASE=0 the multiphase one only); off: always the general path
+    // (benchmarks, the test of their equality).
     void setLeanInteraction(bool on) { leanAllowed_ = on; }
     // Wall pruning (default on; SCOUR_CUDA_PRUNE_WALLS=0 turns it off): DBC wall particles with no
     // fluid in the cells their search visits skip the search (bit-identical results).
@@ -97,6 +98,10 @@ public:
     // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
     // bit-identical results.
     void setCellTablePerParticle(bool on) { cellTablePerParticle_ = on; }
+    // The sort's permutation of relPosMass, velRho and velRho0 by a gather into a spare buffer
+    // and a swap of the allocations (default), or through the gather scratch and back like the
+    // other arrays (SCOUR_CUDA_GATHER_SWAP=0): the same copies, bit-identical results.
+    void setGatherSwap(bool on) { gatherSwap_ = on; }
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -151,8 +156,10 @@ private:
     // (docs/performance.md).
     int variant_ = 2;
     bool pruneWalls_ = true;
-    bool leanAllowed_ = true;          // SCOUR_CUDA_LEAN=0: never the lean interaction path
-    bool cellTablePerParticle_ = true; // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
+    bool leanAllowed_ = true;           // SCOUR_CUDA_LEAN=0: never the lean interaction path
+    bool leanMultiphaseAllowed_ = true; // SCOUR_CUDA_LEAN_MULTIPHASE=0: not the multiphase one
+    bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
+    bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that
@@ -172,10 +179,13 @@ private:
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
-    // The evaluation pool: accDrho, shiftDivr (with shifting only) and viscDt (outputs of
-    // computeInteraction, read until the next sort) in one allocation; during the sort, when they
-    // are dead, the same bytes hold the radix sort's second key and index buffers, the permutation
-    // and the gather scratch (gatherWords_ 4-byte words a particle).  Layout in makePool().
+    // The evaluation pool: accDrho (accBuffer_), shiftDivr (with shifting only) and viscDt
+    // (pool_), the outputs of computeInteraction, read until the next sort; during the sort, when
+    // they are dead, the same bytes hold the radix sort's second key and index buffers and the
+    // gather scratch (accBuffer_, gatherWords_ 4-byte words a particle) and the permutation
+    // (pool_).  accBuffer_ has the type of relPosMass, velRho and velRho0: the permutation gathers
+    // each of them into it and swaps the two allocations (permuteState).  Layout in makePool().
+    DeviceBuffer<Real4<Real>> accBuffer_{"accelerations and density rates (sort scratch)"};
     DeviceBuffer<std::uint8_t> pool_{"evaluation pool (derivatives; sort scratch)"};
     std::size_t poolCapacity_ = 0; // particles the pool is laid out for
     bool poolShifting_ = false;    // the pool holds shiftDivr (particle shifting on)
@@ -188,6 +198,7 @@ private:
     std::uint32_t* gatherScratch_ = nullptr;
     unsigned gatherWords_ = 0;
     void makePool(std::size_t n);
+    void pointAtAccBuffer(); // accDrho_, the sort's buffers and the scratch in accBuffer_
     Vec3<Real> hostGhostOffset(std::uint32_t id) const; // from hostGhost_
     // Permutes every persistent array by the sorted order (permutation: sorted -> old position).
     void permuteState(const std::uint32_t* permutation, unsigned active);

@@ -123,6 +123,19 @@ __global__ void placePassKernel(const __grid_constant__ GatherPass pass,
     }
 }
 
+// The permutation of one array into another (sorted position d <- old position permutation[d]).
+template <class T>
+__global__ void gatherElementsKernel(const T* __restrict__ src,
+                                     const std::uint32_t* __restrict__ permutation,
+                                     T* __restrict__ dst, unsigned n)
+{
+    const unsigned d = blockIdx.x * blockDim.x + threadIdx.x;
+    if (d < n)
+    {
+        dst[d] = src[permutation[d]];
+    }
+}
+
 // First position of the n sorted keys holding a key >= c.
 __device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std::uint32_t n,
                                     std::uint32_t c)
@@ -441,6 +454,15 @@ std::size_t poolRegion(std::size_t bytes)
     return (bytes + 255) / 256 * 256;
 }
 
+// Elements of accBuffer_ and of the three arrays of its type whose allocations the permutation
+// swaps with it (so that each of the four can serve as accBuffer_): n, or more for tiny n, where
+// the sort's two index buffers (2 regions of poolRegion(4 n) bytes) need more than n elements.
+template <class Real> std::size_t real4Elements(std::size_t n)
+{
+    const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
+    return std::max(n, (2 * index + sizeof(Real4<Real>) - 1) / sizeof(Real4<Real>));
+}
+
 // A persistent array as 4-byte words (every element type is a multiple of 4 bytes).
 template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* data)
 {
@@ -459,32 +481,38 @@ template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* da
 
 template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
 {
-    // The derivatives: accDrho, shiftDivr (only with shifting: nothing else reads it), viscDt
-    // (dead from the integration to the next force evaluation, so the sort may use their bytes).
+    // The derivatives: accDrho (accBuffer_), shiftDivr (only with shifting: nothing else reads
+    // it), viscDt (pool_); dead from the integration to the next force evaluation, so the sort
+    // may use their bytes.  The same bytes as one pool of accDrho + shiftDivr + viscDt.
     poolShifting_ = params_.shifting != ShiftingModel::None;
-    const std::size_t acc = poolRegion(n * sizeof(Real4<Real>));
     const std::size_t shift = poolShifting_ ? poolRegion(n * sizeof(Real4<Real>)) : 0;
     const std::size_t visc = poolRegion(n * sizeof(Real));
-    const std::size_t evaluation = acc + shift + visc;
-    // The sort: the gather scratch first (keysAlt and indicesAlt at its start, dead once the
-    // sorted keys and the permutation are copied out), the permutation after it.
+    // The sort: keysAlt and indicesAlt at the start of accBuffer_ (dead once the sorted keys and
+    // the permutation are copied out; at least 2 index regions, which only tiny n needs beyond n
+    // elements), the permutation at the start of pool_ (over shiftDivr and viscDt).
     const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
-    const std::size_t wordBytes = n * sizeof(std::uint32_t) > 0 ? n * sizeof(std::uint32_t) : 1;
-    std::size_t words = evaluation > index ? (evaluation - index) / wordBytes : 0;
-    words = words > maxGatherWords ? maxGatherWords : (words < 2 ? 2 : words);
-    const std::size_t scratch = std::max(poolRegion(words * n * sizeof(std::uint32_t)), 2 * index);
-    const std::size_t bytes = std::max(evaluation, scratch + index);
-    pool_.resize(bytes);
+    accBuffer_.resize(real4Elements<Real>(n));
+    pool_.resize(std::max(shift + visc, index));
     poolCapacity_ = n;
-    gatherWords_ = unsigned(words);
+    // The gather scratch: accBuffer_, 4 words a particle in float, 8 in double.
+    static_assert(sizeof(Real4<Real>) / sizeof(std::uint32_t) <= maxGatherWords,
+                  "a gather pass holds at most maxGatherWords words a particle");
+    gatherWords_ = unsigned(sizeof(Real4<Real>) / sizeof(std::uint32_t));
     std::uint8_t* base = pool_.data();
-    accDrho_ = reinterpret_cast<Real4<Real>*>(base);
-    shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base + acc) : nullptr;
-    viscDt_ = reinterpret_cast<Real*>(base + acc + shift);
+    shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base) : nullptr;
+    viscDt_ = reinterpret_cast<Real*>(base + shift);
+    sortIndices_ = reinterpret_cast<std::uint32_t*>(base);
+    pointAtAccBuffer();
+}
+
+template <class Real> void CudaBackend<Real>::pointAtAccBuffer()
+{
+    auto* base = reinterpret_cast<std::uint8_t*>(accBuffer_.data());
+    accDrho_ = accBuffer_.data();
     gatherScratch_ = reinterpret_cast<std::uint32_t*>(base);
     sortKeysAlt_ = reinterpret_cast<std::uint32_t*>(base);
-    sortIndicesAlt_ = reinterpret_cast<std::uint32_t*>(base + index);
-    sortIndices_ = reinterpret_cast<std::uint32_t*>(base + scratch);
+    sortIndicesAlt_ =
+        reinterpret_cast<std::uint32_t*>(base + poolRegion(poolCapacity_ * sizeof(std::uint32_t)));
 }
 
 template <class Real> Vec3<Real> CudaBackend<Real>::hostGhostOffset(std::uint32_t id) const
@@ -502,17 +530,36 @@ void CudaBackend<Real>::permuteState(const std::uint32_t* permutation, unsigned 
     {
         return;
     }
-    // The persistent arrays of copyParticle that this run holds.
+    // The arrays of accBuffer_'s type: gathered into it, then the two allocations swapped (each
+    // word moves once; through the scratch it moves twice).  The same copies: bit-identical.
     std::vector<GatherSegment> arrays;
-    addGatherArray(arrays, state_.relPosMass.data());
-    addGatherArray(arrays, state_.velRho.data());
+    if (gatherSwap_)
+    {
+        for (DeviceBuffer<Real4<Real>>* a : {&state_.relPosMass, &state_.velRho, &state_.velRho0})
+        {
+            gatherElementsKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+                a->data(), permutation, accBuffer_.data(), active);
+            SCOUR_CUDA_LAUNCHED("gather (permutation into the spare buffer)");
+            a->swapStorage(accBuffer_);
+        }
+        pointAtAccBuffer(); // now the storage the last array left
+    }
+    // The other persistent arrays of copyParticle that this run holds.
+    if (!gatherSwap_)
+    {
+        addGatherArray(arrays, state_.relPosMass.data());
+        addGatherArray(arrays, state_.velRho.data());
+    }
     addGatherArray(arrays, state_.type.data());
     addGatherArray(arrays, state_.id.data());
     if (symplectic())
     {
         addGatherArray(arrays, state_.pos0.data());
     }
-    addGatherArray(arrays, state_.velRho0.data());
+    if (!gatherSwap_)
+    {
+        addGatherArray(arrays, state_.velRho0.data());
+    }
     if (ghostNeeded_)
     {
         addGatherArray(arrays, state_.ghostOffset.data());
@@ -577,9 +624,10 @@ void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool mul
     {
         pos0.release();
     }
-    relPosMass.resize(n);
-    velRho.resize(n);
-    velRho0.resize(n);
+    // (real4Elements: each of the three may become accBuffer_ in the permutation.)
+    relPosMass.resize(real4Elements<Real>(n));
+    velRho.resize(real4Elements<Real>(n));
+    velRho0.resize(real4Elements<Real>(n));
     type.resize(n);
     id.resize(n);
     if (ghostNeeded)
@@ -635,6 +683,15 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     if (const char* env = std::getenv("SCOUR_CUDA_LEAN"))
     {
         leanAllowed_ = std::atoi(env) != 0; // 0: the general path always (benchmarks)
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_LEAN_MULTIPHASE"))
+    {
+        leanMultiphaseAllowed_ = std::atoi(env) != 0; // 0: the general multiphase path (A/B)
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
+    {
+        // 0: every persistent array through the gather scratch (benchmarks).
+        gatherSwap_ = std::atoi(env) != 0;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
     {
@@ -742,6 +799,7 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     {
         // Shifting switched on or off after the upload: the pool with or without shiftDivr.
         makePool(poolCapacity_);
+        accBuffer_.fillBytes(0, stream_);
         pool_.fillBytes(0, stream_);
     }
     if (symplectic() && state_.pos0.size() < n_)
@@ -914,7 +972,8 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         sediment_.fillBytes(0, stream_);
         yielded_.fillBytes(0, stream_);
     }
-    pool_.fillBytes(0, stream_); // accDrho, shiftDivr, viscDt
+    accBuffer_.fillBytes(0, stream_); // accDrho
+    pool_.fillBytes(0, stream_);      // shiftDivr, viscDt
     // The staging vectors die at return: wait for the copies.
     SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
     excludedKnown_ = false; // particles may start outside the grid: the first sort counts
@@ -1296,7 +1355,8 @@ template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
 
 template <class Real> bool CudaBackend<Real>::lean() const
 {
-    return leanAllowed_ && leanPathApplies(params_);
+    return leanAllowed_ && (multiphase() ? leanMultiphaseAllowed_ && leanMultiphaseApplies(params_)
+                                         : leanInteractionApplies(params_));
 }
 
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
@@ -1330,9 +1390,9 @@ template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
     return state_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
            cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + pool_.capacityBytes() +
-           strain_.capacityBytes() + sediment_.capacityBytes() + yielded_.capacityBytes() +
-           sorter_.bytesHeld() + reduceTemp_.capacityBytes() + reduceResult_.capacityBytes() +
-           deviceParams_.capacityBytes();
+           accBuffer_.capacityBytes() + strain_.capacityBytes() + sediment_.capacityBytes() +
+           yielded_.capacityBytes() + sorter_.bytesHeld() + reduceTemp_.capacityBytes() +
+           reduceResult_.capacityBytes() + deviceParams_.capacityBytes();
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const

@@ -56,6 +56,15 @@ public:
         std::swap(name_, other.name_);
     }
 
+    // Exchanges the allocations (contents, sizes) but keeps each buffer's name: the sort's
+    // permutation gathers an array into a spare buffer of its type and swaps the two.
+    void swapStorage(DeviceBuffer& other) noexcept
+    {
+        std::swap(data_, other.data_);
+        std::swap(size_, other.size_);
+        std::swap(capacity_, other.capacity_);
+    }
+
     // Makes room for n elements; the contents are undefined after a growth.
     void resize(std::size_t n)
     {
