@@ -16,8 +16,8 @@
 // card's memory would hold at the measured bytes per particle.
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
-//                      [-real float|double] [-cell h|2h] [-variant 0|1|2 (default 2)] [-prune 1|0]
-//                      [-sediment 0|1]
+//                      [-real float|double] [-cell h|2h] [-variant 0|1|2|3 (default 2)]
+//                      [-prune 1|0] [-sediment 0|1]
 
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"

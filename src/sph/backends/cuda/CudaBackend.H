@@ -81,8 +81,8 @@ public:
     std::size_t deviceBytes() const;
     // True once a reduction met a non-finite acceleration, sound speed, viscous term or speed.
     bool nonFiniteSeen() const { return nonFiniteSeen_; }
-    // Register cap of the interaction kernel: 0 none (default), 1 about 80, 2 64 registers (the
-    // environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
+    // Register cap of the interaction kernel: 0 none, 1 about 80, 2 64 (default), 3 72 registers
+    // (the environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
     void setInteractionVariant(int variant);
     int interactionVariant() const { return variant_; }
     bool lean() const; // the lean interaction path (ComputeInteraction.H) is taken

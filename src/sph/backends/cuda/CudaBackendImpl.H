@@ -267,7 +267,8 @@ using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Param
 // The interaction kernels: the single-phase and the multiphase one, each in its general and lean
 // paths (leanInteractionApplies, leanMultiphaseApplies), each with the variant's register cap
 // (__launch_bounds__ minimum blocks a SM: 0 none, 1 six blocks of 128, 80 registers, 2 eight
-// blocks, 64 registers).
+// blocks, 64 registers, 3 seven blocks, 72 registers: where the single-phase lean path spills
+// nothing, ptxas -v, sm_90, float, 2026-12-13; docs/performance.md, session 5).
 template <class Real>
 InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean)
 {
@@ -278,6 +279,11 @@ InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bo
                                   : interactionKernel<Real, 6, true>)
                : lean     ? interactionKernel<Real, 6, false, true>
                           : interactionKernel<Real, 6, false>;
+    case 3:
+        return multiphase ? (lean ? interactionKernel<Real, 7, true, true>
+                                  : interactionKernel<Real, 7, true>)
+               : lean     ? interactionKernel<Real, 7, false, true>
+                          : interactionKernel<Real, 7, false>;
     case 2:
         return multiphase ? (lean ? interactionKernel<Real, 8, true, true>
                                   : interactionKernel<Real, 8, true>)
@@ -700,7 +706,7 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     // The interaction uses no shared memory: all of the unified cache goes to L1, where the
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
-    for (int v = 0; v <= 2; ++v)
+    for (int v = 0; v <= 3; ++v)
     {
         for (const bool multi : {false, true})
         {
@@ -1361,7 +1367,7 @@ template <class Real> bool CudaBackend<Real>::lean() const
 
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
 {
-    variant_ = variant >= 0 && variant <= 2 ? variant : 0;
+    variant_ = variant >= 0 && variant <= 3 ? variant : 0;
 }
 
 template <class Real> CudaProfile CudaBackend<Real>::profile() const
