@@ -131,6 +131,9 @@ TEST(LeanInteraction, MultiphasePathAppliesToTwoPhasesOfGammaSevenWithArtificial
     Parameters<float> gamma = p;
     gamma.phase[1].gamma = 3; // the pow branch of the EOS: the general path only
     EXPECT_FALSE(leanMultiphaseApplies(gamma));
+    Parameters<float> cubic = p;
+    cubic.kernel = KernelType::CubicSpline;
+    EXPECT_FALSE(leanMultiphaseApplies(cubic));
     Parameters<float> three = p;
     three.numPhases = 3;
     three.phase[2] = p.phase[0];

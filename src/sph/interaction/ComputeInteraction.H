@@ -30,6 +30,7 @@
 #include "core/ParticleType.H"
 #include "core/ParticleView.H"
 #include "kernels/SmoothingKernel.H"
+#include "kernels/WendlandC2.H"
 #include "neighbours/NeighbourIteration.H"
 #include "physics/ApparentViscosityTerm.H"
 #include "physics/ArtificialViscosity.H"
@@ -64,10 +65,10 @@ template <class Real> SPH_HD bool leanInteractionApplies(const Parameters<Real>&
 }
 
 // The lean multiphase path (Multiphase = Lean = true): the options of the erodible runs
-// (artificial viscosity, no shifting; SPS is never used with phases) fixed at compile time as
-// above, and at most two phases whose Tait exponent is 7, so that a neighbour's EOS constants
-// are selected between the two phases' (held once per particle) by its phase bit instead of
-// indexed in the phase table at every pair: the general path reads p.phase[phase_j] with a
+// (artificial viscosity, no shifting; SPS is never used with phases; the Wendland kernel) fixed at
+// compile time as above, and at most two phases whose Tait exponent is 7, so that a neighbour's EOS
+// constants are selected between the two phases' (held once per particle) by its phase bit instead
+// of indexed in the phase table at every pair: the general path reads p.phase[phase_j] with a
 // per-pair index (on the GPU a divergent index into the kernel's parameter space), divides
 // 1 / rho0 again at every pair and carries the pow branches of the EOS for gamma != 7.  The same
 // operations on the same values: the results are those of the general multiphase path
@@ -75,8 +76,9 @@ template <class Real> SPH_HD bool leanInteractionApplies(const Parameters<Real>&
 template <class Real> SPH_HD bool leanMultiphaseApplies(const Parameters<Real>& p)
 {
     return p.multiphase != 0 && p.numPhases >= 1 && p.numPhases <= 2 &&
-           p.viscosity == ViscosityModel::Artificial && p.shifting == ShiftingModel::None &&
-           p.phase[0].gamma == Real(7) && (p.numPhases < 2 || p.phase[1].gamma == Real(7));
+           p.kernel == KernelType::WendlandC2 && p.viscosity == ViscosityModel::Artificial &&
+           p.shifting == ShiftingModel::None && p.phase[0].gamma == Real(7) &&
+           (p.numPhases < 2 || p.phase[1].gamma == Real(7));
 }
 
 // Whether a backend may take the lean path of the interaction for these parameters (the
@@ -110,6 +112,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     }
 
     const SmoothingKernel<Real> kernel(p);
+    constexpr bool fixedWendland = Multiphase && Lean;
     const std::uint32_t phaseI = Multiphase ? phaseIndex(ti) : 0u;
     const PhaseParameters<Real>& phI = p.phase[phaseI];
     const TaitEquationOfState<Real> eos =
@@ -174,7 +177,11 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             const Real massj = v.relPosMass[j].w;
             const Real rhoj = vrj.w;
             const Real r = std::sqrt(rr);
-            const Real F = kernel.gradF(r);
+            // The lean multiphase path has the Wendland kernel fixed (leanMultiphaseApplies):
+            // SmoothingKernel's operations without its branch on the kernel type.
+            const Real F = fixedWendland
+                               ? WendlandC2::gradF(r * kernel.invH, kernel.alpha, kernel.h)
+                               : kernel.gradF(r);
             const Vec3<Real> uij{ui.x - vrj.x, ui.y - vrj.y, ui.z - vrj.z};
             const Real uDotR = dot(uij, rij);
             const Real volumej = massj / rhoj;
@@ -245,7 +252,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 }
                 if (fluidJ)
                 {
-                    const Real W = kernel.value(r);
+                    const Real W = fixedWendland ? WendlandC2::value(r * kernel.invH, kernel.alpha)
+                                                 : kernel.value(r);
                     const Real volumeKernel = volumej * W;
                     fluidVolume += volumeKernel;
                     if (sedimentJ)
