@@ -23,6 +23,9 @@ if(SCOUR_HAVE_CUDA)
         set_target_properties(sphCuda PROPERTIES CUDA_ARCHITECTURES "${CMAKE_CUDA_ARCHITECTURES}"
             POSITION_INDEPENDENT_CODE ON)
         scour_warnings(sphCuda)
+        # The fast-division experiment (backends/cuda/FastInteraction.H): this file only.
+        set_source_files_properties(backends/cuda/InteractionFastFloat.cu PROPERTIES
+            COMPILE_OPTIONS "-prec-div=false;-prec-sqrt=false")
         target_link_libraries(sph PUBLIC sphCuda)
         target_compile_definitions(sph PUBLIC SCOUR_HAVE_CUDA)
     else()

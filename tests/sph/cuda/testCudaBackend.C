@@ -408,6 +408,27 @@ TEST(CudaBackend, SmallGatherSwapIsBitIdentical)
     expectSameParticles(pa, pc, 1e-4 * 0.05);
 }
 
+TEST(CudaBackend, SmallFastDivisionAgreesWithTheCpuWithinRoundOff)
+{
+    // The fast-division experiment (FastInteraction.H: approximate division and square root,
+    // within 2 ulp each) must still agree with the CPU backend within the tolerances of the
+    // IEEE kernels (2e-4 of max |a|: a few ulps a term over ~270 terms, header), on the dam break
+    // after a step of motion.
+    Pair<float> pair = makePair<float>(0.05);
+    auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
+    cuda.setFastDivision(true);
+    EXPECT_TRUE(cuda.fastDivision());
+    symplecticStep<float>(*pair.cpu, 2e-4f, 0.0);
+    symplecticStep<float>(cuda, 2e-4f, 0.0);
+    pair.cpu->sortParticles();
+    cuda.sortParticles();
+    pair.cpu->computeInteraction();
+    cuda.computeInteraction();
+    expectSameDerivatives<float>(*pair.cpu, cuda, pair.params);
+    cuda.setFastDivision(false);
+    EXPECT_FALSE(cuda.fastDivision());
+}
+
 TEST(CudaBackend, SmallLeanMultiphasePathIsBitIdentical)
 {
     // The multiphase lean path (leanMultiphaseApplies) against the general multiphase path on

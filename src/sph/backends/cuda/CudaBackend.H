@@ -102,6 +102,11 @@ public:
     // and a swap of the allocations (default), or through the gather scratch and back like the
     // other arrays (SCOUR_CUDA_GATHER_SWAP=0): the same copies, bit-identical results.
     void setGatherSwap(bool on) { gatherSwap_ = on; }
+    // An experiment (FastInteraction.H): the lean kernels compiled with approximate division and
+    // square root, float only (SCOUR_CUDA_FAST_DIVISION=1; default off).  Results within
+    // round-off of the default kernels', not bitwise.
+    void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
+    bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -160,6 +165,7 @@ private:
     bool leanMultiphaseAllowed_ = true; // SCOUR_CUDA_LEAN_MULTIPHASE=0: not the multiphase one
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
+    bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

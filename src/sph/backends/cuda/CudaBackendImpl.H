@@ -6,6 +6,8 @@
 #include "backends/OptionalState.H"
 #include "backends/PositionTransfer.H"
 #include "backends/cuda/CudaBackend.H"
+#include "backends/cuda/FastInteraction.H"
+#include "backends/cuda/InteractionKernel.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
@@ -19,6 +21,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -38,10 +41,8 @@ namespace gpu
 namespace
 {
 
-// The interaction kernel is register-heavy (all the optional terms are run-time switches);
-// 128 threads a block leave the compiler free to use up to 255 registers while keeping 4+ blocks
-// per multiprocessor.  The light kernels use 256.
-constexpr unsigned interactionBlock = 128;
+// The interaction kernel's block (interactionBlock) is in InteractionKernel.H; the light kernels
+// use 256 threads.
 constexpr unsigned lightBlock = 256;
 
 unsigned blocksFor(unsigned n, unsigned block)
@@ -209,21 +210,6 @@ __global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, un
     }
 }
 
-// Wall pruning (neighbour search only, no physics): a DBC wall particle interacts with fluid
-// particles only (computeInteraction skips wall-wall pairs), so when none of the cells its search
-// visits holds fluid its sums are empty.  The cells are those forEachNeighbour visits: the block
-// of 2 range + 1 cells a side, periodic axes wrapped the same way.
-template <class Real>
-__device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& g,
-                                   const std::uint8_t* __restrict__ fluidCell)
-{
-    int cx, cy, cz;
-    cellCoordinates(key, g, cx, cy, cz);
-    // The walk stops (returns false) at the first cell holding fluid.
-    return !forEachSearchCell(
-        cx, cy, cz, g, [&](std::uint32_t cell, int, int, int) { return fluidCell[cell] == 0; });
-}
-
 template <class Real>
 __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                                   const __grid_constant__ Parameters<Real> p)
@@ -232,31 +218,6 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
     if (i < v.n)
     {
         computeMdbcDensity(i, v, g, p);
-    }
-}
-
-// MinBlocks caps the registers (65536 / (MinBlocks * 128) a thread): 1 lets the compiler use what
-// it wants (about 110 registers in float, 4 blocks a multiprocessor), 6 and 8 trade registers for
-// occupancy (the variants the benchmark compares; setInteractionVariant).
-// fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
-// computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
-// candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
-template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
-__global__ void __launch_bounds__(interactionBlock, MinBlocks)
-    interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                      const __grid_constant__ Parameters<Real> p,
-                      const std::uint8_t* __restrict__ fluidCell)
-{
-    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n)
-    {
-        CellGridView<Real> gi = g;
-        if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
-            !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
-        {
-            gi.range = 0;
-        }
-        computeInteraction<Multiphase, Lean>(i, v, gi, p);
     }
 }
 
@@ -694,6 +655,15 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         leanMultiphaseAllowed_ = std::atoi(env) != 0; // 0: the general multiphase path (A/B)
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_FAST_DIVISION"))
+    {
+        // 1: the lean kernels with approximate division (float only; an experiment).
+        fastDivisionAllowed_ = std::atoi(env) != 0;
+    }
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        configureFastLeanInteraction();
+    }
     if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
     {
         // 0: every persistent array through the gather scratch (benchmarks).
@@ -1124,6 +1094,17 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         return;
     }
     beginPhase(phaseInteraction);
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        if (fastDivision())
+        {
+            launchFastLeanInteraction(variant_, multiphase(), view(), grid(), params_,
+                                      pruneWalls_ ? fluidCell_.data() : nullptr, stream_);
+            endPhase();
+            ++interactions_;
+            return;
+        }
+    }
     const InteractionKernel<Real> kernel =
         selectInteractionKernel<Real>(variant_, multiphase(), lean());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
@@ -1365,6 +1346,11 @@ template <class Real> bool CudaBackend<Real>::lean() const
                                          : leanInteractionApplies(params_));
 }
 
+template <class Real> bool CudaBackend<Real>::fastDivision() const
+{
+    return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
+}
+
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
 {
     variant_ = variant >= 0 && variant <= 3 ? variant : 0;
@@ -1446,9 +1432,12 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   "integrateParticle: %d registers, %zu bytes local",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
-                  sizeof(Real) == 4 ? "float" : "double", lean() ? " lean" : "", variant_,
-                  pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes, interactionBlock,
-                  blocksPerSm,
+                  sizeof(Real) == 4 ? "float" : "double",
+                  fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
+                  : lean()       ? " lean"
+                                 : "",
+                  variant_, pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes,
+                  interactionBlock, blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,
                   integrate.numRegs, integrate.localSizeBytes);
     return text;

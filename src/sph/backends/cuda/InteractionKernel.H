@@ -1,0 +1,70 @@
+#pragma once
+// The interaction kernel of the CUDA backend (one thread a particle, computeInteraction of the
+// engine) and the wall pruning it applies, in a header so that the kernels compiled with other
+// floating-point flags (InteractionFastFloat.cu) are the same source.  Included by the .cu files
+// only; the anonymous namespace gives each of them its own instances.
+
+#include "core/CellGridView.H"
+#include "core/Parameters.H"
+#include "core/ParticleType.H"
+#include "core/ParticleView.H"
+#include "interaction/ComputeInteraction.H"
+#include "neighbours/CellGrid.H"
+#include "neighbours/NeighbourIteration.H"
+
+#include <cstdint>
+
+namespace scour::sph::gpu
+{
+
+namespace
+{
+
+// The interaction kernel is register-heavy (all the optional terms are run-time switches);
+// 128 threads a block leave the compiler free to use up to 255 registers while keeping 4+ blocks
+// per multiprocessor.
+constexpr unsigned interactionBlock = 128;
+
+// Wall pruning (neighbour search only, no physics): a DBC wall particle interacts with fluid
+// particles only (computeInteraction skips wall-wall pairs), so when none of the cells its search
+// visits holds fluid its sums are empty.  The cells are those forEachNeighbour visits: the block
+// of 2 range + 1 cells a side, periodic axes wrapped the same way.
+template <class Real>
+__device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& g,
+                                   const std::uint8_t* __restrict__ fluidCell)
+{
+    int cx, cy, cz;
+    cellCoordinates(key, g, cx, cy, cz);
+    // The walk stops (returns false) at the first cell holding fluid.
+    return !forEachSearchCell(
+        cx, cy, cz, g, [&](std::uint32_t cell, int, int, int) { return fluidCell[cell] == 0; });
+}
+
+// MinBlocks caps the registers (65536 / (MinBlocks * 128) a thread): 1 lets the compiler use what
+// it wants (about 110 registers in float, 4 blocks a multiprocessor), 6 and 8 trade registers for
+// occupancy (the variants the benchmark compares; setInteractionVariant).
+// fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
+// computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
+// candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
+template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
+__global__ void __launch_bounds__(interactionBlock, MinBlocks)
+    interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                      const __grid_constant__ Parameters<Real> p,
+                      const std::uint8_t* __restrict__ fluidCell)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        CellGridView<Real> gi = g;
+        if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
+            !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
+        {
+            gi.range = 0;
+        }
+        computeInteraction<Multiphase, Lean>(i, v, gi, p);
+    }
+}
+
+} // namespace
+
+} // namespace scour::sph::gpu
