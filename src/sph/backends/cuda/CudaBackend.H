@@ -82,18 +82,32 @@ public:
     std::size_t deviceBytes() const;
     // True once a reduction met a non-finite acceleration, sound speed, viscous term or speed.
     bool nonFiniteSeen() const { return nonFiniteSeen_; }
-    // Register cap of the interaction kernel: 0 none (default), 1 about 80, 2 64 registers (the
-    // environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
+    // Register cap of the interaction kernel: 0 none, 1 about 80, 2 64 (default), 3 72 registers
+    // (the environment variable SCOUR_CUDA_INTERACTION_VARIANT sets it at construction).
     void setInteractionVariant(int variant);
     int interactionVariant() const { return variant_; }
     bool lean() const; // the lean interaction path (ComputeInteraction.H) is taken
-    // The lean path where it applies (default; SCOUR_CUDA_LEAN=0 turns it off); off: always
-    // the general path (benchmarks, the test of their equality).
+    // The lean path where it applies (default; SCOUR_CUDA_LEAN=0 turns it off, and
+    // SCOUR_CUDA_LEAN_MULTIPHASE=0 the multiphase one only); off: always the general path
+    // (benchmarks, the test of their equality).
     void setLeanInteraction(bool on) { leanAllowed_ = on; }
     // Wall pruning (default on; SCOUR_CUDA_PRUNE_WALLS=0 turns it off): DBC wall particles with no
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
+    // The cell table built in one pass over the sorted particles (default) or per cell with two
+    // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
+    // bit-identical results.
+    void setCellTablePerParticle(bool on) { cellTablePerParticle_ = on; }
+    // The sort's permutation of relPosMass, velRho and velRho0 by a gather into a spare buffer
+    // and a swap of the allocations (default), or through the gather scratch and back like the
+    // other arrays (SCOUR_CUDA_GATHER_SWAP=0): the same copies, bit-identical results.
+    void setGatherSwap(bool on) { gatherSwap_ = on; }
+    // An experiment (FastInteraction.H): the lean kernels compiled with approximate division and
+    // square root, float only (SCOUR_CUDA_FAST_DIVISION=1; default off).  Results within
+    // round-off of the default kernels', not bitwise.
+    void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
+    bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -148,7 +162,11 @@ private:
     // (docs/performance.md).
     int variant_ = 2;
     bool pruneWalls_ = true;
-    bool leanAllowed_ = true; // SCOUR_CUDA_LEAN=0: never the lean interaction path
+    bool leanAllowed_ = true;           // SCOUR_CUDA_LEAN=0: never the lean interaction path
+    bool leanMultiphaseAllowed_ = true; // SCOUR_CUDA_LEAN_MULTIPHASE=0: not the multiphase one
+    bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
+    bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
+    bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that
@@ -172,10 +190,13 @@ private:
     DeviceBuffer<std::uint8_t> activeCells_{"active cells (restrictToCells)"};
     bool restricted_ = false;
     const std::uint8_t* activeCells() const { return restricted_ ? activeCells_.data() : nullptr; }
-    // The evaluation pool: accDrho, shiftDivr (with shifting only) and viscDt (outputs of
-    // computeInteraction, read until the next sort) in one allocation; during the sort, when they
-    // are dead, the same bytes hold the radix sort's second key and index buffers, the permutation
-    // and the gather scratch (gatherWords_ 4-byte words a particle).  Layout in makePool().
+    // The evaluation pool: accDrho (accBuffer_), shiftDivr (with shifting only) and viscDt
+    // (pool_), the outputs of computeInteraction, read until the next sort; during the sort, when
+    // they are dead, the same bytes hold the radix sort's second key and index buffers and the
+    // gather scratch (accBuffer_, gatherWords_ 4-byte words a particle) and the permutation
+    // (pool_).  accBuffer_ has the type of relPosMass, velRho and velRho0: the permutation gathers
+    // each of them into it and swaps the two allocations (permuteState).  Layout in makePool().
+    DeviceBuffer<Real4<Real>> accBuffer_{"accelerations and density rates (sort scratch)"};
     DeviceBuffer<std::uint8_t> pool_{"evaluation pool (derivatives; sort scratch)"};
     std::size_t poolCapacity_ = 0; // particles the pool is laid out for
     bool poolShifting_ = false;    // the pool holds shiftDivr (particle shifting on)
@@ -188,6 +209,7 @@ private:
     std::uint32_t* gatherScratch_ = nullptr;
     unsigned gatherWords_ = 0;
     void makePool(std::size_t n);
+    void pointAtAccBuffer(); // accDrho_, the sort's buffers and the scratch in accBuffer_
     Vec3<Real> hostGhostOffset(std::uint32_t id) const; // from hostGhost_
     // Permutes every persistent array by the sorted order (permutation: sorted -> old position).
     void permuteState(const std::uint32_t* permutation, unsigned active);

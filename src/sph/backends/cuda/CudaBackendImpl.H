@@ -6,6 +6,8 @@
 #include "backends/OptionalState.H"
 #include "backends/PositionTransfer.H"
 #include "backends/cuda/CudaBackend.H"
+#include "backends/cuda/FastInteraction.H"
+#include "backends/cuda/InteractionKernel.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
@@ -20,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -39,10 +42,8 @@ namespace gpu
 namespace
 {
 
-// The interaction kernel is register-heavy (all the optional terms are run-time switches);
-// 128 threads a block leave the compiler free to use up to 255 registers while keeping 4+ blocks
-// per multiprocessor.  The light kernels use 256.
-constexpr unsigned interactionBlock = 128;
+// The interaction kernel's block (interactionBlock) is in InteractionKernel.H; the light kernels
+// use 256 threads.
 constexpr unsigned lightBlock = 256;
 
 unsigned blocksFor(unsigned n, unsigned block)
@@ -124,6 +125,19 @@ __global__ void placePassKernel(const __grid_constant__ GatherPass pass,
     }
 }
 
+// The permutation of one array into another (sorted position d <- old position permutation[d]).
+template <class T>
+__global__ void gatherElementsKernel(const T* __restrict__ src,
+                                     const std::uint32_t* __restrict__ permutation,
+                                     T* __restrict__ dst, unsigned n)
+{
+    const unsigned d = blockIdx.x * blockDim.x + threadIdx.x;
+    if (d < n)
+    {
+        dst[d] = src[permutation[d]];
+    }
+}
+
 // First position of the n sorted keys holding a key >= c.
 __device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std::uint32_t n,
                                     std::uint32_t c)
@@ -171,25 +185,30 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
     }
 }
 
-// Wall pruning (neighbour search only, no physics): a DBC wall particle interacts with fluid
-// particles only (computeInteraction skips wall-wall pairs), so when none of the cells its search
-// visits holds fluid its sums are empty.  The cells are those forEachNeighbour visits: the block
-// of 2 range + 1 cells a side, periodic axes wrapped the same way.
-template <class Real>
-__device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& g,
-                                   const std::uint8_t* __restrict__ fluidCell)
+// The cell table in one pass over the sorted particles (the default; cellTableKernel above with
+// SCOUR_CUDA_CELL_TABLE=0): a particle whose key differs from its predecessor's begins its cell,
+// one whose key differs from its successor's ends it (markCellRange, as the CPU backend), and the
+// first fluid particle of each run of fluid in a cell flags the cell.  The three tables are zeroed
+// before (empty cells: [0, 0), which the device walk reads as empty as it did the per-cell
+// kernel's [first later particle, same)).  Reads 3 words a particle, coalesced, where the per-cell
+// kernel made two binary searches of ~21 dependent loads per cell and a scan of its types.
+__global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
+                                const std::uint32_t* __restrict__ type, std::uint32_t numCells,
+                                std::uint32_t* __restrict__ cellBegin,
+                                std::uint32_t* __restrict__ cellEnd,
+                                std::uint8_t* __restrict__ fluidCell)
 {
-    int cx, cy, cz;
-    cellCoordinates(key, g, cx, cy, cz);
-    // The walk stops (returns false) at the first cell holding fluid.
-    return !forEachSearchCell(
-        cx, cy, cz, g, [&](std::uint32_t cell, int, int, int) { return fluidCell[cell] == 0; });
-}
-
-// restrictToCells: active null (all particles) or one flag a cell, read at the particle's key.
-__device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std::uint32_t key)
-{
-    return active == nullptr || active[key] != 0;
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        markCellRange(i, sortedKeys, n, numCells, cellBegin, cellEnd);
+        const std::uint32_t key = sortedKeys[i];
+        if (key < numCells && isFluid(type[i]) &&
+            (i == 0 || sortedKeys[i - 1] != key || !isFluid(type[i - 1])))
+        {
+            fluidCell[key] = 1;
+        }
+    }
 }
 
 template <class Real>
@@ -203,55 +222,38 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
     }
 }
 
-// MinBlocks caps the registers (65536 / (MinBlocks * 128) a thread): 1 lets the compiler use what
-// it wants (about 110 registers in float, 4 blocks a multiprocessor), 6 and 8 trade registers for
-// occupancy (the variants the benchmark compares; setInteractionVariant).
-// fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
-// computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
-// candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
-template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
-__global__ void __launch_bounds__(interactionBlock, MinBlocks)
-    interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
-                      const __grid_constant__ Parameters<Real> p,
-                      const std::uint8_t* __restrict__ fluidCell,
-                      const std::uint8_t* __restrict__ active)
-{
-    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if (i < v.n && inActiveCell(active, v.cellKey[i]))
-    {
-        CellGridView<Real> gi = g;
-        if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
-            !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
-        {
-            gi.range = 0;
-        }
-        computeInteraction<Multiphase, Lean>(i, v, gi, p);
-    }
-}
-
 template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
                                    const std::uint8_t*, const std::uint8_t*);
 
-// The interaction kernels: the single-phase one in its general and lean paths
-// (leanInteractionApplies), and the multiphase one, each with the variant's register cap
+// The interaction kernels: the single-phase and the multiphase one, each in its general and lean
+// paths (leanInteractionApplies, leanMultiphaseApplies), each with the variant's register cap
 // (__launch_bounds__ minimum blocks a SM: 0 none, 1 six blocks of 128, 80 registers, 2 eight
-// blocks, 64 registers).
+// blocks, 64 registers, 3 seven blocks, 72 registers: where the single-phase lean path spills
+// nothing, ptxas -v, sm_90, float, 2026-12-13; docs/performance.md, session 5).
 template <class Real>
 InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean)
 {
     switch (variant)
     {
     case 1:
-        return multiphase ? interactionKernel<Real, 6, true>
+        return multiphase ? (lean ? interactionKernel<Real, 6, true, true>
+                                  : interactionKernel<Real, 6, true>)
                : lean     ? interactionKernel<Real, 6, false, true>
                           : interactionKernel<Real, 6, false>;
+    case 3:
+        return multiphase ? (lean ? interactionKernel<Real, 7, true, true>
+                                  : interactionKernel<Real, 7, true>)
+               : lean     ? interactionKernel<Real, 7, false, true>
+                          : interactionKernel<Real, 7, false>;
     case 2:
-        return multiphase ? interactionKernel<Real, 8, true>
+        return multiphase ? (lean ? interactionKernel<Real, 8, true, true>
+                                  : interactionKernel<Real, 8, true>)
                : lean     ? interactionKernel<Real, 8, false, true>
                           : interactionKernel<Real, 8, false>;
     default:
-        return multiphase ? interactionKernel<Real, 1, true>
+        return multiphase ? (lean ? interactionKernel<Real, 1, true, true>
+                                  : interactionKernel<Real, 1, true>)
                : lean     ? interactionKernel<Real, 1, false, true>
                           : interactionKernel<Real, 1, false>;
     }
@@ -422,6 +424,15 @@ std::size_t poolRegion(std::size_t bytes)
     return (bytes + 255) / 256 * 256;
 }
 
+// Elements of accBuffer_ and of the three arrays of its type whose allocations the permutation
+// swaps with it (so that each of the four can serve as accBuffer_): n, or more for tiny n, where
+// the sort's two index buffers (2 regions of poolRegion(4 n) bytes) need more than n elements.
+template <class Real> std::size_t real4Elements(std::size_t n)
+{
+    const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
+    return std::max(n, (2 * index + sizeof(Real4<Real>) - 1) / sizeof(Real4<Real>));
+}
+
 // A persistent array as 4-byte words (every element type is a multiple of 4 bytes).
 template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* data)
 {
@@ -440,32 +451,38 @@ template <class T> void addGatherArray(std::vector<GatherSegment>& arrays, T* da
 
 template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
 {
-    // The derivatives: accDrho, shiftDivr (only with shifting: nothing else reads it), viscDt
-    // (dead from the integration to the next force evaluation, so the sort may use their bytes).
+    // The derivatives: accDrho (accBuffer_), shiftDivr (only with shifting: nothing else reads
+    // it), viscDt (pool_); dead from the integration to the next force evaluation, so the sort
+    // may use their bytes.  The same bytes as one pool of accDrho + shiftDivr + viscDt.
     poolShifting_ = params_.shifting != ShiftingModel::None;
-    const std::size_t acc = poolRegion(n * sizeof(Real4<Real>));
     const std::size_t shift = poolShifting_ ? poolRegion(n * sizeof(Real4<Real>)) : 0;
     const std::size_t visc = poolRegion(n * sizeof(Real));
-    const std::size_t evaluation = acc + shift + visc;
-    // The sort: the gather scratch first (keysAlt and indicesAlt at its start, dead once the
-    // sorted keys and the permutation are copied out), the permutation after it.
+    // The sort: keysAlt and indicesAlt at the start of accBuffer_ (dead once the sorted keys and
+    // the permutation are copied out; at least 2 index regions, which only tiny n needs beyond n
+    // elements), the permutation at the start of pool_ (over shiftDivr and viscDt).
     const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
-    const std::size_t wordBytes = n * sizeof(std::uint32_t) > 0 ? n * sizeof(std::uint32_t) : 1;
-    std::size_t words = evaluation > index ? (evaluation - index) / wordBytes : 0;
-    words = words > maxGatherWords ? maxGatherWords : (words < 2 ? 2 : words);
-    const std::size_t scratch = std::max(poolRegion(words * n * sizeof(std::uint32_t)), 2 * index);
-    const std::size_t bytes = std::max(evaluation, scratch + index);
-    pool_.resize(bytes);
+    accBuffer_.resize(real4Elements<Real>(n));
+    pool_.resize(std::max(shift + visc, index));
     poolCapacity_ = n;
-    gatherWords_ = unsigned(words);
+    // The gather scratch: accBuffer_, 4 words a particle in float, 8 in double.
+    static_assert(sizeof(Real4<Real>) / sizeof(std::uint32_t) <= maxGatherWords,
+                  "a gather pass holds at most maxGatherWords words a particle");
+    gatherWords_ = unsigned(sizeof(Real4<Real>) / sizeof(std::uint32_t));
     std::uint8_t* base = pool_.data();
-    accDrho_ = reinterpret_cast<Real4<Real>*>(base);
-    shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base + acc) : nullptr;
-    viscDt_ = reinterpret_cast<Real*>(base + acc + shift);
+    shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base) : nullptr;
+    viscDt_ = reinterpret_cast<Real*>(base + shift);
+    sortIndices_ = reinterpret_cast<std::uint32_t*>(base);
+    pointAtAccBuffer();
+}
+
+template <class Real> void CudaBackend<Real>::pointAtAccBuffer()
+{
+    auto* base = reinterpret_cast<std::uint8_t*>(accBuffer_.data());
+    accDrho_ = accBuffer_.data();
     gatherScratch_ = reinterpret_cast<std::uint32_t*>(base);
     sortKeysAlt_ = reinterpret_cast<std::uint32_t*>(base);
-    sortIndicesAlt_ = reinterpret_cast<std::uint32_t*>(base + index);
-    sortIndices_ = reinterpret_cast<std::uint32_t*>(base + scratch);
+    sortIndicesAlt_ =
+        reinterpret_cast<std::uint32_t*>(base + poolRegion(poolCapacity_ * sizeof(std::uint32_t)));
 }
 
 template <class Real> Vec3<Real> CudaBackend<Real>::hostGhostOffset(std::uint32_t id) const
@@ -483,17 +500,36 @@ void CudaBackend<Real>::permuteState(const std::uint32_t* permutation, unsigned 
     {
         return;
     }
-    // The persistent arrays of copyParticle that this run holds.
+    // The arrays of accBuffer_'s type: gathered into it, then the two allocations swapped (each
+    // word moves once; through the scratch it moves twice).  The same copies: bit-identical.
     std::vector<GatherSegment> arrays;
-    addGatherArray(arrays, state_.relPosMass.data());
-    addGatherArray(arrays, state_.velRho.data());
+    if (gatherSwap_)
+    {
+        for (DeviceBuffer<Real4<Real>>* a : {&state_.relPosMass, &state_.velRho, &state_.velRho0})
+        {
+            gatherElementsKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+                a->data(), permutation, accBuffer_.data(), active);
+            SCOUR_CUDA_LAUNCHED("gather (permutation into the spare buffer)");
+            a->swapStorage(accBuffer_);
+        }
+        pointAtAccBuffer(); // now the storage the last array left
+    }
+    // The other persistent arrays of copyParticle that this run holds.
+    if (!gatherSwap_)
+    {
+        addGatherArray(arrays, state_.relPosMass.data());
+        addGatherArray(arrays, state_.velRho.data());
+    }
     addGatherArray(arrays, state_.type.data());
     addGatherArray(arrays, state_.id.data());
     if (symplectic())
     {
         addGatherArray(arrays, state_.pos0.data());
     }
-    addGatherArray(arrays, state_.velRho0.data());
+    if (!gatherSwap_)
+    {
+        addGatherArray(arrays, state_.velRho0.data());
+    }
     if (ghostNeeded_)
     {
         addGatherArray(arrays, state_.ghostOffset.data());
@@ -558,9 +594,10 @@ void CudaBackend<Real>::State::resize(std::size_t n, bool stressNeeded, bool mul
     {
         pos0.release();
     }
-    relPosMass.resize(n);
-    velRho.resize(n);
-    velRho0.resize(n);
+    // (real4Elements: each of the three may become accBuffer_ in the permutation.)
+    relPosMass.resize(real4Elements<Real>(n));
+    velRho.resize(real4Elements<Real>(n));
+    velRho0.resize(real4Elements<Real>(n));
     type.resize(n);
     id.resize(n);
     if (ghostNeeded)
@@ -617,9 +654,32 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         leanAllowed_ = std::atoi(env) != 0; // 0: the general path always (benchmarks)
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_LEAN_MULTIPHASE"))
+    {
+        leanMultiphaseAllowed_ = std::atoi(env) != 0; // 0: the general multiphase path (A/B)
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_FAST_DIVISION"))
+    {
+        // 1: the lean kernels with approximate division (float only; an experiment).
+        fastDivisionAllowed_ = std::atoi(env) != 0;
+    }
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        configureFastLeanInteraction();
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
+    {
+        // 0: every persistent array through the gather scratch (benchmarks).
+        gatherSwap_ = std::atoi(env) != 0;
+    }
+    if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
+    {
+        // 0: the cell table per cell (binary searches), 1 (default): per particle (benchmarks).
+        cellTablePerParticle_ = std::atoi(env) != 0;
+    }
     // The interaction uses no shared memory: all of the unified cache goes to L1, where the
     // neighbours' positions, velocities and types are re-read by the threads of nearby particles.
-    for (int v = 0; v <= 2; ++v)
+    for (int v = 0; v <= 3; ++v)
     {
         for (const bool multi : {false, true})
         {
@@ -719,6 +779,7 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     {
         // Shifting switched on or off after the upload: the pool with or without shiftDivr.
         makePool(poolCapacity_);
+        accBuffer_.fillBytes(0, stream_);
         pool_.fillBytes(0, stream_);
     }
     if (symplectic() && state_.pos0.size() < n_)
@@ -892,7 +953,8 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         sediment_.fillBytes(0, stream_);
         yielded_.fillBytes(0, stream_);
     }
-    pool_.fillBytes(0, stream_); // accDrho, shiftDivr, viscDt
+    accBuffer_.fillBytes(0, stream_); // accDrho
+    pool_.fillBytes(0, stream_);      // shiftDivr, viscDt
     // The staging vectors die at return: wait for the copies.
     SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
     excludedKnown_ = false; // particles may start outside the grid: the first sort counts
@@ -996,6 +1058,16 @@ template <class Real> void CudaBackend<Real>::sortParticles()
         cellEnd_.fillBytes(0, stream_);
         fluidCell_.fillBytes(0, stream_);
     }
+    else if (cellTablePerParticle_)
+    {
+        cellBegin_.fillBytes(0, stream_);
+        cellEnd_.fillBytes(0, stream_);
+        fluidCell_.fillBytes(0, stream_);
+        cellRangeKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
+            cellEnd_.data(), fluidCell_.data());
+        SCOUR_CUDA_LAUNCHED("cellRange (cell ranges, fluid flags)");
+    }
     else
     {
         cellTableKernel<<<blocksFor(grid_.numCells, lightBlock), lightBlock, 0, stream_>>>(
@@ -1027,6 +1099,18 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         return;
     }
     beginPhase(phaseInteraction);
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        if (fastDivision())
+        {
+            launchFastLeanInteraction(variant_, multiphase(), view(), grid(), params_,
+                                      pruneWalls_ ? fluidCell_.data() : nullptr, activeCells(),
+                                      stream_);
+            endPhase();
+            ++interactions_;
+            return;
+        }
+    }
     const InteractionKernel<Real> kernel =
         selectInteractionKernel<Real>(variant_, multiphase(), lean());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
@@ -1281,12 +1365,18 @@ template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
 
 template <class Real> bool CudaBackend<Real>::lean() const
 {
-    return leanAllowed_ && leanInteractionApplies(params_);
+    return leanAllowed_ && (multiphase() ? leanMultiphaseAllowed_ && leanMultiphaseApplies(params_)
+                                         : leanInteractionApplies(params_));
+}
+
+template <class Real> bool CudaBackend<Real>::fastDivision() const
+{
+    return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
 }
 
 template <class Real> void CudaBackend<Real>::setInteractionVariant(int variant)
 {
-    variant_ = variant >= 0 && variant <= 2 ? variant : 0;
+    variant_ = variant >= 0 && variant <= 3 ? variant : 0;
 }
 
 template <class Real> CudaProfile CudaBackend<Real>::profile() const
@@ -1315,9 +1405,9 @@ template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
     return state_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
            cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + pool_.capacityBytes() +
-           strain_.capacityBytes() + sediment_.capacityBytes() + yielded_.capacityBytes() +
-           sorter_.bytesHeld() + reduceTemp_.capacityBytes() + reduceResult_.capacityBytes() +
-           deviceParams_.capacityBytes();
+           accBuffer_.capacityBytes() + strain_.capacityBytes() + sediment_.capacityBytes() +
+           yielded_.capacityBytes() + sorter_.bytesHeld() + reduceTemp_.capacityBytes() +
+           reduceResult_.capacityBytes() + deviceParams_.capacityBytes();
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const
@@ -1365,9 +1455,12 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   "integrateParticle: %d registers, %zu bytes local",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
-                  sizeof(Real) == 4 ? "float" : "double", lean() ? " lean" : "", variant_,
-                  pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes, interactionBlock,
-                  blocksPerSm,
+                  sizeof(Real) == 4 ? "float" : "double",
+                  fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
+                  : lean()       ? " lean"
+                                 : "",
+                  variant_, pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes,
+                  interactionBlock, blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,
                   integrate.numRegs, integrate.localSizeBytes);
     return text;
