@@ -343,6 +343,10 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     // Unyielded sediment keeps its position (a bed on a fixed bottom), or moves as a rigid plug
     // (a viscoplastic fluid in a channel): PhaseParameters::holdUnyielded.
     ph.holdUnyielded = pd.getOrDefault<bool>("holdUnyielded", true);
+    // Coulomb friction on the base (physics/WallFriction.H) and the strain rate of the apparent
+    // viscosity (physics/DissipationStrainRate.H).
+    ph.wallFriction = word(pd, "wallFriction", "viscous", {"viscous", "coulomb"});
+    ph.strainRate = word(pd, "strainRate", "gradient", {"gradient", "dissipation"});
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -418,9 +422,10 @@ void readPhases(const Dictionary& d, SphCase& c)
     const std::vector<std::string> liquidKeys{"type",      "rho0",           "gamma", "c0",
                                               "coefSound", "referenceDepth", "nu"};
     const std::vector<std::string> sedimentKeys{
-        "type",     "rho0",         "grainDensity",   "porosity",      "gamma",
-        "c0",       "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
-        "rheology", "permeability", "suspension",     "yieldMatch",    "holdUnyielded"};
+        "type",         "rho0",         "grainDensity",   "porosity",      "gamma",
+        "c0",           "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
+        "rheology",     "permeability", "suspension",     "yieldMatch",    "holdUnyielded",
+        "wallFriction", "strainRate"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -518,6 +523,10 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.holdUnyielded = ph.holdUnyielded ? 1 : 0;
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
+        e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb
+                                                      : sph::WallFrictionModel::Viscous;
+        e.strainRate = ph.strainRate == "dissipation" ? sph::StrainRateMeasure::Dissipation
+                                                      : sph::StrainRateMeasure::Gradient;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
                                               : sph::RheologyModel::HerschelBulkleyPapanastasiou;
         e.consistency = ph.consistency;

@@ -96,6 +96,20 @@ enum class YieldMatch : int
     PlaneStrain = 1 // alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi), k_c = 3c/sqrt(...): the slides
 };
 
+// Friction of a cohesionless sediment on the walls (physics/WallFriction.H).
+enum class WallFrictionModel : int
+{
+    Viscous = 0, // the Morris wall term with the particle's apparent viscosity (the default)
+    Coulomb = 1  // on the base its tangential part bounded by alpha_phi times the normal force
+};
+
+// The strain-rate magnitude |gammaDot| of the apparent viscosity.
+enum class StrainRateMeasure : int
+{
+    Gradient = 0,   // sqrt(2 D':D') of the SPH velocity gradient (SedimentRheology.H; the default)
+    Dissipation = 1 // the rate the Morris operator dissipates (physics/DissipationStrainRate.H)
+};
+
 enum class SuspensionModel : int
 {
     None = 0,
@@ -131,6 +145,8 @@ template <class Real> struct PhaseParameters
     // as a viscoplastic fluid whose unyielded plug translates (Bingham or Herschel-Bulkley flow
     // in a channel: held still, the plug would stay behind while the sheared layers slide past).
     int holdUnyielded = 1;
+    WallFrictionModel wallFriction = WallFrictionModel::Viscous;
+    StrainRateMeasure strainRate = StrainRateMeasure::Gradient;
 
     // --- derived by finaliseParameters()
     Real B = Real(0);          // Tait constant

@@ -35,6 +35,7 @@
 #include "physics/ArtificialViscosity.H"
 #include "physics/BodyForce.H"
 #include "physics/DensityDiffusion.H"
+#include "physics/DissipationStrainRate.H"
 #include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
 #include "physics/LaminarViscosity.H"
@@ -45,6 +46,7 @@
 #include "physics/SpsTurbulence.H"
 #include "physics/SuspensionViscosity.H"
 #include "physics/TaitEquationOfState.H"
+#include "physics/WallFriction.H"
 
 #include <cmath>
 
@@ -124,6 +126,15 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Real fluidVolume = selfVolumeKernel;
     Real sedimentVolume = sedimentI ? selfVolumeKernel : Real(0);
     HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
+    // Cohesionless frictional sediment with a Coulomb base: the wall neighbours' viscous and
+    // pressure accelerations, kept apart for the bound of WallFriction.H.
+    const bool wallFriction = sedimentI && phI.wallFriction == WallFrictionModel::Coulomb &&
+                              phI.yieldKappa == Real(0) && phI.yieldAlpha > Real(0);
+    Vec3<Real> viscousWall{0, 0, 0};
+    Vec3<Real> pressureWall{0, 0, 0};
+    // The square of the rate the Morris term dissipates (DissipationStrainRate.H).
+    const bool dissipationRate = sedimentI && phI.strainRate == StrainRateMeasure::Dissipation;
+    Real dissipationRate2 = 0;
     if (sedimentI)
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
@@ -181,7 +192,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             }
             const Real pressureTerm =
                 monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
-            acc += rij * (-massj * pressureTerm * F);
+            const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
+            acc += pressureAcc;
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
@@ -196,8 +208,22 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
                     // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
-                    acc += apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
-                           viscFactor;
+                    if (dissipationRate)
+                    {
+                        dissipationRate2 += dissipationRateTerm(volumej, F, rr, p.eta2, uij);
+                    }
+                    const Vec3<Real> visc =
+                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
+                        viscFactor;
+                    if (wallFriction && !fluidJ)
+                    {
+                        viscousWall += visc;
+                        pressureWall += pressureAcc;
+                    }
+                    else
+                    {
+                        acc += visc;
+                    }
                 }
                 else if (!useArtificial)
                 {
@@ -247,6 +273,13 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     if (fluidI)
     {
         acc += bodyAcceleration(p);
+        if constexpr (Multiphase)
+        {
+            if (wallFriction)
+            {
+                acc += coulombWallFriction(viscousWall, pressureWall, phI.yieldAlpha, p.gravity);
+            }
+        }
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
         if (v.shiftDivr != nullptr)
         {
@@ -260,7 +293,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         if constexpr (Multiphase)
         {
             const Real porePressure = sedimentI ? pore.value() : Real(0);
-            v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, 0};
+            // .w: the dissipation rate's square for updateSedimentState (0 unless selected).
+            v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, dissipationRate2};
         }
     }
     else
@@ -316,8 +350,11 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
     const PhaseParameters<Real>& ph = p.phase[phaseIndex(type)];
     const PhaseParameters<Real>& water = p.phase[p.liquidPhase];
     const SymTensor<Real> d = deviatoric(v.strain[i], p.dimension);
-    const Real gammaDot = strainRateMagnitude(d);
     const Real4<Real> s = v.sediment[i];
+    const Real gammaDot =
+        ph.kind == PhaseKind::Sediment && ph.strainRate == StrainRateMeasure::Dissipation
+            ? dissipationStrainRate(s.w)
+            : strainRateMagnitude(d);
     const Real cv = s.z;
     const Real rho = v.velRho[i].w;
     Real mu = ph.rho0 * ph.nu;
