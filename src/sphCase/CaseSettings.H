@@ -55,7 +55,6 @@ struct PhaseProperties
     bool holdUnyielded = true;             // unyielded sediment keeps its position
     std::string yieldMatch = "shearPlane"; // shearPlane | planeStrain (DruckerPragerYield.H)
     std::string wallFriction = "viscous";  // viscous | coulomb (WallFriction.H)
-    std::string strainRate = "gradient";   // gradient | dissipation (DissipationStrainRate.H)
     std::string rheology = "HBP";          // HBP (HerschelBulkleyPapanastasiou) | Bingham
     double consistency = 0;                // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
     double powerIndex = 1;                 // n of HBP

@@ -343,10 +343,8 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     // Unyielded sediment keeps its position (a bed on a fixed bottom), or moves as a rigid plug
     // (a viscoplastic fluid in a channel): PhaseParameters::holdUnyielded.
     ph.holdUnyielded = pd.getOrDefault<bool>("holdUnyielded", true);
-    // Coulomb friction on the base (physics/WallFriction.H) and the strain rate of the apparent
-    // viscosity (physics/DissipationStrainRate.H).
+    // Coulomb friction of cohesionless sediment on the base (physics/WallFriction.H).
     ph.wallFriction = word(pd, "wallFriction", "viscous", {"viscous", "coulomb"});
-    ph.strainRate = word(pd, "strainRate", "gradient", {"gradient", "dissipation"});
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -422,10 +420,9 @@ void readPhases(const Dictionary& d, SphCase& c)
     const std::vector<std::string> liquidKeys{"type",      "rho0",           "gamma", "c0",
                                               "coefSound", "referenceDepth", "nu"};
     const std::vector<std::string> sedimentKeys{
-        "type",         "rho0",         "grainDensity",   "porosity",      "gamma",
-        "c0",           "coefSound",    "referenceDepth", "frictionAngle", "cohesion",
-        "rheology",     "permeability", "suspension",     "yieldMatch",    "holdUnyielded",
-        "wallFriction", "strainRate"};
+        "type",       "rho0",           "grainDensity",  "porosity",    "gamma",    "c0",
+        "coefSound",  "referenceDepth", "frictionAngle", "cohesion",    "rheology", "permeability",
+        "suspension", "yieldMatch",     "holdUnyielded", "wallFriction"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -525,8 +522,6 @@ void readPhases(const Dictionary& d, SphCase& c)
                                                       : sph::YieldMatch::ShearPlane;
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb
                                                       : sph::WallFrictionModel::Viscous;
-        e.strainRate = ph.strainRate == "dissipation" ? sph::StrainRateMeasure::Dissipation
-                                                      : sph::StrainRateMeasure::Gradient;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
                                               : sph::RheologyModel::HerschelBulkleyPapanastasiou;
         e.consistency = ph.consistency;

@@ -442,11 +442,13 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_NEAR(shear.parameters.phase[1].yieldAlpha, t, 1e-14 * t);
     EXPECT_EQ(shear.parameters.phase[1].yieldKappa, 100);
     EXPECT_EQ(shear.parameters.phase[1].holdUnyielded, 1);
+    EXPECT_EQ(shear.parameters.phase[1].wallFriction, sph::WallFrictionModel::Viscous);
     SphCase plug = parse("dp 0.01;", "phases (water mud);\n"
                                      "water { rho0 1000; coefSound 10; }\n"
                                      "mud { type sediment; frictionAngle 0; cohesion 20; "
-                                     "holdUnyielded no; }\n");
+                                     "holdUnyielded no; wallFriction coulomb; }\n");
     EXPECT_EQ(plug.parameters.phase[1].holdUnyielded, 0);
+    EXPECT_EQ(plug.parameters.phase[1].wallFriction, sph::WallFrictionModel::Coulomb);
     // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
     // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
     const double c0 = 10 * std::sqrt(9.81 * 0.3);

@@ -22,6 +22,7 @@
 // of resolution.
 #include "SphTestCases.H"
 
+#include "physics/WallFriction.H"
 #include "setup/LayeredHydrostatic.H"
 #include "solver/Solver.H"
 
@@ -189,4 +190,45 @@ TEST(GranularCollapse, AspectRatio0p5FinalHeightFollowsLube2005)
 TEST(GranularCollapse, AspectRatio2FinalHeightFollowsLube2005)
 {
     collapseAgainstLube(2, 10);
+}
+
+// The Coulomb base of cohesionless sediment (sphProperties wallFriction coulomb, WallFriction.H;
+// measured on these collapses in docs/sedimentModel.md, "Granular collapse (session 5)", not
+// the default): the tangential part of the wall neighbours' viscous acceleration is bounded by
+// tan(phi) times their normal (pressure) acceleration, on walls whose normal is within 45
+// degrees of -g; the normal part, a side wall and a force below the bound are left as they are.
+// Exact arithmetic on a few hand cases (1e-12: a square root and a division).
+TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
+{
+    const double t = std::tan(32 * pi / 180);
+    const Vec3<double> down{0, 0, -g};
+    auto near = [](const Vec3<double>& a, const Vec3<double>& b)
+    {
+        EXPECT_NEAR(a.x, b.x, 1e-12);
+        EXPECT_NEAR(a.y, b.y, 1e-12);
+        EXPECT_NEAR(a.z, b.z, 1e-12);
+    };
+    // A particle sliding along +x on the floor: the wall drags it by 3 m/s^2 and pushes it up by
+    // 2 m/s^2; the drag is cut to tan(phi) x 2, the viscous normal part 0.5 is kept.
+    const Vec3<double> drag{-3, 0, 0.5};
+    near(coulombWallFriction(drag, Vec3<double>{0, 0, 2}, t, down), {-2 * t, 0, 0.5});
+    // Below the bound: unchanged.
+    near(coulombWallFriction(Vec3<double>{-1, 0, 0}, Vec3<double>{0, 0, 2}, t, down), {-1, 0, 0});
+    // A side wall (normal along x) and a normal 50 degrees from the vertical: unchanged; at 40
+    // degrees it is a base: the part of the drag across the normal n is cut to tan(phi) x 2.
+    near(coulombWallFriction(drag, Vec3<double>{2, 0, 0}, t, down), drag);
+    const double a50 = 50 * pi / 180, a40 = 40 * pi / 180;
+    const Vec3<double> n50{std::sin(a50), 0, std::cos(a50)}, n40{std::sin(a40), 0, std::cos(a40)};
+    near(coulombWallFriction(drag, n50 * 2.0, t, down), drag);
+    const Vec3<double> normal40 = n40 * dot(drag, n40);
+    const Vec3<double> tangential40 = drag - normal40;
+    const double bound = 2 * t / std::sqrt(dot(tangential40, tangential40));
+    ASSERT_LT(bound, 1.0); // the set-up: this drag exceeds the bound
+    near(coulombWallFriction(drag, n40 * 2.0, t, down), normal40 + tangential40 * bound);
+    // A drag along a side wall (normal along x): unchanged with gravity; without gravity every
+    // wall is a base and it is cut.
+    const Vec3<double> alongSide{-0.5, 0, 3};
+    near(coulombWallFriction(alongSide, Vec3<double>{2, 0, 0}, t, down), alongSide);
+    near(coulombWallFriction(alongSide, Vec3<double>{2, 0, 0}, t, Vec3<double>{0, 0, 0}),
+         {-0.5, 0, 2 * t});
 }

@@ -183,7 +183,6 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.cvMax = To(a.cvMax);
         b.holdUnyielded = a.holdUnyielded;
         b.wallFriction = a.wallFriction;
-        b.strainRate = a.strainRate;
         b.B = To(a.B);
         b.yieldAlpha = To(a.yieldAlpha);
         b.yieldKappa = To(a.yieldKappa);

@@ -103,13 +103,6 @@ enum class WallFrictionModel : int
     Coulomb = 1  // on the base its tangential part bounded by alpha_phi times the normal force
 };
 
-// The strain-rate magnitude |gammaDot| of the apparent viscosity.
-enum class StrainRateMeasure : int
-{
-    Gradient = 0,   // sqrt(2 D':D') of the SPH velocity gradient (SedimentRheology.H; the default)
-    Dissipation = 1 // the rate the Morris operator dissipates (physics/DissipationStrainRate.H)
-};
-
 enum class SuspensionModel : int
 {
     None = 0,
@@ -146,7 +139,6 @@ template <class Real> struct PhaseParameters
     // in a channel: held still, the plug would stay behind while the sheared layers slide past).
     int holdUnyielded = 1;
     WallFrictionModel wallFriction = WallFrictionModel::Viscous;
-    StrainRateMeasure strainRate = StrainRateMeasure::Gradient;
 
     // --- derived by finaliseParameters()
     Real B = Real(0);          // Tait constant

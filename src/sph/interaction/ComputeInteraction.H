@@ -35,7 +35,6 @@
 #include "physics/ArtificialViscosity.H"
 #include "physics/BodyForce.H"
 #include "physics/DensityDiffusion.H"
-#include "physics/DissipationStrainRate.H"
 #include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
 #include "physics/LaminarViscosity.H"
@@ -132,9 +131,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                               phI.yieldKappa == Real(0) && phI.yieldAlpha > Real(0);
     Vec3<Real> viscousWall{0, 0, 0};
     Vec3<Real> pressureWall{0, 0, 0};
-    // The square of the rate the Morris term dissipates (DissipationStrainRate.H).
-    const bool dissipationRate = sedimentI && phI.strainRate == StrainRateMeasure::Dissipation;
-    Real dissipationRate2 = 0;
     if (sedimentI)
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
@@ -208,10 +204,6 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
                     // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
-                    if (dissipationRate)
-                    {
-                        dissipationRate2 += dissipationRateTerm(volumej, F, rr, p.eta2, uij);
-                    }
                     const Vec3<Real> visc =
                         apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
                         viscFactor;
@@ -293,8 +285,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         if constexpr (Multiphase)
         {
             const Real porePressure = sedimentI ? pore.value() : Real(0);
-            // .w: the dissipation rate's square for updateSedimentState (0 unless selected).
-            v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, dissipationRate2};
+            v.sediment[i] = {porePressure, 0, sedimentVolume / fluidVolume, 0};
         }
     }
     else
@@ -350,11 +341,8 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
     const PhaseParameters<Real>& ph = p.phase[phaseIndex(type)];
     const PhaseParameters<Real>& water = p.phase[p.liquidPhase];
     const SymTensor<Real> d = deviatoric(v.strain[i], p.dimension);
+    const Real gammaDot = strainRateMagnitude(d);
     const Real4<Real> s = v.sediment[i];
-    const Real gammaDot =
-        ph.kind == PhaseKind::Sediment && ph.strainRate == StrainRateMeasure::Dissipation
-            ? dissipationStrainRate(s.w)
-            : strainRateMagnitude(d);
     const Real cv = s.z;
     const Real rho = v.velRho[i].w;
     Real mu = ph.rho0 * ph.nu;
