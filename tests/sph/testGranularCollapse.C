@@ -19,7 +19,10 @@
 // on one core; tutorials/granularCollapse2D runs it).  The doc gives the measurements, the
 // viscous operators tried (sessions 3 and 4: the full div(2 mu D') from the neighbours' lagged
 // velocity gradients lengthens the run-outs but lowers the a = 2 height below 15%) and the cost
-// of resolution.
+// of resolution.  Session 5 measured the Coulomb base (sphProperties wallFriction coulomb, tested
+// at the end of this file): a = 2 run-out 0.92 and height 0.86 of the law, a = 6 height 1.06,
+// but the a = 0.5 and 6 run-outs 0.74 and 0.75 and the 42-degree wedge of testSedimentBed
+// resting 3.3 degrees below phi (the issue allows 3), so these tests keep the default walls.
 #include "SphTestCases.H"
 
 #include "physics/WallFriction.H"
