@@ -96,6 +96,13 @@ enum class YieldMatch : int
     PlaneStrain = 1 // alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi), k_c = 3c/sqrt(...): the slides
 };
 
+// Friction of a cohesionless sediment on the walls (physics/WallFriction.H).
+enum class WallFrictionModel : int
+{
+    Viscous = 0, // the Morris wall term with the particle's apparent viscosity (the default)
+    Coulomb = 1  // on the base its tangential part bounded by alpha_phi times the normal force
+};
+
 enum class SuspensionModel : int
 {
     None = 0,
@@ -131,6 +138,7 @@ template <class Real> struct PhaseParameters
     // as a viscoplastic fluid whose unyielded plug translates (Bingham or Herschel-Bulkley flow
     // in a channel: held still, the plug would stay behind while the sheared layers slide past).
     int holdUnyielded = 1;
+    WallFrictionModel wallFriction = WallFrictionModel::Viscous;
 
     // --- derived by finaliseParameters()
     Real B = Real(0);          // Tait constant
