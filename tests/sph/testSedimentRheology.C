@@ -259,6 +259,12 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // (drift 0.35%) but 3.54% at 0.06 s (drift 0.42%): under 3% only before the relaxation from the
 // closed form is over (the rest is the yield-surface smoothing over a support), and the smaller
 // guard moves the 42-degree wedge of testSedimentBed.C; not adopted, 5% kept.
+// Session 5 (docs/sedimentModel.md, "Session 5: what was measured"): the guard relative to the
+// pair, three pair means, mu_max, 40 across and h = 1.2 dp, at t2 = 0.06 s.  The best profiles
+// (scaled wall, guard max(r^2, 0.01 h^2), for two particles of the same sediment the series mean
+// of a viscosity varying exponentially between them: 0.48%, 2.98%, 0.67%) come with y0 +3.3%
+// (xi = 0.25) and +4.3% (HB), the kink of the shear rate at y0 smoothed by the kernel biasing the
+// fit, and the wedge of testSedimentBed.C no longer at rest; not adopted, 5% kept.
 //
 // Tolerances: 3% (the issue's) for the profile and y0 at xi = 0.25, Bingham and HB; at xi = 0.5,
 // where 30 particles across leave 7.5 dp of sheared layer and 3% is not reached, 5%.
