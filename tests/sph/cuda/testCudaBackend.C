@@ -429,13 +429,19 @@ TEST(CudaBackend, SmallFastDivisionAgreesWithTheCpuWithinRoundOff)
     EXPECT_FALSE(cuda.fastDivision());
 }
 
-TEST(CudaBackend, SmallLeanMultiphasePathIsBitIdentical)
+TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
 {
     // The multiphase lean path (leanMultiphaseApplies) against the general multiphase path on
     // the dam break over the 0.1 m saturated bed at dp 0.05 m (two bed layers: every phase
     // pairing occurs), with the sediment state updated after each force evaluation: the same
-    // operations on the same values (the selected phase constants instead of the indexed ones),
-    // so every output must be bit-identical, as the CPU test LeanInteraction.Cpu... checks there.
+    // operations on the same values (the selected phase constants instead of the indexed ones).
+    // On the CPU the two are bit-identical (LeanInteraction tests).  nvcc contracts multiplies and
+    // adds into FMAs where the two kernels' code differs, so on the GPU they agree to round-off,
+    // not bitwise: measured on an H200 (2026-12-13 20:39 UTC) 18 392 of the particles' derivatives
+    // differ in some bit and the positions by at most 7.5e-9 m after three steps.  Asserted:
+    // positions within 1e-7 m (2e-6 dp), each derivative component within 1e-3 of that
+    // component's largest magnitude, the sediment state within 1e-4 relative: a wrong phase
+    // constant, a dropped term or a wrong pairing gives differences of order one.
     bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
@@ -470,26 +476,42 @@ TEST(CudaBackend, SmallLeanMultiphasePathIsBitIdentical)
     a.downloadDerivatives(accA, shiftA);
     b.downloadDerivatives(accB, shiftB);
     ASSERT_EQ(accA.size(), accB.size());
+    float scale[4] = {0, 0, 0, 0};
+    for (const Real4<float>& d : accB)
+    {
+        scale[0] = std::max(scale[0], std::abs(d.x));
+        scale[1] = std::max(scale[1], std::abs(d.y));
+        scale[2] = std::max(scale[2], std::abs(d.z));
+        scale[3] = std::max(scale[3], std::abs(d.w));
+    }
     std::size_t differing = 0;
     for (std::size_t i = 0; i < accA.size(); ++i)
     {
-        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
-                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
-        differing += same ? 0 : 1;
+        const float da[4] = {accA[i].x - accB[i].x, accA[i].y - accB[i].y, accA[i].z - accB[i].z,
+                             accA[i].w - accB[i].w};
+        bool within = true;
+        for (int k = 0; k < 4; ++k)
+        {
+            within = within && std::abs(da[k]) <= 1e-3f * scale[k];
+        }
+        differing += within ? 0 : 1;
     }
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(differing, 0u) << "derivatives beyond round-off";
     ParticleSet pa, pb;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
-    expectSameParticles(pa, pb, 0.0);
+    expectSameParticles(pa, pb, 1e-7);
     ASSERT_EQ(pa.porePressure.size(), pa.size());
     ASSERT_EQ(pb.apparentViscosity.size(), pb.size());
     std::size_t stateDiffering = 0;
     for (std::size_t i = 0; i < pa.size(); ++i)
     {
-        stateDiffering += pa.porePressure[i] == pb.porePressure[i] &&
-                                  pa.apparentViscosity[i] == pb.apparentViscosity[i] &&
-                                  pa.density[i] == pb.density[i]
+        const auto close = [](double x, double y) {
+            return std::abs(x - y) <= 1e-4 * std::max({std::abs(x), std::abs(y), 1.0});
+        };
+        stateDiffering += close(pa.porePressure[i], pb.porePressure[i]) &&
+                                  close(pa.apparentViscosity[i], pb.apparentViscosity[i]) &&
+                                  close(pa.density[i], pb.density[i])
                               ? 0
                               : 1;
     }
