@@ -83,6 +83,26 @@ void expectSameParticles(const ParticleSet& a, const ParticleSet& b, double tole
     EXPECT_LE(worst, tolerance);
 }
 
+// How many particles' derivatives of the last force evaluation differ in any bit between a and
+// b (withDivr: the div r slot of shiftDivr too); the lengths must match.
+template <class Real>
+std::size_t derivativesDiffering(const Backend<Real>& a, const Backend<Real>& b, bool withDivr)
+{
+    std::vector<Real4<Real>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    EXPECT_EQ(accA.size(), accB.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < std::min(accA.size(), accB.size()); ++i)
+    {
+        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
+                          accA[i].z == accB[i].z && accA[i].w == accB[i].w &&
+                          (!withDivr || shiftA[i].w == shiftB[i].w);
+        differing += same ? 0 : 1;
+    }
+    return differing;
+}
+
 template <class Real>
 void expectSameDerivatives(Backend<Real>& cpu, Backend<Real>& cuda, const Parameters<Real>& p)
 {
@@ -294,19 +314,7 @@ TEST(CudaBackend, SmallLeanPathIsBitIdentical)
     b.sortParticles();
     a.computeInteraction();
     b.computeInteraction();
-    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
-    a.downloadDerivatives(accA, shiftA);
-    b.downloadDerivatives(accB, shiftB);
-    ASSERT_EQ(accA.size(), accB.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < accA.size(); ++i)
-    {
-        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
-                          accA[i].z == accB[i].z && accA[i].w == accB[i].w &&
-                          shiftA[i].w == shiftB[i].w;
-        differing += same ? 0 : 1;
-    }
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(derivativesDiffering<float>(a, b, true), 0u);
     ParticleSet pa, pb;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
@@ -337,18 +345,7 @@ TEST(CudaBackend, SmallCellTablePerParticleIsBitIdentical)
     a.computeInteraction();
     b.computeInteraction();
     EXPECT_EQ(a.countPairs(), b.countPairs());
-    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
-    a.downloadDerivatives(accA, shiftA);
-    b.downloadDerivatives(accB, shiftB);
-    ASSERT_EQ(accA.size(), accB.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < accA.size(); ++i)
-    {
-        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
-                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
-        differing += same ? 0 : 1;
-    }
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(derivativesDiffering<float>(a, b, false), 0u);
     ParticleSet pa, pb;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
@@ -377,18 +374,7 @@ TEST(CudaBackend, SmallGatherSwapIsBitIdentical)
     swapped.cpu->sortParticles();
     a.computeInteraction();
     b.computeInteraction();
-    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
-    a.downloadDerivatives(accA, shiftA);
-    b.downloadDerivatives(accB, shiftB);
-    ASSERT_EQ(accA.size(), accB.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < accA.size(); ++i)
-    {
-        const bool same = accA[i].x == accB[i].x && accA[i].y == accB[i].y &&
-                          accA[i].z == accB[i].z && accA[i].w == accB[i].w;
-        differing += same ? 0 : 1;
-    }
-    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(derivativesDiffering<float>(a, b, false), 0u);
     ParticleSet pa, pb, pc;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
