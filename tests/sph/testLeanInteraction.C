@@ -49,18 +49,24 @@ TEST(LeanInteraction, AppliesOnlyToSinglePhaseArtificialViscosityWithoutShifting
     EXPECT_FALSE(leanInteractionApplies(multiphase));
 }
 
+// A swirling velocity on the fluid, so that every viscous and diffusive term acts.
+void addSwirl(ParticleSet& particles)
+{
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (isFluid(particles.type[i]))
+        {
+            const Vec3<double>& x = particles.position[i];
+            particles.velocity[i] = {0.5 * std::sin(7 * x.z), 0.3 * std::cos(5 * x.x),
+                                     0.4 * std::sin(6 * x.y)};
+        }
+    }
+}
+
 TEST(LeanInteraction, CpuLeanPathIsBitIdenticalToTheGeneralPath)
 {
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
-    for (std::size_t i = 0; i < c.particles.size(); ++i)
-    {
-        if (isFluid(c.particles.type[i]))
-        {
-            const Vec3<double>& x = c.particles.position[i];
-            c.particles.velocity[i] = {0.5 * std::sin(7 * x.z), 0.3 * std::cos(5 * x.x),
-                                       0.4 * std::sin(6 * x.y)};
-        }
-    }
+    addSwirl(c.particles);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     ASSERT_TRUE(leanInteractionApplies(p));
@@ -155,15 +161,7 @@ TEST(LeanInteraction, MultiphasePathAppliesToTwoPhasesOfGammaSevenWithArtificial
 TEST(LeanInteraction, CpuMultiphaseLeanPathIsBitIdenticalToTheGeneralPath)
 {
     bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
-    for (std::size_t i = 0; i < c.particles.size(); ++i)
-    {
-        if (isFluid(c.particles.type[i]))
-        {
-            const Vec3<double>& x = c.particles.position[i];
-            c.particles.velocity[i] = {0.5 * std::sin(7 * x.z), 0.3 * std::cos(5 * x.x),
-                                       0.4 * std::sin(6 * x.y)};
-        }
-    }
+    addSwirl(c.particles);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     ASSERT_TRUE(leanMultiphaseApplies(p));
