@@ -166,9 +166,21 @@ public:
     sph::ParticleSet gather() override
     {
         ByteWriter w;
-        std::vector<std::size_t> rows(lastOwned_.size());
-        std::iota(rows.begin(), rows.end(), std::size_t(0));
-        packBlock(w, lastOwned_, rows, lastOwnedTags_);
+        if (stepped_)
+        {
+            // The owned particles are on the backend (the interior never left it): all of them
+            // are downloaded here (only at write times) and tagged as at an exchange.
+            sph::ParticleSet all;
+            backend_->downloadParticles(all);
+            const Tags t = tagRows(all, [](std::uint32_t) { return true; });
+            packRows(w, all, t.tagOfRow, t.mine);
+        }
+        else
+        {
+            std::vector<std::size_t> rows(lastOwned_.size());
+            std::iota(rows.begin(), rows.end(), std::size_t(0));
+            packBlock(w, lastOwned_, rows, lastOwnedTags_);
+        }
         const std::vector<std::vector<char>> all = comm_.gather(w.bytes());
         sph::ParticleSet ps;
         if (!comm_.master())
@@ -257,6 +269,19 @@ private:
 
     std::array<double, 4> lastCriteria_{};
 
+    // Adds the time since the last lap (or construction) to a statistic (RankStatistics: the
+    // split of the exchange's host work).
+    struct Lap
+    {
+        double t = MPI_Wtime();
+        void to(double& total)
+        {
+            const double now = MPI_Wtime();
+            total += now - t;
+            t = now;
+        }
+    };
+
     bool isOwned(std::uint32_t id) const { return id < counted_.size() && counted_[id] != 0; }
 
     // Particle "row" in cell c: to its owner, and as a ghost to every other rank within the halo.
@@ -316,12 +341,34 @@ private:
         std::vector<std::vector<sph::ExcludedParticle>> excluded;
     };
 
-    // Starts the next local set: ids no longer owned, no start positions.
-    void beginIncoming()
+    // Starts the next local set: no start positions; the ids of the particles that leave the
+    // backend (those downloaded, "all", and the excluded ones) no longer owned (the residents
+    // stay owned; every id at a full exchange).
+    void beginIncoming(const sph::ParticleSet& all, bool full)
     {
-        std::fill(counted_.begin(), counted_.end(), std::uint8_t(0));
+        if (full)
+        {
+            std::fill(counted_.begin(), counted_.end(), std::uint8_t(0));
+        }
+        else
+        {
+            for (std::uint32_t id : all.id)
+            {
+                if (id < counted_.size())
+                {
+                    counted_[id] = 0;
+                }
+            }
+            for (std::uint32_t id : lastExcludedIds_)
+            {
+                if (id < counted_.size())
+                {
+                    counted_[id] = 0;
+                }
+            }
+        }
         startPosition_.clear();
-        startPosition_.reserve(std::size_t(1.25 * double(ownedCount_)) + 16);
+        startPosition_.reserve(std::size_t(1.25 * double(all.size())) + 16);
     }
 
     // Marks the owned particles in.owned from row "from" on (ids counted, start positions kept).
@@ -363,8 +410,11 @@ private:
         }
     }
 
-    // The new local set: owned and ghosts in tag order, uploaded.
-    void install(Incoming& in, bool migration)
+    // The new local set: owned and ghosts in tag order, uploaded (at the start), or appended
+    // to the residents the backend kept (after a step: "kept" of them, the particles whose cells
+    // "keep" marks; conservation: the backend must have kept exactly those).
+    void install(Incoming& in, bool migration, const std::vector<std::uint8_t>& keep = {},
+                 std::size_t kept = 0)
     {
         if (migration && comm_.master())
         {
@@ -374,15 +424,25 @@ private:
                 excludedAtRoot_.insert(excludedAtRoot_.end(), e.begin(), e.end());
             }
         }
-        // The gather before the next step sees the owned particles in tag order.
-        const std::vector<std::size_t> ownedOrder = tagOrder(in.ownedTags);
-        lastOwned_ = selectRows(in.owned, ownedOrder);
-        lastOwnedTags_.resize(in.ownedTags.size());
-        for (std::size_t k = 0; k < ownedOrder.size(); ++k)
+        Lap lap;
+        // The gather before the first step sees the owned particles in tag order (after it,
+        // the gather downloads them).
+        if (!migration)
         {
-            lastOwnedTags_[k] = in.ownedTags[ownedOrder[k]];
+            const std::vector<std::size_t> ownedOrder = tagOrder(in.ownedTags);
+            lastOwned_ = selectRows(in.owned, ownedOrder);
+            lastOwnedTags_.resize(in.ownedTags.size());
+            for (std::size_t k = 0; k < ownedOrder.size(); ++k)
+            {
+                lastOwnedTags_[k] = in.ownedTags[ownedOrder[k]];
+            }
         }
-        ownedCount_ = in.owned.size();
+        else
+        {
+            lastOwned_ = {};
+            lastOwnedTags_.clear();
+        }
+        ownedCount_ = kept + in.owned.size();
         ghostCount_ = in.ghosts.size();
 
         // One set, owned then ghosts, uploaded in tag order.
@@ -400,13 +460,34 @@ private:
                 appendAll(local, in.ghosts);
             }
         }
-        backend_->uploadParticles(selectRows(local, tagOrder(tags)));
+        const sph::ParticleSet ordered = selectRows(local, tagOrder(tags));
+        lap.to(stats_.tagSeconds);
+        if (!migration)
+        {
+            backend_->uploadParticles(ordered);
+        }
+        else
+        {
+            // The residents stay, in their order (each of their cells holds residents only);
+            // the appended particles are in tag order and fill cells of their own, so the next
+            // stable sort gives every cell the serial order.
+            backend_->keepCellsAndAppend(keep, ordered);
+            stepped_ = true;
+            if (backend_->particleCount() != kept + ordered.size())
+            {
+                throw std::logic_error("parallel: rank " + std::to_string(comm_.rank()) +
+                                       ": the backend kept " +
+                                       std::to_string(backend_->particleCount() - ordered.size()) +
+                                       " resident particles, expected " + std::to_string(kept));
+            }
+        }
+        lap.to(stats_.uploadSeconds);
     }
 
     void receive(const std::vector<std::vector<char>>& messages)
     {
         Incoming in;
-        beginIncoming();
+        beginIncoming({}, true);
         for (std::size_t r = 0; r < messages.size(); ++r)
         {
             absorb(in, messages[r], int(r), false);
@@ -441,8 +522,9 @@ private:
 
     // Dynamic load balancing by the measured compute time since the last rebalance (up to the
     // call); counts the step.
-    void balance(double start, double comm0)
+    bool balance(double start, double comm0)
     {
+        bool changed = false;
         balanceSeconds_ += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
         ++stats_.steps;
         if (balanceEvery_ > 0 && stats_.steps % std::uint64_t(balanceEvery_) == 0)
@@ -451,9 +533,11 @@ private:
             {
                 ++stats_.rebalances;
                 zonesValid_ = false;
+                changed = true;
             }
             balanceSeconds_ = 0;
         }
+        return changed;
     }
 
     // The particles' order tags before the next sort (see exchange): rows (in-grid, not
@@ -526,6 +610,10 @@ private:
         restCells_.assign(grid_.numCells, 0);
         notSendCells_.assign(grid_.numCells, 0);
         nearCells_.assign(grid_.numCells, 0);
+        exchangeCells_.assign(grid_.numCells, 0);
+        residentCells_.assign(grid_.numCells, 0);
+        allCells_.assign(grid_.numCells, 1);
+        noCells_.assign(grid_.numCells, 0);
         for (std::uint32_t key = 0; key < grid_.numCells; ++key)
         {
             const std::array<int, 3> c = cellOf(key, grid_);
@@ -542,6 +630,8 @@ private:
             zoneCells_[key] = d <= zone ? 1 : 0;
             restCells_[key] = d <= zone ? 0 : 1;
             nearCells_[key] = d <= halo ? 1 : 0;
+            exchangeCells_[key] = d <= halo + 1 ? 1 : 0;
+            residentCells_[key] = d <= halo + 1 ? 0 : 1;
         }
         zonesValid_ = true;
     }
@@ -552,17 +642,18 @@ private:
     // less than a cell in the corrector: checked below), the "send" zone.  So the rank
     // evaluates the forces of the "zone" (the send zone and r cells more: every particle that
     // reads a send-zone neighbour), updates the SPS stress and sediment state of the send zone
-    // and corrects it, downloads, and sends what the other ranks need.  While the sizes and
-    // then the messages travel it evaluates the forces of the rest (which read no particle of
-    // the send zone, so they see the neighbours' state of the predictor, as in serial) and
-    // corrects it, then prepares its own share and unpacks the messages.  Every particle is
+    // and corrects it, downloads the particles within H cells of another box, and sends what the
+    // other ranks need.  While the sizes and then the messages travel it evaluates the forces of
+    // the rest (which read no particle of the send zone, so they see the neighbours' state of
+    // the predictor, as in serial) and corrects it, then downloads the send zone (the exchange
+    // zone: see exchange), prepares its own share and unpacks the messages.  Every particle is
     // computed exactly as in the non-overlapped step: the results are bitwise the same.
     // The exclusions of the step and the count sent to owners, known only at the end, reach
     // rank 0 in a second small exchange.
     void correctAndExchange(Real dt, double time, double start, double comm0,
                             std::vector<sph::ExcludedParticle>& excluded)
     {
-        balance(start, comm0);
+        const bool full = balance(start, comm0);
         makeZones();
         backend_->sortParticles();
         backend_->computeBoundaryDensity(); // walls only; read by both parts
@@ -577,16 +668,13 @@ private:
 
         // The particles that end within H cells of another box: final now (the others there
         // hold their predicted state, in cells more than H + 1 away).
+        Lap lap;
         sph::ParticleSet early;
-        backend_->downloadParticles(early);
-        const auto near = [&](std::uint32_t key) { return nearCells_[key] != 0; };
-        const Tags t = tagRows(early, near);
-        std::size_t interior = 0;
-        for (const sph::Vec3<double>& x : early.position)
-        {
-            const std::uint32_t key = sph::cellKeyOfPosition(x, grid_);
-            interior += key < grid_.numCells && restCells_[key] != 0 ? 1 : 0;
-        }
+        backend_->downloadCells(nearCells_, early);
+        lap.to(stats_.downloadSeconds);
+        const Tags t = tagRows(early, [](std::uint32_t) { return true; });
+        lap.to(stats_.tagSeconds);
+        const std::size_t interior = backend_->countInCells(restCells_);
         std::vector<std::vector<std::size_t>> owned(std::size_t(comm_.size())),
             ghosts(std::size_t(comm_.size()));
         for (std::size_t i : t.mine)
@@ -605,6 +693,7 @@ private:
                 send[r].swap(w.bytes());
             }
         }
+        lap.to(stats_.packSeconds);
         const double beforeExchange = comm_.seconds();
         const double windowStart = MPI_Wtime();
         const std::unique_ptr<PendingExchange> x = comm_.startExchange(std::move(send));
@@ -622,17 +711,30 @@ private:
         backend_->integrate(sph::IntegrationStage::SymplecticCorrector, dt, time);
         backend_->restrictToCells({});
         collect(excluded);
+        lap = Lap{};
         sph::ParticleSet all;
-        backend_->downloadParticles(all);
+        backend_->downloadCells(full ? allCells_ : sendCells_, all);
+        lap.to(stats_.downloadSeconds);
         const Tags a = tagRows(all, [](std::uint32_t) { return true; });
+        lap.to(stats_.tagSeconds);
+        // What was sent must be final: a particle ending within H cells of another box was
+        // corrected before the first download (there, at the same position).
+        std::unordered_map<std::uint32_t, std::size_t> earlyRow;
+        earlyRow.reserve(early.size());
+        for (std::size_t i = 0; i < early.size(); ++i)
+        {
+            earlyRow.emplace(early.id[i], i);
+        }
         const auto same = [](const sph::Vec3<double>& u, const sph::Vec3<double>& v)
         { return u.x == v.x && u.y == v.y && u.z == v.z; };
-        // What was sent must be final: a particle ending within H cells of another box was
-        // corrected before the download (the same position, row by row: no sort between).
         for (std::size_t i = 0; i < all.size(); ++i)
         {
-            if (a.keyOf[i] < grid_.numCells && nearCells_[a.keyOf[i]] != 0 &&
-                !same(early.position[i], all.position[i]))
+            if (a.keyOf[i] >= grid_.numCells || nearCells_[a.keyOf[i]] == 0)
+            {
+                continue;
+            }
+            const auto at = earlyRow.find(all.id[i]);
+            if (at == earlyRow.end() || !same(early.position[at->second], all.position[i]))
             {
                 std::ostringstream os;
                 os << "parallel: particle " << all.id[i]
@@ -644,29 +746,32 @@ private:
         }
         std::vector<std::vector<std::size_t>> ownedAll(std::size_t(comm_.size())),
             ghostsAll(std::size_t(comm_.size()));
+        lap.to(stats_.unpackSeconds);
         for (std::size_t i : a.mine)
         {
             route(i, a.cellOfRow[i], ownedAll, ghostsAll);
         }
-        checkSent(excluded, a.mine);
-        checkMovement(all, a.mine);
+        lap.to(stats_.packSeconds);
+        const std::size_t kept = residentCount(excluded, a.mine, full);
+        checkMovement(all, a, full);
         Incoming in;
         in.owned = selectRows(all, ownedAll[me]);
         in.ownedTags = tagsOf(a.tagOfRow, ownedAll[me]);
         in.ghosts = selectRows(all, ghostsAll[me]);
         in.ghostTags = tagsOf(a.tagOfRow, ghostsAll[me]);
-        // Rank 0: the count sent to owners and the exclusions of every rank (the tail).
+        // Rank 0: the count sent to owners (the residents included) and the exclusions of
+        // every rank (the tail).
         std::vector<std::vector<char>> tail(std::size_t(comm_.size()));
         if (comm_.master())
         {
-            in.total = a.mine.size();
+            in.total = a.mine.size() + kept;
             in.excluded.resize(std::size_t(comm_.size()));
             in.excluded[0] = excluded;
         }
         else
         {
             ByteWriter w;
-            w.put(std::uint64_t(a.mine.size()));
+            w.put(std::uint64_t(a.mine.size() + kept));
             w.put(std::uint64_t(excluded.size()));
             for (const sph::ExcludedParticle& e : excluded)
             {
@@ -674,12 +779,17 @@ private:
             }
             tail[0].swap(w.bytes());
         }
+        lap.to(stats_.unpackSeconds);
         const std::unique_ptr<PendingExchange> y = comm_.startExchange(std::move(tail));
-        beginIncoming();
+        lap = Lap{};
+        beginIncoming(all, full);
         markOwned(in, 0);
+        lap.to(stats_.unpackSeconds);
         for (int from = x->next(); from >= 0; from = x->next())
         {
+            lap = Lap{};
             absorb(in, x->received(from), from, true, false);
+            lap.to(stats_.unpackSeconds);
         }
         for (int from = y->next(); from >= 0; from = y->next())
         {
@@ -694,7 +804,7 @@ private:
         stats_.windowWorkSeconds +=
             (MPI_Wtime() - windowStart) - (comm_.seconds() - beforeExchange);
         stats_.interiorSum += double(interior);
-        install(in, true);
+        install(in, true, full ? noCells_ : notSendCells_, kept);
         stats_.ownedSum += double(ownedCount_);
         stats_.ghostSum += double(ghostCount_);
         stats_.commSeconds += comm_.seconds() - comm0;
@@ -714,23 +824,35 @@ private:
     }
 
     // Conservation through migration: every particle owned at the start of the step is sent
-    // to exactly one owner (itself included), unless it was excluded.  Checked on each rank;
-    // the exchange delivers what was sent.
-    void checkSent(const std::vector<sph::ExcludedParticle>& excluded,
-                   const std::vector<std::size_t>& mine) const
+    // to exactly one owner (itself included), unless it was excluded, or stays on the backend
+    // (a resident): the residents are those left, which the backend must keep (install checks).
+    // Checked on each rank; the exchange delivers what was sent.
+    std::size_t residentCount(const std::vector<sph::ExcludedParticle>& excluded,
+                              const std::vector<std::size_t>& mine, bool full) const
     {
-        if (ownedCount_ - excluded.size() != mine.size())
+        const std::size_t gone = excluded.size() + mine.size();
+        if (gone > ownedCount_ || (full && gone != ownedCount_))
         {
             throw std::logic_error(
                 "parallel: rank " + std::to_string(comm_.rank()) + ": " +
                 std::to_string(ownedCount_) + " particles - " + std::to_string(excluded.size()) +
                 " excluded != " + std::to_string(mine.size()) + " sent to their owners");
         }
+        return ownedCount_ - gone;
     }
 
     // After the step: the particles owned at its start, in the order of the next step's sort
     // (stable by the cell of the new positions: what the serial sort will do), tagged with
     // (cell, index within the cell), migrate to their new owners and are copied to the halos.
+    //
+    // Only the exchange zone leaves the backend: the particles in cells within H + 1 of another
+    // box (the send zone of correctAndExchange), which holds every particle sent (those ending
+    // within H of another box), every old ghost (they end within a cell of their owner's box)
+    // and every cell a received particle lands in.  The others, the residents, stay on the
+    // backend in their order; the new particles of the zone are appended in tag order
+    // (Backend::keepCellsAndAppend).  A cell holds residents only or appended particles only, so
+    // the next stable sort gives every cell the serial order.  When the decomposition has just
+    // changed, every particle is exchanged (no residents).
     //
     // The messages travel while the rank prepares its own share of the next local set (the
     // particles it keeps and the ghosts it makes of its own particles), checks the movement and
@@ -739,15 +861,19 @@ private:
     // (the measurement of what the overlap saves; the results are the same).
     void exchange(double start, double comm0, const std::vector<sph::ExcludedParticle>& excluded)
     {
+        // Dynamic load balancing by the measured compute time since the last rebalance (up to
+        // here: the force evaluations and integration).
+        const bool full = balance(start, comm0);
+        makeZones();
+        Lap lap;
         sph::ParticleSet all;
-        backend_->downloadParticles(all);
+        backend_->downloadCells(full ? allCells_ : sendCells_, all);
+        lap.to(stats_.downloadSeconds);
         const Tags t = tagRows(all, [](std::uint32_t) { return true; });
+        lap.to(stats_.tagSeconds);
         const std::vector<std::uint64_t>& tagOfRow = t.tagOfRow;
         const std::vector<std::size_t>& mine = t.mine;
-
-        // Dynamic load balancing by the measured compute time since the last rebalance (up to
-        // here: the force evaluations and integration, the download and the tags).
-        balance(start, comm0);
+        const std::size_t kept = residentCount(excluded, mine, full);
 
         std::vector<std::vector<std::size_t>> owned(std::size_t(comm_.size())),
             ghosts(std::size_t(comm_.size()));
@@ -755,7 +881,6 @@ private:
         {
             route(i, t.cellOfRow[i], owned, ghosts);
         }
-        checkSent(excluded, mine);
         // The messages to the other ranks; this rank's own share is not packed.
         const auto me = std::size_t(comm_.rank());
         std::vector<std::vector<char>> send(std::size_t(comm_.size()));
@@ -768,11 +893,12 @@ private:
             ByteWriter w;
             packRows(w, all, tagOfRow, owned[r]);
             packRows(w, all, tagOfRow, ghosts[r]);
-            // Rank 0's message carries the exclusions and the count sent to owners: the global
-            // count and the exclusion report without another collective.
+            // Rank 0's message carries the exclusions and the count sent to owners (the
+            // residents included): the global count and the exclusion report without another
+            // collective.
             if (r == 0)
             {
-                w.put(std::uint64_t(mine.size()));
+                w.put(std::uint64_t(mine.size() + kept));
                 w.put(std::uint64_t(excluded.size()));
                 for (const sph::ExcludedParticle& e : excluded)
                 {
@@ -781,6 +907,7 @@ private:
             }
             send[r].swap(w.bytes());
         }
+        lap.to(stats_.packSeconds);
         const double beforeExchange = comm_.seconds();
         const double windowStart = MPI_Wtime();
         const std::unique_ptr<PendingExchange> x = comm_.startExchange(std::move(send));
@@ -790,7 +917,8 @@ private:
         }
 
         // While the sizes travel: the movement check, and this rank's own share.
-        checkMovement(all, mine);
+        lap = Lap{};
+        checkMovement(all, t, full);
         Incoming in;
         in.owned = selectRows(all, owned[me]);
         in.ownedTags = tagsOf(tagOfRow, owned[me]);
@@ -798,23 +926,28 @@ private:
         in.ghostTags = tagsOf(tagOfRow, ghosts[me]);
         if (comm_.master())
         {
-            in.total = mine.size();
+            in.total = mine.size() + kept;
             in.excluded.resize(std::size_t(comm_.size()));
             in.excluded[0] = excluded;
         }
+        lap.to(stats_.unpackSeconds);
         x->post();
 
         // While the messages travel: the ids and start positions of the particles it keeps.
-        beginIncoming();
+        lap = Lap{};
+        beginIncoming(all, full);
         markOwned(in, 0);
+        lap.to(stats_.unpackSeconds);
         for (int from = x->next(); from >= 0; from = x->next())
         {
+            lap = Lap{};
             absorb(in, x->received(from), from, true);
+            lap.to(stats_.unpackSeconds);
         }
         stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
         stats_.windowWorkSeconds +=
             (MPI_Wtime() - windowStart) - (comm_.seconds() - beforeExchange);
-        install(in, true);
+        install(in, true, full ? noCells_ : notSendCells_, kept);
         stats_.ownedSum += double(ownedCount_);
         stats_.ghostSum += double(ghostCount_);
         stats_.commSeconds += comm_.seconds() - comm0;
@@ -839,12 +972,25 @@ private:
         packBlock(w, ps, rows, tagsOf(tagOfRow, rows));
     }
 
-    // The halo assumes a particle moves less than half a cell along each axis per step.
-    void checkMovement(const sph::ParticleSet& all, const std::vector<std::size_t>& mine) const
+    // The halo assumes a particle moves less than half a cell along each axis per step.  The
+    // start positions are those of the owned particles of the last exchange zone (within H + 1
+    // of another box): a particle ending within H of another box (where the halo relies on
+    // it) with none came from farther, more than half a cell (not known after a rebalance,
+    // when the zone moved; the residents stay far from the other boxes and are not checked).
+    void checkMovement(const sph::ParticleSet& all, const Tags& t, bool full) const
     {
-        for (std::size_t i : mine)
+        for (std::size_t i : t.mine)
         {
-            sph::Vec3<double> d = all.position[i] - startPosition_.find(all.id[i])->second;
+            const auto start = startPosition_.find(all.id[i]);
+            if (start == startPosition_.end())
+            {
+                if (!full && nearCells_[t.keyOf[i]] != 0)
+                {
+                    movedTooFar(all.id[i]);
+                }
+                continue;
+            }
+            sph::Vec3<double> d = all.position[i] - start->second;
             // Across a periodic boundary the position jumps by the period.
             const auto unwrap = [](double& v, int periodic, int n, double size)
             {
@@ -860,14 +1006,18 @@ private:
             if (std::fabs(d.x) > 0.5 * grid_.cellSize.x ||
                 std::fabs(d.y) > 0.5 * grid_.cellSize.y || std::fabs(d.z) > 0.5 * grid_.cellSize.z)
             {
-                std::ostringstream os;
-                os << "parallel: particle " << all.id[i]
-                   << " moved more than half a cell of the neighbour search in one step; "
-                      "the halo of the domain decomposition assumes less (lower the CFL "
-                      "number)";
-                throw FatalError(os.str());
+                movedTooFar(all.id[i]);
             }
         }
+    }
+
+    [[noreturn]] static void movedTooFar(std::uint32_t id)
+    {
+        std::ostringstream os;
+        os << "parallel: particle " << id
+           << " moved more than half a cell of the neighbour search in one step; the halo of "
+              "the domain decomposition assumes less (lower the CFL number)";
+        throw FatalError(os.str());
     }
 
     Communicator& comm_;
@@ -880,6 +1030,11 @@ private:
     bool interior_ = true; // correctAndExchange
     // Its zones by cell key (makeZones; made again when the decomposition changes).
     std::vector<std::uint8_t> sendCells_, notSendCells_, zoneCells_, restCells_, nearCells_;
+    // The exchange zone (within H + 1 of another box: downloaded at the exchange), the
+    // residents' cells (the others: never leave the backend), and all cells / none (a full
+    // exchange, when the decomposition changed).
+    std::vector<std::uint8_t> exchangeCells_, residentCells_, allCells_, noCells_;
+    bool stepped_ = false; // an exchange installed the local set (gather downloads)
     bool zonesValid_ = false;
     std::unique_ptr<sph::Backend<Real>> backend_;
     std::vector<std::uint8_t> counted_; // by id: owned by this rank

@@ -115,6 +115,15 @@ struct RankStatistics
     double ownedSum = 0;          // owned particles summed over steps
     double ghostSum = 0;          // ghosts summed over steps
     std::uint64_t migratedIn = 0; // particles that came from another rank's box
+    // The exchange's host work (of computeSeconds): the backend download, the order tags (the
+    // stable sort by cell), routing and packing, unpacking (own share, messages, owned ids and
+    // start positions, movement check), and the new local set to the backend (tag sort and
+    // upload; the tags include the sort of the new set by tag).
+    double downloadSeconds = 0;
+    double tagSeconds = 0;
+    double packSeconds = 0;
+    double unpackSeconds = 0;
+    double uploadSeconds = 0;
     std::uint64_t rebalances = 0;
 };
 

@@ -226,3 +226,128 @@ TEST(RestrictToCells, TwoPartsGiveBitwiseTheSinglePass)
     // The mask has one entry a cell.
     EXPECT_THROW(b.backend->restrictToCells(std::vector<std::uint8_t>(3, 1)), std::logic_error);
 }
+
+namespace
+{
+
+// Sort, forces and a Symplectic step (predictor, sort, forces, corrector): the engine's step.
+void symplecticStep(Backend<float>& b, float dt)
+{
+    b.sortParticles();
+    b.computeInteraction();
+    b.integrate(IntegrationStage::SymplecticPredictor, dt, 0.0);
+    b.sortParticles();
+    b.computeInteraction();
+    b.integrate(IntegrationStage::SymplecticCorrector, dt, 0.0);
+}
+
+void expectSameParticles(const ParticleSet& a, const ParticleSet& b, const char* what)
+{
+    ASSERT_EQ(a.size(), b.size()) << what;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.id[i], b.id[i]) << what << ", row " << i;
+        EXPECT_EQ(a.type[i], b.type[i]) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.position[i].x, b.position[i].x) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.position[i].y, b.position[i].y) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.position[i].z, b.position[i].z) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.velocity[i].x, b.velocity[i].x) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.velocity[i].z, b.velocity[i].z) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.density[i], b.density[i]) << what << ", particle " << a.id[i];
+        EXPECT_EQ(a.mass[i], b.mass[i]) << what << ", particle " << a.id[i];
+    }
+}
+
+} // namespace
+
+// Backend::downloadCells, countInCells and keepCellsAndAppend (a parallel rank's exchange keeps
+// its interior on the backend): after a step, the particles of the even columns of cells are
+// downloaded (exactly the rows of a full download in those cells, in its order), and appended
+// again to the odd columns' particles, kept.  Each cell's particles are all kept or all
+// appended in their order, so the next step gives bitwise what the backend that was left alone
+// gives: nothing of the kept particles went through the host, and the appended ones came back
+// with the state they had.
+TEST(KeepCellsAndAppend, TheExchangeZoneThroughTheHostChangesNothing)
+{
+    const Evaluated a = evaluated(false);
+    const Evaluated b = evaluated(false);
+    const float dt = 1e-4f;
+    symplecticStep(*a.backend, dt);
+    symplecticStep(*b.backend, dt);
+    const CellGridView<float> g = makeCellGrid(a.p);
+    std::vector<std::uint8_t> even(g.numCells, 0), odd(g.numCells, 0);
+    for (std::uint32_t key = 0; key < g.numCells; ++key)
+    {
+        int cx = 0, cy = 0, cz = 0;
+        cellCoordinates(key, g, cx, cy, cz);
+        (cx % 2 == 0 ? even : odd)[key] = 1;
+    }
+
+    ParticleSet all, zone;
+    b.backend->downloadParticles(all);
+    b.backend->downloadCells(even, zone);
+    ParticleSet expected, kept;
+    std::vector<std::size_t> evenRows, oddRows;
+    for (std::size_t i = 0; i < all.size(); ++i)
+    {
+        (even[cellKeyOfPosition(all.position[i], g)] != 0 ? evenRows : oddRows).push_back(i);
+    }
+    ASSERT_GT(evenRows.size(), 0u);
+    ASSERT_GT(oddRows.size(), 0u);
+    const auto rowsOf = [&](const std::vector<std::size_t>& rows)
+    {
+        ParticleSet s;
+        s.resize(rows.size());
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            const std::size_t i = rows[k];
+            s.position[k] = all.position[i];
+            s.velocity[k] = all.velocity[i];
+            s.density[k] = all.density[i];
+            s.mass[k] = all.mass[i];
+            s.type[k] = all.type[i];
+            s.id[k] = all.id[i];
+            s.ghostOffset[k] = all.ghostOffset[i];
+        }
+        return s;
+    };
+    expectSameParticles(zone, rowsOf(evenRows), "downloadCells against the full download");
+    EXPECT_EQ(b.backend->countInCells(even), evenRows.size());
+    EXPECT_EQ(b.backend->countInCells(odd), oddRows.size());
+
+    b.backend->keepCellsAndAppend(odd, zone);
+    ASSERT_EQ(b.backend->particleCount(), all.size());
+    // The kept particles first, in their order, then the appended ones.
+    ParticleSet after;
+    b.backend->downloadParticles(after);
+    std::vector<std::size_t> keptThenAppended = oddRows;
+    keptThenAppended.insert(keptThenAppended.end(), evenRows.begin(), evenRows.end());
+    expectSameParticles(after, rowsOf(keptThenAppended), "kept, then appended");
+
+    // The next two steps: bitwise those of the backend left alone, and the fluid moved.
+    symplecticStep(*a.backend, dt);
+    symplecticStep(*b.backend, dt);
+    symplecticStep(*a.backend, dt);
+    symplecticStep(*b.backend, dt);
+    ParticleSet pa, pb;
+    a.backend->downloadParticles(pa);
+    b.backend->downloadParticles(pb);
+    expectSameParticles(pa, pb, "two steps after the exchange against none");
+    std::vector<double> xOf(all.size() + pa.size(), 0.0);
+    for (std::size_t i = 0; i < all.size(); ++i)
+    {
+        xOf[all.id[i]] = all.position[i].x;
+    }
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        moved += pa.position[i].x != xOf[pa.id[i]] ? 1 : 0;
+    }
+    EXPECT_GT(moved, 0u);
+
+    // Keeping nothing and appending nothing empties the backend; a selection has one flag a cell.
+    b.backend->keepCellsAndAppend(std::vector<std::uint8_t>(g.numCells, 0), ParticleSet{});
+    EXPECT_EQ(b.backend->particleCount(), 0u);
+    EXPECT_THROW(b.backend->downloadCells(std::vector<std::uint8_t>(3, 1), zone),
+                 std::invalid_argument);
+}

@@ -151,7 +151,12 @@ void printStatistics(std::ostream& log, const std::vector<parallel::RankStatisti
             << "), owned " << std::setprecision(6) << std::lround(s.ownedSum / steps) << ", ghosts "
             << std::lround(s.ghostSum / steps) << ", interior "
             << std::lround(s.interiorSum / steps) << ", migrated in " << s.migratedIn
-            << ", rebalances " << s.rebalances << "\n";
+            << ", rebalances " << s.rebalances << "\n"
+            << "        exchange host work: download " << std::setprecision(4)
+            << 1e3 * s.downloadSeconds / steps << " ms, tags " << 1e3 * s.tagSeconds / steps
+            << ", pack " << 1e3 * s.packSeconds / steps << ", unpack "
+            << 1e3 * s.unpackSeconds / steps << ", upload " << 1e3 * s.uploadSeconds / steps << "\n"
+            << std::setprecision(6);
         comm += s.commSeconds / steps;
         compute += s.computeSeconds / steps;
     }

@@ -47,6 +47,28 @@ public:
     // pore pressure and outputs).
     virtual void downloadParticles(ParticleSet& particles) const = 0;
 
+    // The active particles whose cell is marked (cells[key] != 0, cells.size() == numCells), in
+    // the current order, with what downloadParticles gives.  A particle's cell here is that of
+    // its current position, the one the next sortParticles bins it in (currentCellKey,
+    // backends/CellSelection.H); flagged particles and those outside the grid have none.  A
+    // parallel rank (src/parallel) downloads only the particles near the other ranks' boxes.
+    virtual void downloadCells(const std::vector<std::uint8_t>& cells,
+                               ParticleSet& particles) const = 0;
+
+    // How many active particles downloadCells would give (a parallel rank's statistics).
+    virtual unsigned countInCells(const std::vector<std::uint8_t>& cells) const = 0;
+
+    // Keeps the active particles whose cell (as downloadCells) is marked, in their current
+    // order and with all their state bit for bit (nothing goes through the host), drops the
+    // others (flagged ones and those outside the grid too: the next sort would), and appends
+    // "particles" after them, converted as uploadParticles converts (plus the multiphase
+    // outputs of the set where given, 0 otherwise, so that a download before the next force
+    // evaluation gives them back).  Lifts restrictToCells.  The next sortParticles sorts all of
+    // them (stable: a cell whose particles are all kept, or all appended, keeps their order).
+    // A parallel rank keeps its interior and appends what the exchange brought.
+    virtual void keepCellsAndAppend(const std::vector<std::uint8_t>& cells,
+                                    const ParticleSet& particles) = 0;
+
     // Active particles (excluded ones are removed by the next sortParticles).
     virtual unsigned particleCount() const = 0;
 

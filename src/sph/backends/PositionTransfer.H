@@ -10,7 +10,9 @@
 #include "neighbours/CellGrid.H"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -105,10 +107,51 @@ public:
         std::sort(byId_.begin(), byId_.end(),
                   [](const auto& a, const auto& b) { return a.first < b.first; });
         const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
-        if (std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end())
+        repeated_ = std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end();
+        if (repeated_)
         {
             byId_.clear();
         }
+    }
+
+    // Adds the fixed walls of ps to those held (Backend::keepCellsAndAppend: the appended
+    // particles), replacing an entry of the same id (a particle that left and came back; a
+    // fixed wall's position never changes).  Not when ids repeat within ps or since capture.
+    void add(const ParticleSet& ps)
+    {
+        if (repeated_)
+        {
+            return;
+        }
+        const std::size_t held = byId_.size();
+        for (std::size_t i = 0; i < ps.size(); ++i)
+        {
+            if (particleKind(ps.type[i]) == kindFixedBoundary)
+            {
+                byId_.push_back({ps.id[i], ps.position[i]});
+            }
+        }
+        if (byId_.size() == held)
+        {
+            return;
+        }
+        const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
+        const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
+        std::sort(byId_.begin() + std::ptrdiff_t(held), byId_.end(), less);
+        if (std::adjacent_find(byId_.begin() + std::ptrdiff_t(held), byId_.end(), same) !=
+            byId_.end())
+        {
+            byId_.clear();
+            repeated_ = true;
+            return;
+        }
+        // Merge (the new entries first among equal ids), then keep the first of each id.
+        std::vector<std::pair<std::uint32_t, Vec3<double>>> merged;
+        merged.reserve(byId_.size());
+        std::merge(byId_.begin() + std::ptrdiff_t(held), byId_.end(), byId_.begin(),
+                   byId_.begin() + std::ptrdiff_t(held), std::back_inserter(merged), less);
+        merged.erase(std::unique(merged.begin(), merged.end(), same), merged.end());
+        byId_.swap(merged);
     }
 
     // The uploaded position of particle id when it is a fixed wall, else rebuilt.
@@ -126,6 +169,7 @@ public:
 
 private:
     std::vector<std::pair<std::uint32_t, Vec3<double>>> byId_; // sorted by id
+    bool repeated_ = false; // ids repeat: the rebuilt positions are given
 };
 
 } // namespace scour::sph

@@ -1,5 +1,7 @@
 #include "backends/cpu/CpuBackend.H"
 
+#include "backends/CellSelection.H"
+
 #include "backends/OptionalState.H"
 #include "backends/PositionTransfer.H"
 
@@ -242,6 +244,7 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     activeCells_.clear();
     state_.resize(n);
     other_.resize(n);
+    cellKey_.assign(n, 0);
     sortedKey_.assign(n, 0);
     order_.assign(n, 0);
     accDrho_.assign(n, Real4<Real>{0, 0, 0, 0});
@@ -257,44 +260,97 @@ template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& 
     viscDt_.assign(n, Real(0));
     sediment_.assign(n, Real4<Real>{0, 0, 0, 0});
     yielded_.assign(n, 0);
+    writeRows(0, ps, planeY_, false);
+    fixedWalls_.capture(ps);
+}
+
+template <class Real>
+void CpuBackend<Real>::writeRows(std::size_t at, const ParticleSet& ps, double& planeY,
+                                 bool outputs)
+{
+    const std::size_t n = ps.size();
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     const bool hasStress = ps.stress.size() == n;
     const bool hasPore = ps.porePressure.size() == n;
     const bool hasViscosity = ps.apparentViscosity.size() == n;
-    const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, state_.relPosMass, planeY_);
-    cellKey_.assign(keys.begin(), keys.end());
-    fixedWalls_.capture(ps);
-    for (std::size_t i = 0; i < n; ++i)
+    const bool hasOutputs = outputs && ps.skeletonPressure.size() == n &&
+                            ps.volumeFraction.size() == n && ps.strainRate.size() == n &&
+                            ps.yielded.size() == n && hasViscosity;
+    std::vector<Real4<Real>> relPosMass;
+    const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, relPosMass, planeY);
+    const auto count = (long long)n;
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
+    for (long long k = 0; k < count; ++k)
     {
+        const auto j = std::size_t(k);
+        const std::size_t i = at + j;
+        cellKey_[i] = keys[j];
+        state_.relPosMass[i] = relPosMass[j];
         state_.pos0[i] = state_.relPosMass[i].xyz();
-        const Vec3<double>& u = ps.velocity[i];
-        state_.velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
+        const Vec3<double>& u = ps.velocity[j];
+        state_.velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[j])};
         if (hasPrevious)
         {
-            const Vec3<double>& u0 = ps.previousVelocity[i];
-            state_.velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+            const Vec3<double>& u0 = ps.previousVelocity[j];
+            state_.velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[j])};
         }
         else
         {
             state_.velRho0[i] = state_.velRho[i];
         }
-        state_.relPosMass[i].w = Real(ps.mass[i]);
-        state_.type[i] = ps.type[i];
-        state_.id[i] = ps.id[i];
-        const Vec3<double>& go = ps.ghostOffset[i];
+        state_.relPosMass[i].w = Real(ps.mass[j]);
+        state_.type[i] = ps.type[j];
+        state_.id[i] = ps.id[j];
+        const Vec3<double>& go = ps.ghostOffset[j];
         state_.ghostOffset[i] = {Real(go.x), Real(go.y), Real(go.z)};
-        state_.stress[i] = hasStress ? convertSymTensor<Real>(ps.stress[i]) : zeroSymTensor<Real>();
-        state_.porePressure[i] = hasPore ? Real(ps.porePressure[i]) : Real(0);
-        state_.viscosity[i] = hasViscosity ? Real(ps.apparentViscosity[i]) : Real(0);
+        state_.stress[i] = hasStress ? convertSymTensor<Real>(ps.stress[j]) : zeroSymTensor<Real>();
+        state_.porePressure[i] = hasPore ? Real(ps.porePressure[j]) : Real(0);
+        state_.viscosity[i] = hasViscosity ? Real(ps.apparentViscosity[j]) : Real(0);
         state_.exclusion[i] = 0;
+        if (hasOutputs)
+        {
+            sediment_[i] = {Real(ps.skeletonPressure[j]), Real(ps.apparentViscosity[j]),
+                            Real(ps.volumeFraction[j]), Real(ps.strainRate[j])};
+            yielded_[i] = ps.yielded[j];
+        }
+        else if (outputs)
+        {
+            sediment_[i] = Real4<Real>{0, 0, 0, 0};
+            yielded_[i] = 0;
+        }
     }
+}
+
+template <class Real>
+std::vector<unsigned> CpuBackend<Real>::rowsInCells(const std::vector<std::uint8_t>& cells) const
+{
+    if (cells.size() != grid_.numCells)
+    {
+        throw std::invalid_argument("sph: a cell selection of " + std::to_string(cells.size()) +
+                                    " flags for a grid of " + std::to_string(grid_.numCells) +
+                                    " cells");
+    }
+    const ParticleView<Real> v = view();
+    const CellGridView<Real> g = grid();
+    std::vector<unsigned> rows;
+    for (unsigned i = 0; i < n_; ++i)
+    {
+        if (inMarkedCell(i, v, g, cells.data()))
+        {
+            rows.push_back(i);
+        }
+    }
+    return rows;
 }
 
 template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) const
 {
     ps.resize(n_);
-    for (std::size_t i = 0; i < n_; ++i)
+    const auto count = (long long)n_;
+#pragma omp parallel for schedule(static) if (n_ >= minParallelParticles)
+    for (long long k = 0; k < count; ++k)
     {
+        const auto i = std::size_t(k);
         ps.position[i] =
             fixedWalls_.position(state_.id[i], state_.type[i],
                                  globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_));
@@ -309,6 +365,91 @@ template <class Real> void CpuBackend<Real>::downloadParticles(ParticleSet& ps) 
     }
     fillOptionalState(ps, params_, n_, state_.velRho0.data(), state_.stress.data(),
                       state_.porePressure.data(), sediment_.data(), yielded_.data());
+}
+
+template <class Real>
+void CpuBackend<Real>::downloadCells(const std::vector<std::uint8_t>& cells, ParticleSet& ps) const
+{
+    const std::vector<unsigned> rows = rowsInCells(cells);
+    const std::size_t m = rows.size();
+    ps.resize(m);
+    std::vector<Real4<Real>> velRho0(m), sediment(m);
+    std::vector<SymTensor<Real>> stress(m);
+    std::vector<Real> pore(m);
+    std::vector<std::uint8_t> yielded(m);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        const unsigned i = rows[k];
+        ps.position[k] =
+            fixedWalls_.position(state_.id[i], state_.type[i],
+                                 globalPosition(cellKey_[i], state_.relPosMass[i], grid_, planeY_));
+        const Real4<Real>& vr = state_.velRho[i];
+        ps.velocity[k] = {double(vr.x), double(vr.y), double(vr.z)};
+        ps.density[k] = double(vr.w);
+        ps.mass[k] = double(state_.relPosMass[i].w);
+        ps.type[k] = state_.type[i];
+        ps.id[k] = state_.id[i];
+        const Vec3<Real>& go = state_.ghostOffset[i];
+        ps.ghostOffset[k] = {double(go.x), double(go.y), double(go.z)};
+        velRho0[k] = state_.velRho0[i];
+        stress[k] = state_.stress[i];
+        pore[k] = state_.porePressure[i];
+        sediment[k] = sediment_[i];
+        yielded[k] = yielded_[i];
+    }
+    fillOptionalState(ps, params_, unsigned(m), velRho0.data(), stress.data(), pore.data(),
+                      sediment.data(), yielded.data());
+}
+
+template <class Real>
+void CpuBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cells,
+                                          const ParticleSet& ps)
+{
+    const std::vector<unsigned> rows = rowsInCells(cells);
+    const std::size_t kept = rows.size(), n = kept + ps.size();
+    // The kept particles into the second copy (as the sort permutes), then the new ones after.
+    other_.resize(n);
+    const ParticleView<Real> src = view();
+    const ParticleView<Real> dst = view(other_);
+    for (std::size_t d = 0; d < kept; ++d)
+    {
+        const unsigned i = rows[d];
+        copyParticle(dst, unsigned(d), src, i);
+        sortedKey_[d] = cellKey_[i];
+        sediment_[d] = sediment_[i]; // d <= i: in place
+        yielded_[d] = yielded_[i];
+    }
+    std::swap(state_, other_);
+    state_.resize(n);
+    other_.resize(n);
+    cellKey_.resize(n);
+    std::copy(sortedKey_.begin(), sortedKey_.begin() + std::ptrdiff_t(kept), cellKey_.begin());
+    sortedKey_.resize(n);
+    order_.resize(n);
+    accDrho_.resize(n);
+    if (params_.shifting != ShiftingModel::None)
+    {
+        shiftDivr_.resize(n);
+    }
+    strain_.resize(n, zeroSymTensor<Real>());
+    viscDt_.resize(n);
+    sediment_.resize(n);
+    yielded_.resize(n);
+    n_ = unsigned(n);
+    activeCells_.clear();
+    double planeY = planeY_;
+    writeRows(kept, ps, planeY, true);
+    if (grid_.dimension == 2 && kept > 0 && ps.size() > 0 && !(planeY == planeY_))
+    {
+        throw std::invalid_argument(
+            "sph: particles appended to a 2-D run at y = " + std::to_string(planeY) +
+            ", not in the plane y = " + std::to_string(planeY_) + " of the others");
+    }
+    if (kept == 0 && ps.size() > 0)
+    {
+        planeY_ = planeY;
+    }
+    fixedWalls_.add(ps);
 }
 
 template <class Real> void CpuBackend<Real>::sortParticles()

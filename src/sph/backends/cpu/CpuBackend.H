@@ -37,6 +37,14 @@ public:
     void setParameters(const Parameters<Real>& params, const CellGridView<Real>& grid) override;
     void uploadParticles(const ParticleSet& particles) override;
     void downloadParticles(ParticleSet& particles) const override;
+    void downloadCells(const std::vector<std::uint8_t>& cells,
+                       ParticleSet& particles) const override;
+    void keepCellsAndAppend(const std::vector<std::uint8_t>& cells,
+                            const ParticleSet& particles) override;
+    unsigned countInCells(const std::vector<std::uint8_t>& cells) const override
+    {
+        return unsigned(rowsInCells(cells).size());
+    }
     unsigned particleCount() const override { return n_; }
     void sortParticles() override;
     void computeBoundaryDensity() override;
@@ -84,6 +92,11 @@ private:
     ParticleView<Real> view() { return view(state_); }
     ParticleView<Real> view() const { return const_cast<CpuBackend*>(this)->view(); }
     CellGridView<Real> grid() const;
+    // The upload's conversion of ps into rows at.. of the state and cellKey_ (planeY: the 2-D
+    // plane, set from ps); with outputs, the multiphase outputs too (0 where ps has none).
+    void writeRows(std::size_t at, const ParticleSet& ps, double& planeY, bool outputs);
+    // The active particles whose current cell is marked, in order (downloadCells).
+    std::vector<unsigned> rowsInCells(const std::vector<std::uint8_t>& cells) const;
     // After the cell table: fluidCell_ per cell, then fluidNear_ (wall pruning).
     void markFluidNear();
 

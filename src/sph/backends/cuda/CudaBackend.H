@@ -60,6 +60,14 @@ public:
     void setParameters(const Parameters<Real>& params, const CellGridView<Real>& grid) override;
     void uploadParticles(const ParticleSet& particles) override;
     void downloadParticles(ParticleSet& particles) const override;
+    void downloadCells(const std::vector<std::uint8_t>& cells,
+                       ParticleSet& particles) const override;
+    void keepCellsAndAppend(const std::vector<std::uint8_t>& cells,
+                            const ParticleSet& particles) override;
+    unsigned countInCells(const std::vector<std::uint8_t>& cells) const override
+    {
+        return selectCells(cells);
+    }
     unsigned particleCount() const override { return n_; }
     void sortParticles() override;
     void computeBoundaryDensity() override;
@@ -211,6 +219,15 @@ private:
     void makePool(std::size_t n);
     void pointAtAccBuffer(); // accDrho_, the sort's buffers and the scratch in accBuffer_
     Vec3<Real> hostGhostOffset(std::uint32_t id) const; // from hostGhost_
+    // downloadCells, keepCellsAndAppend: the indices of the particles whose current cell is
+    // marked into selected_ (CUB DeviceSelect::Flagged over the flags of a kernel), their count
+    // (synchronises).
+    unsigned selectCells(const std::vector<std::uint8_t>& cells) const;
+    mutable DeviceBuffer<std::uint8_t> selectCells_{"cell selection (parallel exchange)"};
+    mutable DeviceBuffer<std::uint8_t> selectFlags_{"selected particles' flags"};
+    mutable DeviceBuffer<std::uint32_t> selected_{"selected particles' indices"};
+    mutable DeviceBuffer<std::uint32_t> selectedCount_{"selected particles' count"};
+    mutable DeviceBuffer<std::uint8_t> selectScratch_{"selected particles' gather scratch"};
     // Permutes every persistent array by the sorted order (permutation: sorted -> old position).
     void permuteState(const std::uint32_t* permutation, unsigned active);
     DeviceBuffer<SymTensor<Real>> strain_{"strain rates (SPS or multiphase)"};

@@ -3,6 +3,7 @@
 // CudaBackendFloat.cu and CudaBackendDouble.cu, which instantiate one Real each: the two halves of
 // the CUDA build compile in parallel.
 
+#include "backends/CellSelection.H"
 #include "backends/OptionalState.H"
 #include "backends/PositionTransfer.H"
 #include "backends/cuda/CudaBackend.H"
@@ -16,6 +17,7 @@
 #include "neighbours/NeighbourIteration.H"
 
 #include <cub/device/device_reduce.cuh>
+#include <cub/device/device_select.cuh>
 #include <thrust/iterator/counting_iterator.h>
 
 #include <algorithm>
@@ -122,6 +124,19 @@ __global__ void placePassKernel(const __grid_constant__ GatherPass pass,
             }
             k += seg.words;
         }
+    }
+}
+
+// flags[i] = 1 when particle i's current cell is marked (Backend::downloadCells).
+template <class Real>
+__global__ void markInCellsKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                                  const std::uint8_t* __restrict__ cells,
+                                  std::uint8_t* __restrict__ flags)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        flags[i] = inMarkedCell(i, v, g, cells) ? 1 : 0;
     }
 }
 
@@ -1009,6 +1024,358 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
         ps, params_, n, velRho0.empty() ? nullptr : velRho0.data(),
         stress.empty() ? nullptr : stress.data(), pore.empty() ? nullptr : pore.data(),
         sediment.empty() ? nullptr : sediment.data(), yielded.empty() ? nullptr : yielded.data());
+}
+
+// --- cell selections (a parallel rank's exchange, src/parallel)
+// ------------------------------------------------------------------------------------
+
+template <class Real>
+unsigned CudaBackend<Real>::selectCells(const std::vector<std::uint8_t>& cells) const
+{
+    if (cells.size() != grid_.numCells)
+    {
+        throw std::invalid_argument("sph: a cell selection of " + std::to_string(cells.size()) +
+                                    " flags for a grid of " + std::to_string(grid_.numCells) +
+                                    " cells");
+    }
+    if (n_ == 0)
+    {
+        return 0;
+    }
+    selectCells_.upload(cells.data(), cells.size(), stream_);
+    selectFlags_.resize(n_);
+    selected_.resize(n_);
+    selectedCount_.resize(1);
+    markInCellsKernel<Real><<<blocksFor(n_, lightBlock), lightBlock, 0, stream_>>>(
+        view(), grid(), selectCells_.data(), selectFlags_.data());
+    SCOUR_CUDA_LAUNCHED("markInCells (cell selection)");
+    // The stable compaction of the indices (a library's: CUB).
+    const thrust::counting_iterator<std::uint32_t> first(0u);
+    std::size_t bytes = 0;
+    SCOUR_CUDA_CHECK(cub::DeviceSelect::Flagged(nullptr, bytes, first, selectFlags_.data(),
+                                                selected_.data(), selectedCount_.data(), n_,
+                                                stream_),
+                     "cub::DeviceSelect::Flagged (cell selection)");
+    reduceTemp_.resize(bytes);
+    SCOUR_CUDA_CHECK(cub::DeviceSelect::Flagged(reduceTemp_.data(), bytes, first,
+                                                selectFlags_.data(), selected_.data(),
+                                                selectedCount_.data(), n_, stream_),
+                     "cub::DeviceSelect::Flagged (cell selection)");
+    std::uint32_t count = 0;
+    selectedCount_.download(&count, 1, stream_); // waits (the host vector of cells too)
+    return count;
+}
+
+namespace
+{
+
+// The m selected elements of a device array, gathered on the device and copied to the host.
+template <class T>
+void downloadSelected(const T* src, const std::uint32_t* selected, unsigned m,
+                      DeviceBuffer<std::uint8_t>& scratch, std::vector<T>& out, cudaStream_t stream)
+{
+    out.resize(m);
+    if (m == 0 || src == nullptr)
+    {
+        return;
+    }
+    scratch.resize(std::size_t(m) * sizeof(T));
+    T* dst = reinterpret_cast<T*>(scratch.data());
+    gatherElementsKernel<<<blocksFor(m, lightBlock), lightBlock, 0, stream>>>(src, selected, dst,
+                                                                              m);
+    SCOUR_CUDA_LAUNCHED("gather (downloadCells)");
+    SCOUR_CUDA_CHECK(
+        cudaMemcpyAsync(out.data(), dst, m * sizeof(T), cudaMemcpyDeviceToHost, stream),
+        "download of selected particles");
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream), "download of selected particles");
+}
+
+// dst[0, m) = src[selected[0, m)] on the device (keepCellsAndAppend: the kept particles).
+template <class T>
+void gatherSelected(const T* src, T* dst, const std::uint32_t* selected, unsigned m,
+                    cudaStream_t stream)
+{
+    if (m == 0 || src == nullptr || dst == nullptr)
+    {
+        return;
+    }
+    gatherElementsKernel<<<blocksFor(m, lightBlock), lightBlock, 0, stream>>>(src, selected, dst,
+                                                                              m);
+    SCOUR_CUDA_LAUNCHED("gather (keepCellsAndAppend)");
+}
+
+// Host rows copied to dst[at, at + rows.size()).
+template <class T>
+void uploadAt(T* dst, std::size_t at, const std::vector<T>& rows, cudaStream_t stream)
+{
+    if (!rows.empty())
+    {
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(dst + at, rows.data(), rows.size() * sizeof(T),
+                                         cudaMemcpyHostToDevice, stream),
+                         "upload of appended particles");
+    }
+}
+
+} // namespace
+
+template <class Real>
+void CudaBackend<Real>::downloadCells(const std::vector<std::uint8_t>& cells, ParticleSet& ps) const
+{
+    const unsigned m = selectCells(cells);
+    const std::uint32_t* sel = selected_.data();
+    std::vector<std::uint32_t> keys;
+    std::vector<Real4<Real>> velRho, relPosMass;
+    std::vector<Vec3<Real>> ghost;
+    downloadSelected(cellKey_.data(), sel, m, selectScratch_, keys, stream_);
+    downloadSelected(state_.velRho.data(), sel, m, selectScratch_, velRho, stream_);
+    downloadSelected(state_.relPosMass.data(), sel, m, selectScratch_, relPosMass, stream_);
+    if (ghostNeeded_)
+    {
+        downloadSelected(state_.ghostOffset.data(), sel, m, selectScratch_, ghost, stream_);
+    }
+    ps.resize(m);
+    downloadSelected(state_.type.data(), sel, m, selectScratch_, ps.type, stream_);
+    downloadSelected(state_.id.data(), sel, m, selectScratch_, ps.id, stream_);
+    for (unsigned i = 0; i < m; ++i)
+    {
+        ps.position[i] = fixedWalls_.position(
+            ps.id[i], ps.type[i], globalPosition(keys[i], relPosMass[i], grid_, planeY_));
+        const Real4<Real>& vr = velRho[i];
+        ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
+        ps.density[i] = double(vr.w);
+        ps.mass[i] = double(relPosMass[i].w);
+        const Vec3<Real> go = ghostNeeded_ ? ghost[i] : hostGhostOffset(ps.id[i]);
+        ps.ghostOffset[i] = {double(go.x), double(go.y), double(go.z)};
+    }
+    std::vector<Real4<Real>> velRho0, sediment;
+    std::vector<SymTensor<Real>> stress;
+    std::vector<Real> pore;
+    std::vector<std::uint8_t> yielded;
+    if (params_.integrator == TimeIntegrator::Verlet)
+    {
+        downloadSelected(state_.velRho0.data(), sel, m, selectScratch_, velRho0, stream_);
+    }
+    if (useStress())
+    {
+        downloadSelected(state_.stress.data(), sel, m, selectScratch_, stress, stream_);
+    }
+    if (multiphase())
+    {
+        downloadSelected(state_.porePressure.data(), sel, m, selectScratch_, pore, stream_);
+        downloadSelected(sediment_.data(), sel, m, selectScratch_, sediment, stream_);
+        downloadSelected(yielded_.data(), sel, m, selectScratch_, yielded, stream_);
+    }
+    const bool verlet = params_.integrator == TimeIntegrator::Verlet;
+    fillOptionalState(ps, params_, m, verlet ? velRho0.data() : nullptr,
+                      useStress() ? stress.data() : nullptr, multiphase() ? pore.data() : nullptr,
+                      multiphase() ? sediment.data() : nullptr,
+                      multiphase() ? yielded.data() : nullptr);
+}
+
+template <class Real>
+void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cells,
+                                           const ParticleSet& ps)
+{
+    const unsigned kept = selectCells(cells);
+    const auto added = static_cast<unsigned>(ps.size());
+    const unsigned n = kept + added;
+    const bool stressNeeded = useStress();
+    const bool multi = multiphase();
+    const std::uint32_t* sel = selected_.data();
+
+    // The host side of the appended particles first (it may throw: nothing changed yet).
+    double planeY = planeY_;
+    std::vector<Real4<Real>> relPosMass;
+    const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, relPosMass, planeY);
+    if (grid_.dimension == 2 && kept > 0 && added > 0 && !(planeY == planeY_))
+    {
+        throw std::invalid_argument(
+            "sph: particles appended to a 2-D run at y = " + std::to_string(planeY) +
+            ", not in the plane y = " + std::to_string(planeY_) + " of the others");
+    }
+    std::vector<std::pair<std::uint32_t, Vec3<Real>>> hostGhost;
+    if (!ghostNeeded_ && added > 0)
+    {
+        hostGhost.reserve(hostGhost_.size() + added);
+        for (unsigned i = 0; i < added; ++i)
+        {
+            const Vec3<double>& go = ps.ghostOffset[i];
+            hostGhost.push_back({ps.id[i], Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)}});
+        }
+        const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
+        const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
+        std::sort(hostGhost.begin(), hostGhost.end(), less);
+        if (std::adjacent_find(hostGhost.begin(), hostGhost.end(), same) != hostGhost.end())
+        {
+            throw std::invalid_argument("sph: particles appended with repeated ids");
+        }
+        // The new entries first among equal ids (a particle that left and came back), then the
+        // first of each id.
+        const std::size_t fresh = hostGhost.size();
+        hostGhost.insert(hostGhost.end(), hostGhost_.begin(), hostGhost_.end());
+        std::inplace_merge(hostGhost.begin(), hostGhost.begin() + std::ptrdiff_t(fresh),
+                           hostGhost.end(), less);
+        hostGhost.erase(std::unique(hostGhost.begin(), hostGhost.end(), same), hostGhost.end());
+    }
+    std::vector<Real4<Real>> velRho(added), velRho0;
+    std::vector<Vec3<Real>> pos0(symplectic() ? added : 0), ghost(ghostNeeded_ ? added : 0);
+    const bool hasPrevious =
+        ps.previousVelocity.size() == added && ps.previousDensity.size() == added;
+    for (unsigned i = 0; i < added; ++i)
+    {
+        const Vec3<double>& u = ps.velocity[i];
+        velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
+        relPosMass[i].w = Real(ps.mass[i]);
+        if (symplectic())
+        {
+            pos0[i] = relPosMass[i].xyz();
+        }
+        if (ghostNeeded_)
+        {
+            const Vec3<double>& go = ps.ghostOffset[i];
+            ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
+        }
+    }
+    if (hasPrevious)
+    {
+        velRho0.resize(added);
+        for (unsigned i = 0; i < added; ++i)
+        {
+            const Vec3<double>& u0 = ps.previousVelocity[i];
+            velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+        }
+    }
+    std::vector<SymTensor<Real>> stress;
+    if (stressNeeded)
+    {
+        stress.assign(added, zeroSymTensor<Real>());
+        if (ps.stress.size() == added)
+        {
+            for (unsigned i = 0; i < added; ++i)
+            {
+                stress[i] = convertSymTensor<Real>(ps.stress[i]);
+            }
+        }
+    }
+    std::vector<Real> pore, viscosity;
+    std::vector<Real4<Real>> sediment;
+    std::vector<std::uint8_t> yielded;
+    if (multi)
+    {
+        pore.assign(added, Real(0));
+        viscosity.assign(added, Real(0));
+        sediment.assign(added, Real4<Real>{0, 0, 0, 0});
+        yielded.assign(added, 0);
+        const bool hasOutputs = ps.skeletonPressure.size() == added &&
+                                ps.volumeFraction.size() == added &&
+                                ps.strainRate.size() == added && ps.yielded.size() == added &&
+                                ps.apparentViscosity.size() == added;
+        for (unsigned i = 0; i < added; ++i)
+        {
+            if (ps.porePressure.size() == added)
+            {
+                pore[i] = Real(ps.porePressure[i]);
+            }
+            if (ps.apparentViscosity.size() == added)
+            {
+                viscosity[i] = Real(ps.apparentViscosity[i]);
+            }
+            if (hasOutputs)
+            {
+                sediment[i] = {Real(ps.skeletonPressure[i]), Real(ps.apparentViscosity[i]),
+                               Real(ps.volumeFraction[i]), Real(ps.strainRate[i])};
+                yielded[i] = ps.yielded[i];
+            }
+        }
+    }
+
+    // The kept particles gathered into a fresh state (the old one is freed at the swap), the
+    // appended ones copied after them.
+    State next;
+    next.resize(n, stressNeeded, multi, ghostNeeded_, symplectic());
+    DeviceBuffer<std::uint32_t> nextKey("cell keys", n);
+    gatherSelected(cellKey_.data(), nextKey.data(), sel, kept, stream_);
+    gatherSelected(state_.relPosMass.data(), next.relPosMass.data(), sel, kept, stream_);
+    gatherSelected(state_.velRho.data(), next.velRho.data(), sel, kept, stream_);
+    gatherSelected(state_.velRho0.data(), next.velRho0.data(), sel, kept, stream_);
+    gatherSelected(state_.type.data(), next.type.data(), sel, kept, stream_);
+    gatherSelected(state_.id.data(), next.id.data(), sel, kept, stream_);
+    if (symplectic())
+    {
+        gatherSelected(state_.pos0.data(), next.pos0.data(), sel, kept, stream_);
+    }
+    if (ghostNeeded_)
+    {
+        gatherSelected(state_.ghostOffset.data(), next.ghostOffset.data(), sel, kept, stream_);
+    }
+    if (stressNeeded)
+    {
+        gatherSelected(state_.stress.data(), next.stress.data(), sel, kept, stream_);
+    }
+    DeviceBuffer<Real4<Real>> nextSediment("multiphase sediment state");
+    DeviceBuffer<std::uint8_t> nextYielded("multiphase yield flags");
+    if (multi)
+    {
+        nextSediment.resize(n);
+        nextYielded.resize(n);
+        gatherSelected(state_.porePressure.data(), next.porePressure.data(), sel, kept, stream_);
+        gatherSelected(state_.viscosity.data(), next.viscosity.data(), sel, kept, stream_);
+        gatherSelected(sediment_.data(), nextSediment.data(), sel, kept, stream_);
+        gatherSelected(yielded_.data(), nextYielded.data(), sel, kept, stream_);
+    }
+    next.exclusion.fillBytes(0, stream_); // the kept ones are not flagged
+    uploadAt(nextKey.data(), kept, keys, stream_);
+    uploadAt(next.relPosMass.data(), kept, relPosMass, stream_);
+    uploadAt(next.velRho.data(), kept, velRho, stream_);
+    uploadAt(next.velRho0.data(), kept, hasPrevious ? velRho0 : velRho, stream_);
+    uploadAt(next.type.data(), kept, ps.type, stream_);
+    uploadAt(next.id.data(), kept, ps.id, stream_);
+    if (symplectic())
+    {
+        uploadAt(next.pos0.data(), kept, pos0, stream_);
+    }
+    if (ghostNeeded_)
+    {
+        uploadAt(next.ghostOffset.data(), kept, ghost, stream_);
+    }
+    if (stressNeeded)
+    {
+        uploadAt(next.stress.data(), kept, stress, stream_);
+    }
+    if (multi)
+    {
+        uploadAt(next.porePressure.data(), kept, pore, stream_);
+        uploadAt(next.viscosity.data(), kept, viscosity, stream_);
+        uploadAt(nextSediment.data(), kept, sediment, stream_);
+        uploadAt(nextYielded.data(), kept, yielded, stream_);
+    }
+    // The staging vectors and the old arrays die below: wait for the copies.
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "keepCellsAndAppend");
+    state_ = std::move(next);
+    cellKey_.swapStorage(nextKey);
+    if (multi)
+    {
+        sediment_.swapStorage(nextSediment);
+        yielded_.swapStorage(nextYielded);
+    }
+    n_ = n;
+    restricted_ = false;
+    makePool(n); // the derivatives and the sort's scratch: dead until the next evaluation
+    if (stressNeeded)
+    {
+        strain_.resize(n);
+        strain_.fillBytes(0, stream_);
+    }
+    if (!ghostNeeded_ && added > 0)
+    {
+        hostGhost_.swap(hostGhost);
+    }
+    if (kept == 0 && added > 0)
+    {
+        planeY_ = planeY;
+    }
+    fixedWalls_.add(ps);
+    excludedKnown_ = false; // appended particles may lie outside the grid: the sort counts
 }
 
 // --- the phases
