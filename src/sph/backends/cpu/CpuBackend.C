@@ -219,6 +219,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     params_ = params;
     grid_ = grid;
     activeCells_.clear();
+    currentKeyValid_ = false;
     cellBegin_.assign(grid_.numCells, 0);
     cellEnd_.assign(grid_.numCells, 0);
     cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
@@ -239,6 +240,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
 
 template <class Real> void CpuBackend<Real>::uploadParticles(const ParticleSet& ps)
 {
+    currentKeyValid_ = false;
     const std::size_t n = ps.size();
     n_ = unsigned(n);
     activeCells_.clear();
@@ -330,12 +332,26 @@ std::vector<unsigned> CpuBackend<Real>::rowsInCells(const std::vector<std::uint8
                                     " flags for a grid of " + std::to_string(grid_.numCells) +
                                     " cells");
     }
-    const ParticleView<Real> v = view();
-    const CellGridView<Real> g = grid();
+    // The current cells, computed once for the selections between two changes of the state.
+    if (!currentKeyValid_)
+    {
+        const ParticleView<Real> v = view();
+        const CellGridView<Real> g = grid();
+        currentKey_.resize(n_);
+        const auto count = (long long)n_;
+#pragma omp parallel for schedule(static) if (n_ >= minParallelParticles)
+        for (long long k = 0; k < count; ++k)
+        {
+            currentKey_[std::size_t(k)] = currentCellKey(unsigned(k), v, g);
+        }
+        currentKeyValid_ = true;
+    }
     std::vector<unsigned> rows;
+    const std::uint32_t numCells = grid_.numCells;
     for (unsigned i = 0; i < n_; ++i)
     {
-        if (inMarkedCell(i, v, g, cells.data()))
+        const std::uint32_t k = currentKey_[i];
+        if (k < numCells && cells[k] != 0)
         {
             rows.push_back(i);
         }
@@ -407,23 +423,24 @@ void CpuBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cells
 {
     const std::vector<unsigned> rows = rowsInCells(cells);
     const std::size_t kept = rows.size(), n = kept + ps.size();
-    // The kept particles into the second copy (as the sort permutes), then the new ones after.
-    other_.resize(n);
-    const ParticleView<Real> src = view();
-    const ParticleView<Real> dst = view(other_);
+    // The kept particles compacted in place (row d <= rows[d], in increasing order: nothing is
+    // overwritten before it is read), then the new ones after them.
+    const ParticleView<Real> v = view();
     for (std::size_t d = 0; d < kept; ++d)
     {
         const unsigned i = rows[d];
-        copyParticle(dst, unsigned(d), src, i);
-        sortedKey_[d] = cellKey_[i];
-        sediment_[d] = sediment_[i]; // d <= i: in place
-        yielded_[d] = yielded_[i];
+        if (i != d)
+        {
+            copyParticle(v, unsigned(d), v, i);
+            cellKey_[d] = cellKey_[i];
+            sediment_[d] = sediment_[i];
+            yielded_[d] = yielded_[i];
+        }
     }
-    std::swap(state_, other_);
+    currentKeyValid_ = false;
     state_.resize(n);
     other_.resize(n);
     cellKey_.resize(n);
-    std::copy(sortedKey_.begin(), sortedKey_.begin() + std::ptrdiff_t(kept), cellKey_.begin());
     sortedKey_.resize(n);
     order_.resize(n);
     accDrho_.resize(n);
@@ -456,6 +473,7 @@ template <class Real> void CpuBackend<Real>::sortParticles()
 {
     const PhaseTimer timer(profiling_, profile_.neighbourMs);
     ++profile_.sorts;
+    currentKeyValid_ = false;
     const unsigned n = n_;
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
@@ -733,6 +751,7 @@ StepReductions<Real> CpuBackend<Real>::reduceCounted(const std::vector<std::uint
 
 template <class Real> void CpuBackend<Real>::integrate(IntegrationStage stage, Real dt, double time)
 {
+    currentKeyValid_ = false;
     const PhaseTimer timer(profiling_, profile_.updateMs);
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();

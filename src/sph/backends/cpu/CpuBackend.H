@@ -119,6 +119,9 @@ private:
     // block does; the end of its range in the wall walk's cell table (its begin when no fluid).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
     std::vector<std::uint32_t> cellEndWalls_;
+    // The cell of every particle's current position (rowsInCells), until the state changes.
+    mutable std::vector<std::uint32_t> currentKey_;
+    mutable bool currentKeyValid_ = false;
     // restrictToCells: the marked cells (empty: all particles).
     std::vector<std::uint8_t> activeCells_;
     bool pruneWalls_ = true;

@@ -228,6 +228,9 @@ private:
     mutable DeviceBuffer<std::uint32_t> selected_{"selected particles' indices"};
     mutable DeviceBuffer<std::uint32_t> selectedCount_{"selected particles' count"};
     mutable DeviceBuffer<std::uint8_t> selectScratch_{"selected particles' gather scratch"};
+    // The particles the persistent arrays, the cell keys, strain_, sediment_, yielded_ and the
+    // evaluation pool have room for (uploadParticles: n; keepCellsAndAppend grows by 1/8).
+    std::size_t stateCapacity_ = 0;
     // Permutes every persistent array by the sorted order (permutation: sorted -> old position).
     void permuteState(const std::uint32_t* permutation, unsigned active);
     DeviceBuffer<SymTensor<Real>> strain_{"strain rates (SPS or multiphase)"};

@@ -872,6 +872,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     state_.resize(n, stressNeeded, multi, ghostNeeded_, symplectic());
     cellKey_.resize(n);
     makePool(n);
+    stateCapacity_ = n; // keepCellsAndAppend grows beyond
     if (stressNeeded)
     {
         strain_.resize(n);
@@ -1289,83 +1290,131 @@ void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cell
         }
     }
 
-    // The kept particles gathered into a fresh state (the old one is freed at the swap), the
-    // appended ones copied after them.
-    State next;
-    next.resize(n, stressNeeded, multi, ghostNeeded_, symplectic());
-    DeviceBuffer<std::uint32_t> nextKey("cell keys", n);
-    gatherSelected(cellKey_.data(), nextKey.data(), sel, kept, stream_);
-    gatherSelected(state_.relPosMass.data(), next.relPosMass.data(), sel, kept, stream_);
-    gatherSelected(state_.velRho.data(), next.velRho.data(), sel, kept, stream_);
-    gatherSelected(state_.velRho0.data(), next.velRho0.data(), sel, kept, stream_);
-    gatherSelected(state_.type.data(), next.type.data(), sel, kept, stream_);
-    gatherSelected(state_.id.data(), next.id.data(), sel, kept, stream_);
+    if (n > stateCapacity_)
+    {
+        // Growth: the kept particles gathered into a fresh state with room for 1/8 more (the
+        // old one is freed at the swap), so that the next exchanges fit in place.
+        const std::size_t capacity = std::size_t(n) + n / 8;
+        State next;
+        next.resize(capacity, stressNeeded, multi, ghostNeeded_, symplectic());
+        DeviceBuffer<std::uint32_t> nextKey("cell keys", capacity);
+        gatherSelected(cellKey_.data(), nextKey.data(), sel, kept, stream_);
+        gatherSelected(state_.relPosMass.data(), next.relPosMass.data(), sel, kept, stream_);
+        gatherSelected(state_.velRho.data(), next.velRho.data(), sel, kept, stream_);
+        gatherSelected(state_.velRho0.data(), next.velRho0.data(), sel, kept, stream_);
+        gatherSelected(state_.type.data(), next.type.data(), sel, kept, stream_);
+        gatherSelected(state_.id.data(), next.id.data(), sel, kept, stream_);
+        if (symplectic())
+        {
+            gatherSelected(state_.pos0.data(), next.pos0.data(), sel, kept, stream_);
+        }
+        if (ghostNeeded_)
+        {
+            gatherSelected(state_.ghostOffset.data(), next.ghostOffset.data(), sel, kept, stream_);
+        }
+        if (stressNeeded)
+        {
+            gatherSelected(state_.stress.data(), next.stress.data(), sel, kept, stream_);
+        }
+        DeviceBuffer<Real4<Real>> nextSediment("multiphase sediment state");
+        DeviceBuffer<std::uint8_t> nextYielded("multiphase yield flags");
+        if (multi)
+        {
+            nextSediment.resize(capacity);
+            nextYielded.resize(capacity);
+            gatherSelected(state_.porePressure.data(), next.porePressure.data(), sel, kept,
+                           stream_);
+            gatherSelected(state_.viscosity.data(), next.viscosity.data(), sel, kept, stream_);
+            gatherSelected(sediment_.data(), nextSediment.data(), sel, kept, stream_);
+            gatherSelected(yielded_.data(), nextYielded.data(), sel, kept, stream_);
+        }
+        // The old arrays are freed below: the gathers must be done.
+        SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "keepCellsAndAppend (growth)");
+        state_ = std::move(next);
+        cellKey_.swapStorage(nextKey);
+        if (multi)
+        {
+            sediment_.swapStorage(nextSediment);
+            yielded_.swapStorage(nextYielded);
+        }
+        if (stressNeeded)
+        {
+            strain_.resize(capacity);
+        }
+        makePool(capacity); // the derivatives and the sort's scratch: dead until the evaluation
+        stateCapacity_ = capacity;
+    }
+    else if (kept > 0)
+    {
+        // In place, through the sort's scratch (dead until the next force evaluation): the
+        // keys, the multiphase outputs, then every persistent array as the sort permutes them
+        // (the kept indices are the permutation of the first kept rows).
+        gatherElementsKernel<<<blocksFor(kept, lightBlock), lightBlock, 0, stream_>>>(
+            cellKey_.data(), sel, sortKeysAlt_, kept);
+        SCOUR_CUDA_LAUNCHED("gather (kept cell keys)");
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(cellKey_.data(), sortKeysAlt_,
+                                         kept * sizeof(std::uint32_t), cudaMemcpyDeviceToDevice,
+                                         stream_),
+                         "copy of the kept cell keys");
+        if (multi)
+        {
+            gatherElementsKernel<<<blocksFor(kept, lightBlock), lightBlock, 0, stream_>>>(
+                sediment_.data(), sel, accBuffer_.data(), kept);
+            SCOUR_CUDA_LAUNCHED("gather (kept sediment state)");
+            SCOUR_CUDA_CHECK(cudaMemcpyAsync(sediment_.data(), accBuffer_.data(),
+                                             kept * sizeof(Real4<Real>), cudaMemcpyDeviceToDevice,
+                                             stream_),
+                             "copy of the kept sediment state");
+            auto* bytes = reinterpret_cast<std::uint8_t*>(sortKeysAlt_);
+            gatherElementsKernel<<<blocksFor(kept, lightBlock), lightBlock, 0, stream_>>>(
+                yielded_.data(), sel, bytes, kept);
+            SCOUR_CUDA_LAUNCHED("gather (kept yield flags)");
+            SCOUR_CUDA_CHECK(
+                cudaMemcpyAsync(yielded_.data(), bytes, kept, cudaMemcpyDeviceToDevice, stream_),
+                "copy of the kept yield flags");
+        }
+        permuteState(sel, kept);
+    }
+    // Room for n in every array now (stateCapacity_ >= n): the sizes, then the appended rows.
+    cellKey_.resize(n);
+    state_.exclusion.resize(n);
+    state_.exclusion.fillBytes(0, stream_); // the kept ones are not flagged
+    if (multi)
+    {
+        sediment_.resize(n);
+        yielded_.resize(n);
+    }
+    uploadAt(cellKey_.data(), kept, keys, stream_);
+    uploadAt(state_.relPosMass.data(), kept, relPosMass, stream_);
+    uploadAt(state_.velRho.data(), kept, velRho, stream_);
+    uploadAt(state_.velRho0.data(), kept, hasPrevious ? velRho0 : velRho, stream_);
+    uploadAt(state_.type.data(), kept, ps.type, stream_);
+    uploadAt(state_.id.data(), kept, ps.id, stream_);
     if (symplectic())
     {
-        gatherSelected(state_.pos0.data(), next.pos0.data(), sel, kept, stream_);
+        uploadAt(state_.pos0.data(), kept, pos0, stream_);
     }
     if (ghostNeeded_)
     {
-        gatherSelected(state_.ghostOffset.data(), next.ghostOffset.data(), sel, kept, stream_);
+        uploadAt(state_.ghostOffset.data(), kept, ghost, stream_);
     }
     if (stressNeeded)
     {
-        gatherSelected(state_.stress.data(), next.stress.data(), sel, kept, stream_);
-    }
-    DeviceBuffer<Real4<Real>> nextSediment("multiphase sediment state");
-    DeviceBuffer<std::uint8_t> nextYielded("multiphase yield flags");
-    if (multi)
-    {
-        nextSediment.resize(n);
-        nextYielded.resize(n);
-        gatherSelected(state_.porePressure.data(), next.porePressure.data(), sel, kept, stream_);
-        gatherSelected(state_.viscosity.data(), next.viscosity.data(), sel, kept, stream_);
-        gatherSelected(sediment_.data(), nextSediment.data(), sel, kept, stream_);
-        gatherSelected(yielded_.data(), nextYielded.data(), sel, kept, stream_);
-    }
-    next.exclusion.fillBytes(0, stream_); // the kept ones are not flagged
-    uploadAt(nextKey.data(), kept, keys, stream_);
-    uploadAt(next.relPosMass.data(), kept, relPosMass, stream_);
-    uploadAt(next.velRho.data(), kept, velRho, stream_);
-    uploadAt(next.velRho0.data(), kept, hasPrevious ? velRho0 : velRho, stream_);
-    uploadAt(next.type.data(), kept, ps.type, stream_);
-    uploadAt(next.id.data(), kept, ps.id, stream_);
-    if (symplectic())
-    {
-        uploadAt(next.pos0.data(), kept, pos0, stream_);
-    }
-    if (ghostNeeded_)
-    {
-        uploadAt(next.ghostOffset.data(), kept, ghost, stream_);
-    }
-    if (stressNeeded)
-    {
-        uploadAt(next.stress.data(), kept, stress, stream_);
-    }
-    if (multi)
-    {
-        uploadAt(next.porePressure.data(), kept, pore, stream_);
-        uploadAt(next.viscosity.data(), kept, viscosity, stream_);
-        uploadAt(nextSediment.data(), kept, sediment, stream_);
-        uploadAt(nextYielded.data(), kept, yielded, stream_);
-    }
-    // The staging vectors and the old arrays die below: wait for the copies.
-    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "keepCellsAndAppend");
-    state_ = std::move(next);
-    cellKey_.swapStorage(nextKey);
-    if (multi)
-    {
-        sediment_.swapStorage(nextSediment);
-        yielded_.swapStorage(nextYielded);
-    }
-    n_ = n;
-    restricted_ = false;
-    makePool(n); // the derivatives and the sort's scratch: dead until the next evaluation
-    if (stressNeeded)
-    {
+        uploadAt(state_.stress.data(), kept, stress, stream_);
         strain_.resize(n);
         strain_.fillBytes(0, stream_);
     }
+    if (multi)
+    {
+        uploadAt(state_.porePressure.data(), kept, pore, stream_);
+        uploadAt(state_.viscosity.data(), kept, viscosity, stream_);
+        uploadAt(sediment_.data(), kept, sediment, stream_);
+        uploadAt(yielded_.data(), kept, yielded, stream_);
+    }
+    // The staging vectors die at return: wait for the copies.
+    SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "keepCellsAndAppend");
+    n_ = n;
+    restricted_ = false;
     if (!ghostNeeded_ && added > 0)
     {
         hostGhost_.swap(hostGhost);
