@@ -13,6 +13,15 @@
 namespace scour::sph
 {
 
+// True when an offset along an axis of cell size "size" is at least 1/1024 of the cell from
+// both faces: the split of the rebuilt coordinate then brackets it in the same cell (its error
+// is a few double ulps of the coordinate), so the full split can be skipped.
+template <class Real> SPH_HD bool wellInside(Real offset, double size)
+{
+    const double o = double(offset);
+    return o > size * (1.0 / 1024.0) && o < size * (1023.0 / 1024.0);
+}
+
 // numCells when particle i is flagged or outside the grid (it has no cell: the sort drops it).
 template <class Real>
 SPH_HD std::uint32_t currentCellKey(unsigned i, const ParticleView<Real>& v,
@@ -23,8 +32,15 @@ SPH_HD std::uint32_t currentCellKey(unsigned i, const ParticleView<Real>& v,
     {
         return g.numCells;
     }
+    const Vec3<Real> offset = v.relPosMass[i].xyz();
+    if (wellInside(offset.x, g.cellSize.x) &&
+        (g.dimension == 2 || wellInside(offset.y, g.cellSize.y)) &&
+        wellInside(offset.z, g.cellSize.z))
+    {
+        return key; // the particle is still in the cell it was sorted into
+    }
     Vec3<Real> moved;
-    const std::uint32_t k = splitPosition(cellPosition(key, v.relPosMass[i].xyz(), g), g, moved);
+    const std::uint32_t k = splitPosition(cellPosition(key, offset, g), g, moved);
     return k < g.numCells ? k : g.numCells;
 }
 
