@@ -246,6 +246,24 @@ protected:
 
 // The water column of the tutorial (0.1461 m x 0.292 m) collapsing, 0.072 s (about 500 steps
 // at dp 0.008): the front crosses the slab boundaries of both decompositions.
+// The log's exclusion lines ("excluded at t = ...": id, time, reason, position, velocity,
+// density), sorted: within a step the ranks' lines come in rank order, and a rank's in the order
+// of its arrays (the zones first with the interior overlap), so runs are compared as sets.
+std::vector<std::string> exclusionLines(const fs::path& log)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(slurp(log));
+    for (std::string l; std::getline(in, l);)
+    {
+        if (l.find("excluded at t =") != std::string::npos)
+        {
+            lines.push_back(l);
+        }
+    }
+    std::sort(lines.begin(), lines.end());
+    return lines;
+}
+
 TEST_F(ParallelRun, DamBreakOnTwoAndThreeRanksEqualsTheSerialRunAndRestartsCross)
 {
     const double endTime = 0.072;
@@ -389,23 +407,9 @@ TEST_F(ParallelRun, MdbcSpsShiftingCellsOfHAndVerletEqualTheSerialRunInSinglePre
         ASSERT_EQ(parallel(p, 2, "np2"), 0) << slurp(p / "log.np2");
         expectSame(s / end, p / end, "the same with Verlet, np 2 (split along y) vs serial");
         // The same exclusions reported (id, time, reason, position, velocity, density), once.
-        const auto exclusions = [](const fs::path& f)
-        {
-            std::vector<std::string> lines;
-            std::istringstream in(slurp(f));
-            for (std::string l; std::getline(in, l);)
-            {
-                if (l.find("excluded at t =") != std::string::npos)
-                {
-                    lines.push_back(l);
-                }
-            }
-            std::sort(lines.begin(), lines.end());
-            return lines;
-        };
-        const std::vector<std::string> ex = exclusions(s / "log.serial");
+        const std::vector<std::string> ex = exclusionLines(s / "log.serial");
         EXPECT_GT(ex.size(), 0u);
-        EXPECT_EQ(exclusions(p / "log.np2"), ex);
+        EXPECT_EQ(exclusionLines(p / "log.np2"), ex);
     }
 }
 
@@ -647,25 +651,9 @@ TEST_F(ParallelRun, InteriorOverlapIsBitwiseTheNonOverlappedStepOnTwoAndThreeRan
     EXPECT_EQ(d.velocity, 0.0);
     EXPECT_EQ(d.density, 0.0);
     EXPECT_GT(interiorParticles(slurp(yes / "log.yes")), 0u);
-    const auto exclusions = [](const fs::path& f)
-    {
-        std::vector<std::string> lines;
-        std::istringstream in(slurp(f));
-        for (std::string l; std::getline(in, l);)
-        {
-            if (l.find("excluded at t =") != std::string::npos)
-            {
-                lines.push_back(l);
-            }
-        }
-        // Within a step the ranks' lines come in rank order, and a rank's in the order of its
-        // arrays (the zones first with the overlap): compared as sets of lines.
-        std::sort(lines.begin(), lines.end());
-        return lines;
-    };
-    const std::vector<std::string> ex = exclusions(no / "log.no");
+    const std::vector<std::string> ex = exclusionLines(no / "log.no");
     EXPECT_GT(ex.size(), 0u);
-    EXPECT_EQ(exclusions(yes / "log.yes"), ex);
+    EXPECT_EQ(exclusionLines(yes / "log.yes"), ex);
     std::cout << "[ parallel ] overlapInterior with a speed limit, np 2: " << ex.size()
               << " exclusions, the same lines; max relative difference position " << d.position
               << "\n";
