@@ -13,17 +13,24 @@ namespace
 // The size of the tree regcomp builds for an extended regular expression, written by hand (no
 // library estimates it): a recursive descent over alternation, concatenation, quantified atoms
 // and groups, where x+ counts 2 |x| + 1, x{n,m} counts max(n, m, 1) |x| and x* or x? |x| + 1.
+// It also measures how deeply quantifiers nest (a* is 1, (a*)* 2, ((a*)*){0,15} 3): regcomp's
+// epsilon closures grow far faster than the tree where they nest deeper.
 // Malformed patterns are left to regcomp, which reports them.
 class PatternSize
 {
 public:
-    explicit PatternSize(const std::string& p) : p_(p) {}
-    double nodes() { return alternation(); }
+    explicit PatternSize(const std::string& p) : p_(p) { nodes_ = alternation(); }
+    double nodes() const { return nodes_; }
+    int quantifierNesting() const { return deepest_; }
 
 private:
     const std::string& p_;
     std::size_t pos_ = 0;
     int depth_ = 0; // open groups: a ')' outside any is an ordinary character (glibc's ERE)
+    double nodes_ = 0;
+    int atomNesting_ = 0;  // the quantifier nesting inside the atom just read
+    int groupNesting_ = 0; // the deepest nesting in the group being read
+    int deepest_ = 0;
 
     bool more() const { return pos_ < p_.size(); }
     double alternation()
@@ -48,9 +55,14 @@ private:
     double quantified()
     {
         double n = atom();
+        int nesting = atomNesting_;
         while (more())
         {
             const char c = p_[pos_];
+            if (c == '*' || c == '?' || c == '+' || c == '{')
+            {
+                ++nesting;
+            }
             if (c == '*' || c == '?')
             {
                 n += 1;
@@ -78,10 +90,13 @@ private:
             }
             n = std::min(n, 1e30); // no overflow; far above any bound
         }
+        groupNesting_ = std::max(groupNesting_, nesting);
+        deepest_ = std::max(deepest_, nesting);
         return n;
     }
     double atom()
     {
+        atomNesting_ = 0;
         const char c = p_[pos_++];
         if (c == '\\')
         {
@@ -113,10 +128,14 @@ private:
         }
         else if (c == '(')
         {
+            const int outer = groupNesting_;
+            groupNesting_ = 0;
             ++depth_;
             const double n = alternation() + 1;
             --depth_;
             pos_ += more() ? 1 : 0; // the ')'
+            atomNesting_ = groupNesting_;
+            groupNesting_ = outer;
             return n;
         }
         return 1;
@@ -154,9 +173,16 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
     // fuzzer found "1++++...": each + doubles the tree, gigabytes by 30 of them), so the size of
     // the expanded tree is estimated first (PatternSize below) and bounded: "x{1,9999}" still made
     // regexec take 1.5 GB; the keys of real cases have tens of nodes.
-    if (PatternSize(pattern).nodes() > 1e3)
+    const PatternSize size(pattern);
+    if (size.nodes() > 1e3)
     {
         fail("its quantifiers (+, {n,m}) would expand it beyond 1000 nodes");
+    }
+    // The fuzzer found "(((a*)*){0,15}){0,15}": 160 nodes, but regcomp computes its epsilon
+    // closures for minutes (glibc 2.36; ((a*)*){0,400}, nesting 3, takes 0.2 s).
+    if (size.quantifierNesting() > 3)
+    {
+        fail("quantifiers nested more than 3 deep (as in (((a*)*)*)*) are not supported in keys");
     }
     int flags = REG_EXTENDED | REG_NOSUB;
     std::string body = pattern;

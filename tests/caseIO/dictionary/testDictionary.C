@@ -277,6 +277,9 @@ solvers
     EXPECT_EQ(s.subDict("UFinal").get<std::string>("solver"), "d"); // "U.*" is the later match
     EXPECT_EQ(s.subDict("kFinal").get<std::string>("solver"), "c");
     EXPECT_EQ(s.subDict("p").get<std::string>("solver"), "e"); // the literal key first
+    // Quantifiers nested 3 deep are still keys (KeyPattern refuses 4).
+    const Dictionary nested = Dictionary::parse("\"(((U|k)*)*)*Final\" 3;\n");
+    EXPECT_EQ(nested.get<int>("UkUFinal"), 3);
     EXPECT_EQ(s.subDict("T").get<std::string>("solver"), "a");
     EXPECT_TRUE(s.findEntry("alpha.water.*")->isPattern());
     EXPECT_EQ(s.findEntry("T", false), nullptr);
@@ -580,6 +583,9 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
              }() +
              "\" 1;\n",
          2, "", "nested '+'"},
+        // Found by fuzz_dictionary: regcomp's epsilon closures take minutes where quantifiers
+        // nest 4 deep (160 nodes).
+        {"a 1;\n\"(((a*)*){0,15}){0,15}\" 1;\n", 2, "", "quantifiers nested 4 deep"},
     };
     for (const Case& c : cases)
     {
