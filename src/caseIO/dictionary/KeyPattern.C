@@ -22,6 +22,8 @@ public:
     explicit PatternSize(const std::string& p) : p_(p) { nodes_ = alternation(); }
     double nodes() const { return nodes_; }
     int quantifierNesting() const { return deepest_; }
+    // A count {n,m} applied to something that already nests two quantifiers, ((a*)*){0,15}.
+    bool countsNestedQuantifiers() const { return countsNested_; }
 
 private:
     const std::string& p_;
@@ -31,6 +33,7 @@ private:
     int atomNesting_ = 0;  // the quantifier nesting inside the atom just read
     int groupNesting_ = 0; // the deepest nesting in the group being read
     int deepest_ = 0;
+    bool countsNested_ = false;
 
     bool more() const { return pos_ < p_.size(); }
     double alternation()
@@ -59,6 +62,10 @@ private:
         while (more())
         {
             const char c = p_[pos_];
+            if (c == '{' && nesting >= 2)
+            {
+                countsNested_ = true;
+            }
             if (c == '*' || c == '?' || c == '+' || c == '{')
             {
                 ++nesting;
@@ -169,21 +176,6 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
             ++i; // an escaped backslash is not the start of a back-reference
         }
     }
-    // regcomp expands x+ into x x* and x{n,m} into m copies of x, nested ones multiplied (the
-    // fuzzer found "1++++...": each + doubles the tree, gigabytes by 30 of them), so the size of
-    // the expanded tree is estimated first (PatternSize below) and bounded: "x{1,9999}" still made
-    // regexec take 1.5 GB; the keys of real cases have tens of nodes.
-    const PatternSize size(pattern);
-    if (size.nodes() > 1e3)
-    {
-        fail("its quantifiers (+, {n,m}) would expand it beyond 1000 nodes");
-    }
-    // The fuzzer found "(((a*)*){0,15}){0,15}": 160 nodes, but regcomp computes its epsilon
-    // closures for minutes (glibc 2.36; ((a*)*){0,400}, nesting 3, takes 0.2 s).
-    if (size.quantifierNesting() > 3)
-    {
-        fail("quantifiers nested more than 3 deep (as in (((a*)*)*)*) are not supported in keys");
-    }
     int flags = REG_EXTENDED | REG_NOSUB;
     std::string body = pattern;
     if (body.rfind("(?i)", 0) == 0)
@@ -193,6 +185,28 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
     }
     // Anchored: a key pattern matches the whole look-up keyword.
     const std::string anchored = "^(" + body + ")$";
+    // regcomp expands x+ into x x* and x{n,m} into m copies of x, nested ones multiplied (the
+    // fuzzer found "1++++...": each + doubles the tree, gigabytes by 30 of them), so the size of
+    // the expanded tree is estimated first (PatternSize below) and bounded: "x{1,9999}" still made
+    // regexec take 1.5 GB; the keys of real cases have tens of nodes.
+    // The size is that of the anchored pattern, which regcomp compiles: an unmatched ')' in the key
+    // closes the anchoring group there, so that a count after it repeats everything before (the
+    // fuzzer's "((a.)*){0,135}){0,15}").
+    const PatternSize size(anchored);
+    if (size.nodes() > 1e3)
+    {
+        fail("its quantifiers (+, {n,m}) would expand it beyond 1000 nodes");
+    }
+    // The fuzzer found "(((a*)*){0,15}){0,15}": 160 nodes, but regcomp computes its epsilon
+    // closures for minutes (glibc 2.36), and "((a*)*){0,15}" within a long key still 0.2 s
+    // (20 s under AddressSanitizer), where "((a*)*)*b" takes microseconds: counts of nested
+    // quantifiers and nesting beyond 3 are refused; the keys of real cases nest at most 1
+    // ("(U|k).*").
+    if (size.quantifierNesting() > 3 || size.countsNestedQuantifiers())
+    {
+        fail("quantifiers nested more than 3 deep, or a count {n,m} of nested quantifiers (as "
+             "in ((a*)*){2}), are not supported in keys");
+    }
     const int rc = regcomp(&compiled_, anchored.c_str(), flags);
     if (rc != 0)
     {

@@ -277,8 +277,8 @@ solvers
     EXPECT_EQ(s.subDict("UFinal").get<std::string>("solver"), "d"); // "U.*" is the later match
     EXPECT_EQ(s.subDict("kFinal").get<std::string>("solver"), "c");
     EXPECT_EQ(s.subDict("p").get<std::string>("solver"), "e"); // the literal key first
-    // Quantifiers nested 3 deep are still keys (KeyPattern refuses 4).
-    const Dictionary nested = Dictionary::parse("\"(((U|k)*)*)*Final\" 3;\n");
+    // Quantifiers nested 3 deep are still keys (KeyPattern refuses 4, and counts of nested ones).
+    const Dictionary nested = Dictionary::parse("\"(((U|k)*)*)+Final{1,2}\" 3;\n");
     EXPECT_EQ(nested.get<int>("UkUFinal"), 3);
     EXPECT_EQ(s.subDict("T").get<std::string>("solver"), "a");
     EXPECT_TRUE(s.findEntry("alpha.water.*")->isPattern());
@@ -584,8 +584,12 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
              "\" 1;\n",
          2, "", "nested '+'"},
         // Found by fuzz_dictionary: regcomp's epsilon closures take minutes where quantifiers
-        // nest 4 deep (160 nodes).
+        // nest 4 deep (160 nodes), and seconds for a count of nested ones.
         {"a 1;\n\"(((a*)*){0,15}){0,15}\" 1;\n", 2, "", "quantifiers nested 4 deep"},
+        {"a 1;\n\"x((a*)*){0,15}y\" 1;\n", 2, "", "a count of nested quantifiers"},
+        // ... and an unmatched ')' that closes the anchoring group, so that the count after it
+        // repeats the whole key: "((a.)*){0,135}){0,15}" took gigabytes.
+        {"a 1;\n\"((a.)*){0,135}){0,15}\" 1;\n", 2, "", "a count after an unmatched ')'"},
     };
     for (const Case& c : cases)
     {
