@@ -10,6 +10,61 @@ namespace scour
 namespace
 {
 
+// The position after the bracket expression whose '[' is just before "at" (p.size() when it is
+// not closed): a ']' first, or after '^', is a member; [:class:] and the like hold no ']'; a
+// backslash inside is an ordinary member (POSIX), not an escape.
+std::size_t afterBracketExpression(const std::string& p, std::size_t at)
+{
+    if (at < p.size() && p[at] == '^')
+    {
+        ++at;
+    }
+    if (at < p.size() && p[at] == ']')
+    {
+        ++at;
+    }
+    while (at < p.size() && p[at] != ']')
+    {
+        if (p[at] == '[' && at + 1 < p.size() &&
+            (p[at + 1] == ':' || p[at + 1] == '.' || p[at + 1] == '='))
+        {
+            const std::size_t close = p.find(']', at + 2);
+            at = close == std::string::npos ? p.size() : close;
+        }
+        at += at < p.size() ? 1 : 0;
+    }
+    return at < p.size() ? at + 1 : at;
+}
+
+// Why the parentheses of a key do not balance ("" when they do), counted outside bracket
+// expressions and escapes.  glibc reads a ')' without its '(' as closing the "^(" that anchors
+// the key (below): "x)|y" would match every keyword that starts with x.
+std::string unbalancedParentheses(const std::string& p)
+{
+    int depth = 0;
+    for (std::size_t at = 0; at < p.size();)
+    {
+        const char c = p[at++];
+        if (c == '\\')
+        {
+            at += at < p.size() ? 1 : 0;
+        }
+        else if (c == '[')
+        {
+            at = afterBracketExpression(p, at);
+        }
+        else if (c == '(')
+        {
+            ++depth;
+        }
+        else if (c == ')' && --depth < 0)
+        {
+            return "a ')' without its '(' (write \\) or [)] for the character)";
+        }
+    }
+    return depth > 0 ? "a '(' without its ')'" : "";
+}
+
 // The size of the tree regcomp builds for an extended regular expression, written by hand (no
 // library estimates it): a recursive descent over alternation, concatenation, quantified atoms
 // and groups, where x+ counts 2 |x| + 1, x{n,m} counts max(n, m, 1) |x| and x* or x? |x| + 1.
@@ -111,27 +166,7 @@ private:
         }
         else if (c == '[')
         {
-            // A bracket expression is one node: skip to its closing ']' (a ']' first, or after
-            // '^', is a member; [:class:] and the like hold no ']').
-            if (more() && p_[pos_] == '^')
-            {
-                ++pos_;
-            }
-            if (more() && p_[pos_] == ']')
-            {
-                ++pos_;
-            }
-            while (more() && p_[pos_] != ']')
-            {
-                if (p_[pos_] == '[' && pos_ + 1 < p_.size() &&
-                    (p_[pos_ + 1] == ':' || p_[pos_ + 1] == '.' || p_[pos_ + 1] == '='))
-                {
-                    const std::size_t close = p_.find(']', pos_ + 2);
-                    pos_ = close == std::string::npos ? p_.size() : close;
-                }
-                ++pos_;
-            }
-            pos_ += more() ? 1 : 0;
+            pos_ = afterBracketExpression(p_, pos_); // one node
         }
         else if (c == '(')
         {
@@ -182,6 +217,11 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
     {
         flags |= REG_ICASE;
         body = body.substr(4);
+    }
+    const std::string unbalanced = unbalancedParentheses(body);
+    if (!unbalanced.empty())
+    {
+        fail("unbalanced parentheses: " + unbalanced);
     }
     // Anchored: a key pattern matches the whole look-up keyword.
     const std::string anchored = "^(" + body + ")$";

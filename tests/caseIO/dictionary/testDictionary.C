@@ -315,6 +315,68 @@ TEST(Dictionary, NestedQuantifierKeysMatchInPolynomialTime)
     EXPECT_LT(seconds, 2.0);
 }
 
+// A key is compiled as "^(" + key + ")$", and glibc reads a ')' without its '(' as closing that
+// anchoring group ("x)|y" matched every keyword that starts with x): unbalanced parentheses,
+// counted outside bracket expressions and escapes, are refused with the file, line and key.
+TEST(Dictionary, UnbalancedParenthesesInRegexKeysAreRefused)
+{
+    const FatalIOError e = parseError("a 1;\n\"x)|y\" 2;\n", "/case/system/fvSchemes");
+    EXPECT_EQ(e.file(), "/case/system/fvSchemes");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.keyword(), "x)|y");
+    EXPECT_EQ(std::string(e.what()),
+              "--> FOAM FATAL IO ERROR: invalid regular expression key \"x)|y\": unbalanced "
+              "parentheses: a ')' without its '(' (write \\) or [)] for the character) in file "
+              "\"/case/system/fvSchemes\" at line 2");
+    struct Case
+    {
+        std::string key; // as written in the file, between the quotes
+        const char* why; // a part of the message
+    };
+    const Case cases[] = {
+        {"(a", "a '(' without its ')'"},
+        {"((U|k)Final", "a '(' without its ')'"},
+        {"a)(b", "a ')' without its '('"},
+        {"[(]x)", "a ')' without its '('"},  // the '(' of the bracket expression is a character
+        {"\\(x)", "a ')' without its '('"},  // so is an escaped one
+        {"(?i)x)", "a ')' without its '('"}, // after the case-insensitive prefix
+        {"[[:alpha:]])", "a ')' without its '('"}, // a class's ']' does not close the bracket
+        // The fuzzer's finds with an unmatched ')' (MalformedInputGivesErrorAtTheRightLine's
+        // table) are refused for it now; their balanced forms still by the bounds on the
+        // expansion and the nesting.
+        {"((a.)*){0,135}){0,15}", "unbalanced parentheses"},
+        {"(((a.)*){0,135}){0,15}", "beyond 1000 nodes"},
+        {"(((a.)*){0,2}){0,15}", "a count {n,m} of nested quantifiers"},
+        {"(1)|1" + std::string(90, '+') + ")|uu{", "unbalanced parentheses"},
+        {"(1)|1" + std::string(90, '+') + "|uu", "beyond 1000 nodes"},
+    };
+    for (const Case& c : cases)
+    {
+        SCOPED_TRACE(c.key);
+        const FatalIOError f = parseError("a 1;\n\n\"" + c.key + "\" 1;\n");
+        EXPECT_EQ(f.line(), 3);
+        EXPECT_EQ(f.keyword(), c.key);
+        EXPECT_NE(f.message().find(c.why), std::string::npos) << f.what();
+    }
+    // Balanced keys with the character ')' (or '(') in a bracket expression or escaped: accepted,
+    // and they match the character, only there.
+    const Dictionary d = Dictionary::parse("\"f[)](a|b)\" 1;\n\"g\\)(c|d)\\(\" 2;\n"
+                                           "\"[]()]+\" 3;\n\"(?i)h[^)]\\)\" 4;\n");
+    EXPECT_EQ(d.get<int>("f)a"), 1);
+    EXPECT_EQ(d.get<int>("f)b"), 1);
+    EXPECT_EQ(d.findEntry("fa"), nullptr);
+    EXPECT_EQ(d.findEntry("f)"), nullptr);
+    EXPECT_EQ(d.get<int>("g)c("), 2);
+    EXPECT_EQ(d.get<int>("g)d("), 2);
+    EXPECT_EQ(d.findEntry("g)c"), nullptr);
+    EXPECT_EQ(d.findEntry("gc("), nullptr);
+    EXPECT_EQ(d.get<int>("()"), 3);
+    EXPECT_EQ(d.get<int>(")]("), 3);
+    EXPECT_EQ(d.findEntry("(x)"), nullptr);
+    EXPECT_EQ(d.get<int>("Hx)"), 4);
+    EXPECT_EQ(d.findEntry("h))"), nullptr);
+}
+
 TEST(Dictionary, MacrosAndScopes)
 {
     const Dictionary d = Dictionary::parse(R"(
@@ -587,8 +649,10 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         // nest 4 deep (160 nodes), and seconds for a count of nested ones.
         {"a 1;\n\"(((a*)*){0,15}){0,15}\" 1;\n", 2, "", "quantifiers nested 4 deep"},
         {"a 1;\n\"x((a*)*){0,15}y\" 1;\n", 2, "", "a count of nested quantifiers"},
-        // ... and an unmatched ')' that closes the anchoring group, so that the count after it
-        // repeats the whole key: "((a.)*){0,135}){0,15}" took gigabytes.
+        // ... and an unmatched ')' that closed the anchoring group, so that the count after it
+        // repeated the whole key: "((a.)*){0,135}){0,15}" took gigabytes (now refused for the
+        // unbalanced parentheses, as the two stacked '+' above: see
+        // UnbalancedParenthesesInRegexKeysAreRefused).
         {"a 1;\n\"((a.)*){0,135}){0,15}\" 1;\n", 2, "", "a count after an unmatched ')'"},
     };
     for (const Case& c : cases)
