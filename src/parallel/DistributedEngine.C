@@ -781,16 +781,7 @@ private:
         }
         lap.to(stats_.unpackSeconds);
         const std::unique_ptr<PendingExchange> y = comm_.startExchange(std::move(tail));
-        lap = Lap{};
-        beginIncoming(all, full);
-        markOwned(in, 0);
-        lap.to(stats_.unpackSeconds);
-        for (int from = x->next(); from >= 0; from = x->next())
-        {
-            lap = Lap{};
-            absorb(in, x->received(from), from, true, false);
-            lap.to(stats_.unpackSeconds);
-        }
+        receiveMigration(in, all, full, *x, false);
         for (int from = y->next(); from >= 0; from = y->next())
         {
             const std::vector<char>& m = y->received(from);
@@ -809,6 +800,25 @@ private:
         stats_.ghostSum += double(ghostCount_);
         stats_.commSeconds += comm_.seconds() - comm0;
         stats_.computeSeconds += (MPI_Wtime() - start) - (comm_.seconds() - comm0);
+    }
+
+    // The migration's incoming side: this rank's own share (beginIncoming, then the ids of its
+    // owned particles), then each message of x as it arrives.  withTail: rank 0 reads the
+    // counts and exclusions at the end of each message (otherwise they travel in an exchange of
+    // their own, the overlapped corrector's "tail").
+    void receiveMigration(Incoming& in, const sph::ParticleSet& all, bool full, PendingExchange& x,
+                          bool withTail)
+    {
+        Lap lap;
+        beginIncoming(all, full);
+        markOwned(in, 0);
+        lap.to(stats_.unpackSeconds);
+        for (int from = x.next(); from >= 0; from = x.next())
+        {
+            lap = Lap{};
+            absorb(in, x.received(from), from, true, withTail);
+            lap.to(stats_.unpackSeconds);
+        }
     }
 
     // Rank 0: a rank's count sent to owners and its exclusions.
@@ -934,16 +944,7 @@ private:
         x->post();
 
         // While the messages travel: the ids and start positions of the particles it keeps.
-        lap = Lap{};
-        beginIncoming(all, full);
-        markOwned(in, 0);
-        lap.to(stats_.unpackSeconds);
-        for (int from = x->next(); from >= 0; from = x->next())
-        {
-            lap = Lap{};
-            absorb(in, x->received(from), from, true);
-            lap.to(stats_.unpackSeconds);
-        }
+        receiveMigration(in, all, full, *x, true);
         stats_.exchangeSeconds += comm_.seconds() - beforeExchange;
         stats_.windowWorkSeconds +=
             (MPI_Wtime() - windowStart) - (comm_.seconds() - beforeExchange);
