@@ -81,6 +81,20 @@ void expectEqual(const StepReductions<float>& a, const StepReductions<float>& b,
     EXPECT_EQ(a.maxViscosity, b.maxViscosity) << what;
 }
 
+// A selection of cells (one flag a cell): the columns of cells whose x index has the parity
+// given (0: the even columns, 1: the odd ones).
+std::vector<std::uint8_t> columnsOfCells(const CellGridView<float>& g, int parity)
+{
+    std::vector<std::uint8_t> cells(g.numCells, 0);
+    for (std::uint32_t key = 0; key < g.numCells; ++key)
+    {
+        int cx = 0, cy = 0, cz = 0;
+        cellCoordinates(key, g, cx, cy, cz);
+        cells[key] = cx % 2 == parity ? 1 : 0;
+    }
+    return cells;
+}
+
 } // namespace
 
 TEST(CountedReduction, AllNoneHalvesAndSingleParticles)
@@ -151,13 +165,7 @@ TEST(RestrictToCells, TwoPartsGiveBitwiseTheSinglePass)
     const Evaluated a = evaluated(false);
     const Evaluated b = evaluated(false);
     const CellGridView<float> g = makeCellGrid(a.p);
-    std::vector<std::uint8_t> even(g.numCells, 0), odd(g.numCells, 0);
-    for (std::uint32_t key = 0; key < g.numCells; ++key)
-    {
-        int cx = 0, cy = 0, cz = 0;
-        cellCoordinates(key, g, cx, cy, cz);
-        (cx % 2 == 0 ? even : odd)[key] = 1;
-    }
+    const std::vector<std::uint8_t> even = columnsOfCells(g, 0), odd = columnsOfCells(g, 1);
     a.backend->computeInteraction();
     std::vector<Real4<float>> accA, shiftA, accB, shiftB;
     a.backend->downloadDerivatives(accA, shiftA);
@@ -275,13 +283,7 @@ TEST(KeepCellsAndAppend, TheExchangeZoneThroughTheHostChangesNothing)
     symplecticStep(*a.backend, dt);
     symplecticStep(*b.backend, dt);
     const CellGridView<float> g = makeCellGrid(a.p);
-    std::vector<std::uint8_t> even(g.numCells, 0), odd(g.numCells, 0);
-    for (std::uint32_t key = 0; key < g.numCells; ++key)
-    {
-        int cx = 0, cy = 0, cz = 0;
-        cellCoordinates(key, g, cx, cy, cz);
-        (cx % 2 == 0 ? even : odd)[key] = 1;
-    }
+    const std::vector<std::uint8_t> even = columnsOfCells(g, 0), odd = columnsOfCells(g, 1);
 
     ParticleSet all, zone;
     b.backend->downloadParticles(all);
