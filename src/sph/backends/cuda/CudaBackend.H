@@ -223,6 +223,12 @@ private:
     // marked into selected_ (CUB DeviceSelect::Flagged over the flags of a kernel), their count
     // (synchronises).
     unsigned selectCells(const std::vector<std::uint8_t>& cells) const;
+    // downloadParticles, downloadCells: "rows" particles of the device state to the host, in the
+    // device order of the rows.  fetch(buffer, host) copies the rows (all of them, or the
+    // selected ones) of one device array into a host vector; the conversion (positions from the
+    // cell keys and offsets, fixed walls, ghost offsets, the optional state) is the same.
+    template <class Fetch>
+    void downloadRows(unsigned rows, const Fetch& fetch, ParticleSet& particles) const;
     mutable DeviceBuffer<std::uint8_t> selectCells_{"cell selection (parallel exchange)"};
     mutable DeviceBuffer<std::uint8_t> selectFlags_{"selected particles' flags"};
     mutable DeviceBuffer<std::uint32_t> selected_{"selected particles' indices"};

@@ -976,23 +976,24 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     excludedKnown_ = false; // particles may start outside the grid: the first sort counts
 }
 
-template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps) const
+template <class Real>
+template <class Fetch>
+void CudaBackend<Real>::downloadRows(unsigned rows, const Fetch& fetch, ParticleSet& ps) const
 {
-    const unsigned n = n_;
     std::vector<std::uint32_t> keys;
     std::vector<Real4<Real>> velRho, relPosMass;
     std::vector<Vec3<Real>> ghost;
-    downloadVector(cellKey_, keys, n, stream_);
-    downloadVector(state_.velRho, velRho, n, stream_);
-    downloadVector(state_.relPosMass, relPosMass, n, stream_);
+    fetch(cellKey_, keys);
+    fetch(state_.velRho, velRho);
+    fetch(state_.relPosMass, relPosMass);
     if (ghostNeeded_)
     {
-        downloadVector(state_.ghostOffset, ghost, n, stream_);
+        fetch(state_.ghostOffset, ghost);
     }
-    ps.resize(n);
-    downloadVector(state_.type, ps.type, n, stream_);
-    downloadVector(state_.id, ps.id, n, stream_);
-    for (unsigned i = 0; i < n; ++i)
+    ps.resize(rows);
+    fetch(state_.type, ps.type);
+    fetch(state_.id, ps.id);
+    for (unsigned i = 0; i < rows; ++i)
     {
         ps.position[i] = fixedWalls_.position(
             ps.id[i], ps.type[i], globalPosition(keys[i], relPosMass[i], grid_, planeY_));
@@ -1009,22 +1010,29 @@ template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps)
     std::vector<std::uint8_t> yielded;
     if (params_.integrator == TimeIntegrator::Verlet)
     {
-        downloadVector(state_.velRho0, velRho0, n, stream_);
+        fetch(state_.velRho0, velRho0);
     }
     if (useStress())
     {
-        downloadVector(state_.stress, stress, n, stream_);
+        fetch(state_.stress, stress);
     }
     if (multiphase())
     {
-        downloadVector(state_.porePressure, pore, n, stream_);
-        downloadVector(sediment_, sediment, n, stream_);
-        downloadVector(yielded_, yielded, n, stream_);
+        fetch(state_.porePressure, pore);
+        fetch(sediment_, sediment);
+        fetch(yielded_, yielded);
     }
-    fillOptionalState(
-        ps, params_, n, velRho0.empty() ? nullptr : velRho0.data(),
-        stress.empty() ? nullptr : stress.data(), pore.empty() ? nullptr : pore.data(),
-        sediment.empty() ? nullptr : sediment.data(), yielded.empty() ? nullptr : yielded.data());
+    // An array of a model that is off stays empty: null, fillOptionalState leaves it out.
+    const auto rowsOf = [](const auto& host) { return host.empty() ? nullptr : host.data(); };
+    fillOptionalState(ps, params_, rows, rowsOf(velRho0), rowsOf(stress), rowsOf(pore),
+                      rowsOf(sediment), rowsOf(yielded));
+}
+
+template <class Real> void CudaBackend<Real>::downloadParticles(ParticleSet& ps) const
+{
+    const unsigned n = n_;
+    downloadRows(
+        n, [&](const auto& buffer, auto& host) { downloadVector(buffer, host, n, stream_); }, ps);
 }
 
 // --- cell selections (a parallel rank's exchange, src/parallel)
@@ -1124,53 +1132,11 @@ void CudaBackend<Real>::downloadCells(const std::vector<std::uint8_t>& cells, Pa
 {
     const unsigned m = selectCells(cells);
     const std::uint32_t* sel = selected_.data();
-    std::vector<std::uint32_t> keys;
-    std::vector<Real4<Real>> velRho, relPosMass;
-    std::vector<Vec3<Real>> ghost;
-    downloadSelected(cellKey_.data(), sel, m, selectScratch_, keys, stream_);
-    downloadSelected(state_.velRho.data(), sel, m, selectScratch_, velRho, stream_);
-    downloadSelected(state_.relPosMass.data(), sel, m, selectScratch_, relPosMass, stream_);
-    if (ghostNeeded_)
-    {
-        downloadSelected(state_.ghostOffset.data(), sel, m, selectScratch_, ghost, stream_);
-    }
-    ps.resize(m);
-    downloadSelected(state_.type.data(), sel, m, selectScratch_, ps.type, stream_);
-    downloadSelected(state_.id.data(), sel, m, selectScratch_, ps.id, stream_);
-    for (unsigned i = 0; i < m; ++i)
-    {
-        ps.position[i] = fixedWalls_.position(
-            ps.id[i], ps.type[i], globalPosition(keys[i], relPosMass[i], grid_, planeY_));
-        const Real4<Real>& vr = velRho[i];
-        ps.velocity[i] = {double(vr.x), double(vr.y), double(vr.z)};
-        ps.density[i] = double(vr.w);
-        ps.mass[i] = double(relPosMass[i].w);
-        const Vec3<Real> go = ghostNeeded_ ? ghost[i] : hostGhostOffset(ps.id[i]);
-        ps.ghostOffset[i] = {double(go.x), double(go.y), double(go.z)};
-    }
-    std::vector<Real4<Real>> velRho0, sediment;
-    std::vector<SymTensor<Real>> stress;
-    std::vector<Real> pore;
-    std::vector<std::uint8_t> yielded;
-    if (params_.integrator == TimeIntegrator::Verlet)
-    {
-        downloadSelected(state_.velRho0.data(), sel, m, selectScratch_, velRho0, stream_);
-    }
-    if (useStress())
-    {
-        downloadSelected(state_.stress.data(), sel, m, selectScratch_, stress, stream_);
-    }
-    if (multiphase())
-    {
-        downloadSelected(state_.porePressure.data(), sel, m, selectScratch_, pore, stream_);
-        downloadSelected(sediment_.data(), sel, m, selectScratch_, sediment, stream_);
-        downloadSelected(yielded_.data(), sel, m, selectScratch_, yielded, stream_);
-    }
-    const bool verlet = params_.integrator == TimeIntegrator::Verlet;
-    fillOptionalState(ps, params_, m, verlet ? velRho0.data() : nullptr,
-                      useStress() ? stress.data() : nullptr, multiphase() ? pore.data() : nullptr,
-                      multiphase() ? sediment.data() : nullptr,
-                      multiphase() ? yielded.data() : nullptr);
+    downloadRows(
+        m,
+        [&](const auto& buffer, auto& host)
+        { downloadSelected(buffer.data(), sel, m, selectScratch_, host, stream_); },
+        ps);
 }
 
 template <class Real>
