@@ -6,6 +6,7 @@
 // Backend::restrictToCells (the overlap of the interior with the exchange): the interaction and
 // the integration done in two parts, a set of cells and then the others, give bitwise what one
 // pass over all particles gives, and a part leaves the other cells' particles untouched.
+#include "../sph/SedimentTestCase.H"
 #include "../sph/SphTestCases.H"
 
 #include "backends/BackendFactory.H"
@@ -352,4 +353,89 @@ TEST(KeepCellsAndAppend, TheExchangeZoneThroughTheHostChangesNothing)
     EXPECT_EQ(b.backend->particleCount(), 0u);
     EXPECT_THROW(b.backend->downloadCells(std::vector<std::uint8_t>(3, 1), zone),
                  std::invalid_argument);
+}
+
+namespace
+{
+
+// One Verlet step as Simulation takes it (the lagged stress and the sediment state after the
+// forces).
+void verletStep(Backend<float>& b, float dt, IntegrationStage stage)
+{
+    b.sortParticles();
+    b.computeBoundaryDensity();
+    b.computeInteraction();
+    b.updateSpsStress();
+    b.updateSedimentState();
+    b.integrate(stage, dt, 0.0);
+}
+
+} // namespace
+
+// Backend::downloadCells gives its rows the optional state a full download gives them, bitwise:
+// Verlet's previous step, the lagged stress, the pore pressure and the multiphase outputs (the
+// liquid-sediment case of SedimentTestCase.H under Verlet, after three steps).
+TEST(DownloadCells, TheRowsCarryTheirOptionalState)
+{
+    Case c = waterOverBed();
+    c.params.integrator = TimeIntegrator::Verlet;
+    for (std::size_t i = 0; i < c.particles.size(); ++i)
+    {
+        c.particles.id[i] = std::uint32_t(i);
+    }
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> g = makeCellGrid(p);
+    const std::unique_ptr<Backend<float>> b = makeBackend<float>(testBackend());
+    b->setParameters(p, g);
+    b->uploadParticles(c.particles);
+    const float dt = 1e-4f; // below the CFL limit 0.2 h / c0 = 1.5e-4 s of the case
+    verletStep(*b, dt, IntegrationStage::VerletEuler);
+    verletStep(*b, dt, IntegrationStage::Verlet);
+    verletStep(*b, dt, IntegrationStage::Verlet);
+
+    ParticleSet all, zone;
+    b->downloadParticles(all);
+    const std::vector<std::uint8_t> even = columnsOfCells(g, 0);
+    b->downloadCells(even, zone);
+    std::vector<std::size_t> rows;
+    for (std::size_t i = 0; i < all.size(); ++i)
+    {
+        if (even[cellKeyOfPosition(all.position[i], g)] != 0)
+        {
+            rows.push_back(i);
+        }
+    }
+    ASSERT_GT(rows.size(), 0u);
+    ASSERT_EQ(zone.size(), rows.size());
+    for (const std::size_t size :
+         {zone.previousVelocity.size(), zone.previousDensity.size(), zone.stress.size(),
+          zone.porePressure.size(), zone.skeletonPressure.size(), zone.apparentViscosity.size(),
+          zone.volumeFraction.size(), zone.strainRate.size(), zone.yielded.size()})
+    {
+        ASSERT_EQ(size, zone.size());
+    }
+    std::size_t stressed = 0, pressured = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+    {
+        const std::size_t i = rows[k];
+        ASSERT_EQ(zone.id[k], all.id[i]) << "row " << k;
+        EXPECT_EQ(zone.previousVelocity[k].x, all.previousVelocity[i].x) << zone.id[k];
+        EXPECT_EQ(zone.previousVelocity[k].z, all.previousVelocity[i].z) << zone.id[k];
+        EXPECT_EQ(zone.previousDensity[k], all.previousDensity[i]) << zone.id[k];
+        EXPECT_EQ(zone.stress[k].xx, all.stress[i].xx) << zone.id[k];
+        EXPECT_EQ(zone.stress[k].xz, all.stress[i].xz) << zone.id[k];
+        EXPECT_EQ(zone.stress[k].zz, all.stress[i].zz) << zone.id[k];
+        EXPECT_EQ(zone.porePressure[k], all.porePressure[i]) << zone.id[k];
+        EXPECT_EQ(zone.skeletonPressure[k], all.skeletonPressure[i]) << zone.id[k];
+        EXPECT_EQ(zone.apparentViscosity[k], all.apparentViscosity[i]) << zone.id[k];
+        EXPECT_EQ(zone.volumeFraction[k], all.volumeFraction[i]) << zone.id[k];
+        EXPECT_EQ(zone.strainRate[k], all.strainRate[i]) << zone.id[k];
+        EXPECT_EQ(zone.yielded[k], all.yielded[i]) << zone.id[k];
+        stressed += zone.stress[k].xz != 0 ? 1 : 0;
+        pressured += zone.porePressure[k] != 0 ? 1 : 0;
+    }
+    // The state compared is not all zeros.
+    EXPECT_GT(stressed, 0u);
+    EXPECT_GT(pressured, 0u);
 }
