@@ -126,14 +126,19 @@ bool FunctionObject::due(const StepInfo& s)
     return false;
 }
 
-void FunctionObject::afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
+bool FunctionObject::dueAfter(const StepInfo& step)
 {
     // The interval counters advance only while active (OpenFOAM's timeControl::execute).
     if (step.time < timeStart_ || step.time > timeEnd_)
     {
-        return;
+        return false;
     }
-    if (due(step))
+    return due(step);
+}
+
+void FunctionObject::afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
+{
+    if (dueAfter(step))
     {
         write(step, cloud, log);
     }
@@ -169,12 +174,28 @@ FunctionObjectList::FunctionObjectList(const Dictionary& controlDict, const RunC
     }
 }
 
-void FunctionObjectList::afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
+std::size_t FunctionObjectList::afterStep(const StepInfo& step, CloudAccess& cloud,
+                                          std::ostream& log)
 {
+    std::vector<FunctionObject*> due;
+    SampledRegion region;
     for (auto& f : functions_)
     {
-        f->afterStep(step, cloud, log);
+        if (f->dueAfter(step))
+        {
+            due.push_back(f.get());
+            region.add(f->region());
+        }
     }
+    if (!due.empty())
+    {
+        cloud.restrictTo(region);
+    }
+    for (FunctionObject* f : due)
+    {
+        f->execute(step, cloud, log);
+    }
+    return due.size();
 }
 
 } // namespace scour::functionObjects

@@ -23,7 +23,10 @@
 // clockTime/cpuTime: when label(seconds/writeInterval) increases; none: never.  executeControl
 // and executeInterval are accepted for compatibility: the functions here compute when they write.
 // Output goes to postProcessing/<name>/<startTime>/ (the run's start time, as OpenFOAM does).
+// A function may declare the part of the domain it reads (region(), SampledRegion.H): the run
+// then fetches only the particles there (a GPU run: a few cells instead of every particle).
 
+#include "SampledRegion.H"
 #include "SphCloud.H"
 
 #include <cstdint>
@@ -59,7 +62,13 @@ class CloudAccess
 {
 public:
     virtual ~CloudAccess() = default;
+    // The particles, at least those within the region of the last restrictTo (all of them when
+    // there was none).
     virtual const sphCase::SphCloudData& cloud() = 0;
+    // FunctionObjectList::afterStep tells, before the functions due at a step run, the union of
+    // their regions: cloud() may then hold only the particles near it.  Default: ignored (the
+    // whole cloud).
+    virtual void restrictTo(const SampledRegion& /*region*/) {}
 };
 
 // What every function gets at construction.
@@ -84,6 +93,17 @@ public:
 
     // Called after every step: write() when active and the write control says so.
     void afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log);
+
+    // afterStep in two parts: whether write() is due after "step" (active and the write
+    // control says so; it advances the control's counters: once a step), and write() itself.
+    bool dueAfter(const StepInfo& step);
+    void execute(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
+    {
+        write(step, cloud, log);
+    }
+
+    // The part of the domain write() reads (SampledRegion.H); default everything.
+    virtual SampledRegion region() const { return SampledRegion::everything(); }
 
     // The common entries every type accepts.
     static const std::vector<std::string>& commonKeywords();
@@ -127,7 +147,9 @@ public:
 
     std::size_t size() const { return functions_.size(); }
     const FunctionObject& operator[](std::size_t i) const { return *functions_[i]; }
-    void afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log);
+    // Every function's afterStep; the union of the regions of those due is given to
+    // cloud.restrictTo first, so that one fetch serves them all.  Returns how many ran.
+    std::size_t afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log);
 
 private:
     std::vector<std::unique_ptr<FunctionObject>> functions_;

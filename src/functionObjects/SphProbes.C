@@ -40,7 +40,7 @@ double outputValue(double v)
 SphProbes::SphProbes(const std::string& name, const Dictionary& dict, const RunContext& context)
     : FunctionObject(name, dict, context,
                      {"fields", "probeLocations", "interfaceHeight", "heightLocations", "alpha",
-                      "direction", "spacing"}),
+                      "direction", "spacing", "regionDownload"}),
       case_(sampling::readSamplingCase(context.caseDir))
 {
     fields_ = dict.getOrDefault<std::vector<std::string>>("fields", {"p", "U"});
@@ -95,6 +95,60 @@ SphProbes::SphProbes(const std::string& name, const Dictionary& dict, const RunC
     }
     gHat_ = {g.x(), g.y(), g.z()};
     spacing_ = dict.getCheckOrDefault<double>("spacing", case_.dp / 4, positive(), "> 0");
+    regionDownload_ = dict.getOrDefault<bool>("regionDownload", true);
+}
+
+SampledRegion SphProbes::region() const
+{
+    if (!regionDownload_)
+    {
+        return SampledRegion::everything();
+    }
+    const sampling::SamplingKernel kernel = case_.kernel();
+    const double support = kernel.support(), inf = std::numeric_limits<double>::infinity();
+    // In 2-D the sampler ignores the coordinate normal to the plane (SamplingKernel::project):
+    // the boxes span it.
+    const int normal = kernel.normalAxis();
+    const auto around = [&](const Point& x, int unbounded)
+    {
+        RegionBox b;
+        for (int a = 0; a < 3; ++a)
+        {
+            const auto k = std::size_t(a);
+            const bool open = a == normal || a == unbounded;
+            b.min[k] = open ? -inf : x[k] - support;
+            b.max[k] = open ? inf : x[k] + support;
+        }
+        return b;
+    };
+    SampledRegion r;
+    for (const Point& x : probes_)
+    {
+        r.add(around(x, -1));
+    }
+    if (!heightLocations_.empty())
+    {
+        // The column of a line along a case axis (in the plane in 2-D); any other line crosses
+        // the domain obliquely: everything.
+        int axis = -1, nonZero = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+            if (gHat_[std::size_t(a)] != 0)
+            {
+                axis = a;
+                ++nonZero;
+            }
+        }
+        if (nonZero != 1 || axis == normal)
+        {
+            return SampledRegion::everything();
+        }
+        for (const Point& x : heightLocations_)
+        {
+            r.add(around(x, axis));
+        }
+    }
+    return r;
 }
 
 void SphProbes::openFiles()
@@ -174,13 +228,23 @@ void SphProbes::sample(double time, const std::string& timeName, const sphCase::
     for (const Point& location : heightLocations_)
     {
         const Eigen::Vector3d x0 = toEigen(location);
+        // The extent of the particles within the support of the line (those that reach its
+        // samples): the same from the whole cloud as from a region download of the column.
         double lo = 0, hi = 0;
+        bool found = false;
+        const double support2 = kernel.support() * kernel.support();
         for (std::size_t j = 0; j < cloud.size(); ++j)
         {
-            const double s =
-                (kernel.project(toEigen(cloud.position[j])) - kernel.project(x0)).dot(up);
-            lo = j == 0 ? s : std::min(lo, s);
-            hi = j == 0 ? s : std::max(hi, s);
+            const Eigen::Vector3d d =
+                kernel.project(toEigen(cloud.position[j])) - kernel.project(x0);
+            const double s = d.dot(up);
+            if ((d - s * up).squaredNorm() >= support2)
+            {
+                continue;
+            }
+            lo = found ? std::min(lo, s) : s;
+            hi = found ? std::max(hi, s) : s;
+            found = true;
         }
         lo -= kernel.support();
         hi += kernel.support();

@@ -17,6 +17,8 @@
 //       alpha           alpha.water;        // the phase of the water level (or alpha.sediment)
 //       direction       (0 -1 0);           // default: constant/g
 //       spacing         0.00125;            // sample spacing along the lines (default dp/4)
+//       regionDownload  yes;                // fetch only the particles near the probes and
+//                                           // lines (default yes; no: every particle)
 //   }
 //
 // Output: postProcessing/<name>/<start time>/<field> (probes layout: p, U, ...), height.dat and
@@ -29,7 +31,8 @@
 //
 // Water level: the same definition as interfaceHeight's on a mesh, with the phase fraction of
 // the particles for alpha.  Along the line through the location in the gravity direction, from
-// 2h below the lowest particle to 2h above the highest, alpha is sampled every `spacing`; the
+// 2h below the lowest particle within 2h of the line to 2h above the highest (the location
+// alone when there is none), alpha is sampled every `spacing`; the
 // bed (interfaceHeight's "boundary") is the top of the highest stretch below the location where
 // the wall particles fill at least half the kernel support (S_boundary / S_ref >= 1/2: the
 // surface of a DBC wall, as a half-full support is the surface of a half-space), or the start of
@@ -39,6 +42,14 @@
 // At a free surface alpha falls from 1 to 0 over 2h, symmetrically about the surface to the
 // lattice's discreteness (S(H + u) + S(H - u) = S_ref for a half-space), so hB is the depth of
 // the water column.
+//
+// Region (FunctionObject::region, SampledRegion.H): a probe reads the particles within 2h of it,
+// a water level those within 2h of its line, and nothing else; in scourSphFoam only the cells
+// around the box of each probe (+-2h) and the column of each line (+-2h across, unbounded along)
+// are downloaded from the engine.  A line that is not along a case axis reads everything, as
+// does regionDownload no (the comparison of tests/solver/testFunctionObjectRegions.C).  The
+// results are the same bit for bit either way (the sampler's cells do not depend on which
+// particles it holds: sampling/ParticleSampler.H).
 
 #include "FunctionObject.H"
 #include "PostProcessingFiles.H"
@@ -72,6 +83,8 @@ public:
     const std::vector<Point>& probeLocations() const { return probes_; }
     const std::vector<Point>& heightLocations() const { return heightLocations_; }
 
+    SampledRegion region() const override;
+
 private:
     void write(const StepInfo& step, CloudAccess& cloud, std::ostream& log) override;
     void openFiles();
@@ -84,6 +97,7 @@ private:
     bool sediment_ = false; // the water level of alpha.sediment (else alpha.water)
     Point gHat_{0, -1, 0};
     double spacing_ = 0;
+    bool regionDownload_ = true;
 
     std::vector<std::unique_ptr<ProbesFileWriter>> probeFiles_;
     std::unique_ptr<InterfaceHeightWriter> heightFile_;

@@ -87,6 +87,11 @@ ParticleSampler::ParticleSampler(const std::vector<std::array<double, 3>>& posit
     // Cells of size 2h; a sparse cloud spread far (a few stray particles) gets larger cells so
     // that the grid stays within max(8 n, 2^20) cells: the search stays correct (cells only grow
     // beyond the support), it merely looks at more candidates.
+    // The cells are those of the lattice of cell size through the coordinate origin (the grid
+    // is the range of them that the particles occupy), so that a particle's cell, and with it
+    // the order of the sums at a point, does not depend on the other particles: a cloud that
+    // holds only the particles near the points (scourSphFoam's region downloads) gives the
+    // same sums bit for bit, as long as the cell size is the same (not enlarged).
     cellSize_ = kernel_.support();
     const double maxCells = std::max(8.0 * double(n), double(1 << 20));
     for (;;)
@@ -94,7 +99,7 @@ ParticleSampler::ParticleSampler(const std::vector<std::array<double, 3>>& posit
         double total = 1;
         for (int a = 0; a < 3; ++a)
         {
-            total *= std::floor((hi[a] - lo[a]) / cellSize_) + 1;
+            total *= std::floor(hi[a] / cellSize_) - std::floor(lo[a] / cellSize_) + 1;
         }
         if (total <= maxCells)
         {
@@ -102,10 +107,10 @@ ParticleSampler::ParticleSampler(const std::vector<std::array<double, 3>>& posit
         }
         cellSize_ *= 2;
     }
-    origin_ = lo;
     for (int a = 0; a < 3; ++a)
     {
-        nCells_[a] = int(std::floor((hi[a] - lo[a]) / cellSize_)) + 1;
+        origin_[a] = std::floor(lo[a] / cellSize_);
+        nCells_[a] = int(std::floor(hi[a] / cellSize_) - origin_[a]) + 1;
     }
     const std::size_t nc =
         std::size_t(nCells_[0]) * std::size_t(nCells_[1]) * std::size_t(nCells_[2]);
@@ -150,7 +155,7 @@ std::array<int, 3> ParticleSampler::cellOf(const Eigen::Vector3d& x) const
     {
         // Clamped: points outside the grid search the border cells, which is exact since every
         // particle is inside the grid and a point beyond the border by more than 2h finds nothing.
-        const double q = std::floor((x[a] - origin_[a]) / cellSize_);
+        const double q = std::floor(x[a] / cellSize_) - origin_[a];
         c[std::size_t(a)] = int(std::clamp(q, -1.0, double(nCells_[std::size_t(a)])));
     }
     return c;

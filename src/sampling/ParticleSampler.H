@@ -18,7 +18,9 @@
 //
 // Neighbour search: the particles are counting-sorted into a uniform grid of cubic cells of size
 // 2h (the kernel support), so the particles within 2h of x lie in the 3 x 3 x 3 cells around x's
-// cell (3 x 3 in 2-D, whose normal axis has one cell).  Points are processed in parallel with
+// cell (3 x 3 in 2-D, whose normal axis has one cell).  The cells are those of the lattice
+// through the coordinate origin: a point's sums run over its neighbours in the same order
+// whichever other particles the sampler holds.  Points are processed in parallel with
 // OpenMP; each point's sums are independent, so the result does not depend on the thread count.
 // (The engine's sph/neighbours/CellGrid finds particle-particle pairs on the engine's own
 // particle set and coordinates; this grid answers point queries in case coordinates.)
@@ -107,7 +109,7 @@ private:
     SamplingKernel kernel_;
     int nGroups_;
     double cellSize_ = 0;
-    Eigen::Vector3d origin_{0, 0, 0};
+    Eigen::Vector3d origin_{0, 0, 0}; // the lattice index (floor(x / cellSize)) of cell (0, 0, 0)
     std::array<int, 3> nCells_{1, 1, 1};
     std::vector<std::size_t> cellStart_; // size nCells + 1 (counting sort)
     std::vector<std::size_t> order_;     // sorted slot -> particle index

@@ -5,6 +5,8 @@
 #include "errors/FatalError.H"
 #include "neighbours/CellGrid.H"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -30,7 +32,8 @@ public:
             throw FatalError(e.what());
         }
         sph::finaliseParameters(p_);
-        backend_->setParameters(p_, sph::makeCellGrid(p_));
+        grid_ = sph::makeCellGrid(p_);
+        backend_->setParameters(p_, grid_);
         backend_->uploadParticles(particles);
         hasPrevious_ = particles.previousVelocity.size() == particles.size() &&
                        particles.previousDensity.size() == particles.size();
@@ -136,6 +139,52 @@ public:
         pick(ps.position); // last: the others compare their size with position's
         return ps;
     }
+    sph::ParticleSet particlesNear(const std::vector<EngineBox>& boxes) const override
+    {
+        // The cells of the grid that overlap a box, widened by a thousandth of a cell so that a
+        // particle on a box face is not lost to the rounding of its cell split.  Flagged
+        // (excluded) particles have no cell: downloadCells leaves them out, as particles()
+        // does.
+        std::vector<std::uint8_t> cells(grid_.numCells, 0);
+        const int n[3] = {grid_.nx, grid_.ny, grid_.nz};
+        const double origin[3] = {grid_.origin.x, grid_.origin.y, grid_.origin.z};
+        const double size[3] = {grid_.cellSize.x, grid_.cellSize.y, grid_.cellSize.z};
+        for (const EngineBox& b : boxes)
+        {
+            const double lo[3] = {b.min.x, b.min.y, b.min.z}, hi[3] = {b.max.x, b.max.y, b.max.z};
+            int c0[3], c1[3];
+            bool inside = true;
+            for (int a = 0; a < 3; ++a)
+            {
+                const double margin = 1e-3 * size[a];
+                const double first = std::floor((lo[a] - margin - origin[a]) / size[a]);
+                const double last = std::floor((hi[a] + margin - origin[a]) / size[a]);
+                c0[a] = int(std::max(first, 0.0));
+                c1[a] = int(std::min(last, double(n[a] - 1)));
+                // In 2-D the engine's y is 0 and the grid one cell deep: that cell is taken.
+                if (n[a] == 1 && a == 1 && grid_.dimension == 2)
+                {
+                    c0[a] = c1[a] = 0;
+                }
+                inside = inside && c0[a] <= c1[a];
+            }
+            for (int k = c0[2]; inside && k <= c1[2]; ++k)
+            {
+                for (int j = c0[1]; j <= c1[1]; ++j)
+                {
+                    for (int i = c0[0]; i <= c1[0]; ++i)
+                    {
+                        cells[std::size_t(i) +
+                              std::size_t(n[0]) *
+                                  (std::size_t(j) + std::size_t(n[1]) * std::size_t(k))] = 1;
+                    }
+                }
+            }
+        }
+        sph::ParticleSet near;
+        backend_->downloadCells(cells, near);
+        return near;
+    }
     StepDiagnostics lastStepDiagnostics() const override { return diagnostics_; }
     unsigned particleCount() const override { return backend_->particleCount(); }
     std::string backendName() const override { return backend_->name(); }
@@ -164,6 +213,7 @@ private:
     sph::Parameters<double> params_;
     sph::Parameters<Real> p_;
     std::unique_ptr<sph::Backend<Real>> backend_;
+    sph::CellGridView<Real> grid_; // the grid given to the backend (its cell pointers unused)
     std::vector<sph::ExcludedParticle> excluded_;
     std::unordered_set<std::uint32_t> lastExcludedIds_;
     bool hasPrevious_ = false; // uploaded with Verlet's previous step

@@ -27,6 +27,12 @@ struct StepDiagnostics
     double maxSoundSpeed = 0;
 };
 
+// An axis-aligned box in engine coordinates.
+struct EngineBox
+{
+    sph::Vec3<double> min, max;
+};
+
 class SphEngine
 {
 public:
@@ -48,6 +54,16 @@ public:
     virtual std::vector<sph::ExcludedParticle> takeExcluded() = 0;
 
     virtual sph::ParticleSet particles() const = 0;
+
+    // The particles of particles() whose cell overlaps one of "boxes" (engine coordinates,
+    // bounds may be infinite): all those inside the boxes and the others of their cells, in the
+    // order of particles(), from Backend::downloadCells (on the GPU only these cross PCIe).
+    // The function objects of a step read their regions through it (SphRun.C).  Default: all
+    // of particles() (a parallel run gathers every rank's particles to rank 0).
+    virtual sph::ParticleSet particlesNear(const std::vector<EngineBox>& /*boxes*/) const
+    {
+        return particles();
+    }
     virtual unsigned particleCount() const = 0;
     virtual std::string backendName() const = 0;
     virtual bool doublePrecision() const = 0;

@@ -16,6 +16,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdlib>
@@ -31,27 +32,68 @@ namespace fs = std::filesystem;
 namespace
 {
 
-// The particles of the current step for the function objects, downloaded on first use.
+// The particles of the current step for the function objects, downloaded on first use: only
+// those near the region that the functions due at this step read (SampledRegion.H,
+// SphEngine::particlesNear), or all of them when one of them reads everything.
 class StepCloud final : public functionObjects::CloudAccess
 {
 public:
-    StepCloud(SphEngine& engine, const sphCase::CaseAxes& axes) : engine_(engine), axes_(axes) {}
+    StepCloud(SphEngine& engine, const sphCase::CaseAxes& axes, SphRun::FetchStatistics& stats)
+        : engine_(engine), axes_(axes), stats_(stats)
+    {
+    }
+    void restrictTo(const functionObjects::SampledRegion& region) override
+    {
+        if (cloud_ && !whole_)
+        {
+            cloud_.reset(); // fetched for another region
+        }
+        region_ = region;
+    }
     const sphCase::SphCloudData& cloud() override
     {
         if (!cloud_)
         {
-            const sph::Parameters<double>& p = engine_.parameters();
-            cloud_ = sphCase::fromEngine(engine_.particles(), axes_, p);
+            sph::ParticleSet ps;
+            if (region_.isEverything())
+            {
+                ps = engine_.particles();
+            }
+            else
+            {
+                std::vector<EngineBox> boxes;
+                for (const functionObjects::RegionBox& b : region_.boxes())
+                {
+                    // The case axes map to engine axes without a change of sign (CaseAxes.H).
+                    boxes.push_back({axes_.vectorToEngine(b.min), axes_.vectorToEngine(b.max)});
+                }
+                ps = engine_.particlesNear(boxes);
+            }
+            stats_.add(ps.size(), engine_.particleCount());
+            whole_ = region_.isEverything();
+            cloud_ = sphCase::fromEngine(ps, axes_, engine_.parameters());
         }
         return *cloud_;
     }
-    void set(sphCase::SphCloudData c) { cloud_ = std::move(c); }
-    void reset() { cloud_.reset(); }
+    // The whole cloud of this step (a write time's).
+    void set(sphCase::SphCloudData c)
+    {
+        cloud_ = std::move(c);
+        whole_ = true;
+    }
+    void reset()
+    {
+        cloud_.reset();
+        region_ = functionObjects::SampledRegion::everything();
+    }
 
 private:
     SphEngine& engine_;
     const sphCase::CaseAxes& axes_;
+    SphRun::FetchStatistics& stats_;
+    functionObjects::SampledRegion region_ = functionObjects::SampledRegion::everything();
     std::optional<sphCase::SphCloudData> cloud_;
+    bool whole_ = false;
 };
 
 std::string vec(const std::array<double, 3>& v)
@@ -438,7 +480,7 @@ int SphRun::run()
     log_ << "\nStarting time loop\n\n";
     bool first = true;
     int signalSeen = 0;
-    StepCloud stepCloud(*engine_, case_.axes);
+    StepCloud stepCloud(*engine_, case_.axes, fetches_);
     while (keepRunning())
     {
         applyWriteAlignment();
@@ -493,7 +535,13 @@ int SphRun::run()
             info.writeTime = runTime_->writeTime();
             info.wallSeconds = clocks_.clockTime();
             info.cpuSeconds = clocks_.executionTime();
-            functions_.afterStep(info, stepCloud, log_);
+            const auto start = std::chrono::steady_clock::now();
+            if (functions_.afterStep(info, stepCloud, log_) > 0)
+            {
+                ++fetches_.functionSteps;
+                fetches_.functionSeconds +=
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            }
         }
         const double wall = clocks_.clockTime();
         const double done = time_ - startTime_;
@@ -805,6 +853,20 @@ void SphRun::summary()
     }
     log_ << "    peak memory (RSS)      = " << double(RunClocks::peakResidentBytes()) / 1048576.0
          << " MiB\n";
+    if (fetches_.functionSteps > 0)
+    {
+        log_ << "    function objects       = " << fetches_.functionSteps << " steps, "
+             << 1e3 * fetches_.functionSeconds / double(fetches_.functionSteps)
+             << " ms per step (their particle fetches included)\n";
+    }
+    if (fetches_.fetches > 0)
+    {
+        const double n = double(fetches_.fetches);
+        log_ << "    particles fetched      = " << fetches_.maxFetched << " per fetch at most, "
+             << fetches_.fetched / n << " on average, of " << fetches_.of / n << " ("
+             << 100 * fetches_.fetched / fetches_.of << " %); " << fetches_.fetches
+             << " fetches for the function objects\n";
+    }
     log_ << "    particles excluded     = " << excludedTotal_ << "\n\n";
 }
 

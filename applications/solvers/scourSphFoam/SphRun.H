@@ -51,6 +51,25 @@ public:
     // The time loop; returns the exit code.
     int run();
 
+    // The particles fetched from the engine for the function objects (region downloads where
+    // they declare regions, SampledRegion.H) and the time the functions took, for the summary.
+    struct FetchStatistics
+    {
+        std::uint64_t fetches = 0;
+        double fetched = 0;              // particles, summed over the fetches
+        double of = 0;                   // the engine's particles at those fetches, summed
+        std::size_t maxFetched = 0;      // the most in one fetch
+        std::uint64_t functionSteps = 0; // steps at which a function ran
+        double functionSeconds = 0;      // their wall time, the fetches included
+        void add(std::size_t n, std::size_t total)
+        {
+            ++fetches;
+            fetched += double(n);
+            of += double(total);
+            maxFetched = n > maxFetched ? n : maxFetched;
+        }
+    };
+
 private:
     // Writes the current time directory (and VTK); returns the particles written.
     sphCase::SphCloudData writeCurrentTime();
@@ -106,6 +125,7 @@ private:
     double startTime_ = 0;
     std::uint64_t excludedTotal_ = 0;
     double particleSteps_ = 0;
+    FetchStatistics fetches_;
 
     // Fault handling.
     bool stopOnLimits_ = false; // sphDict limits { action stop; }
