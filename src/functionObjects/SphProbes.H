@@ -47,7 +47,7 @@
 // a water level those within 2h of its line, and nothing else; in scourSphFoam only the cells
 // around the box of each probe (+-2h) and the column of each line (+-2h across, unbounded along)
 // are downloaded from the engine.  A line that is not along a case axis reads everything, as
-// does regionDownload no (the comparison of tests/solver/testFunctionObjectRegions.C).  The
+// does regionDownload no (the comparison of tests/solver/testSphRunRegionDownloads.C).  The
 // results are the same bit for bit either way (the sampler's cells do not depend on which
 // particles it holds: sampling/ParticleSampler.H).
 

@@ -35,3 +35,11 @@ add_dependencies(testReliabilityRuns scourSphFoam)
 scour_add_gtest(testSoak LABELS physics SOURCES testSoak.C LIBS sphCase)
 target_compile_definitions(testSoak PRIVATE SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
 add_dependencies(testSoak scourSphFoam)
+
+# Region downloads of the function objects (issue 8, docs/validation.md): sphProbes' files with
+# only the cells around its probes fetched from the engine against those with every particle.
+scour_add_gtest(testSphRunRegionDownloads LABELS physics SOURCES testSphRunRegionDownloads.C
+    LIBS sphCase)
+target_compile_definitions(testSphRunRegionDownloads PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
+add_dependencies(testSphRunRegionDownloads scourSphFoam)
