@@ -43,3 +43,4 @@ scour_add_gtest(testSphRunRegionDownloads LABELS physics SOURCES testSphRunRegio
 target_compile_definitions(testSphRunRegionDownloads PRIVATE
     SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>")
 add_dependencies(testSphRunRegionDownloads scourSphFoam)
+scour_add_gtest(testSampledRegions LABELS unit SOURCES testSampledRegions.C LIBS functionObjects)

@@ -159,8 +159,8 @@ public:
                 const double margin = 1e-3 * size[a];
                 const double first = std::floor((lo[a] - margin - origin[a]) / size[a]);
                 const double last = std::floor((hi[a] + margin - origin[a]) / size[a]);
-                c0[a] = int(std::max(first, 0.0));
-                c1[a] = int(std::min(last, double(n[a] - 1)));
+                c0[a] = int(std::clamp(first, 0.0, double(n[a])));
+                c1[a] = int(std::clamp(last, -1.0, double(n[a] - 1)));
                 // In 2-D the engine's y is 0 and the grid one cell deep: that cell is taken.
                 if (n[a] == 1 && a == 1 && grid_.dimension == 2)
                 {
