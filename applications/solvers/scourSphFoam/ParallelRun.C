@@ -116,8 +116,12 @@ private:
 // The entries ScourSPH adds to decomposeParDict (OpenFOAM's tools ignore them):
 //   loadBalancing   { every 100; tolerance 0.2; }   // every: steps between rebalances, 0: off
 //   overlapExchange yes;   // the halo exchange travels while the rank does its local share
-//   overlapInterior yes;   // ... and while it evaluates and corrects its interior (Symplectic)
-void readScourEntries(const std::filesystem::path& caseDir, parallel::EngineSetup& s)
+//   overlapInterior yes;   // ... and while it evaluates and corrects its interior (Symplectic);
+//                          // default yes on CPU ranks, no on GPU ranks: there the split is two
+//                          // kernel launches over all the particles (the masked ones return),
+//                          // measured slower (docs/parallel.md, "GPU ranks")
+void readScourEntries(const std::filesystem::path& caseDir, const std::string& backend,
+                      parallel::EngineSetup& s)
 {
     const Dictionary d = Dictionary::read(caseDir / "system" / "decomposeParDict");
     s.balanceEvery = 100;
@@ -131,7 +135,7 @@ void readScourEntries(const std::filesystem::path& caseDir, parallel::EngineSetu
             "tolerance", s.balanceTolerance, [](double v) { return v > 0; }, "> 0");
     }
     s.overlapExchange = d.getOrDefault<bool>("overlapExchange", true);
-    s.overlapInterior = d.getOrDefault<bool>("overlapInterior", true);
+    s.overlapInterior = d.getOrDefault<bool>("overlapInterior", backend != "cuda");
 }
 
 void printStatistics(std::ostream& log, const std::vector<parallel::RankStatistics>& all)
@@ -193,7 +197,7 @@ int runMaster(parallel::Communicator& comm, const ArgList& args, SphRunOptions o
                              " (mpirun -np " + std::to_string(setup.decomposition.subdomains) +
                              ")");
         }
-        readScourEntries(caseDir, setup);
+        readScourEntries(caseDir, backend, setup);
         setup.backend = backend;
         setup.doublePrecision = doublePrecision;
         setup.params = params;
