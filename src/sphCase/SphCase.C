@@ -589,6 +589,31 @@ void checkSupportFitsDomain(const SphCase& c)
     }
 }
 
+// Verlet's velocity update v(n+1) = v(n-1) + 2 dt a(n) is the leapfrog scheme, which amplifies a
+// viscous (diffusive) acceleration at every step whatever dt (its roots for dv/dt = -lambda v have
+// |z| > 1 for lambda > 0); the Euler step every verletEulerEvery steps resets it often enough for
+// water's artificial viscosity, not for a sediment's apparent viscosity near muMax. Measured on
+// tutorials/erodibleDamBreak2D: Verlet's time step falls to a third within 150 steps and sand
+// particles are excluded from 0.014 s on (dp 2 cm; 820 excluded by 1 s at 1 cm), symplectic none.
+void refuseVerletWithSediment(const Dictionary& sphDict, const SphCase& c)
+{
+    if (c.parameters.integrator != sph::TimeIntegrator::Verlet)
+    {
+        return;
+    }
+    for (const PhaseProperties& ph : c.settings.phases)
+    {
+        if (ph.type == "sediment")
+        {
+            sphDict.failAt("timeScheme",
+                           "timeScheme verlet with the sediment phase " + ph.name +
+                               ": Verlet's leapfrog velocity update amplifies the sediment's "
+                               "viscous stress at every step (the run loses particles within "
+                               "tens of steps); use timeScheme symplectic");
+        }
+    }
+}
+
 } // namespace
 
 SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
@@ -598,6 +623,7 @@ SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
     readSphDict(sphDict, c);
     readPhases(sphProperties, c);
     readGravity(gravity, c);
+    refuseVerletWithSediment(sphDict, c);
     return c;
 }
 

@@ -563,6 +563,21 @@ TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
 // bodyForce (system/sphDict): a constant acceleration beside gravity, in case coordinates, mapped
 // onto the engine's axes as gravity is (x-y case: y is the engine's z); a component normal to
 // the plane of a 2-D case is an error naming the keyword.
+// Verlet with a sediment phase is refused at the timeScheme entry (SphCase.C,
+// refuseVerletWithSediment: the leapfrog update amplifies the sediment's viscous stress); Verlet
+// with water alone and symplectic with sediment are accepted.
+TEST(SphCase, VerletWithASedimentPhaseIsRefusedAtTheTimeSchemeEntry)
+{
+    const std::string twoPhase = "phases (water sand); sand { type sediment; }";
+    const std::string e = ioError("dp 0.01;\ntimeScheme verlet;", twoPhase);
+    EXPECT_NE(e.find("timeScheme verlet with the sediment phase sand"), std::string::npos) << e;
+    EXPECT_NE(e.find("\"/case/system/sphDict\" at line 2"), std::string::npos) << e;
+    EXPECT_NE(e.find("timeScheme symplectic"), std::string::npos) << e;
+    EXPECT_EQ(parse("timeScheme verlet;").parameters.integrator, sph::TimeIntegrator::Verlet);
+    EXPECT_EQ(parse("timeScheme symplectic;", twoPhase).parameters.integrator,
+              sph::TimeIntegrator::Symplectic);
+}
+
 TEST(SphCase, BodyForceIsMappedOntoTheEngineInThePlane)
 {
     const SphCase none = parse("");
