@@ -7,6 +7,7 @@
 #include "setup/LatticeFill.H"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -47,7 +48,12 @@ struct Csv
 
 inline Csv readValidationCsv(const std::string& name)
 {
-    const std::string path = std::string(SCOUR_SHARED_DIR) + "/data/validation/" + name;
+    // SCOUR_SHARED_DIR in the environment overrides the configured folder: a test binary built on
+    // another machine and carried to a GPU machine (bench/packForDevice) finds the data there.
+    const char* shared = std::getenv("SCOUR_SHARED_DIR");
+    const std::string path =
+        std::string(shared != nullptr && *shared != '\0' ? shared : SCOUR_SHARED_DIR) +
+        "/data/validation/" + name;
     std::ifstream in(path);
     if (!in)
     {
