@@ -349,24 +349,57 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
         const std::string m =
-            word(rd, "model", "HBP", {"HBP", "HerschelBulkleyPapanastasiou", "Bingham"});
-        ph.rheology = m == "Bingham" ? "Bingham" : "HBP";
+            word(rd, "model", "HBP", {"HBP", "HerschelBulkleyPapanastasiou", "Bingham", "muI"});
+        ph.rheology = m == "Bingham" || m == "muI" ? m : "HBP";
+        // The keywords of the other laws are refused rather than ignored (SedimentRheology.H:
+        // Bingham has no power index nor regularisation; MuIRheology.H: mu(I) has no
+        // consistency, only its friction law and the cap).
+        const std::vector<std::string> hbpOnly{"m", "n"},
+            muIOnly{"muS", "mu2", "I0", "grainDiameter", "grainDensity"};
+        std::vector<std::string> unused = ph.rheology == "HBP" ? muIOnly : hbpOnly;
         if (ph.rheology == "Bingham")
         {
-            // The Bingham law has no power index nor regularisation (SedimentRheology.H).
-            for (const char* unused : {"m", "n"})
+            unused.insert(unused.end(), muIOnly.begin(), muIOnly.end());
+        }
+        if (ph.rheology == "muI")
+        {
+            unused.push_back("mu");
+        }
+        for (const std::string& key : unused)
+        {
+            if (rd.found(key))
             {
-                if (rd.found(unused))
-                {
-                    rd.failAt(unused, std::string("keyword ") + unused +
-                                          " is not used by the Bingham rheology (only by HBP)");
-                }
+                rd.failAt(key,
+                          "keyword " + key + " is not used by the " + ph.rheology + " rheology");
             }
         }
-        rd.checkKeywords({"model", "m", "n", "mu", "muMax"});
+        rd.checkKeywords({"model", "m", "n", "mu", "muMax", "muS", "mu2", "I0", "grainDiameter",
+                          "grainDensity"});
         ph.papanastasiouM = rd.getCheckOrDefault<double>("m", 100.0, positive(), "> 0 s");
         ph.powerIndex = rd.getCheckOrDefault<double>("n", 1.0, positive(), "> 0");
         ph.consistency = rd.getCheckOrDefault<double>("mu", 0.0, nonNegative(), ">= 0 Pa s^n");
+        if (ph.rheology == "muI")
+        {
+            // mu(I) is the friction of the plane of shear: the cone of the shearPlane match.
+            if (ph.yieldMatch != "shearPlane")
+            {
+                pd.failAt("yieldMatch", "the muI rheology needs yieldMatch shearPlane (mu_s is the "
+                                        "friction coefficient of the plane of shear)");
+            }
+            // The defaults: Jop, Forterre & Pouliquen (2006), glass beads (MuIRheology.H); mu_s
+            // from the friction angle, mu_2 with their increment tan(32.76) - tan(20.9).
+            const double degree = std::acos(-1.0) / 180;
+            const double staticDefault = std::tan(ph.frictionAngle * degree);
+            ph.muS = rd.getCheckOrDefault<double>("muS", staticDefault, positive(), "> 0");
+            ph.mu2 = rd.getCheckOrDefault<double>(
+                "mu2", ph.muS + std::tan(32.76 * degree) - std::tan(20.9 * degree),
+                [&](double v) { return v >= ph.muS; }, ">= muS (" + number(ph.muS) + ")");
+            ph.muI0 = rd.getCheckOrDefault<double>("I0", 0.279, positive(), "> 0");
+            ph.grainDiameter =
+                rd.getCheckOrDefault<double>("grainDiameter", 0.5e-3, positive(), "> 0 m");
+            ph.muIGrainDensity =
+                rd.getCheckOrDefault<double>("grainDensity", 0.0, positive(), "> 0 kg/m^3");
+        }
         ph.muMax = rd.getCheckOrDefault<double>("muMax", 1000.0, positive(), "> 0 Pa s");
     }
     {
@@ -487,6 +520,19 @@ void readPhases(const Dictionary& d, SphCase& c)
                 "grainDensity", 2650.0, [&](double v) { return v > water.rho0; }, heavier);
             ph.rho0 = sph::saturatedDensity(ph.porosity, water.rho0, ph.grainDensity);
         }
+        // The inertial number of mu(I) needs the grain density: the phase's, or the rheology's
+        // own where the phase gives rho0.
+        if (ph.rheology == "muI" && ph.muIGrainDensity == 0)
+        {
+            if (ph.grainDensity == 0)
+            {
+                subDictOrEmpty(pd, "rheology", empty)
+                    .failAt("model", "the muI rheology needs the grain density rho_s of its "
+                                     "inertial number: give grainDensity in rheology (the phase "
+                                     "gives rho0, not grainDensity)");
+            }
+            ph.muIGrainDensity = ph.grainDensity;
+        }
     }
 
     sph::Parameters<double>& p = c.parameters;
@@ -523,7 +569,13 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb
                                                       : sph::WallFrictionModel::Viscous;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
+                     : ph.rheology == "muI"   ? sph::RheologyModel::MuI
                                               : sph::RheologyModel::HerschelBulkleyPapanastasiou;
+        e.muS = ph.muS;
+        e.mu2 = ph.mu2;
+        e.muI0 = ph.muI0;
+        e.muIGrainDiameter = ph.grainDiameter;
+        e.muIGrainDensity = ph.muIGrainDensity;
         e.consistency = ph.consistency;
         e.powerIndex = ph.powerIndex;
         e.papanastasiouM = ph.papanastasiouM;

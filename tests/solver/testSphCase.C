@@ -509,6 +509,34 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
                 1e-14 * own.parameters.phase[1].c0);
 }
 
+// The mu(I) rheology (src/sph/physics/MuIRheology.H): the entries and their defaults, mu_s from
+// the friction angle and the grain density from the phase (Jop et al. 2006's glass beads for the
+// rest), or the rheology's own grain density where the phase gives rho0.
+TEST(SphCase, MuIRheologyMapsOntoTheEngine)
+{
+    const double degree = std::acos(-1.0) / 180;
+    SphCase given = parse("dp 0.01;", "phases (water sand); sand { type sediment; grainDensity "
+                                      "2500; frictionAngle 25; rheology { model muI; mu2 0.7; I0 "
+                                      "0.3; grainDiameter 1e-3; muMax 500; } }");
+    const sph::PhaseParameters<double>& s = given.parameters.phase[1];
+    EXPECT_EQ(s.rheology, sph::RheologyModel::MuI);
+    EXPECT_EQ(s.muS, std::tan(25 * degree));
+    EXPECT_EQ(s.mu2, 0.7);
+    EXPECT_EQ(s.muI0, 0.3);
+    EXPECT_EQ(s.muIGrainDiameter, 1e-3);
+    EXPECT_EQ(s.muIGrainDensity, 2500);
+    EXPECT_EQ(s.muMax, 500);
+    SphCase defaults = parse("dp 0.01;", "phases (water sand); sand { type sediment; rho0 1590; "
+                                         "frictionAngle 32; rheology { model muI; muS 0.6; "
+                                         "grainDensity 2650; } }");
+    const sph::PhaseParameters<double>& d = defaults.parameters.phase[1];
+    EXPECT_EQ(d.muS, 0.6);
+    EXPECT_EQ(d.mu2, 0.6 + std::tan(32.76 * degree) - std::tan(20.9 * degree));
+    EXPECT_EQ(d.muI0, 0.279);
+    EXPECT_EQ(d.muIGrainDiameter, 0.5e-3);
+    EXPECT_EQ(d.muIGrainDensity, 2650);
+}
+
 TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
 {
     struct Bad
@@ -521,11 +549,16 @@ TEST(SphCase, BadSedimentEntriesNameFileLineKeywordAndRange)
         {"frictionAngle 95;", "frictionAngle", "[0, 90) degrees"},
         {"cohesion -1;", "cohesion", ">= 0 Pa"},
         {"rheology { model Carreau; }", "model",
-         "one of (HBP HerschelBulkleyPapanastasiou Bingham)"},
+         "one of (HBP HerschelBulkleyPapanastasiou Bingham muI)"},
         {"porosty 0.4;", "porosty", "did you mean 'porosity'?"},
         {"rho0 1900; grainDensity 2650;", "grainDensity", "not both"},
         {"grainDensity 900;", "grainDensity", "> 1000 (the rho0 of water, the pore water)"},
         {"rheology { model Bingham; n 1.5; }", "n", "not used by the Bingham rheology"},
+        {"rheology { model HBP; muS 0.5; }", "muS", "not used by the HBP rheology"},
+        {"rheology { model muI; mu 1; }", "mu", "not used by the muI rheology"},
+        {"rheology { model muI; mu2 0.1; }", "mu2", ">= muS"},
+        {"yieldMatch planeStrain; rheology { model muI; }", "yieldMatch", "yieldMatch shearPlane"},
+        {"rho0 1590; rheology { model muI; }", "model", "needs the grain density"},
         {"suspension { model Vand; cvMax 1; }", "cvMax", "(0, 1)"},
         {"permeability -0.1;", "permeability", ">= 0 m/s"},
     };

@@ -3,6 +3,8 @@
 // (label physics; the same source runs on the CUDA backend in testSedimentRheologyCuda).
 #include "SphTestCases.H"
 
+#include "core/FinaliseParameters.H"
+#include "physics/MuIRheology.H"
 #include "solver/Solver.H"
 
 #include <gtest/gtest.h>
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <vector>
 
 using namespace scour::sph;
@@ -345,4 +348,111 @@ TEST(SedimentRheology, UnyieldedPlugMovesUnlessHeld)
         }
         EXPECT_EQ(plug, 10 * 10); // the 10 rows with |y| <= y0 - 2h = 4.5 dp
     }
+}
+
+namespace
+{
+
+// A dry granular phase with the mu(I) rheology and the glass beads of Jop, Forterre & Pouliquen
+// (2006): mu_s = tan(20.9 deg), mu_2 = tan(32.76 deg), I0 = 0.279, d = 0.5 mm, rho_s = 2500
+// kg/m^3; the cap far above every viscosity of the tests unless they set it.
+Parameters<double> glassBeads()
+{
+    Parameters<double> p;
+    p.dimension = 2;
+    p.dp = 0.005;
+    p.numPhases = 2;
+    p.phase[0].kind = PhaseKind::Liquid;
+    PhaseParameters<double>& s = p.phase[1];
+    s.kind = PhaseKind::Sediment;
+    s.rho0 = 1500;
+    s.frictionAngle = 20.9 * 3.14159265358979323846 / 180;
+    s.rheology = RheologyModel::MuI;
+    s.mu2 = std::tan(32.76 * 3.14159265358979323846 / 180);
+    s.muIGrainDensity = 2500;
+    s.muMax = 1e30;
+    finaliseParameters(p);
+    return p;
+}
+
+} // namespace
+
+// mu(I) = mu_s + (mu_2 - mu_s)/(I0/I + 1), I = gammaDot d / sqrt(p/rho_s) (MuIRheology.H), and
+// the apparent viscosity eta = mu(I) p / gammaDot, against a hand computation at I = 0.01, I0 and
+// 1 (mu = 0.39091496144778, 0.51266562613859, 0.58640197409561 with mu_s = 0.38186286741872 and
+// mu_2 = 0.64346838485846: I/(I0 + I) = 0.034602, 1/2 and 0.78186).  At p = 1000 Pa the rate of
+// I is I sqrt(0.4)/0.5 mm = 1264.9 I 1/s.  The finalised phase: mu_s from the friction angle,
+// the yield cone's alpha_phi = mu_s.  Tolerance 1e-12 relative: a few roundings of doubles.
+TEST(SedimentRheology, MuIMatchesAHandComputation)
+{
+    const Parameters<double> p = glassBeads();
+    const PhaseParameters<double>& s = p.phase[1];
+    EXPECT_NEAR(s.muS, 0.38186286741872, 1e-13);
+    EXPECT_EQ(s.yieldAlpha, s.muS);
+    const double pressure = 1000;
+    const double iHand[3] = {0.01, 0.279, 1.0};
+    const double muHand[3] = {0.39091496144778, 0.51266562613859, 0.58640197409561};
+    for (int k = 0; k < 3; ++k)
+    {
+        const double gammaDot = iHand[k] * std::sqrt(pressure / 2500) / 0.5e-3;
+        EXPECT_NEAR(inertialNumber(gammaDot, pressure, 0.5e-3, 2500.0), iHand[k], 1e-14);
+        EXPECT_NEAR(muIFriction(s, gammaDot, pressure), muHand[k], 1e-12 * muHand[k]);
+        const double eta = muIViscosity(s, gammaDot, pressure);
+        EXPECT_NEAR(eta, muHand[k] * pressure / gammaDot, 1e-12 * eta);
+        EXPECT_TRUE(muIYielded(s, gammaDot, eta));
+    }
+}
+
+// The plane-shear limits: the shear stress eta gammaDot / p -> mu_s as I -> 0 (the Coulomb yield
+// stress mu_s p of DruckerPragerYield.H, the static friction) and -> mu_2 as I -> infinity (at a
+// fixed rate as p -> 0, and at p = 0 exactly: an unconfined grain carries no stress, eta = 0, and
+// is free, not held); the deviation from the limits is (mu_2 - mu_s) I/I0 at small I and
+// (mu_2 - mu_s) I0/I at large I, checked to 1e-6 at I = 1e-7 and 1e7 (the first order of that
+// expansion, times 2).  The cap: eta = muMax where mu(I) p > muMax gammaDot (at rest); the
+// default mu_2 is mu_s + tan(32.76 deg) - tan(20.9 deg), Jop et al.'s increment.
+TEST(SedimentRheology, MuIPlaneShearLimits)
+{
+    const Parameters<double> p = glassBeads();
+    const PhaseParameters<double>& s = p.phase[1];
+    const double dmu = s.mu2 - s.muS;
+    const double pressure = 1000, rate = std::sqrt(pressure / 2500) / 0.5e-3; // I = 1 at 1000 Pa
+    for (double i : {1e-7, 1e-5})
+    {
+        const double gammaDot = i * rate;
+        const double ratio = muIViscosity(s, gammaDot, pressure) * gammaDot / pressure;
+        EXPECT_GT(ratio, s.muS);
+        EXPECT_LT(ratio - s.muS, 2 * dmu * i / s.muI0);
+    }
+    for (double i : {1e7, 1e5})
+    {
+        const double lowPressure = pressure / (i * i); // I = 1/sqrt(p/1000) at the rate of I = 1
+        const double ratio = muIViscosity(s, rate, lowPressure) * rate / lowPressure;
+        EXPECT_LT(ratio, s.mu2);
+        EXPECT_LT(s.mu2 - ratio, 2 * dmu * s.muI0 / i);
+    }
+    EXPECT_EQ(muIViscosity(s, rate, 0.0), 0.0);
+    EXPECT_EQ(muIViscosity(s, rate, -10.0), 0.0);
+    EXPECT_TRUE(muIYielded(s, rate, 0.0));
+    EXPECT_EQ(muIFriction(s, 0.0, pressure), s.muS);
+    EXPECT_EQ(muIFriction(s, rate, 0.0), s.mu2);
+
+    Parameters<double> capped = glassBeads();
+    capped.phase[1].muMax = 100;
+    const PhaseParameters<double>& c = capped.phase[1];
+    EXPECT_EQ(muIViscosity(c, 0.0, pressure), 100.0);
+    EXPECT_EQ(muIViscosity(c, 1.0, pressure), 100.0); // mu(I) p > 100 Pa s x 1/s
+    EXPECT_FALSE(muIYielded(c, 1.0, muIViscosity(c, 1.0, pressure)));
+    EXPECT_LT(muIViscosity(c, 10.0, pressure), 100.0); // 0.38 x 1000 Pa / 10 1/s = 38 Pa s
+    EXPECT_TRUE(muIYielded(c, 10.0, muIViscosity(c, 10.0, pressure)));
+
+    Parameters<double> defaults = glassBeads();
+    defaults.phase[1].mu2 = 0;
+    defaults.phase[1].muS = 0;
+    defaults.phase[1].frictionAngle = 32 * 3.14159265358979323846 / 180;
+    finaliseParameters(defaults);
+    EXPECT_NEAR(defaults.phase[1].muS, 0.62486935190933, 1e-13);
+    EXPECT_NEAR(defaults.phase[1].mu2, 0.88647486934907, 1e-13);
+    Parameters<double> planeStrain = glassBeads();
+    planeStrain.phase[1].yieldMatch = YieldMatch::PlaneStrain;
+    EXPECT_THROW(finaliseParameters(planeStrain), std::invalid_argument);
 }

@@ -15,6 +15,43 @@ namespace scour::sph
 namespace
 {
 
+// mu(I) (physics/MuIRheology.H): mu_s defaults to tan(phi), mu_2 to mu_s plus the friction
+// increment of Jop et al.'s (2006) glass beads, tan(32.76 deg) - tan(20.9 deg); rho_s to the
+// phase's grain density.  mu_s is the static friction of the shear plane, so it is the yield
+// cone's alpha_phi (the shear-plane match; the planeStrain constants belong to another stress).
+template <class Real> void finaliseMuI(PhaseParameters<Real>& ph, int k)
+{
+    const std::string name = "sph: mu(I) rheology of phase " + std::to_string(k) + ": ";
+    if (ph.yieldMatch != YieldMatch::ShearPlane)
+    {
+        throw std::invalid_argument(name + "needs the shearPlane yield match (mu_s is the "
+                                           "friction of the plane of shear)");
+    }
+    const double degree = 3.14159265358979323846 / 180.0;
+    if (!(ph.muS > Real(0)))
+    {
+        ph.muS = std::tan(ph.frictionAngle);
+    }
+    if (!(ph.mu2 > Real(0)))
+    {
+        ph.mu2 = ph.muS + Real(std::tan(32.76 * degree) - std::tan(20.9 * degree));
+    }
+    if (!(ph.muIGrainDensity > Real(0)))
+    {
+        ph.muIGrainDensity = ph.grainDensity;
+    }
+    if (!(ph.muS > Real(0)) || !(ph.mu2 >= ph.muS))
+    {
+        throw std::invalid_argument(name + "needs 0 < mu_s <= mu_2");
+    }
+    if (!(ph.muI0 > Real(0)) || !(ph.muIGrainDiameter > Real(0)) || !(ph.muIGrainDensity > Real(0)))
+    {
+        throw std::invalid_argument(name + "I0, the grain diameter and the grain density must be "
+                                           "positive");
+    }
+    ph.yieldAlpha = ph.muS;
+}
+
 // The phases: one liquid from rho0/c0/gamma/nu when none are given; otherwise phase 0 is the
 // reference of the walls (rho0, c0, gamma copied from it).  Sediment phases get their saturated
 // density, the Drucker-Prager constants and the Darcy coefficient.
@@ -82,6 +119,10 @@ template <class Real> void finalisePhases(Parameters<Real>& p)
         const DruckerPragerYield<Real> dp(ph.frictionAngle, ph.cohesion, ph.yieldMatch);
         ph.yieldAlpha = dp.alpha;
         ph.yieldKappa = dp.kappa;
+        if (ph.rheology == RheologyModel::MuI)
+        {
+            finaliseMuI(ph, k);
+        }
         const Real gmag = std::sqrt(p.gravity.x * p.gravity.x + p.gravity.y * p.gravity.y +
                                     p.gravity.z * p.gravity.z);
         ph.seepageCoefficient =
@@ -178,6 +219,11 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.powerIndex = To(a.powerIndex);
         b.papanastasiouM = To(a.papanastasiouM);
         b.muMax = To(a.muMax);
+        b.muS = To(a.muS);
+        b.mu2 = To(a.mu2);
+        b.muI0 = To(a.muI0);
+        b.muIGrainDiameter = To(a.muIGrainDiameter);
+        b.muIGrainDensity = To(a.muIGrainDensity);
         b.permeability = To(a.permeability);
         b.suspension = a.suspension;
         b.cvMax = To(a.cvMax);

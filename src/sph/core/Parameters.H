@@ -77,7 +77,8 @@ enum class RheologyModel : int
 {
     // Herschel-Bulkley-Papanastasiou, Fourtakas & Rogers (2016) eq. 20 (the default)
     HerschelBulkleyPapanastasiou = 0,
-    Bingham = 1 // mu = tau_y / |gammaDot| + mu_d, capped (the slides' "simple Bingham")
+    Bingham = 1, // mu = tau_y / |gammaDot| + mu_d, capped (the slides' "simple Bingham")
+    MuI = 2      // mu(I) of Jop, Forterre & Pouliquen (2006), capped (physics/MuIRheology.H)
 };
 
 enum class PorePressureModel : int
@@ -129,7 +130,13 @@ template <class Real> struct PhaseParameters
     Real powerIndex = Real(1);       // n of HBP
     Real papanastasiouM = Real(100); // m of HBP [s]
     Real muMax = Real(1000);         // cap of the apparent viscosity [Pa s]
-    Real permeability = Real(0);     // Darcy permeability k [m/s]; 0: no seepage force
+    // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
+    Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
+    Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9
+    Real muI0 = Real(0.279);              // I0
+    Real muIGrainDiameter = Real(0.5e-3); // d [m]
+    Real muIGrainDensity = Real(0);       // rho_s [kg/m^3]; 0: grainDensity (which must be > 0)
+    Real permeability = Real(0);          // Darcy permeability k [m/s]; 0: no seepage force
     SuspensionModel suspension = SuspensionModel::None;
     Real cvMax = Real(0.3);
     // 1: unyielded particles of this phase keep their positions (the seed slides' bed: "below a

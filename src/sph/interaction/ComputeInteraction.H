@@ -39,6 +39,7 @@
 #include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
 #include "physics/LaminarViscosity.H"
+#include "physics/MuIRheology.H"
 #include "physics/ParticleShifting.H"
 #include "physics/PorePressure.H"
 #include "physics/SedimentRheology.H"
@@ -408,8 +409,9 @@ SPH_HD void updateSedimentState(unsigned i, const ParticleView<Real>& v, const P
         skeleton = total - pore;
         const Real tauY =
             DruckerPragerYield<Real>::yieldStress(ph.yieldAlpha, ph.yieldKappa, skeleton);
-        mu = apparentViscosity(ph, gammaDot, tauY);
-        yielded = mu * gammaDot > tauY ? 1 : 0;
+        const bool muI = ph.rheology == RheologyModel::MuI; // physics/MuIRheology.H
+        mu = muI ? muIViscosity(ph, gammaDot, skeleton) : apparentViscosity(ph, gammaDot, tauY);
+        yielded = (muI ? muIYielded(ph, gammaDot, mu) : mu * gammaDot > tauY) ? 1 : 0;
         if (yielded && ph.suspension == SuspensionModel::Vand && cv <= ph.cvMax)
         {
             mu = vandViscosity(water.rho0 * water.nu, cv);
