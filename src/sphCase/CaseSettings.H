@@ -60,12 +60,12 @@ struct PhaseProperties
     double powerIndex = 1;                 // n of HBP
     double papanastasiouM = 100;           // m of HBP [s]
     double muMax = 1000;                   // cap of the apparent viscosity [Pa s]
+    double permeability = 0;               // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
+    std::string suspension = "none";       // none | Vand (SuspensionViscosity.H)
+    double cvMax = 0.3;                    // Vand viscosity for c_v <= cvMax
     // muI (physics/MuIRheology.H): mu_s (default tan(frictionAngle)), mu_2, I0, d [m], rho_s
     // [kg/m^3] of the inertial number (default the phase's grainDensity)
     double muS = 0, mu2 = 0, muI0 = 0.279, grainDiameter = 0.5e-3, muIGrainDensity = 0;
-    double permeability = 0;         // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
-    std::string suspension = "none"; // none | Vand (SuspensionViscosity.H)
-    double cvMax = 0.3;              // Vand viscosity for c_v <= cvMax
 };
 
 struct CaseSettings

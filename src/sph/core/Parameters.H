@@ -130,13 +130,7 @@ template <class Real> struct PhaseParameters
     Real powerIndex = Real(1);       // n of HBP
     Real papanastasiouM = Real(100); // m of HBP [s]
     Real muMax = Real(1000);         // cap of the apparent viscosity [Pa s]
-    // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
-    Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
-    Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9
-    Real muI0 = Real(0.279);              // I0
-    Real muIGrainDiameter = Real(0.5e-3); // d [m]
-    Real muIGrainDensity = Real(0);       // rho_s [kg/m^3]; 0: grainDensity (which must be > 0)
-    Real permeability = Real(0);          // Darcy permeability k [m/s]; 0: no seepage force
+    Real permeability = Real(0);     // Darcy permeability k [m/s]; 0: no seepage force
     SuspensionModel suspension = SuspensionModel::None;
     Real cvMax = Real(0.3);
     // 1: unyielded particles of this phase keep their positions (the seed slides' bed: "below a
@@ -146,6 +140,12 @@ template <class Real> struct PhaseParameters
     // in a channel: held still, the plug would stay behind while the sheared layers slide past).
     int holdUnyielded = 1;
     WallFrictionModel wallFriction = WallFrictionModel::Viscous;
+    // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
+    Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
+    Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9
+    Real muI0 = Real(0.279);              // I0
+    Real muIGrainDiameter = Real(0.5e-3); // d [m]
+    Real muIGrainDensity = Real(0);       // rho_s [kg/m^3]; 0: grainDensity (which must be > 0)
 
     // --- derived by finaliseParameters()
     Real B = Real(0);          // Tait constant
