@@ -246,6 +246,26 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
          {-0.5, 0, 2 * t});
 }
 
+namespace
+{
+
+// The mu(I) rheology with mu_s = tan(phi) and mu_2 (0: mu_s plus Jop et al.'s increment
+// tan(32.76 deg) - tan(20.9 deg)), I0 = 0.279, d = 0.5 mm, rho_s = 2650 kg/m^3, on the Coulomb
+// base.
+void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, double mu2)
+{
+    s.rheology = RheologyModel::MuI;
+    s.frictionAngle = phiDegrees * pi / 180;
+    s.muS = 0; // tan(frictionAngle)
+    s.mu2 = mu2;
+    s.muI0 = 0.279;
+    s.muIGrainDiameter = 0.5e-3;
+    s.muIGrainDensity = 2650;
+    s.wallFriction = WallFrictionModel::Coulomb;
+}
+
+} // namespace
+
 // The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
 // these collapses in docs/sedimentModel.md, "mu(I) rheology (session 6)") with the friction of
 // Jop, Forterre & Pouliquen's (2006) glass beads, mu_s = tan(20.9 deg), mu_2 = tan(32.76 deg),
@@ -253,25 +273,32 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
 // changes I by 3%), on the Coulomb base (wallFriction coulomb), against the planar law of the
 // same material, glass beads: Lajeunesse, Monnier & Homsy (2005), (L_inf - L0)/L0 = 1.8 a
 // (a < 3), H_inf/L0 = a (a < 0.7).  At a = 0.5 both are within the 15%: measured run-out
-// 1.02 and height 0.90 of the law, at rest, 10-12 s under load.  Not at a = 2 (run-out 1.19,
-// height 0.68: the body spreads, the trade-off of the earlier sessions) nor a = 6 (1.35, 0.97),
-// so only a = 0.5 is asserted.  At 10 particles across the front (the run-out is the edge of the
-// furthest particle, dp/2 beyond its centre) flatters the a = 0.5 run-out: finer resolution is
-// not measured with mu(I) (it shortened the Coulomb base's HBP run-out by 0.13 of the law).
+// 1.02 and height 0.90 of the law, at rest, 3-5 s on a quiet core (10-12 s under load).  Not at
+// a = 2 (run-out 1.19, height 0.68: the body spreads, the trade-off of the earlier sessions) nor
+// a = 6 (1.35, 0.97), so only a = 0.5 is asserted.  At 16 particles across it holds (run-out
+// 1.12, height 0.94 of the law, 22 s).
 TEST(GranularCollapse, MuIGlassBeadsAspectRatio0p5FollowsLajeunesse2005)
 {
     const double a = 0.5, runOutLaw = 1.8 * a, heightLaw = a;
     Collapse c = column(a, 10, runOutLaw);
-    PhaseParameters<double>& s = c.params.phase[1];
-    s.rheology = RheologyModel::MuI;
-    s.frictionAngle = 20.9 * pi / 180;
-    s.muS = 0; // tan(frictionAngle)
-    s.mu2 = std::tan(32.76 * pi / 180);
-    s.muI0 = 0.279;
-    s.muIGrainDiameter = 0.5e-3;
-    s.muIGrainDensity = 2650;
-    s.wallFriction = WallFrictionModel::Coulomb;
+    muIOnTheCoulombBase(c.params.phase[1], 20.9, std::tan(32.76 * pi / 180));
     const Deposit d = collapseAgainst(c, a, "Lajeunesse 2005", runOutLaw, heightLaw);
     EXPECT_NEAR(d.runOut / runOutLaw, 1.0, 0.15);
     EXPECT_NEAR(d.height / heightLaw, 1.0, 0.15);
+}
+
+// mu(I) with the sand's friction, mu_s = tan(32 deg), mu_2 = mu_s + tan(32.76 deg) - tan(20.9
+// deg) (Jop et al.'s increment: no calibrated mu(I) of a rough sand at hand), on the Coulomb base,
+// 16 particles across L0, against the sand law of Lube et al. (2005).  Measured (16 across, to
+// 5 T): a = 0.5 run-out 0.95, height 1.00 of the law (about 22 s); a = 2 0.96 and 0.854 (about
+// 140 s: not in CI); a = 6 in docs/sedimentModel.md, "mu(I) rheology (session 6)".  At 10 across
+// the same model gives 0.76 and 0.99 (a = 2: 1.09, 0.80): the front is resolved by 16 across.
+TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
+{
+    const double a = 0.5;
+    Collapse c = column(a, 16, lawRunOut(a));
+    muIOnTheCoulombBase(c.params.phase[1], 32, 0);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
