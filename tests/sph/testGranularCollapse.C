@@ -23,9 +23,10 @@
 // at the end of this file): a = 2 run-out 0.92 and height 0.86 of the law, a = 6 height 1.06,
 // but the a = 0.5 and 6 run-outs 0.74 and 0.75 and the 42-degree wedge of testSedimentBed
 // resting 3.3 degrees below phi (the issue allows 3), so these tests keep the default walls.
-// Session 6 measured the mu(I) rheology (rheology { model muI; }): no configuration meets the six
-// numbers either; the one that meets a law at one aspect ratio, Jop et al.'s glass beads on the
-// Coulomb base against the glass-bead law of Lajeunesse et al. (2005) at a = 0.5, is the last test.
+// Session 6 measured the mu(I) rheology (rheology { model muI; }): mu(I) sand on the Coulomb base
+// at 16 particles across meets five of the six numbers (the a = 6 run-out is 0.76 of the law) and
+// that base fails the wedge; its a = 0.5 case and a glass-bead one against Lajeunesse et al.
+// (2005) are the last two tests.
 #include "SphTestCases.H"
 
 #include "physics/WallFriction.H"
@@ -290,9 +291,10 @@ TEST(GranularCollapse, MuIGlassBeadsAspectRatio0p5FollowsLajeunesse2005)
 // mu(I) with the sand's friction, mu_s = tan(32 deg), mu_2 = mu_s + tan(32.76 deg) - tan(20.9
 // deg) (Jop et al.'s increment: no calibrated mu(I) of a rough sand at hand), on the Coulomb base,
 // 16 particles across L0, against the sand law of Lube et al. (2005).  Measured (16 across, to
-// 5 T): a = 0.5 run-out 0.95, height 1.00 of the law (about 22 s); a = 2 0.96 and 0.854 (about
-// 140 s: not in CI); a = 6 in docs/sedimentModel.md, "mu(I) rheology (session 6)".  At 10 across
-// the same model gives 0.76 and 0.99 (a = 2: 1.09, 0.80): the front is resolved by 16 across.
+// 5 T): a = 0.5 run-out 0.95, height 1.00 of the law (22-29 s); a = 2 0.96 and 0.854 (about
+// 140 s: not in CI); a = 6 0.76 and 1.03 (787 s).  At 10 across the same model gives 0.76 and
+// 0.99 (a = 2: 1.09, 0.80): docs/sedimentModel.md, "mu(I) rheology (session 6)", says why the
+// thin front needs the resolution.
 TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
 {
     const double a = 0.5;
