@@ -23,6 +23,10 @@
 // at the end of this file): a = 2 run-out 0.92 and height 0.86 of the law, a = 6 height 1.06,
 // but the a = 0.5 and 6 run-outs 0.74 and 0.75 and the 42-degree wedge of testSedimentBed
 // resting 3.3 degrees below phi (the issue allows 3), so these tests keep the default walls.
+// Session 6 measured the mu(I) rheology (rheology { model muI; }): mu(I) sand on the Coulomb base
+// at 16 particles across meets five of the six numbers (the a = 6 run-out is 0.76 of the law) and
+// that base fails the wedge; its a = 0.5 case and a glass-bead one against Lajeunesse et al.
+// (2005) are the last two tests.
 #include "SphTestCases.H"
 
 #include "physics/WallFriction.H"
@@ -95,13 +99,13 @@ struct Collapse
     double L0 = 0.05, dp = 0, T = 0;
 };
 
-Collapse column(double a, int across)
+Collapse column(double a, int across, double lawForTheFloor)
 {
     Collapse c;
     const double L0 = c.L0, dp = L0 / across, H0 = a * L0;
     c.dp = dp;
     c.T = std::sqrt(H0 / g);
-    const double Lf = L0 * (1 + 1.6 * lawRunOut(a)) + 4 * dp;
+    const double Lf = L0 * (1 + 1.6 * lawForTheFloor) + 4 * dp;
     Parameters<double>& p = c.params;
     p.dimension = 2;
     p.dp = dp;
@@ -149,11 +153,11 @@ Collapse column(double a, int across)
     return c;
 }
 
-// Runs to 4 T and 5 T (T = sqrt(H0/g)) and checks the deposit at 5 T.
-void collapseAgainstLube(double a, int across)
+// Runs to 4 T and 5 T (T = sqrt(H0/g)), checks that the deposit is at rest and that no particle
+// was excluded, and returns the deposit at 5 T (the law's run-out and height are printed).
+Deposit collapseAgainst(const Collapse& c, double a, const char* law, double runOut, double height)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    const Collapse c = column(a, across);
     auto solver = makeSolver({testBackend(), false}, c.params, c.initial);
     solver->advanceTo(4 * c.T);
     const Deposit four = measure(solver->particles(), c.dp, c.L0);
@@ -161,10 +165,10 @@ void collapseAgainstLube(double a, int across)
     const Deposit five = measure(solver->particles(), c.dp, c.L0);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "a = " << a << ", " << across << " particles across L0: run-out " << five.runOut
-              << " (law " << lawRunOut(a) << ", ratio " << five.runOut / lawRunOut(a)
-              << "), height " << five.height << " (law " << lawHeight(a) << ", ratio "
-              << five.height / lawHeight(a) << "), kinetic energy " << five.kineticEnergy
+    std::cout << "a = " << a << ", " << std::lround(c.L0 / c.dp) << " particles across L0: run-out "
+              << five.runOut << " (" << law << " " << runOut << ", ratio " << five.runOut / runOut
+              << "), height " << five.height << " (" << law << " " << height << ", ratio "
+              << five.height / height << "), kinetic energy " << five.kineticEnergy
               << " m^2/s^2, the front moved " << (five.runOut - four.runOut) * c.L0 / c.dp
               << " dp from 4 T to 5 T (" << seconds << " s)\n";
     EXPECT_TRUE(solver->excluded().empty());
@@ -173,8 +177,15 @@ void collapseAgainstLube(double a, int across)
     // measured 6e-6 g H0 and less).
     EXPECT_LT(std::fabs(five.runOut - four.runOut) * c.L0, c.dp);
     EXPECT_LT(five.kineticEnergy, 1e-3 * g * a * c.L0);
+    return five;
+}
+
+void collapseAgainstLube(double a, int across)
+{
+    const Deposit d = collapseAgainst(column(a, across, lawRunOut(a)), a, "Lube 2005", lawRunOut(a),
+                                      lawHeight(a));
     // The final height within 15% of the law (the issue's tolerance).
-    EXPECT_NEAR(five.height / lawHeight(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
 
 } // namespace
@@ -234,4 +245,62 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
     near(coulombWallFriction(alongSide, Vec3<double>{2, 0, 0}, t, down), alongSide);
     near(coulombWallFriction(alongSide, Vec3<double>{2, 0, 0}, t, Vec3<double>{0, 0, 0}),
          {-0.5, 0, 2 * t});
+}
+
+namespace
+{
+
+// The mu(I) rheology with mu_s = tan(phi) and mu_2 (0: mu_s plus Jop et al.'s increment
+// tan(32.76 deg) - tan(20.9 deg)), I0 = 0.279, d = 0.5 mm, rho_s = 2650 kg/m^3, on the Coulomb
+// base.
+void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, double mu2)
+{
+    s.rheology = RheologyModel::MuI;
+    s.frictionAngle = phiDegrees * pi / 180;
+    s.muS = 0; // tan(frictionAngle)
+    s.mu2 = mu2;
+    s.muI0 = 0.279;
+    s.muIGrainDiameter = 0.5e-3;
+    s.muIGrainDensity = 2650;
+    s.wallFriction = WallFrictionModel::Coulomb;
+}
+
+} // namespace
+
+// The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
+// these collapses in docs/sedimentModel.md, "mu(I) rheology (session 6)") with the friction of
+// Jop, Forterre & Pouliquen's (2006) glass beads, mu_s = tan(20.9 deg), mu_2 = tan(32.76 deg),
+// I0 = 0.279, d = 0.5 mm (rho_s = 2650 kg/m^3, the grains of the column above; glass, 2500,
+// changes I by 3%), on the Coulomb base (wallFriction coulomb), against the planar law of the
+// same material, glass beads: Lajeunesse, Monnier & Homsy (2005), (L_inf - L0)/L0 = 1.8 a
+// (a < 3), H_inf/L0 = a (a < 0.7).  At a = 0.5 both are within the issue's 15%: measured run-out
+// 1.02 and height 0.90 of the law, at rest, 3-5 s on a quiet core (10-12 s under load).  Not at
+// a = 2 (run-out 1.19, height 0.68: the body spreads, the trade-off of the earlier sessions) nor
+// a = 6 (1.35, 0.97), so only a = 0.5 is asserted.  At 16 particles across it holds (run-out
+// 1.12, height 0.94 of the law, 22 s).
+TEST(GranularCollapse, MuIGlassBeadsAspectRatio0p5FollowsLajeunesse2005)
+{
+    const double a = 0.5, runOutLaw = 1.8 * a, heightLaw = a;
+    Collapse c = column(a, 10, runOutLaw);
+    muIOnTheCoulombBase(c.params.phase[1], 20.9, std::tan(32.76 * pi / 180));
+    const Deposit d = collapseAgainst(c, a, "Lajeunesse 2005", runOutLaw, heightLaw);
+    EXPECT_NEAR(d.runOut / runOutLaw, 1.0, 0.15);
+    EXPECT_NEAR(d.height / heightLaw, 1.0, 0.15);
+}
+
+// mu(I) with the sand's friction, mu_s = tan(32 deg), mu_2 = mu_s + tan(32.76 deg) - tan(20.9
+// deg) (Jop et al.'s increment: no calibrated mu(I) of a rough sand at hand), on the Coulomb base,
+// 16 particles across L0, against the sand law of Lube et al. (2005).  Measured (16 across, to
+// 5 T): a = 0.5 run-out 0.95, height 1.00 of the law (22-29 s); a = 2 0.96 and 0.854 (about
+// 140 s: not in CI); a = 6 0.76 and 1.03 (787 s).  At 10 across the same model gives 0.76 and
+// 0.99 (a = 2: 1.09, 0.80): docs/sedimentModel.md, "mu(I) rheology (session 6)", says why the
+// thin front needs the resolution.
+TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
+{
+    const double a = 0.5;
+    Collapse c = column(a, 16, lawRunOut(a));
+    muIOnTheCoulombBase(c.params.phase[1], 32, 0);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }

@@ -77,7 +77,8 @@ enum class RheologyModel : int
 {
     // Herschel-Bulkley-Papanastasiou, Fourtakas & Rogers (2016) eq. 20 (the default)
     HerschelBulkleyPapanastasiou = 0,
-    Bingham = 1 // mu = tau_y / |gammaDot| + mu_d, capped (the slides' "simple Bingham")
+    Bingham = 1, // mu = tau_y / |gammaDot| + mu_d, capped (the slides' "simple Bingham")
+    MuI = 2      // mu(I) of Jop, Forterre & Pouliquen (2006), capped (physics/MuIRheology.H)
 };
 
 enum class PorePressureModel : int
@@ -139,6 +140,12 @@ template <class Real> struct PhaseParameters
     // in a channel: held still, the plug would stay behind while the sheared layers slide past).
     int holdUnyielded = 1;
     WallFrictionModel wallFriction = WallFrictionModel::Viscous;
+    // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
+    Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
+    Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9
+    Real muI0 = Real(0.279);              // I0
+    Real muIGrainDiameter = Real(0.5e-3); // d [m]
+    Real muIGrainDensity = Real(0);       // rho_s [kg/m^3]; 0: grainDensity (which must be > 0)
 
     // --- derived by finaliseParameters()
     Real B = Real(0);          // Tait constant
