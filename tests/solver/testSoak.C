@@ -93,8 +93,11 @@ TEST(Soak, TwoHundredThousandStepsWithFlatMemoryAndNoMassDrift)
               static_cast<char*>(nullptr));
         _exit(127);
     }
-    // The first sample once the first time (step 1000) is written; then every 50 ms, keeping
-    // the last sample the process answered.
+    // The first sample once the second time (step 2000) appears: the time directory is made
+    // before its files are written, so a sample taken as soon as step 1000's directory appeared
+    // could precede the first write's buffers (a CI run under load saw +1088 KiB of RSS and peak
+    // from exactly that); by step 2000 one write has completed and its buffers are in the peak.
+    // Then every 50 ms, keeping the last sample the process answered.
     long firstRss = -1, firstPeak = -1, lastRss = -1, lastPeak = -1;
     int status = 0;
     for (;;)
@@ -104,7 +107,7 @@ TEST(Soak, TwoHundredThousandStepsWithFlatMemoryAndNoMassDrift)
         {
             break;
         }
-        if (firstRss < 0 && test::timeDirectories(d).size() >= 2)
+        if (firstRss < 0 && test::timeDirectories(d).size() >= 3)
         {
             firstRss = statusKiB(pid, "VmRSS");
             firstPeak = statusKiB(pid, "VmHWM");
@@ -136,11 +139,12 @@ TEST(Soak, TwoHundredThousandStepsWithFlatMemoryAndNoMassDrift)
     ASSERT_GE(times.size(), 3u);
     const SphCloudData first = readSphCloud(d / times[1], "sph"); // step 1000
     std::cout << "soak: " << state->steps << " steps in " << seconds << " s; RSS after step "
-              << writeEvery << " " << firstRss << " KiB (peak " << firstPeak << " KiB), at the end "
-              << lastRss << " KiB (peak " << lastPeak << " KiB); total mass " << totalMass(start)
-              << " -> " << totalMass(end) << " kg/m; fluid volume " << fluidVolume(start)
-              << " at the start, " << fluidVolume(first) << " at step " << writeEvery << ", "
-              << fluidVolume(end) << " m^2 at the end\n";
+              << 2 * writeEvery << " " << firstRss << " KiB (peak " << firstPeak
+              << " KiB), at the end " << lastRss << " KiB (peak " << lastPeak
+              << " KiB); total mass " << totalMass(start) << " -> " << totalMass(end)
+              << " kg/m; fluid volume " << fluidVolume(start) << " at the start, "
+              << fluidVolume(first) << " at step " << writeEvery << ", " << fluidVolume(end)
+              << " m^2 at the end\n";
     RecordProperty("peakRssStartKiB", std::to_string(firstPeak));
     RecordProperty("peakRssEndKiB", std::to_string(lastPeak));
 
