@@ -5,6 +5,7 @@
 #include "dictionary/Dictionary.H"
 #include "errors/FatalError.H"
 #include "output/FoamFileHeader.H"
+#include "physics/MuIRheology.H"
 #include "physics/SaturatedSediment.H"
 
 #include <algorithm>
@@ -388,11 +389,10 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
             }
             // The defaults: Jop, Forterre & Pouliquen (2006), glass beads (MuIRheology.H); mu_s
             // from the friction angle, mu_2 with their increment tan(32.76) - tan(20.9).
-            const double degree = std::acos(-1.0) / 180;
-            const double staticDefault = std::tan(ph.frictionAngle * degree);
+            const double staticDefault = std::tan(ph.frictionAngle * std::acos(-1.0) / 180);
             ph.muS = rd.getCheckOrDefault<double>("muS", staticDefault, positive(), "> 0");
             ph.mu2 = rd.getCheckOrDefault<double>(
-                "mu2", ph.muS + std::tan(32.76 * degree) - std::tan(20.9 * degree),
+                "mu2", ph.muS + sph::muIDefaultFrictionIncrement(),
                 [&](double v) { return v >= ph.muS; }, ">= muS (" + number(ph.muS) + ")");
             ph.muI0 = rd.getCheckOrDefault<double>("I0", 0.279, positive(), "> 0");
             ph.grainDiameter =

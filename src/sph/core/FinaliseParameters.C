@@ -3,6 +3,7 @@
 #include "kernels/SmoothingKernel.H"
 #include "physics/DruckerPragerYield.H"
 #include "physics/FreeSurfaceDetection.H"
+#include "physics/MuIRheology.H"
 #include "physics/SaturatedSediment.H"
 
 #include <cmath>
@@ -27,14 +28,13 @@ template <class Real> void finaliseMuI(PhaseParameters<Real>& ph, int k)
         throw std::invalid_argument(name + "needs the shearPlane yield match (mu_s is the "
                                            "friction of the plane of shear)");
     }
-    const double degree = 3.14159265358979323846 / 180.0;
     if (!(ph.muS > Real(0)))
     {
         ph.muS = std::tan(ph.frictionAngle);
     }
     if (!(ph.mu2 > Real(0)))
     {
-        ph.mu2 = ph.muS + Real(std::tan(32.76 * degree) - std::tan(20.9 * degree));
+        ph.mu2 = ph.muS + Real(muIDefaultFrictionIncrement());
     }
     if (!(ph.muIGrainDensity > Real(0)))
     {

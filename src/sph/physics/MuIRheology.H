@@ -27,6 +27,14 @@
 namespace scour::sph
 {
 
+// The default mu_2 - mu_s: the friction increment of Jop et al.'s (2006) glass beads,
+// tan(32.76 deg) - tan(20.9 deg) = 0.2616 (host only: the case reader and finaliseParameters).
+inline double muIDefaultFrictionIncrement()
+{
+    const double degree = 3.14159265358979323846 / 180.0;
+    return std::tan(32.76 * degree) - std::tan(20.9 * degree);
+}
+
 // I / (I0 + I) with I = gammaDot d sqrt(rho_s / p), written without the quotient by p so that it
 // is 1 at p = 0 (no confinement: any shear is fast) and 0 at gammaDot = 0 (also for p = 0).
 template <class Real>
