@@ -136,14 +136,6 @@ bool FunctionObject::dueAfter(const StepInfo& step)
     return due(step);
 }
 
-void FunctionObject::afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
-{
-    if (dueAfter(step))
-    {
-        write(step, cloud, log);
-    }
-}
-
 FunctionObjectList::FunctionObjectList(const Dictionary& controlDict, const RunContext& context)
 {
     const Dictionary* functions = controlDict.findDict("functions");

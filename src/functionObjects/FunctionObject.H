@@ -91,11 +91,9 @@ public:
     const std::string& name() const { return name_; }
     virtual std::string type() const = 0;
 
-    // Called after every step: write() when active and the write control says so.
-    void afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log);
-
-    // afterStep in two parts: whether write() is due after "step" (active and the write
-    // control says so; it advances the control's counters: once a step), and write() itself.
+    // After every step (FunctionObjectList::afterStep): whether write() is due after "step"
+    // (active and the write control says so; it advances the control's counters: once a step),
+    // then write() itself for those due.
     bool dueAfter(const StepInfo& step);
     void execute(const StepInfo& step, CloudAccess& cloud, std::ostream& log)
     {
@@ -147,7 +145,7 @@ public:
 
     std::size_t size() const { return functions_.size(); }
     const FunctionObject& operator[](std::size_t i) const { return *functions_[i]; }
-    // Every function's afterStep; the union of the regions of those due is given to
+    // Runs every function due after the step; the union of their regions is given to
     // cloud.restrictTo first, so that one fetch serves them all.  Returns how many ran.
     std::size_t afterStep(const StepInfo& step, CloudAccess& cloud, std::ostream& log);
 
