@@ -189,6 +189,22 @@ if times:
                    ["section_y", "scour_m", "x_scour", "deposit_m", "x_deposit"], srows)
 
 # Volume of each phase, first and last written time.
+if not os.path.isfile(os.path.join("VTK", "sph.vtp.series")):
+    # A device run (applications built without VTK; Alldevice brings back no snapshot above
+    # 12 MiB): the particle counts of every write, from the solver's logs, instead of volumes.
+    import re
+    counts = []
+    for log in sorted(glob.glob("log.scourSphFoam*")):
+        with open(log) as f:
+            counts += re.findall(r"^Writing time (\S+): (\d+) particles \((\d+) fluid", f.read(), re.M)
+    if counts:
+        print("no VTK/sph.vtp.series (a run without VTK): particles at the writes of the logs,"
+              " t = %s s: %s fluid, t = %s s: %s fluid" % (counts[0][0], counts[0][2],
+                                                           counts[-1][0], counts[-1][2]))
+    else:
+        print("no VTK/sph.vtp.series and no writes in log.scourSphFoam*: volumes not checked")
+    print("validation/gauges.png written" + (", validation/sections.png written" if times else ""))
+    sys.exit(0)
 series = sv.read_series()
 c0, c1 = sv.read_cloud(series[0][1]), sv.read_cloud(series[-1][1])
 for phase, name in ((0, "water"), (1, "sand")):
