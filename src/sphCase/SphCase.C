@@ -146,7 +146,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
     }
     {
         const Dictionary& vd = subDictOrEmpty(d, "viscosity", empty);
-        vd.checkKeywords({"model", "alpha", "boundaryFactor", "Cs", "CI"});
+        vd.checkKeywords({"model", "alpha", "boundaryFactor", "Cs", "CI", "sedimentPairs"});
         const std::string m =
             word(vd, "model", "artificial", {"artificial", "laminar", "laminarSPS"});
         p.viscosity = m == "laminar"      ? sph::ViscosityModel::Laminar
@@ -157,6 +157,9 @@ void readSphDict(const Dictionary& d, SphCase& c)
             vd.getCheckOrDefault<double>("boundaryFactor", 1.0, nonNegative(), ">= 0");
         p.smagorinsky = vd.getCheckOrDefault<double>("Cs", 0.12, nonNegative(), ">= 0");
         p.blin = vd.getCheckOrDefault<double>("CI", 0.0066, nonNegative(), ">= 0");
+        p.sedimentPairs = word(vd, "sedimentPairs", "harmonic", {"harmonic", "series"}) == "series"
+                              ? sph::SedimentViscousPairs::Series
+                              : sph::SedimentViscousPairs::Harmonic;
     }
     {
         const Dictionary& sd = subDictOrEmpty(d, "shifting", empty);

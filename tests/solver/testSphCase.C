@@ -109,7 +109,7 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
 {
     const SphCase c =
         parse("dimension 3; dp 0.02; kernel cubicSpline; CFL 0.1; timeScheme verlet;"
-              "viscosity { model laminar; } "
+              "viscosity { model laminar; sedimentPairs series; } "
               "wallTreatment { model mDBC; noSlip yes; ghostSystem scaled; } "
               "pressureGradient monaghan;"
               "densityDiffusion { model MolteniColagrossi; delta 0.05; }"
@@ -125,6 +125,7 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
     EXPECT_EQ(c.parameters.boundary, sph::BoundaryModel::Mdbc);
     EXPECT_EQ(c.parameters.mdbcNoSlip, 1);
     EXPECT_EQ(c.parameters.mdbcScaledSystem, 1);
+    EXPECT_EQ(c.parameters.sedimentPairs, sph::SedimentViscousPairs::Series);
     EXPECT_EQ(c.parameters.pressureGradient, sph::PressureGradientForm::Monaghan);
     EXPECT_EQ(c.parameters.diffusion, sph::DensityDiffusionModel::MolteniColagrossi);
     EXPECT_DOUBLE_EQ(c.parameters.delta, 0.05);
@@ -314,6 +315,7 @@ TEST(SphCase, AnnotatedReferenceFilesReadAndShowTheDefaults)
     EXPECT_EQ(p.viscosity, q.viscosity);
     EXPECT_EQ(p.alpha, q.alpha);
     EXPECT_EQ(p.viscosityBoundaryFactor, q.viscosityBoundaryFactor);
+    EXPECT_EQ(p.sedimentPairs, q.sedimentPairs);
     EXPECT_EQ(p.smagorinsky, q.smagorinsky);
     EXPECT_EQ(p.blin, q.blin);
     EXPECT_EQ(p.shifting, q.shifting);

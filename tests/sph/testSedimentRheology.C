@@ -4,6 +4,7 @@
 #include "SphTestCases.H"
 
 #include "core/FinaliseParameters.H"
+#include "physics/ApparentViscosityTerm.H"
 #include "physics/MuIRheology.H"
 #include "solver/Solver.H"
 
@@ -29,10 +30,14 @@ struct ChannelFlow
     double n = 1;           // power index (1: Bingham)
     double m = 0;           // Papanastasiou m [s] (HBP only)
     double muMaxFactor = 0; // muMax / K (the cap)
+    // The engine's default operator and wall (false), or the sediment pairs' Series form
+    // (ApparentViscosityTerm.H) with the scaled ghost system of the mDBC wall (true).
+    bool series = false;
 };
 
 // Channel constants: half-width h, density, consistency K and driving gradient G = rho F.
 constexpr double halfWidth = 0.01, density = 1000, consistency = 1, gradient = 200;
+constexpr double pi = 3.14159265358979323846;
 
 // Closed form (analytic_formulas.md section 4): HB velocity at |y|, y0 = xi h.
 double exactVelocity(double y, double xi, double n)
@@ -80,6 +85,11 @@ Case viscoplasticChannel(const ChannelFlow& f, int across, int periodicCells)
     p.diffusion = DensityDiffusionModel::MolteniColagrossi;
     p.boundary = BoundaryModel::Mdbc;
     p.mdbcNoSlip = 1;
+    if (f.series)
+    {
+        p.sedimentPairs = SedimentViscousPairs::Series;
+        p.mdbcScaledSystem = 1;
+    }
     p.gravity = {0, 0, 0};
     p.bodyForce = {gradient / density, 0, 0};
     const int layers = 3;
@@ -166,11 +176,21 @@ struct ChannelResult
 {
     double profileError = 0; // max over the rows of |u - u_exact| / u_max
     double drift = 0;        // max over the rows of |u(t2) - u(t1)| / u_max
+    double steadyBound = 0;  // max over the rows of the bound on |u_steady - u_exact| / u_max
     double plugHalfWidth = 0;
 };
 
 // Runs the channel to t1 and t2 = 2 t1 and compares the rows' velocities at t2 with the closed
-// form at the rows' mean heights.
+// form at the rows' mean heights.  The steady state is estimated from the relaxation that is
+// left: by t1 what remains is the slowest mode of the channel, which decays by q = exp(-t1/tau)
+// over each t1, so the rest of the way from u(t2) is at most |u(t2) - u(t1)| q / (1 - q) (q^k
+// summed over k >= 1).  tau: the slowest viscous relaxation time of the channel, 4 h^2 rho /
+// (pi^2 mu_p) = 0.041 s for the Newtonian channel (xi = 0); a rigid plug of half-width y0 on
+// sheared layers of h - y0 relaxes faster, L^2 rho / (mu_p k^2) with (k y0/L) tan k = 1, L = h -
+// y0: 0.040 s at xi = 0.25, 0.034 s at xi = 0.5 (the layer's lowest mode with the plug's inertia
+// at its end).  So q = exp(-0.01 / 0.041) = 0.78 and q / (1 - q) = 3.6 at t1 = 0.01 s.  (Bingham
+// only: for Herschel-Bulkley the tangent viscosity n K gammaDot^(n-1) vanishes at the plug edge
+// and no such bound on tau is derived here.)
 ChannelResult runChannel(const ChannelFlow& f, int across, double t1)
 {
     const Case c = viscoplasticChannel(f, across, 10);
@@ -183,16 +203,22 @@ ChannelResult runChannel(const ChannelFlow& f, int across, double t1)
     EXPECT_EQ(r1.size(), std::size_t(across));
     EXPECT_EQ(r2.size(), std::size_t(across));
     const double umax = exactVelocity(0, f.xi, f.n);
+    const double tau = 4 * halfWidth * halfWidth * density / (pi * pi * consistency);
+    const double q = std::exp(-t1 / tau);
     ChannelResult res;
     for (std::size_t k = 0; k < r2.size() && k < r1.size(); ++k)
     {
-        res.profileError = std::max(res.profileError,
-                                    std::fabs(r2[k].u - exactVelocity(r2[k].y, f.xi, f.n)) / umax);
-        res.drift = std::max(res.drift, std::fabs(r2[k].u - r1[k].u) / umax);
+        const double error = std::fabs(r2[k].u - exactVelocity(r2[k].y, f.xi, f.n)) / umax;
+        const double drift = std::fabs(r2[k].u - r1[k].u) / umax;
+        res.profileError = std::max(res.profileError, error);
+        res.drift = std::max(res.drift, drift);
+        res.steadyBound = std::max(res.steadyBound, error + drift * q / (1 - q));
     }
     res.plugHalfWidth = plugHalfWidth(r2, f.n);
-    std::printf("xi = %g, n = %g: profile error %.2f%%, drift %.2f%%, y0 %+.1f%%\n", f.xi, f.n,
-                100 * res.profileError, 100 * res.drift,
+    std::printf("xi = %g, n = %g, %d across, %s: profile error %.2f%%, drift %.2f%%, steady "
+                "state within %.2f%%, y0 %+.1f%%\n",
+                f.xi, f.n, across, f.series ? "series pairs, scaled wall" : "default",
+                100 * res.profileError, 100 * res.drift, 100 * res.steadyBound,
                 100 * (res.plugHalfWidth / (f.xi * halfWidth) - 1));
     return res;
 }
@@ -221,77 +247,65 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
     EXPECT_EQ(csv.rows.size(), 21u);
 }
 
-// Steady viscoplastic Poiseuille flow (analytic_formulas.md section 4), 30 particles across
-// (h = 15 dp), periodic over 10 dp, mDBC no-slip walls, float.  h = 10 mm, rho = 1000 kg/m3,
-// K = mu_p = 1 Pa s^n, G = rho F = 200 Pa/m; tau_y = xi G h.
+// Steady viscoplastic Poiseuille flow (analytic_formulas.md section 4), periodic over 10 dp,
+// mDBC no-slip walls, float.  h = 10 mm, rho = 1000 kg/m3, K = mu_p = 1 Pa s^n, G = rho F = 200
+// Pa/m; tau_y = xi G h.
 //
 // Start: the closed-form profile.  From rest the flow needs about five times its slowest
 // relaxation time 4 h^2 rho / (pi^2 mu_p) = 0.04 s to settle, 80000 steps at the viscous step
-// limit 0.125 h_sph^2 rho / mu_max of the stiff plug: a minute per case.  The steady state is
-// unique, so the run starts on the answer and must stay there: a model whose steady state differs
-// (the plug held still, a wrong yield stress or viscosity) leaves it on the local viscous time
-// scale (n dp)^2 rho / mu_p of a disturbance n rows wide, 4 ms for n = 3, and the profile is
-// compared after t2 = 2 t1 = 0.02 s.  (The stress-divergence form of the first multiphase engine,
-// see ApparentViscosityTerm.H, fails both xi = 0.25 cases so: drift 1.6% and 1.2%, profile 5.0%
-// and 3.3%, y0 -5.2% and -5.6%.)
-// Steadiness: the profile changes by less than 0.5% of u_max between t1 and t2 (measured
-// 0.12-0.22%, the last of the relaxation from the closed form to the SPH steady state).
+// limit 0.125 h_sph^2 rho / mu_max of the stiff plug at 30 across: a minute per case.  The steady
+// state is unique, so the run starts on the answer and must stay there: a model whose steady
+// state differs (the plug held still, a wrong yield stress or viscosity) leaves it on the local
+// viscous time scale (n dp)^2 rho / mu_p of a disturbance n rows wide, 4 ms for n = 3 at 30
+// across, and the profile is compared after t2 = 2 t1 = 0.02 s.  (The stress-divergence form of
+// the first multiphase engine, see ApparentViscosityTerm.H, fails both xi = 0.25 cases so: drift
+// 1.6% and 1.2%, profile 5.0% and 3.3%, y0 -5.2% and -5.6%.)  What is left of the relaxation at
+// t2 is bounded from the drift between t1 and t2 (runChannel): the steady state is asserted
+// within 3% through that bound, not only the profile at t2.
+// Steadiness: the profile changes by less than 0.5% of u_max between t1 and t2.
 //
-// Measured at t2 (2026-12-13; max over the rows of |u - u_exact| / u_max, plug half-width y0 from
+// Two forms of the sediment's viscous pairs (ApparentViscosityTerm.H):
+// - the default (Harmonic: Morris et al. 1997 with r^2 + 0.01 h^2, the harmonic pair mean) with
+//   the default dimensional ghost system of the wall, at 30 across: xi = 0.25 and HB n = 1.5
+//   within 3%; xi = 0.5 is not reached at any resolution (docs/sedimentModel.md, "Bingham xi =
+//   0.5 (session 7)": 4.46% at 30 across; a row model of the lattice, which reproduces the runs'
+//   transients to 0.01% of u_max, puts the steady state at 4.0-4.4% from 30 to 80 across; the
+//   runs' 3.25%, 2.73% and 2.67% at 40, 50 and 60 across at t2 are an unfinished relaxation,
+//   drift 0.41-0.58% and growing with dp^-1, 3.66% at 40 across by 0.06 s).  The eta^2 guard
+//   weakens the lattice Laplacian by 1.5% at every dp, which the plug amplifies to 4.5% of u_max
+//   at xi = 0.5, and the Shepard fallback of the dimensional ghost system drags the wall rows by
+//   -3.9% (falling with dp): no xi = 0.5 test in this form;
+// - Series (r^2 floored at 0.01 h^2, the series mean of an exponential viscosity for pairs of the
+//   same phase) with the scaled ghost system, exact for a velocity linear along the wall normal:
+//   the error converges (row model, steady state, xi = 0.5: 3.08%, 2.47%, 2.22%, 1.82%, 1.34% at
+//   30, 34, 36, 40, 50 across, order 1.6, then 1.4% to 80 across), and 3% needs more than 30
+//   across (the run: 2.74% at t2 but drift 0.15%, steady bound 3.28%; row model 3.08%).  The
+//   Series tests run at 40 across: (40/30)^3 = 2.4 times the cost of 30 across (the step falls
+//   with dp^2), 25 s per case on a quiet core.
+//
+// Measured at t2 (2026-12-14; max over the rows of |u - u_exact| / u_max, plug half-width y0 from
 // the shear-rate fit of plugHalfWidth against tau_y / G):
-//   Bingham xi = 0.25: 2.35%, y0 +0.2%;  Bingham xi = 0.5: 4.46%, y0 -4.4%;
-//   HB n = 1.5, xi = 0.25: 1.93%, y0 +2.0%.
-// The largest error sits in the rows next to the walls: the mDBC no-slip wall leaves the first
-// rows slow by about 0.12 dp times the wall shear rate (2.3% of u_max already in the Newtonian
-// channel at 20 particles across); relative to u_max it grows as (h - y0) shrinks, and the
-// kernel smooths the yield surface over a support, which puts a little shear into the plug edge.
-// Both fall with dp: xi = 0.5 at 40 across gives 3.25% and y0 -2.2% (2026-12-13).  Row by row at
-// xi = 0.5, 30 across (docs/sedimentModel.md, "Bingham plane Poiseuille at xi = 0.5"): the whole
-// sheared layer is offset by -3.9% to -4.5% of u_max from the first row on (the mDBC no-slip wall
-// offset of the Newtonian channel, relative to u_max twice as large at xi = 0.5), while each row's
-// shear rate is within 1-3% of (G/mu_p)(|y| - y0); the plug, +3.0%, is that offset plus 1.5% of
-// creep (mu_max = 100 mu_p) and about 2% of shear in the rows next to the yield surface.
+//   default, 30 across: Bingham xi = 0.25: 2.35%, y0 +0.2%; HB n = 1.5, xi = 0.25: 1.93%, y0 +2.0%;
+//   Series, 40 across: Bingham xi = 0.25: 0.35%, y0 +2.2%; Bingham xi = 0.5: 1.83%, y0 +1.2%
+//   (drift 0.00% in both).
 //
-// Session 4 (docs/sedimentModel.md, "No-slip walls"): that wall offset is the Shepard fallback of
-// the mDBC ghost node of the first wall layer, whose SI-unit system fails its pivot test below
-// dp = 1.6 mm (here 0.67 mm); with the system in units of h (wallTreatment { ghostSystem
-// scaled; }) the first row is within 0.3% but the plug runs 6.7% fast at 0.06 s and still
-// drifting: the Shepard drag had hidden the eta^2 bias of the Morris operator (its Laplacian 1.5%
-// weak on the lattice, x3 in u_max at xi = 0.5 through y0).  The default wall is kept here.
-// Second pass: the scaled wall with the sediment term's guard at 1e-4 h^2 gives 2.86% at t2
-// (drift 0.35%) but 3.54% at 0.06 s (drift 0.42%): under 3% only before the relaxation from the
-// closed form is over (the rest is the yield-surface smoothing over a support), and the smaller
-// guard moves the 42-degree wedge of testSedimentBed.C; not adopted, 5% kept.
-// Session 5 (docs/sedimentModel.md, "Session 5: what was measured"): the guard relative to the
-// pair, three pair means, mu_max, 40 across and h = 1.2 dp, at t2 = 0.06 s.  The best profiles
-// (scaled wall, guard max(r^2, 0.01 h^2), for two particles of the same sediment the series mean
-// of a viscosity varying exponentially between them: 0.48%, 2.98%, 0.67%) come with y0 +3.3%
-// (xi = 0.25) and +4.3% (HB), the kink of the shear rate at y0 smoothed by the kernel biasing the
-// fit, and the wedge of testSedimentBed.C no longer at rest; not adopted, 5% kept.
-//
-// Tolerances: 3% (the issue's) for the profile and y0 at xi = 0.25, Bingham and HB; at xi = 0.5,
-// where 30 particles across leave 7.5 dp of sheared layer and 3% is not reached, 5%.
+// Tolerances: 3% (the issue's) for the profile, for its steady-state bound and for y0.
 //
 // Regularisation (its error relative to u_max): Bingham capped at mu_max, Newtonian with mu_max
 // inside the plug, which then creeps by G y0^2 / (2 mu_max): (mu_p / mu_max) (xi / (1 - xi))^2 =
-// 0.2% at xi = 0.25 with mu_max = 50 mu_p, 1% at xi = 0.5 with mu_max = 100 mu_p.  HB with the
-// Papanastasiou law, m = 100 s: tau_y exp(-m gammaDot) is below 1% of tau_y where gammaDot > 0.05
-// 1/s (all but the 1% of the sheared layer next to the plug), and the plug viscosity tau_y m = 50
-// Pa s (K gammaDot^0.5 vanishes there) makes the plug creep by 0.2% of u_max.
+// 0.2% at xi = 0.25 with mu_max = 50 mu_p, 1% at xi = 0.5 with mu_max = 100 mu_p (the row model
+// with mu_max = 1000 mu_p at 40 across: 1.86% against 1.82%, i.e. the creep is not what is left
+// there).  HB with the Papanastasiou law, m = 100 s: tau_y exp(-m gammaDot) is below 1% of tau_y
+// where gammaDot > 0.05 1/s (all but the 1% of the sheared layer next to the plug), and the plug
+// viscosity tau_y m = 50 Pa s (K gammaDot^0.5 vanishes there) makes the plug creep by 0.2% of
+// u_max.
 TEST(SedimentRheology, BinghamChannelXi0p25)
 {
     const ChannelResult r = runChannel({RheologyModel::Bingham, 0.25, 1, 0, 50}, 30, 0.01);
     EXPECT_LT(r.drift, 0.005);
     EXPECT_LT(r.profileError, 0.03);
+    EXPECT_LT(r.steadyBound, 0.03);
     EXPECT_NEAR(r.plugHalfWidth, 0.25 * halfWidth, 0.03 * 0.25 * halfWidth);
-}
-
-TEST(SedimentRheology, BinghamChannelXi0p5)
-{
-    const ChannelResult r = runChannel({RheologyModel::Bingham, 0.5, 1, 0, 100}, 30, 0.01);
-    EXPECT_LT(r.drift, 0.005);
-    EXPECT_LT(r.profileError, 0.05);
-    EXPECT_NEAR(r.plugHalfWidth, 0.5 * halfWidth, 0.05 * 0.5 * halfWidth);
 }
 
 TEST(SedimentRheology, HerschelBulkleyChannelN1p5Xi0p25)
@@ -301,6 +315,67 @@ TEST(SedimentRheology, HerschelBulkleyChannelN1p5Xi0p25)
     EXPECT_LT(r.drift, 0.005);
     EXPECT_LT(r.profileError, 0.03);
     EXPECT_NEAR(r.plugHalfWidth, 0.25 * halfWidth, 0.03 * 0.25 * halfWidth);
+}
+
+TEST(SedimentRheology, BinghamChannelXi0p25SeriesPairs)
+{
+    const ChannelResult r = runChannel({RheologyModel::Bingham, 0.25, 1, 0, 50, true}, 40, 0.01);
+    EXPECT_LT(r.drift, 0.005);
+    EXPECT_LT(r.profileError, 0.03);
+    EXPECT_LT(r.steadyBound, 0.03);
+    EXPECT_NEAR(r.plugHalfWidth, 0.25 * halfWidth, 0.03 * 0.25 * halfWidth);
+}
+
+TEST(SedimentRheology, BinghamChannelXi0p5SeriesPairs)
+{
+    const ChannelResult r = runChannel({RheologyModel::Bingham, 0.5, 1, 0, 100, true}, 40, 0.01);
+    EXPECT_LT(r.drift, 0.005);
+    EXPECT_LT(r.profileError, 0.03);
+    EXPECT_LT(r.steadyBound, 0.03);
+    EXPECT_NEAR(r.plugHalfWidth, 0.5 * halfWidth, 0.03 * 0.5 * halfWidth);
+}
+
+// The series mean of ApparentViscosityTerm.H against a hand computation: mu_i = 1, mu_j = e^2
+// (x = 2): 1 / int_0^1 e^(-2s) ds = 2 / (1 - e^-2) = 2.31303528549933; symmetric; mu_j = mu_i:
+// mu_i, and either side of the series branch at |x| = 1e-3 the closed form to 1e-12; between
+// the harmonic and the geometric mean; 0 when either is 0.  Tolerance 1e-12 relative: a few
+// roundings of doubles.  The operator's two forms on one pair: Series floors r^2 at eta^2
+// (unchanged pair weight F for r^2 > eta^2), Harmonic divides by r^2 + eta^2.
+TEST(SedimentRheology, SeriesPairViscosityMatchesAHandComputation)
+{
+    const double e2 = std::exp(2.0);
+    EXPECT_NEAR(seriesViscosity(1.0, e2), 2.31303528549933, 1e-12 * 2.31303528549933);
+    EXPECT_NEAR(seriesViscosity(e2, 1.0), seriesViscosity(1.0, e2), 1e-12 * 2.31303528549933);
+    EXPECT_NEAR(seriesViscosity(3.0, 3.0), 3.0, 1e-15);
+    for (const double x : {1e-3 - 1e-9, 1e-3 + 1e-9, -1e-3 + 1e-9, -1e-3 - 1e-9})
+    {
+        // Either side of the series branch: the closed form e^x x / (e^x - 1) of mu_i = 1.
+        EXPECT_NEAR(seriesViscosity(1.0, std::exp(x)), std::exp(x) * x / std::expm1(x), 1e-12);
+    }
+    for (const double ratio : {1.5, 10.0, 1e3, 1e6})
+    {
+        const double s = seriesViscosity(2.0, 2.0 * ratio);
+        EXPECT_GT(s, pairViscosity(2.0, 2.0 * ratio));
+        EXPECT_LT(s, 2.0 * std::sqrt(ratio));
+    }
+    EXPECT_EQ(seriesViscosity(0.0, 5.0), 0.0);
+    EXPECT_EQ(seriesViscosity(5.0, 0.0), 0.0);
+
+    const Vec3<double> u{1, 0, 0};
+    const double m = 2, rho = 1000, F = -3, rr = 0.5, eta2 = 0.01;
+    const Vec3<double> harmonic = apparentViscosityTerm(m, 1.0, rho, e2, rho, F, rr, eta2, u,
+                                                        SedimentViscousPairs::Harmonic, true);
+    const Vec3<double> series = apparentViscosityTerm(m, 1.0, rho, e2, rho, F, rr, eta2, u,
+                                                      SedimentViscousPairs::Series, true);
+    const Vec3<double> otherPhase = apparentViscosityTerm(m, 1.0, rho, e2, rho, F, rr, eta2, u,
+                                                          SedimentViscousPairs::Series, false);
+    const double h = pairViscosity(1.0, e2);
+    EXPECT_NEAR(harmonic.x, m * 2 * h * F * rr / (rho * rho * (rr + eta2)), 1e-15);
+    EXPECT_NEAR(series.x, m * 2 * 2.31303528549933 * F / (rho * rho), 1e-15);
+    EXPECT_NEAR(otherPhase.x, m * 2 * h * F / (rho * rho), 1e-15);
+    const Vec3<double> close = apparentViscosityTerm(m, 1.0, rho, 1.0, rho, F, 0.004, eta2, u,
+                                                     SedimentViscousPairs::Series, true);
+    EXPECT_NEAR(close.x, m * 2 * F * 0.004 / (rho * rho * eta2), 1e-15);
 }
 
 // PhaseParameters::holdUnyielded in the Bingham channel (xi = 0.5, 30 across, from the closed

@@ -240,6 +240,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.alpha = To(s.alpha);
     d.nu = To(s.nu);
     d.viscosityBoundaryFactor = To(s.viscosityBoundaryFactor);
+    d.sedimentPairs = s.sedimentPairs;
     d.smagorinsky = To(s.smagorinsky);
     d.blin = To(s.blin);
     d.diffusion = s.diffusion;

@@ -104,6 +104,13 @@ enum class WallFrictionModel : int
     Coulomb = 1  // on the base its tangential part bounded by alpha_phi times the normal force
 };
 
+// The viscous pairs of sediment (physics/ApparentViscosityTerm.H).
+enum class SedimentViscousPairs : int
+{
+    Harmonic = 0, // Morris et al. (1997): r^2 + eta^2, the harmonic pair mean (the default)
+    Series = 1    // max(r^2, eta^2); same-phase pairs: the series mean of an exponential mu
+};
+
 enum class SuspensionModel : int
 {
     None = 0,
@@ -182,6 +189,8 @@ template <class Real> struct Parameters
     Real viscosityBoundaryFactor = Real(1); // multiplies the viscous term of fluid-boundary pairs
     Real smagorinsky = Real(0.12);          // Cs, Dalrymple & Rogers (2006)
     Real blin = Real(0.0066);               // CI, Dalrymple & Rogers (2006)
+    // The viscous term of the pairs with a sediment particle (physics/ApparentViscosityTerm.H).
+    SedimentViscousPairs sedimentPairs = SedimentViscousPairs::Harmonic;
 
     // --- density diffusion
     DensityDiffusionModel diffusion = DensityDiffusionModel::Fourtakas;

@@ -253,7 +253,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
                     const Vec3<Real> visc =
-                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
+                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij,
+                                              p.sedimentPairs, fluidJ && phaseJ == phaseI) *
                         viscFactor;
                     if (wallFriction && !fluidJ)
                     {
