@@ -269,9 +269,9 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 //   the default dimensional ghost system of the wall, at 30 across: xi = 0.25 and HB n = 1.5
 //   within 3%; xi = 0.5 is not reached at any resolution (docs/sedimentModel.md, "Bingham xi =
 //   0.5 (session 7)": 4.46% at 30 across; a row model of the lattice, which reproduces the runs'
-//   transients to 0.01% of u_max, puts the steady state at 4.0-4.4% from 30 to 80 across; the
+//   transients to 0.02% of u_max, puts the steady state at 4.0-4.4% from 30 to 80 across; the
 //   runs' 3.25%, 2.73% and 2.67% at 40, 50 and 60 across at t2 are an unfinished relaxation,
-//   drift 0.41-0.58% and growing with dp^-1, 3.66% at 40 across by 0.06 s).  The eta^2 guard
+//   drift 0.41-0.58%, growing as dp falls; 3.66% at 40 across by 0.06 s).  The eta^2 guard
 //   weakens the lattice Laplacian by 1.5% at every dp, which the plug amplifies to 4.5% of u_max
 //   at xi = 0.5, and the Shepard fallback of the dimensional ghost system drags the wall rows by
 //   -3.9% (falling with dp): no xi = 0.5 test in this form;
@@ -279,7 +279,7 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 //   same phase) with the scaled ghost system, exact for a velocity linear along the wall normal:
 //   the error converges (row model, steady state, xi = 0.5: 3.08%, 2.47%, 2.22%, 1.82%, 1.34% at
 //   30, 34, 36, 40, 50 across, order 1.6, then 1.4% to 80 across), and 3% needs more than 30
-//   across (the run: 2.74% at t2 but drift 0.15%, steady bound 3.28%; row model 3.08%).  The
+//   across (the run: 2.74% at t2 but drift 0.15%, steady bound about 3.3%; row model 3.08%).  The
 //   Series tests run at 40 across: (40/30)^3 = 2.4 times the cost of 30 across (the step falls
 //   with dp^2), 25 s per case on a quiet core.
 //
