@@ -383,7 +383,8 @@ TEST(SedimentRheology, SeriesPairViscosityMatchesAHandComputation)
 // positions although it carries the plug velocity, while with 0 it translates with it.  Plug
 // particles: |y| <= y0 - 2h (their kernel support inside the plug).  Tolerances: velocity and
 // displacement of a moving plug particle within 5% of u_plug and u_plug t (the plug runs 3% fast
-// at this resolution, see above), a held one displaced by less than 1e-9 m (round-off).
+// with the default operator at this resolution, docs/sedimentModel.md), a held one displaced by
+// less than 1e-9 m (round-off).
 TEST(SedimentRheology, UnyieldedPlugMovesUnlessHeld)
 {
     const ChannelFlow f{RheologyModel::Bingham, 0.5, 1, 0, 100};
