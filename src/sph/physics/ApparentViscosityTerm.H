@@ -28,9 +28,10 @@
 //   phase the series mean of a viscosity that varies exponentially between them,
 //     mu_ij = 1 / int_0^1 ds / (mu_i (mu_j/mu_i)^s) = mu_i mu_j ln(mu_j/mu_i) / (mu_j - mu_i)
 //           = sqrt(mu_i mu_j) (x/2) / sinh(x/2),  x = ln(mu_j/mu_i)
-//   (between the harmonic and the geometric mean; equal to both to second order in x for a
-//   smooth mu); a wall pair, and a pair across a material boundary (liquid-sediment: a jump of
-//   mu, not a smooth variation), keep the harmonic mean.
+//   (between the harmonic and the geometric mean, (x/2)/sinh(x/2) against 1/cosh(x/2) and 1 times
+//   sqrt(mu_i mu_j): the three agree to first order in x for a smooth mu); a wall pair, and a pair
+//   across a material boundary (liquid-sediment: a jump of mu, not a smooth variation), keep the
+//   harmonic mean.
 // Why Series: r^2 + eta^2 weakens every lattice pair (by 2.2% at r = dp, h = 1.5 dp; the SPH
 // Laplacian of the lattice by 1.5%) at every resolution, since eta^2 scales with h^2; the floor
 // keeps the guard's job (a finite quotient as r -> 0, which two particles never reach) without
@@ -39,7 +40,8 @@
 // fall with dp.  Near a yield surface mu grows by two orders of magnitude over a few particle
 // spacings (mu = tau_y/|gammaDot| + mu_p, |gammaDot| -> 0 at the plug edge): an exponential
 // variation is the closer model of it than a jump at the pair's midpoint, and the harmonic mean
-// lets the plug-edge pairs shear too easily (the plug 1.5-2% fast at 30-40 particles across).
+// lets the plug-edge pairs shear too easily (with the floor, at y0 = h/2 and 30-40 particles
+// across: the plug 3.8-3.4% fast, against 0.8-1.2% with the series mean).
 // Measured in tests/sph/testSedimentRheology.C and docs/sedimentModel.md ("Bingham xi = 0.5
 // (session 7)"): the Bingham channel at y0 = h/2 within 1.9% of u_max at 40 particles across
 // with Series and the scaled ghost system, against 4.0-4.4% with Harmonic at every resolution
