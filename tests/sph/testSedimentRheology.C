@@ -268,13 +268,14 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 // - the default (Harmonic: Morris et al. 1997 with r^2 + 0.01 h^2, the harmonic pair mean) with
 //   the default dimensional ghost system of the wall, at 30 across: xi = 0.25 and HB n = 1.5
 //   within 3%; xi = 0.5 is not reached at any resolution (docs/sedimentModel.md, "Bingham xi =
-//   0.5 (session 7)": 4.46% at 30 across; a row model of the lattice, which reproduces the runs'
-//   transients to 0.02% of u_max, puts the steady state at 4.0-4.4% from 30 to 80 across; the
-//   runs' 3.25%, 2.73% and 2.67% at 40, 50 and 60 across at t2 are an unfinished relaxation,
-//   drift 0.41-0.58%, growing as dp falls; 3.66% at 40 across by 0.06 s).  The eta^2 guard
-//   weakens the lattice Laplacian by 1.5% at every dp, which the plug amplifies to 4.5% of u_max
-//   at xi = 0.5, and the Shepard fallback of the dimensional ghost system drags the wall rows by
-//   -3.9% (falling with dp): no xi = 0.5 test in this form;
+//   0.5 (session 7)": 4.46% at 30 across; a row model of the lattice
+//   (tutorials/binghamPoiseuille/rowModel.py), which reproduces the runs' transients to 0.02% of
+//   u_max, puts the steady state at 4.0-4.4% from 30 to 80 across; the runs' 3.25%, 2.73% and 2.67%
+//   at 40, 50 and 60 across at t2 are an unfinished relaxation, drift 0.41-0.58%, growing as dp
+//   falls; 3.66% at 40 across by 0.06 s).  The eta^2 guard weakens the lattice Laplacian by 1.5% at
+//   every dp, which the plug amplifies to 4.5% of u_max at xi = 0.5, and the Shepard fallback of
+//   the dimensional ghost system drags the wall rows by -3.9% (falling with dp): no xi = 0.5 test
+//   in this form;
 // - Series (r^2 floored at 0.01 h^2, the series mean of an exponential viscosity for pairs of the
 //   same phase) with the scaled ghost system, exact for a velocity linear along the wall normal:
 //   the error converges (row model, steady state, xi = 0.5: 3.08%, 2.47%, 2.22%, 1.82%, 1.34% at
