@@ -282,7 +282,8 @@ TEST(SedimentRheology, ClosedFormMatchesValidationTable)
 //   30, 34, 36, 40, 50 across, order 1.6, then 1.4% to 80 across), and 3% needs more than 30
 //   across (the run: 2.74% at t2 but drift 0.15%, steady bound about 3.3%; row model 3.08%).  The
 //   Series tests run at 40 across: (40/30)^3 = 2.4 times the cost of 30 across (the step falls
-//   with dp^2), about 21 s per case on a quiet core (49 s of wall time under a load of 3.5).
+//   with dp^2), about 21 s at xi = 0.5 on a quiet core (41-49 s of wall time under load), half of
+//   it at xi = 0.25 (mu_max = 50 mu_p).
 //
 // Measured at t2 (2026-12-14; max over the rows of |u - u_exact| / u_max, plug half-width y0 from
 // the shear-rate fit of plugHalfWidth against tau_y / G):
