@@ -342,7 +342,8 @@ TEST(SedimentRheology, BinghamChannelXi0p5SeriesPairs)
 // mu_i, and either side of the series branch at |x| = 1e-3 the closed form to 1e-12; between
 // the harmonic and the geometric mean; 0 when either is 0.  Tolerance 1e-12 relative: a few
 // roundings of doubles.  The operator's two forms on one pair: Series floors r^2 at eta^2
-// (unchanged pair weight F for r^2 > eta^2), Harmonic divides by r^2 + eta^2.
+// (unchanged pair weight F for r^2 > eta^2), Harmonic divides by r^2 + eta^2; the term from j is
+// the opposite of the term from i.
 TEST(SedimentRheology, SeriesPairViscosityMatchesAHandComputation)
 {
     const double e2 = std::exp(2.0);
@@ -371,6 +372,10 @@ TEST(SedimentRheology, SeriesPairViscosityMatchesAHandComputation)
                                                       SedimentViscousPairs::Series, true);
     const Vec3<double> otherPhase = apparentViscosityTerm(m, 1.0, rho, e2, rho, F, rr, eta2, u,
                                                           SedimentViscousPairs::Series, false);
+    // The pair's term seen from j (mu swapped, u_ji = -u_ij): opposite, momentum is conserved.
+    const Vec3<double> seriesJ = apparentViscosityTerm(m, e2, rho, 1.0, rho, F, rr, eta2, u * -1.0,
+                                                       SedimentViscousPairs::Series, true);
+    EXPECT_NEAR(seriesJ.x, -series.x, 1e-15);
     const double h = pairViscosity(1.0, e2);
     EXPECT_NEAR(harmonic.x, m * 2 * h * F * rr / (rho * rho * (rr + eta2)), 1e-15);
     EXPECT_NEAR(series.x, m * 2 * 2.31303528549933 * F / (rho * rho), 1e-15);
