@@ -54,7 +54,7 @@ struct PhaseProperties
     double cohesion = 0;                   // c [Pa], >= 0
     bool holdUnyielded = true;             // unyielded sediment keeps its position
     std::string yieldMatch = "shearPlane"; // shearPlane | planeStrain (DruckerPragerYield.H)
-    std::string wallFriction = "viscous";  // viscous | coulomb (WallFriction.H)
+    std::string wallFriction = "viscous";  // viscous | coulomb | staticCoulomb (WallFriction.H)
     std::string rheology = "HBP";          // HBP (HerschelBulkleyPapanastasiou) | Bingham | muI
     double consistency = 0;                // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
     double powerIndex = 1;                 // n of HBP

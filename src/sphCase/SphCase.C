@@ -345,7 +345,7 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     // (a viscoplastic fluid in a channel): PhaseParameters::holdUnyielded.
     ph.holdUnyielded = pd.getOrDefault<bool>("holdUnyielded", true);
     // Coulomb friction of cohesionless sediment on the base (physics/WallFriction.H).
-    ph.wallFriction = word(pd, "wallFriction", "viscous", {"viscous", "coulomb"});
+    ph.wallFriction = word(pd, "wallFriction", "viscous", {"viscous", "coulomb", "staticCoulomb"});
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -567,7 +567,9 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb
-                                                      : sph::WallFrictionModel::Viscous;
+                         : ph.wallFriction == "staticCoulomb"
+                             ? sph::WallFrictionModel::StaticCoulomb
+                             : sph::WallFrictionModel::Viscous;
         e.rheology = ph.rheology == "Bingham" ? sph::RheologyModel::Bingham
                      : ph.rheology == "muI"   ? sph::RheologyModel::MuI
                                               : sph::RheologyModel::HerschelBulkleyPapanastasiou;

@@ -449,6 +449,10 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
                                      "holdUnyielded no; wallFriction coulomb; }\n");
     EXPECT_EQ(plug.parameters.phase[1].holdUnyielded, 0);
     EXPECT_EQ(plug.parameters.phase[1].wallFriction, sph::WallFrictionModel::Coulomb);
+    SphCase held = parse("dp 0.01;", "phases (water sand);\n"
+                                     "water { rho0 1000; coefSound 10; }\n"
+                                     "sand { type sediment; wallFriction staticCoulomb; }\n");
+    EXPECT_EQ(held.parameters.phase[1].wallFriction, sph::WallFrictionModel::StaticCoulomb);
     // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
     // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
     const double c0 = 10 * std::sqrt(9.81 * 0.3);

@@ -265,6 +265,15 @@ void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, double m
     s.wallFriction = WallFrictionModel::Coulomb;
 }
 
+// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb): the one model of
+// session 7 (docs/sedimentModel.md, "Granular collapse (session 7)"), that of the slope tests
+// SedimentBed.*OfMuISandOnTheStaticCoulombBase*.
+void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
+{
+    muIOnTheCoulombBase(s, phiDegrees, 0);
+    s.wallFriction = WallFrictionModel::StaticCoulomb;
+}
+
 } // namespace
 
 // The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
@@ -304,3 +313,79 @@ TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
     EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
     EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
+
+// The static Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H): on the base
+// the normal part of the viscous wall acceleration and the tangential part of the holding one
+// (the wall term at muMax) bounded by tan(phi) times the walls' normal (pressure) acceleration; a
+// side wall keeps the viscous term.  Exact arithmetic on hand cases (1e-12).
+TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
+{
+    const double t = std::tan(32 * pi / 180);
+    const Vec3<double> down{0, 0, -g}, up{0, 0, 2};
+    auto near = [](const Vec3<double>& a, const Vec3<double>& b)
+    {
+        EXPECT_NEAR(a.x, b.x, 1e-12);
+        EXPECT_NEAR(a.y, b.y, 1e-12);
+        EXPECT_NEAR(a.z, b.z, 1e-12);
+    };
+    // The particle's own viscous drag is weak (0.1: a small mu_i), the holding force 1 is below
+    // the bound 2 tan(phi) = 1.25: held with 1, the viscous normal part 0.5 kept.
+    const Vec3<double> weak{-0.1, 0, 0.5};
+    near(staticCoulombWallFriction(weak, Vec3<double>{-1, 0, 7}, up, t, down), {-1, 0, 0.5});
+    // The holding force 3 beyond the bound: it slides with the Coulomb force 2 tan(phi) against
+    // the slip, whatever the particle's own drag (the Coulomb form would keep 0.1).
+    near(staticCoulombWallFriction(weak, Vec3<double>{-3, 0, 7}, up, t, down), {-2 * t, 0, 0.5});
+    near(coulombWallFriction(weak, up, t, down), weak);
+    // A side wall (normal along x): the viscous term unchanged.
+    near(staticCoulombWallFriction(weak, Vec3<double>{-3, 0, 7}, Vec3<double>{2, 0, 0}, t, down),
+         weak);
+    // A base tilted by 30 degrees: the holding force across the normal is bounded, along the
+    // normal the viscous part is kept.
+    const double a30 = 30 * pi / 180;
+    const Vec3<double> n30{std::sin(a30), 0, std::cos(a30)};
+    const Vec3<double> hold{-4, 0, 1};
+    const Vec3<double> across = hold - n30 * dot(hold, n30);
+    const double scale = 2 * t / std::sqrt(dot(across, across));
+    ASSERT_LT(scale, 1.0); // the set-up: this holding force exceeds the bound
+    near(staticCoulombWallFriction(weak, hold, n30 * 2.0, t, down),
+         n30 * dot(weak, n30) + across * scale);
+}
+
+// The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et
+// al. (2005).  Measured (5 T, run-out and height over the law): a = 0.5 at 10, 16 and 20
+// particles across 0.65, 0.81, 0.92 (height 1.00 at each); a = 2 at 10 across 0.93, 0.80, at 16
+// across 0.895, 0.871; a = 6 at 16 across A6_RESULT.  The run-out of the thin a = 0.5 front grows
+// with the resolution (docs/sedimentModel.md, "Granular collapse (session 7)"): 20 across is
+// the coarsest at which it is within 15%, and the cheapest case that meets both numbers (a = 2
+// needs 16 across and about 150-300 s), so CI runs a = 0.5 at 20 across: 60-90 s on a quiet
+// core (172 s under a load of 5).
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
+{
+    const double a = 0.5;
+    Collapse c = column(a, 20, lawRunOut(a));
+    muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+}
+
+#ifdef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
+// The issue's six collapse numbers with the one model (mu(I) sand on the static Coulomb base) at
+// 20 particles across L0, on the GPU only (testGranularCollapseCuda): on one CPU core a = 2 takes
+// about 10 min and a = 6 about 40 min at this resolution.  Each case as above: at rest by 5 T, no
+// particle excluded, run-out and final height within 15% of Lube et al. (2005) (a = 6: the
+// branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15).  Measured on the CPU: a = 0.5 at 20
+// across 0.92, 1.00; a = 2 and 6 at 16 across A2A6_16 (docs/sedimentModel.md, "Granular collapse
+// (session 7)"); 20 across not measured on the CPU.
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAtThreeAspectRatiosFollowsLube2005)
+{
+    for (double a : {0.5, 2.0, 6.0})
+    {
+        Collapse c = column(a, 20, lawRunOut(a));
+        muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+        const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+        EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15) << "a = " << a;
+        EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15) << "a = " << a;
+    }
+}
+#endif

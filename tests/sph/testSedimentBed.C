@@ -243,6 +243,36 @@ Parameters<double> drySand(double dp, double c0, double phiDegrees, double muMax
     return p;
 }
 
+// The sand model of a slope test: the HBP sand of drySand on the viscous wall (the default), or
+// the one model of the collapses in testGranularCollapse.C, mu(I) sand on the static Coulomb base
+// (docs/sedimentModel.md, "Granular collapse (session 7)").
+enum class SandModel
+{
+    HbpViscousWall,
+    MuIStaticCoulombBase
+};
+
+// mu(I) with the sand's friction (Jop, Forterre & Pouliquen 2006): mu_s = tan(phi), mu_2 = mu_s
+// plus Jop et al.'s increment tan(32.76 deg) - tan(20.9 deg) (the engine's default), I0 = 0.279,
+// d = 0.5 mm, rho_s = 2650 kg/m^3 (the grains of the bulk density 0.6 x 2650), on the static
+// Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H).  The walls and the
+// cap muMax stay those of each test's set-up (the wedge: mDBC and 1000 Pa s as the collapses;
+// the infinite slope: DBC and 100 Pa s, see there).
+void useSandModel(Parameters<double>& p, SandModel model)
+{
+    if (model == SandModel::MuIStaticCoulombBase)
+    {
+        PhaseParameters<double>& s = p.phase[1];
+        s.rheology = RheologyModel::MuI;
+        s.muS = 0;
+        s.mu2 = 0;
+        s.muI0 = 0.279;
+        s.muIGrainDiameter = 0.5e-3;
+        s.muIGrainDensity = 2650;
+        s.wallFriction = WallFrictionModel::StaticCoulomb;
+    }
+}
+
 } // namespace
 
 // Dry pore pressure (a bed in air: the liquid phase exists without particles): the
@@ -331,11 +361,13 @@ struct LayerState
 
 // Dry sand layer 84 mm deep (10 particles) on a bottom wall, periodic along x (an infinite
 // slope), gravity tilted by theta; lithostatic start with the slope-normal gravity g cos(theta).
-LayerState tiltedLayer(double thetaDegrees, double phiDegrees, double endTime)
+LayerState tiltedLayer(double thetaDegrees, double phiDegrees, double endTime,
+                       SandModel model = SandModel::HbpViscousWall)
 {
     const double d = 0.084, dp = d / 10, W = 18 * dp, th = radians(thetaDegrees);
     Case c;
     c.params = drySand(dp, 10 * std::sqrt(g * d), phiDegrees, 100);
+    useSandModel(c.params, model);
     Parameters<double>& p = c.params;
     const int layers = 3;
     p.periodic[0] = 1;
@@ -386,20 +418,44 @@ LayerState tiltedLayer(double thetaDegrees, double phiDegrees, double endTime)
 // failure angle would be atan(alpha_phi) = 9.6 degrees: before the change (and the dry pore
 // pressure rule of PorePressure.H) a finite 27-degree slope of this sand flattened to 3 degrees
 // within 0.5 s.
-TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
+namespace
+{
+
+void infiniteSlopeFailsAtTheFrictionAngle(SandModel model)
 {
     const double phi = 32;
-    const LayerState below = tiltedLayer(phi - 2, phi, 0.5);
+    const LayerState below = tiltedLayer(phi - 2, phi, 0.5, model);
     EXPECT_EQ(below.maxYieldedFraction, 0.0);
     EXPECT_EQ(below.meanSpeed, 0.0);
     for (double theta : {phi + 2, phi + 10})
     {
-        const LayerState above = tiltedLayer(theta, phi, 0.5);
+        const LayerState above = tiltedLayer(theta, phi, 0.5, model);
         EXPECT_GT(above.yieldedFraction, 0.9) << "theta = " << theta;
         EXPECT_GT(above.meanSpeed, 0.1) << "theta = " << theta;
         std::cout << "infinite slope at " << theta << " degrees: " << above.yieldedFraction
                   << " yielded, mean speed " << above.meanSpeed << " m/s at 0.5 s\n";
     }
+}
+
+} // namespace
+
+TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
+{
+    infiniteSlopeFailsAtTheFrictionAngle(SandModel::HbpViscousWall);
+}
+
+// The same criteria and set-up (DBC floor, muMax = 100 Pa s) with the sediment model and base
+// law of the collapses (mu(I) sand on the static Coulomb base, testGranularCollapse.C):
+// measured at 30 degrees none yielded; at 34 degrees 97% yielded, mean speed 0.36 m/s; at 42
+// degrees 100%, 1.07 m/s (9 s on one core).  With the collapses' mDBC floor and muMax =
+// 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session 7)"): with
+// 1000 Pa s the top row (its pressure near 0, so mu(I) p too) creeps at 30 degrees, 10% of the
+// sand flagged yielded, mean speed 3 mm/s, on either floor; on mDBC with 100 Pa s 30 and 34
+// degrees pass and at 42 degrees the two bottom rows slide on the base as a block (80% yielded,
+// 0.82 m/s).
+TEST(SedimentBed, InfiniteSlopeOfMuISandOnTheStaticCoulombBaseFailsAtTheFrictionAngle)
+{
+    infiniteSlopeFailsAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
 }
 
 namespace
@@ -470,12 +526,16 @@ Heap measureHeap(const ParticleSet& ps, double dp)
 // height, the toe advanced 3.1 dp; 37 s on one core (the time step is the viscous limit
 // 0.125 h^2 rho/muMax = 1.1e-5 s).  The collapse of columns (issue 5) is not reached: see "Known
 // gaps" in docs/sedimentModel.md.
-TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
+namespace
+{
+
+void steeperWedgeComesToRestAtTheFrictionAngle(SandModel model)
 {
     const double phi = 32, theta0 = phi + 10, dp = 0.005, H0 = 20 * dp;
     const double L0 = H0 / std::tan(radians(theta0)), Lf = 3 * L0;
     Case c;
     c.params = drySand(dp, 10 * std::sqrt(g * H0), phi, 1000);
+    useSandModel(c.params, model);
     Parameters<double>& p = c.params;
     p.boundary = BoundaryModel::Mdbc;
     const int layers = 3;
@@ -527,4 +587,24 @@ TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
               << eight.slopeDegrees << " degrees, crest " << eight.height / initial.height
               << " of its height, toe advanced " << (eight.toe - initial.toe) / dp << " dp ("
               << seconds(t0) << " s)\n";
+}
+
+} // namespace
+
+TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
+{
+    steeperWedgeComesToRestAtTheFrictionAngle(SandModel::HbpViscousWall);
+}
+
+// The wedge with the one model of the collapses (testGranularCollapse.C): mu(I) sand on the
+// static Coulomb base, the same geometry, walls and criteria.  Measured (dp = 5 mm, 20 dp high):
+// the face at 29.9 degrees at 6 T and 30.2 at 8 T (within 3 degrees of phi = 32, moving 0.3),
+// the crest at 62% of its height, the toe advanced 4.5 dp; 45-90 s on one core (88 s under a
+// load of 3).  The Coulomb base (wallFriction coulomb) with the same mu(I) sand gives 26.7 and
+// 28.0 degrees (fails: 5.3 below phi at 6 T, moving 1.3): below its bound the base's friction is
+// the viscous wall term of the particle's own mu(I) p/|gammaDot|, which vanishes with p in the
+// thin toe (WallFriction.H).
+TEST(SedimentBed, SteeperWedgeOfMuISandOnTheStaticCoulombBaseComesToRestAtTheFrictionAngle)
+{
+    steeperWedgeComesToRestAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
 }

@@ -100,8 +100,9 @@ enum class YieldMatch : int
 // Friction of a cohesionless sediment on the walls (physics/WallFriction.H).
 enum class WallFrictionModel : int
 {
-    Viscous = 0, // the Morris wall term with the particle's apparent viscosity (the default)
-    Coulomb = 1  // on the base its tangential part bounded by alpha_phi times the normal force
+    Viscous = 0,      // the Morris wall term with the particle's apparent viscosity (the default)
+    Coulomb = 1,      // on the base its tangential part bounded by alpha_phi times the normal force
+    StaticCoulomb = 2 // on the base: held (the wall term at muMax) up to alpha_phi N, slides at it
 };
 
 enum class SuspensionModel : int

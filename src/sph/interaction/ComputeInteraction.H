@@ -157,11 +157,14 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Real sedimentVolume = sedimentI ? selfVolumeKernel : Real(0);
     HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
     // Cohesionless frictional sediment with a Coulomb base: the wall neighbours' viscous and
-    // pressure accelerations, kept apart for the bound of WallFriction.H.
-    const bool wallFriction = sedimentI && phI.wallFriction == WallFrictionModel::Coulomb &&
+    // pressure accelerations, kept apart for the bound of WallFriction.H (the static base: also
+    // their viscous term at the cap muMax, the force that holds the particle).
+    const bool wallFriction = sedimentI && phI.wallFriction != WallFrictionModel::Viscous &&
                               phI.yieldKappa == Real(0) && phI.yieldAlpha > Real(0);
+    const bool staticBase = wallFriction && phI.wallFriction == WallFrictionModel::StaticCoulomb;
     Vec3<Real> viscousWall{0, 0, 0};
     Vec3<Real> pressureWall{0, 0, 0};
+    Vec3<Real> stickWall{0, 0, 0}; // the wall term at the cap muMax (staticCoulombWallFriction)
     if (sedimentI)
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
@@ -259,6 +262,12 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     {
                         viscousWall += visc;
                         pressureWall += pressureAcc;
+                        if (staticBase)
+                        {
+                            stickWall += apparentViscosityTerm(massj, phI.muMax, rhoi, phI.muMax,
+                                                               rhoj, F, rr, p.eta2, uij) *
+                                         viscFactor;
+                        }
                     }
                     else
                     {
@@ -320,7 +329,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         {
             if (wallFriction)
             {
-                acc += coulombWallFriction(viscousWall, pressureWall, phI.yieldAlpha, p.gravity);
+                acc += staticBase ? staticCoulombWallFriction(viscousWall, stickWall, pressureWall,
+                                                              phI.yieldAlpha, p.gravity)
+                                  : coulombWallFriction(viscousWall, pressureWall, phI.yieldAlpha,
+                                                        p.gravity);
             }
         }
         v.accDrho[i] = makeReal4(acc, rhoi * continuity + diffusionSum);
