@@ -30,8 +30,10 @@ if(TARGET sphCuda)
     scour_add_gtest(testSedimentSuspensionCuda LABELS cuda SOURCES testSedimentSuspension.C LIBS sph)
     target_compile_definitions(testSedimentSuspensionCuda PRIVATE SCOUR_TEST_BACKEND="cuda")
     # The collapses on the GPU, with the resolution the CPU cannot afford in CI (the test
-    # MuISandOnTheStaticCoulombBaseAtThreeAspectRatios..., compiled only here).
-    scour_add_gtest(testGranularCollapseCuda LABELS cuda SOURCES testGranularCollapse.C LIBS sph)
+    # MuISandOnTheStaticCoulombBaseAspectRatio{0p5,2,6}At20Across..., the only tests of this
+    # executable).
+    scour_add_gtest(testGranularCollapseCuda LABELS cuda TIMEOUT 1200 SOURCES testGranularCollapse.C
+                    LIBS sph)
     target_compile_definitions(testGranularCollapseCuda PRIVATE SCOUR_TEST_BACKEND="cuda"
                                SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION=1)
     scour_add_gtest(testSphBackendAgreement LABELS cuda SOURCES testSphBackendAgreement.C LIBS sph)

@@ -180,6 +180,7 @@ Deposit collapseAgainst(const Collapse& c, double a, const char* law, double run
     return five;
 }
 
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 void collapseAgainstLube(double a, int across)
 {
     const Deposit d = collapseAgainst(column(a, across, lawRunOut(a)), a, "Lube 2005", lawRunOut(a),
@@ -188,8 +189,13 @@ void collapseAgainstLube(double a, int across)
     EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
 
+#endif
+
 } // namespace
 
+// The CPU cases (testGranularCollapse); the GPU executable testGranularCollapseCuda has only the
+// three cases at the GPU's resolution at the end of the file.
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // Measured (2026-12-13, 10 particles across L0, one core), over the law:
 //   a = 0.5: run-out 0.36 (0.60 of 0.60), height 0.50 (0.99 of 0.50), kinetic energy 2e-7 m^2/s^2,
 //            4-10 s;
@@ -247,6 +253,8 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
          {-0.5, 0, 2 * t});
 }
 
+#endif
+
 namespace
 {
 
@@ -276,6 +284,7 @@ void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
 
 } // namespace
 
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
 // these collapses in docs/sedimentModel.md, "mu(I) rheology (session 6)") with the friction of
 // Jop, Forterre & Pouliquen's (2006) glass beads, mu_s = tan(20.9 deg), mu_2 = tan(32.76 deg),
@@ -369,6 +378,8 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
     EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
 
+#endif
+
 #ifdef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // The issue's six collapse numbers with the one model (mu(I) sand on the static Coulomb base) at
 // 20 particles across L0, on the GPU only (testGranularCollapseCuda): on one CPU core a = 2 takes
@@ -377,15 +388,32 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 // branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15).  Measured on the CPU: a = 0.5 at 20
 // across 0.92, 1.00; a = 2 and 6 at 16 across A2A6_16 (docs/sedimentModel.md, "Granular collapse
 // (session 7)"); 20 across not measured on the CPU.
-TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAtThreeAspectRatiosFollowsLube2005)
+namespace
 {
-    for (double a : {0.5, 2.0, 6.0})
-    {
-        Collapse c = column(a, 20, lawRunOut(a));
-        muIOnTheStaticCoulombBase(c.params.phase[1], 32);
-        const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
-        EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15) << "a = " << a;
-        EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15) << "a = " << a;
-    }
+
+void muISandOnTheStaticCoulombBaseAt20Across(double a)
+{
+    Collapse c = column(a, 20, lawRunOut(a));
+    muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+}
+
+} // namespace
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(0.5);
+}
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio2At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(2);
+}
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio6At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(6);
 }
 #endif
