@@ -26,7 +26,10 @@
 // Session 6 measured the mu(I) rheology (rheology { model muI; }): mu(I) sand on the Coulomb base
 // at 16 particles across meets five of the six numbers (the a = 6 run-out is 0.76 of the law) and
 // that base fails the wedge; its a = 0.5 case and a glass-bead one against Lajeunesse et al.
-// (2005) are the last two tests.
+// (2005) follow.  Session 7: the static Coulomb base (wallFriction staticCoulomb), with which the
+// same mu(I) sand keeps the wedge (testSedimentBed) and meets five of the six numbers (a = 0.5 at
+// 20 across, asserted; a = 2 and the a = 6 height at 16 across; the a = 6 run-out 0.78); the
+// three aspect ratios at 20 across are the GPU executable's tests (testGranularCollapseCuda).
 #include "SphTestCases.H"
 
 #include "physics/WallFriction.H"
@@ -363,11 +366,11 @@ TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
 // The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et
 // al. (2005).  Measured (5 T, run-out and height over the law): a = 0.5 at 10, 16 and 20
 // particles across 0.65, 0.81, 0.92 (height 1.00 at each); a = 2 at 10 across 0.93, 0.80, at 16
-// across 0.895, 0.871; a = 6 at 16 across A6_RESULT.  The run-out of the thin a = 0.5 front grows
-// with the resolution (docs/sedimentModel.md, "Granular collapse (session 7)"): 20 across is
-// the coarsest at which it is within 15%, and the cheapest case that meets both numbers (a = 2
-// needs 16 across and about 150-300 s), so CI runs a = 0.5 at 20 across: 60-90 s on a quiet
-// core (172 s under a load of 5).
+// across 0.895, 0.871; a = 6 at 16 across 0.78, 1.09 (the run-out not within 15%).  The run-out
+// of the thin a = 0.5 front grows with the resolution (docs/sedimentModel.md, "Granular collapse
+// (session 7)"): 20 across is the coarsest at which it is within 15%, and the cheapest case that
+// meets both numbers (a = 2 needs 16 across and about 150-300 s), so CI runs a = 0.5 at 20
+// across: 60-90 s on a quiet core (172 s under a load of 5).
 TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
 {
     const double a = 0.5;
@@ -386,8 +389,8 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 // about 10 min and a = 6 about 40 min at this resolution.  Each case as above: at rest by 5 T, no
 // particle excluded, run-out and final height within 15% of Lube et al. (2005) (a = 6: the
 // branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15).  Measured on the CPU: a = 0.5 at 20
-// across 0.92, 1.00; a = 2 and 6 at 16 across A2A6_16 (docs/sedimentModel.md, "Granular collapse
-// (session 7)"); 20 across not measured on the CPU.
+// across 0.92, 1.00; a = 2 and 6 at 16 across 0.895, 0.871 and 0.78, 1.09 (docs/sedimentModel.md,
+// "Granular collapse (session 7)"); 20 across not measured on the CPU.
 namespace
 {
 
