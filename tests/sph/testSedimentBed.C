@@ -601,8 +601,9 @@ TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
 // the face at 29.9 degrees at 6 T and 30.2 at 8 T (within 3 degrees of phi = 32, moving 0.3),
 // the crest at 62% of its height, the toe advanced 4.5 dp; 45-90 s on one core (88-136 s under
 // load).  Not at a finer spacing: at dp = 3.125 mm (32 dp high) 25.0 and 27.0 degrees, still
-// moving, and mu(I) sand on the viscous wall 27.2 and 27.7 (docs/sedimentModel.md, "Granular
-// collapse (session 7)").  The Coulomb base (wallFriction coulomb) with the same mu(I) sand
+// moving; mu(I) sand on the viscous wall 27.2 and 27.7, the default model of the test above 28.1
+// and 27.9: every model rests lower at that spacing (docs/sedimentModel.md, "Granular collapse
+// (session 7)").  The Coulomb base (wallFriction coulomb) with the same mu(I) sand
 // gives 26.7 and 28.0 degrees (fails: 5.3 below phi at 6 T, moving 1.3): below its bound the base's
 // friction is the viscous wall term of the particle's own mu(I) p/|gammaDot|, which vanishes with p
 // in the thin toe (WallFriction.H).

@@ -34,11 +34,11 @@
 // / (muMax / rho) (about 1e-4 m/s for the collapses): beyond it the particle slides with the
 // Coulomb force alpha_phi N, whatever its own pressure and strain rate.  Measured
 // (docs/sedimentModel.md, "Granular collapse (session 7)"): the wedge rests at 30.2 degrees at
-// dp = 5 mm (at 3.125 mm it fails, 27.0 degrees, as with the viscous wall, 27.7: the mu(I) bulk's
-// thin layers there); a variant that holds only below the bound and slides with the Coulomb form
-// above (static at rest, the viscous term when sliding) gave the Coulomb form's 26.7 -> 28.0
-// degrees exactly: the wedge fails by the sliding friction of the thin layer, not by a creep at
-// rest.
+// dp = 5 mm (at 3.125 mm it fails, 27.0 degrees, as does every model there: the viscous wall
+// 27.7, the default HBP sand 27.9); a variant that holds only below the bound and slides with the
+// Coulomb form above (static at rest, the viscous term when sliding) gave the Coulomb form's 26.7
+// -> 28.0 degrees exactly: the wedge fails by the sliding friction of the thin layer, not by a
+// creep at rest.
 //
 // Both only on the base: walls whose normal force on the particle is within 45 degrees of the
 // upward vertical (-g), i.e. the walls that carry the weight.  A side wall keeps the viscous wall
