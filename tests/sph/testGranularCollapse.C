@@ -370,7 +370,7 @@ TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
 // of the thin a = 0.5 front grows with the resolution (docs/sedimentModel.md, "Granular collapse
 // (session 7)"): 20 across is the coarsest at which it is within 15%, and the cheapest case that
 // meets both numbers (a = 2 needs 16 across and about 150-300 s), so CI runs a = 0.5 at 20
-// across: 60-90 s on a quiet core (172 s under a load of 5).
+// across: 60 s on one core at a load average of 2 (97-172 s under more).
 TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
 {
     const double a = 0.5;

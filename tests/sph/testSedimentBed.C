@@ -599,7 +599,7 @@ TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
 // The wedge with the one model of the collapses (testGranularCollapse.C): mu(I) sand on the
 // static Coulomb base, the same geometry, walls and criteria.  Measured (dp = 5 mm, 20 dp high):
 // the face at 29.9 degrees at 6 T and 30.2 at 8 T (within 3 degrees of phi = 32, moving 0.3),
-// the crest at 62% of its height, the toe advanced 4.5 dp; 45-90 s on one core (88-136 s under
+// the crest at 62% of its height, the toe advanced 4.5 dp; 57 s on one core (88-136 s under
 // load).  Not at a finer spacing: at dp = 3.125 mm (32 dp high) 25.0 and 27.0 degrees, still
 // moving; mu(I) sand on the viscous wall 27.2 and 27.7, the default model of the test above 28.1
 // and 27.9: every model rests lower at that spacing (docs/sedimentModel.md, "Granular collapse
