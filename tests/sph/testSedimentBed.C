@@ -449,10 +449,10 @@ TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
 // measured at 30 degrees none yielded; at 34 degrees 97% yielded, mean speed 0.36 m/s; at 42
 // degrees 100%, 1.07 m/s (9 s on one core).  With the collapses' mDBC floor and muMax =
 // 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session 7)"): with
-// 1000 Pa s the top row (its pressure near 0, so mu(I) p too) creeps at 30 degrees, 10% of the
-// sand flagged yielded, mean speed 3 mm/s, on either floor; on mDBC with 100 Pa s 30 and 34
-// degrees pass and at 42 degrees the two bottom rows slide on the base as a block (80% yielded,
-// 0.82 m/s).
+// 1000 Pa s 10% of the sand at 30 degrees (one row's worth, presumably the top row, where p and
+// so mu(I) p are near 0) is flagged yielded, mean speed 3 mm/s, on either floor; on mDBC with 100
+// Pa s 30 and 34 degrees pass and at 42 degrees the two bottom rows slide on the base as a block
+// (80% yielded, 0.82 m/s).
 TEST(SedimentBed, InfiniteSlopeOfMuISandOnTheStaticCoulombBaseFailsAtTheFrictionAngle)
 {
     infiniteSlopeFailsAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
