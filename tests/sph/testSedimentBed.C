@@ -451,8 +451,8 @@ TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
 // 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session 7)"): with
 // 1000 Pa s 10% of the sand at 30 degrees (one row's worth, presumably the top row, where p and
 // so mu(I) p are near 0) is flagged yielded, mean speed 3 mm/s, on either floor; on mDBC with 100
-// Pa s 30 and 34 degrees pass and at 42 degrees the two bottom rows slide on the base as a block
-// (80% yielded, 0.82 m/s).
+// Pa s 30 and 34 degrees pass and at 42 degrees only 80% is yielded (two rows' worth unyielded,
+// presumably the bottom rows sliding on the base; not inspected), mean speed 0.82 m/s.
 TEST(SedimentBed, InfiniteSlopeOfMuISandOnTheStaticCoulombBaseFailsAtTheFrictionAngle)
 {
     infiniteSlopeFailsAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
