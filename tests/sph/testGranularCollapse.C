@@ -366,11 +366,12 @@ TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
 // The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et
 // al. (2005).  Measured (5 T, run-out and height over the law): a = 0.5 at 10, 16 and 20
 // particles across 0.65, 0.81, 0.92 (height 1.00 at each); a = 2 at 10 across 0.93, 0.80, at 16
-// across 0.895, 0.871; a = 6 at 16 across 0.78, 1.09 (the run-out not within 15%).  The run-out
-// of the thin a = 0.5 front grows with the resolution (docs/sedimentModel.md, "Granular collapse
-// (session 7)"): 20 across is the coarsest at which it is within 15%, and the cheapest case that
-// meets both numbers (a = 2 needs 16 across and about 150-300 s), so CI runs a = 0.5 at 20
-// across: 60 s on one core at a load average of 2 (97-172 s under more).
+// across 0.895, 0.871; a = 6 at 10 across 0.82, 1.00, at 16 across 0.78, 1.09 (the run-out not
+// within 15%).  The run-out of the thin a = 0.5 front grows with the resolution
+// (docs/sedimentModel.md, "Granular collapse (session 7)"): 20 across is the coarsest at which it
+// is within 15%, and the cheapest case that meets both numbers (a = 2 needs 16 across and about
+// 150-300 s), so CI runs a = 0.5 at 20 across: 60 s on one core at a load average of 2 (97-172 s
+// under more).
 TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
 {
     const double a = 0.5;
