@@ -26,7 +26,10 @@
 // Session 6 measured the mu(I) rheology (rheology { model muI; }): mu(I) sand on the Coulomb base
 // at 16 particles across meets five of the six numbers (the a = 6 run-out is 0.76 of the law) and
 // that base fails the wedge; its a = 0.5 case and a glass-bead one against Lajeunesse et al.
-// (2005) are the last two tests.
+// (2005) follow.  Session 7: the static Coulomb base (wallFriction staticCoulomb), with which the
+// same mu(I) sand keeps the wedge (testSedimentBed) and meets five of the six numbers (a = 0.5 at
+// 20 across, asserted; a = 2 and the a = 6 height at 16 across; the a = 6 run-out 0.78); the
+// three aspect ratios at 20 across are the GPU executable's tests (testGranularCollapseCuda).
 #include "SphTestCases.H"
 
 #include "physics/WallFriction.H"
@@ -180,6 +183,7 @@ Deposit collapseAgainst(const Collapse& c, double a, const char* law, double run
     return five;
 }
 
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 void collapseAgainstLube(double a, int across)
 {
     const Deposit d = collapseAgainst(column(a, across, lawRunOut(a)), a, "Lube 2005", lawRunOut(a),
@@ -188,8 +192,13 @@ void collapseAgainstLube(double a, int across)
     EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
 
+#endif
+
 } // namespace
 
+// The CPU cases (testGranularCollapse); the GPU executable testGranularCollapseCuda has only the
+// three cases at the GPU's resolution at the end of the file.
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // Measured (2026-12-13, 10 particles across L0, one core), over the law:
 //   a = 0.5: run-out 0.36 (0.60 of 0.60), height 0.50 (0.99 of 0.50), kinetic energy 2e-7 m^2/s^2,
 //            4-10 s;
@@ -247,6 +256,8 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
          {-0.5, 0, 2 * t});
 }
 
+#endif
+
 namespace
 {
 
@@ -265,8 +276,18 @@ void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, double m
     s.wallFriction = WallFrictionModel::Coulomb;
 }
 
+// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb): the one model of
+// session 7 (docs/sedimentModel.md, "Granular collapse (session 7)"), that of the slope tests
+// SedimentBed.*OfMuISandOnTheStaticCoulombBase*.
+void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
+{
+    muIOnTheCoulombBase(s, phiDegrees, 0);
+    s.wallFriction = WallFrictionModel::StaticCoulomb;
+}
+
 } // namespace
 
+#ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
 // these collapses in docs/sedimentModel.md, "mu(I) rheology (session 6)") with the friction of
 // Jop, Forterre & Pouliquen's (2006) glass beads, mu_s = tan(20.9 deg), mu_2 = tan(32.76 deg),
@@ -304,3 +325,99 @@ TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
     EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
     EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
 }
+
+// The static Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H): on the base
+// the normal part of the viscous wall acceleration and the tangential part of the holding one
+// (the wall term at muMax) bounded by tan(phi) times the walls' normal (pressure) acceleration; a
+// side wall keeps the viscous term.  Exact arithmetic on hand cases (1e-12).
+TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
+{
+    const double t = std::tan(32 * pi / 180);
+    const Vec3<double> down{0, 0, -g}, up{0, 0, 2};
+    auto near = [](const Vec3<double>& a, const Vec3<double>& b)
+    {
+        EXPECT_NEAR(a.x, b.x, 1e-12);
+        EXPECT_NEAR(a.y, b.y, 1e-12);
+        EXPECT_NEAR(a.z, b.z, 1e-12);
+    };
+    // The particle's own viscous drag is weak (0.1: a small mu_i), the holding force 1 is below
+    // the bound 2 tan(phi) = 1.25: held with 1, the viscous normal part 0.5 kept.
+    const Vec3<double> weak{-0.1, 0, 0.5};
+    near(staticCoulombWallFriction(weak, Vec3<double>{-1, 0, 7}, up, t, down), {-1, 0, 0.5});
+    // The holding force 3 beyond the bound: it slides with the Coulomb force 2 tan(phi) against
+    // the slip, whatever the particle's own drag (the Coulomb form would keep 0.1).
+    near(staticCoulombWallFriction(weak, Vec3<double>{-3, 0, 7}, up, t, down), {-2 * t, 0, 0.5});
+    near(coulombWallFriction(weak, up, t, down), weak);
+    // A side wall (normal along x): the viscous term unchanged.
+    near(staticCoulombWallFriction(weak, Vec3<double>{-3, 0, 7}, Vec3<double>{2, 0, 0}, t, down),
+         weak);
+    // A base tilted by 30 degrees: the holding force across the normal is bounded, along the
+    // normal the viscous part is kept.
+    const double a30 = 30 * pi / 180;
+    const Vec3<double> n30{std::sin(a30), 0, std::cos(a30)};
+    const Vec3<double> hold{-4, 0, 1};
+    const Vec3<double> across = hold - n30 * dot(hold, n30);
+    const double scale = 2 * t / std::sqrt(dot(across, across));
+    ASSERT_LT(scale, 1.0); // the set-up: this holding force exceeds the bound
+    near(staticCoulombWallFriction(weak, hold, n30 * 2.0, t, down),
+         n30 * dot(weak, n30) + across * scale);
+}
+
+// The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et
+// al. (2005).  Measured (5 T, run-out and height over the law): a = 0.5 at 10, 16 and 20
+// particles across 0.65, 0.81, 0.92 (height 1.00 at each); a = 2 at 10 across 0.93, 0.80, at 16
+// across 0.895, 0.871; a = 6 at 10 across 0.82, 1.00, at 16 across 0.78, 1.09 (the run-out not
+// within 15%).  The run-out of the thin a = 0.5 front grows with the resolution
+// (docs/sedimentModel.md, "Granular collapse (session 7)"): 20 across is the coarsest at which it
+// is within 15%, and the cheapest case that meets both numbers (a = 2 needs 16 across and about
+// 150-300 s), so CI runs a = 0.5 at 20 across: 60 s on one core at a load average of 2 (97-172 s
+// under more).
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
+{
+    const double a = 0.5;
+    Collapse c = column(a, 20, lawRunOut(a));
+    muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+}
+
+#endif
+
+#ifdef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
+// The six collapse numbers with the one model (mu(I) sand on the static Coulomb base) at
+// 20 particles across L0, on the GPU only (testGranularCollapseCuda): on one CPU core a = 2 takes
+// about 10 min and a = 6 about 40 min at this resolution.  Each case as above: at rest by 5 T, no
+// particle excluded, run-out and final height within 15% of Lube et al. (2005) (a = 6: the
+// branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15).  Measured on the CPU: a = 0.5 at 20
+// across 0.92, 1.00; a = 2 and 6 at 16 across 0.895, 0.871 and 0.78, 1.09 (docs/sedimentModel.md,
+// "Granular collapse (session 7)"); 20 across not measured on the CPU.
+namespace
+{
+
+void muISandOnTheStaticCoulombBaseAt20Across(double a)
+{
+    Collapse c = column(a, 20, lawRunOut(a));
+    muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
+    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
+    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+}
+
+} // namespace
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(0.5);
+}
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio2At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(2);
+}
+
+TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio6At20AcrossFollowsLube2005)
+{
+    muISandOnTheStaticCoulombBaseAt20Across(6);
+}
+#endif
