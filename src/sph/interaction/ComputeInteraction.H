@@ -265,9 +265,11 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                         pressureWall += pressureAcc;
                         if (staticBase)
                         {
-                            stickWall += apparentViscosityTerm(massj, phI.muMax, rhoi, phI.muMax,
-                                                               rhoj, F, rr, p.eta2, uij) *
-                                         viscFactor;
+                            // The wall term at muMax, with the guard of the wall term above.
+                            stickWall +=
+                                apparentViscosityTerm(massj, phI.muMax, rhoi, phI.muMax, rhoj, F,
+                                                      rr, p.eta2, uij, p.sedimentPairs, false) *
+                                viscFactor;
                         }
                     }
                     else
