@@ -9,3 +9,8 @@ if(TARGET sphCuda)
     target_link_libraries(benchCellSort PRIVATE sph)
     scour_warnings(benchCellSort)
 endif()
+
+# Host-only counts of the wall/fluid split of the cell ranges (docs/performance.md, session 7).
+add_executable(wallSplitCount wallSplitCount.C)
+target_link_libraries(wallSplitCount PRIVATE sph)
+scour_warnings(wallSplitCount)

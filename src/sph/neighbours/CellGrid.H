@@ -9,6 +9,7 @@
 #include "core/CellGridView.H"
 #include "core/HostDevice.H"
 #include "core/Parameters.H"
+#include "core/ParticleType.H"
 #include "core/ParticleView.H"
 
 #include <cmath>
@@ -209,6 +210,47 @@ SPH_HD void markCellRange(unsigned i, const std::uint32_t* keys, unsigned n, std
     if (i + 1 == n || keys[i + 1] != k)
     {
         cellEnd[k] = i + 1;
+    }
+}
+
+// The wall/fluid split of the cell ranges (both backends; docs/performance.md, session 7): the
+// particles are sorted by (cell, wall), fluid first in each cell, so that a DBC wall particle,
+// which sums over fluid neighbours only, walks [cellBegin, cellFluidEnd) of its neighbour cells
+// and skips the walls [cellFluidEnd, cellEnd).  The sort is stable, as by the cell alone: the
+// fluid particles keep among themselves the order the cell-only sort gives them, and so do the
+// walls; only the interleaving of the two kinds within a cell differs.
+// The sort key of a particle of cell key (numCells: excluded or outside, sorted last).
+SPH_HD std::uint32_t wallSplitSortKey(std::uint32_t key, std::uint32_t type, std::uint32_t numCells)
+{
+    return key >= numCells ? 2u * numCells : 2u * key + (isFluid(type) ? 0u : 1u);
+}
+
+// Whether the split's keys 0 .. 2 numCells fit in 32 bits (else the backends sort by cell only).
+SPH_HD bool wallSplitFits(std::uint32_t numCells)
+{
+    return numCells <= 0x7fffffffu;
+}
+
+// After a split sort (keys: the sorted cells): the end of each cell's fluid, where its walls
+// begin.  fluidEnd must be zeroed first (empty cells stay 0, as their [0, 0) range).
+SPH_HD void markFluidEnd(unsigned i, const std::uint32_t* keys, const std::uint32_t* type,
+                         unsigned n, std::uint32_t numCells, std::uint32_t* fluidEnd)
+{
+    const std::uint32_t k = keys[i];
+    if (k >= numCells)
+    {
+        return;
+    }
+    if (isFluid(type[i]))
+    {
+        if (i + 1 == n || keys[i + 1] != k || !isFluid(type[i + 1]))
+        {
+            fluidEnd[k] = i + 1; // the last fluid particle of the cell
+        }
+    }
+    else if (i == 0 || keys[i - 1] != k)
+    {
+        fluidEnd[k] = i; // the cell begins with a wall: it holds no fluid
     }
 }
 

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace scour::sph
@@ -34,17 +35,20 @@ constexpr int interactionChunk = 256;
 // (flatten): the neighbour walk and the force loop's lambda then live in one function, so the
 // sums the lambda accumulates stay in registers instead of being read and written through the
 // closure at every pair (GCC does not inline that lambda on its own: it is too large).
-// DBC walls (computeInteraction skips wall-wall pairs, so a wall's sums run over fluid only):
-// with no fluid in its search block (fluidNear[cell] == 0) a wall gets the grid "own" (range 0:
-// its own cell, which holds no fluid either); otherwise the grid "walls", whose cell table
-// leaves out the cells that hold no fluid.  Either way only wall-wall candidates are dropped,
-// so the outputs are bit-identical to the full search.
+// DBC walls (computeInteraction skips wall-wall pairs, so a wall's sums run over fluid only),
+// when wallTable (wall pruning or the wall split): with no fluid in its search block
+// (fluidNear non-null and fluidNear[cell] == 0) a wall gets the grid "own" (range 0: its own
+// cell, which holds no fluid either); otherwise the grid "walls", whose cell table leaves out the
+// cells that hold no fluid (with the wall split: ends every cell at its last fluid particle).
+// Either way only wall-wall candidates are dropped, so the walls' outputs are bit-identical to
+// the full search.
 // active non-null (restrictToCells): only the particles of the marked cells.
 template <bool Multiphase, bool Lean, class Real>
 [[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
                                        const CellGridView<Real>& g, const CellGridView<Real>& walls,
-                                       const CellGridView<Real>& own, const std::uint8_t* fluidNear,
-                                       const std::uint8_t* active, const Parameters<Real>& p)
+                                       const CellGridView<Real>& own, bool wallTable,
+                                       const std::uint8_t* fluidNear, const std::uint8_t* active,
+                                       const Parameters<Real>& p)
 {
     for (int i = begin; i < end; ++i)
     {
@@ -53,9 +57,9 @@ template <bool Multiphase, bool Lean, class Real>
             continue;
         }
         const CellGridView<Real>* gi = &g;
-        if (fluidNear != nullptr && !isFluid(v.type[i]))
+        if (wallTable && !isFluid(v.type[i]))
         {
-            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+            gi = fluidNear == nullptr || fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
         }
         computeInteraction<Multiphase, Lean>(unsigned(i), v, *gi, p);
     }
@@ -78,7 +82,7 @@ template <class Real>
 template <class Real>
 [[gnu::flatten]] unsigned long long
 pairsOfRange(int begin, int end, const ParticleView<Real>& v, const CellGridView<Real>& g,
-             const CellGridView<Real>& walls, const CellGridView<Real>& own,
+             const CellGridView<Real>& walls, const CellGridView<Real>& own, bool wallTable,
              const std::uint8_t* fluidNear, Real support2)
 {
     unsigned long long pairs = 0;
@@ -87,9 +91,9 @@ pairsOfRange(int begin, int end, const ParticleView<Real>& v, const CellGridView
         const unsigned self = unsigned(i);
         const bool fluidI = isFluid(v.type[self]);
         const CellGridView<Real>* gi = &g;
-        if (fluidNear != nullptr && !fluidI)
+        if (wallTable && !fluidI)
         {
-            gi = fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
+            gi = fluidNear == nullptr || fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
         }
         forEachNeighbour(self, v, *gi, support2,
                          [&](unsigned j, const Vec3<Real>&, Real)
@@ -222,7 +226,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     currentKeyValid_ = false;
     cellBegin_.assign(grid_.numCells, 0);
     cellEnd_.assign(grid_.numCells, 0);
-    cellCount_.assign(std::size_t(grid_.numCells) + 1, 0);
+    cellCount_.assign(2 * std::size_t(grid_.numCells) + 1, 0); // room for the split's keys
     fluidCell_.assign(grid_.numCells, 0);
     cellEndWalls_.assign(grid_.numCells, 0);
     fluidNear_.assign(grid_.numCells, 0);
@@ -482,22 +486,28 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     {
         computeCellKey(i, v, g);
     }
-    // Stable counting sort over the keys 0..numCells (numCells: excluded, sorted last).
-    std::fill(cellCount_.begin(), cellCount_.end(), 0u);
+    // Stable counting sort over the keys 0..numCells (numCells: excluded, sorted last); with the
+    // wall split over (cell, wall), wallSplitSortKey's 0..2 numCells (the CUDA backend's keys).
+    const bool split = wallSplit();
+    const std::uint32_t* type = state_.type.data();
+    const std::uint32_t numKeys = split ? 2 * grid_.numCells + 1 : grid_.numCells + 1;
+    const auto sortKey = [&](unsigned i)
+    { return split ? wallSplitSortKey(cellKey_[i], type[i], grid_.numCells) : cellKey_[i]; };
+    std::fill(cellCount_.begin(), cellCount_.begin() + numKeys, 0u);
     for (unsigned i = 0; i < n; ++i)
     {
-        ++cellCount_[cellKey_[i]];
+        ++cellCount_[sortKey(i)];
     }
     std::uint32_t sum = 0;
-    for (std::uint32_t& c : cellCount_)
+    for (std::uint32_t k = 0; k < numKeys; ++k)
     {
-        const std::uint32_t k = c;
-        c = sum;
-        sum += k;
+        const std::uint32_t c = cellCount_[k];
+        cellCount_[k] = sum;
+        sum += c;
     }
     for (unsigned i = 0; i < n; ++i)
     {
-        const std::uint32_t slot = cellCount_[cellKey_[i]]++;
+        const std::uint32_t slot = cellCount_[sortKey(i)]++;
         order_[slot] = i;
         sortedKey_[slot] = cellKey_[i];
     }
@@ -527,10 +537,27 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     {
         markCellRange(i, keys, active, numCells, begin, end);
     }
-    if (pruneWalls_ && params_.boundary == BoundaryModel::Dbc)
+    splitSorted_ = split;
+    if (wallsWalkTheirTable())
     {
         markFluidNear();
     }
+}
+
+template <class Real> bool CpuBackend<Real>::wallSplitByDefault()
+{
+    const char* env = std::getenv("SCOUR_CPU_WALL_SPLIT");
+    return env == nullptr || std::atoi(env) != 0;
+}
+
+template <class Real> bool CpuBackend<Real>::wallSplit() const
+{
+    return wallSplit_ && wallSplitFits(grid_.numCells);
+}
+
+template <class Real> bool CpuBackend<Real>::wallsWalkTheirTable() const
+{
+    return params_.boundary == BoundaryModel::Dbc && (pruneWalls_ || splitSorted_);
 }
 
 template <class Real> void CpuBackend<Real>::markFluidNear()
@@ -542,16 +569,29 @@ template <class Real> void CpuBackend<Real>::markFluidNear()
     const std::uint32_t* end = cellEnd_.data();
     std::uint8_t* fluid = fluidCell_.data();
     std::uint32_t* endWalls = cellEndWalls_.data();
+    const bool split = splitSorted_;
 #pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
     for (long long c = 0; c < cells; ++c)
     {
+        // With the split the cell's fluid is [begin, its first wall): the wall walk's table
+        // ends there (markFluidEnd's value); otherwise cells without fluid are empty.
+        std::uint32_t j = begin[c];
+        if (split)
+        {
+            while (j < end[c] && isFluid(type[j]))
+            {
+                ++j;
+            }
+            fluid[c] = j > begin[c] ? 1 : 0;
+            endWalls[c] = j;
+            continue;
+        }
         std::uint8_t any = 0;
-        for (std::uint32_t j = begin[c]; j < end[c] && any == 0; ++j)
+        for (; j < end[c] && any == 0; ++j)
         {
             any = isFluid(type[j]) ? 1 : 0;
         }
         fluid[c] = any;
-        // The wall walk's cell table: cells without fluid are empty.
         endWalls[c] = any != 0 ? end[c] : begin[c];
     }
     const CellGridView<Real>& g = grid_;
@@ -604,6 +644,7 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     walls.cellEnd = cellEndWalls_.data();
     const Parameters<Real> p = params_;
     const unsigned n = n_;
+    const bool wallTable = wallsWalkTheirTable();
     const std::uint8_t* fluidNear =
         pruneWalls_ && p.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const int count = int(n);
@@ -617,19 +658,23 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         const int end = std::min(count, begin + interactionChunk);
         if (p.multiphase && lean)
         {
-            interactionRange<true, true>(begin, end, v, g, walls, own, fluidNear, active, p);
+            interactionRange<true, true>(begin, end, v, g, walls, own, wallTable, fluidNear, active,
+                                         p);
         }
         else if (p.multiphase)
         {
-            interactionRange<true, false>(begin, end, v, g, walls, own, fluidNear, active, p);
+            interactionRange<true, false>(begin, end, v, g, walls, own, wallTable, fluidNear,
+                                          active, p);
         }
         else if (lean)
         {
-            interactionRange<false, true>(begin, end, v, g, walls, own, fluidNear, active, p);
+            interactionRange<false, true>(begin, end, v, g, walls, own, wallTable, fluidNear,
+                                          active, p);
         }
         else
         {
-            interactionRange<false, false>(begin, end, v, g, walls, own, fluidNear, active, p);
+            interactionRange<false, false>(begin, end, v, g, walls, own, wallTable, fluidNear,
+                                           active, p);
         }
     }
 }
@@ -642,6 +687,7 @@ template <class Real> std::uint64_t CpuBackend<Real>::countPairs() const
     own.range = 0;
     CellGridView<Real> walls = g;
     walls.cellEnd = cellEndWalls_.data();
+    const bool wallTable = wallsWalkTheirTable();
     const std::uint8_t* fluidNear =
         pruneWalls_ && params_.boundary == BoundaryModel::Dbc ? fluidNear_.data() : nullptr;
     const Real support2 = params_.support * params_.support;
@@ -653,7 +699,7 @@ template <class Real> std::uint64_t CpuBackend<Real>::countPairs() const
     {
         const int begin = c * interactionChunk;
         total += pairsOfRange(begin, std::min(count, begin + interactionChunk), v, g, walls, own,
-                              fluidNear, support2);
+                              wallTable, fluidNear, support2);
     }
     return std::uint64_t(total);
 }

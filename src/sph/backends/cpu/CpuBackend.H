@@ -66,6 +66,13 @@ public:
     // Wall pruning (default on; the results do not depend on it, only the time).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
+    // The wall/fluid split of each cell's range (default on; SCOUR_CPU_WALL_SPLIT=0 turns it off;
+    // the CUDA backend's setWallSplit): the sort orders by (cell, wall), fluid first in each cell,
+    // and DBC wall particles walk the fluid ranges only.  The walls' sums are bit-identical; a
+    // fluid particle meets the neighbours of a cell holding both kinds in another order (fluid,
+    // then walls), so its sums change by round-off.
+    void setWallSplit(bool on) { wallSplit_ = on; }
+    bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
     // The lean interaction path (ComputeInteraction.H) where it applies (default); off: always
     // the general path (the test of their equality).
     void setLeanInteraction(bool on) { leanAllowed_ = on; }
@@ -97,8 +104,10 @@ private:
     void writeRows(std::size_t at, const ParticleSet& ps, double& planeY, bool outputs);
     // The active particles whose current cell is marked, in order (downloadCells).
     std::vector<unsigned> rowsInCells(const std::vector<std::uint8_t>& cells) const;
-    // After the cell table: fluidCell_ per cell, then fluidNear_ (wall pruning).
+    // After the cell table: fluidCell_ and cellEndWalls_ per cell, then fluidNear_ (wall pruning).
     void markFluidNear();
+    // Whether DBC walls walk the cell table of cellEndWalls_ (wall pruning or the wall split).
+    bool wallsWalkTheirTable() const;
 
     Parameters<Real> params_{};
     CellGridView<Real> grid_{};
@@ -116,7 +125,8 @@ private:
     std::vector<Real4<Real>> sediment_;
     std::vector<std::uint8_t> yielded_;
     // Per cell (DBC wall pruning): 1 when the cell holds fluid; 1 when some cell of its search
-    // block does; the end of its range in the wall walk's cell table (its begin when no fluid).
+    // block does; the end of its range in the wall walk's cell table (its begin when no fluid;
+    // with the wall split, the end of its fluid always).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
     std::vector<std::uint32_t> cellEndWalls_;
     // The cell of every particle's current position (rowsInCells), until the state changes.
@@ -125,6 +135,9 @@ private:
     // restrictToCells: the marked cells (empty: all particles).
     std::vector<std::uint8_t> activeCells_;
     bool pruneWalls_ = true;
+    bool wallSplit_ = wallSplitByDefault(); // SCOUR_CPU_WALL_SPLIT=0: sort by cell only
+    bool splitSorted_ = false;              // the last sort split the cells
+    static bool wallSplitByDefault();
     bool leanAllowed_ = true;
     bool profiling_ = false;
     mutable CpuProfile profile_{};

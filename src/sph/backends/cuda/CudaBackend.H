@@ -103,6 +103,13 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
+    // The wall/fluid split of each cell's range (default on; SCOUR_CUDA_WALL_SPLIT=0 turns it
+    // off): the sort orders by (cell, wall), fluid first in each cell, as the CPU backend's
+    // setWallSplit, and DBC wall particles walk the fluid ranges only (InteractionKernel.H).  The
+    // walls' sums are bit-identical; a fluid particle meets the neighbours of a cell holding both
+    // kinds in another order (fluid, then walls), so its sums change by round-off.
+    void setWallSplit(bool on) { wallSplit_ = on; }
+    bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
     // The cell table built in one pass over the sorted particles (default) or per cell with two
     // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
     // bit-identical results.
@@ -175,6 +182,8 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
+    bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that
@@ -194,6 +203,9 @@ private:
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
+    // With the wall split: the end of each cell's fluid (its walls are [cellFluidEnd, cellEnd)).
+    DeviceBuffer<std::uint32_t> cellFluidEnd_{"cell fluid end table (wall split)"};
+    const std::uint32_t* wallEnd() const;
     // restrictToCells: one flag a cell, used when restricted_.
     DeviceBuffer<std::uint8_t> activeCells_{"active cells (restrictToCells)"};
     bool restricted_ = false;

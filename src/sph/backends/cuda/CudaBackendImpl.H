@@ -55,13 +55,30 @@ unsigned blocksFor(unsigned n, unsigned block)
 
 // --- kernels: one thread per particle, each calls one SPH_HD function of the engine -------------
 
+// split: the sort key is then (cell, wall) = 2 cell + wall (wallSplitSortKey), the cell
+// restored from it after the sort (halveKeysKernel).
 template <class Real>
-__global__ void computeCellKeysKernel(const ParticleView<Real> v, const CellGridView<Real> g)
+__global__ void computeCellKeysKernel(const ParticleView<Real> v, const CellGridView<Real> g,
+                                      bool split)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n)
     {
         computeCellKey(i, v, g);
+        if (split)
+        {
+            v.cellKey[i] = wallSplitSortKey(v.cellKey[i], v.type[i], g.numCells);
+        }
+    }
+}
+
+// After a wall-split sort: the cells of the sorted (cell, wall) keys (in place when src == dst).
+__global__ void halveKeysKernel(const std::uint32_t* src, std::uint32_t* dst, unsigned n)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < n)
+    {
+        dst[i] = src[i] >> 1;
     }
 }
 
@@ -177,12 +194,14 @@ __device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std:
 // (begin = end = the position of the first later particle; the device walk reads only the
 // cells' own ranges, so a zeroed empty cell would do as well).  The same ranges as markCellRange
 // for the cells that hold particles.  fluidCell: 1 when the cell holds a fluid particle (the wall
-// pruning of the interaction reads it).
+// pruning of the interaction reads it).  fluidEnd non-null (the wall split: fluid first in each
+// cell): the end of the cell's fluid.
 __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
                                 const std::uint32_t* __restrict__ type, std::uint32_t numCells,
                                 std::uint32_t* __restrict__ cellBegin,
                                 std::uint32_t* __restrict__ cellEnd,
-                                std::uint8_t* __restrict__ fluidCell)
+                                std::uint8_t* __restrict__ fluidCell,
+                                std::uint32_t* __restrict__ fluidEnd)
 {
     const std::uint32_t c = blockIdx.x * blockDim.x + threadIdx.x;
     if (c < numCells)
@@ -197,6 +216,15 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
             fluid = isFluid(type[j]) ? 1 : 0;
         }
         fluidCell[c] = fluid;
+        if (fluidEnd != nullptr)
+        {
+            std::uint32_t e = begin;
+            while (e < end && isFluid(type[e]))
+            {
+                ++e;
+            }
+            fluidEnd[c] = e;
+        }
     }
 }
 
@@ -207,11 +235,13 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
 // before (empty cells: [0, 0), which the device walk reads as empty as it did the per-cell
 // kernel's [first later particle, same)).  Reads 3 words a particle, coalesced, where the per-cell
 // kernel made two binary searches of ~21 dependent loads per cell and a scan of its types.
+// fluidEnd non-null (the wall split: fluid first in each cell): markFluidEnd, as the CPU backend.
 __global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
                                 const std::uint32_t* __restrict__ type, std::uint32_t numCells,
                                 std::uint32_t* __restrict__ cellBegin,
                                 std::uint32_t* __restrict__ cellEnd,
-                                std::uint8_t* __restrict__ fluidCell)
+                                std::uint8_t* __restrict__ fluidCell,
+                                std::uint32_t* __restrict__ fluidEnd)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
@@ -222,6 +252,10 @@ __global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, un
             (i == 0 || sortedKeys[i - 1] != key || !isFluid(type[i - 1])))
         {
             fluidCell[key] = 1;
+        }
+        if (fluidEnd != nullptr)
+        {
+            markFluidEnd(i, sortedKeys, type, n, numCells, fluidEnd);
         }
     }
 }
@@ -239,7 +273,7 @@ __global__ void mdbcDensityKernel(const ParticleView<Real> v, const CellGridView
 
 template <class Real>
 using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Parameters<Real>,
-                                   const std::uint8_t*, const std::uint8_t*);
+                                   const std::uint8_t*, const std::uint32_t*, const std::uint8_t*);
 
 // The interaction kernels: the single-phase and the multiphase one, each in its general and lean
 // paths (leanInteractionApplies, leanMultiphaseApplies), each with the variant's register cap
@@ -687,6 +721,11 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // 0: every persistent array through the gather scratch (benchmarks).
         gatherSwap_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
+    {
+        // 0: sorted by cell only, 1 (default): by (cell, wall), walls walk the fluid only.
+        wallSplit_ = std::atoi(env) != 0;
+    }
     if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
     {
         // 0: the cell table per cell (binary searches), 1 (default): per particle (benchmarks).
@@ -790,6 +829,12 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
     fluidCell_.fillBytes(0, stream_);
+    if (wallSplit())
+    {
+        cellFluidEnd_.resize(grid_.numCells);
+        cellFluidEnd_.fillBytes(0, stream_);
+    }
+    splitSorted_ = false; // the table of the new grid is built by the next sort
     if ((params_.shifting != ShiftingModel::None) != poolShifting_ && n_ > 0)
     {
         // Shifting switched on or off after the upload: the pool with or without shiftDivr.
@@ -1399,15 +1444,22 @@ void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cell
 template <class Real> void CudaBackend<Real>::sortParticles()
 {
     const unsigned n = n_;
+    const bool split = wallSplit();
+    if (split)
+    {
+        cellFluidEnd_.resize(grid_.numCells); // the switch may have been set after setParameters
+    }
     beginPhase(phaseNeighbours);
     if (n > 0)
     {
         computeCellKeysKernel<Real>
-            <<<blocksFor(n, lightBlock), lightBlock, 0, stream_>>>(view(), grid());
+            <<<blocksFor(n, lightBlock), lightBlock, 0, stream_>>>(view(), grid(), split);
         SCOUR_CUDA_LAUNCHED("computeCellKeys");
     }
-    sorter_.sort(cellKey_.data(), sortKeysAlt_, sortIndices_, sortIndicesAlt_, n, grid_.numCells,
-                 stream_);
+    // The split's keys 2 cell + wall: 0 .. 2 numCells (excluded and outside: 2 numCells), one
+    // more bit for the radix sort (which sorts on the bits the largest key needs).
+    sorter_.sort(cellKey_.data(), sortKeysAlt_, sortIndices_, sortIndicesAlt_, n,
+                 split ? 2u * grid_.numCells : grid_.numCells, stream_);
 
     // Flagged and out-of-grid particles sort last and are dropped: how many remain is known from
     // collectExcluded (every flag is set by integrate, which also flags leaving the grid), else
@@ -1415,7 +1467,13 @@ template <class Real> void CudaBackend<Real>::sortParticles()
     const unsigned active = excludedKnown_ ? n - excludedCount_ : sorter_.insideCount(stream_);
     // The sorted keys to cellKey and the permutation out of the gather scratch (each lies in
     // one of its two buffers, depending on the number of radix passes).
-    if (active > 0 && sorter_.sortedKeys() != cellKey_.data())
+    if (split && active > 0)
+    {
+        halveKeysKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
+            sorter_.sortedKeys(), cellKey_.data(), active);
+        SCOUR_CUDA_LAUNCHED("halveKeys (cells of the wall-split keys)");
+    }
+    else if (active > 0 && sorter_.sortedKeys() != cellKey_.data())
     {
         SCOUR_CUDA_CHECK(cudaMemcpyAsync(cellKey_.data(), sorter_.sortedKeys(),
                                          active * sizeof(std::uint32_t), cudaMemcpyDeviceToDevice,
@@ -1434,31 +1492,51 @@ template <class Real> void CudaBackend<Real>::sortParticles()
     excludedKnown_ = true; // nobody left is flagged
     excludedCount_ = 0;
 
+    std::uint32_t* fluidEnd = split ? cellFluidEnd_.data() : nullptr;
     if (active == 0)
     {
         cellBegin_.fillBytes(0, stream_);
         cellEnd_.fillBytes(0, stream_);
         fluidCell_.fillBytes(0, stream_);
+        if (split)
+        {
+            cellFluidEnd_.fillBytes(0, stream_);
+        }
     }
     else if (cellTablePerParticle_)
     {
         cellBegin_.fillBytes(0, stream_);
         cellEnd_.fillBytes(0, stream_);
         fluidCell_.fillBytes(0, stream_);
+        if (split)
+        {
+            cellFluidEnd_.fillBytes(0, stream_);
+        }
         cellRangeKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
             cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
-            cellEnd_.data(), fluidCell_.data());
+            cellEnd_.data(), fluidCell_.data(), fluidEnd);
         SCOUR_CUDA_LAUNCHED("cellRange (cell ranges, fluid flags)");
     }
     else
     {
         cellTableKernel<<<blocksFor(grid_.numCells, lightBlock), lightBlock, 0, stream_>>>(
             cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
-            cellEnd_.data(), fluidCell_.data());
+            cellEnd_.data(), fluidCell_.data(), fluidEnd);
         SCOUR_CUDA_LAUNCHED("cellTable (cell ranges, fluid flags)");
     }
+    splitSorted_ = split;
     endPhase();
     ++sorts_;
+}
+
+template <class Real> bool CudaBackend<Real>::wallSplit() const
+{
+    return wallSplit_ && wallSplitFits(grid_.numCells);
+}
+
+template <class Real> const std::uint32_t* CudaBackend<Real>::wallEnd() const
+{
+    return splitSorted_ ? cellFluidEnd_.data() : nullptr;
 }
 
 template <class Real> void CudaBackend<Real>::computeBoundaryDensity()
@@ -1486,8 +1564,8 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         if (fastDivision())
         {
             launchFastLeanInteraction(variant_, multiphase(), view(), grid(), params_,
-                                      pruneWalls_ ? fluidCell_.data() : nullptr, activeCells(),
-                                      stream_);
+                                      pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(),
+                                      activeCells(), stream_);
             endPhase();
             ++interactions_;
             return;
@@ -1496,7 +1574,8 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     const InteractionKernel<Real> kernel =
         selectInteractionKernel<Real>(variant_, multiphase(), lean());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
-        view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr, activeCells());
+        view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(),
+        activeCells());
     SCOUR_CUDA_LAUNCHED("computeInteraction");
     endPhase();
     ++interactions_;
@@ -1786,10 +1865,11 @@ template <class Real> void CudaBackend<Real>::resetProfile()
 template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
     return state_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
-           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + pool_.capacityBytes() +
-           accBuffer_.capacityBytes() + strain_.capacityBytes() + sediment_.capacityBytes() +
-           yielded_.capacityBytes() + sorter_.bytesHeld() + reduceTemp_.capacityBytes() +
-           reduceResult_.capacityBytes() + deviceParams_.capacityBytes();
+           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + cellFluidEnd_.capacityBytes() +
+           pool_.capacityBytes() + accBuffer_.capacityBytes() + strain_.capacityBytes() +
+           sediment_.capacityBytes() + yielded_.capacityBytes() + sorter_.bytesHeld() +
+           reduceTemp_.capacityBytes() + reduceResult_.capacityBytes() +
+           deviceParams_.capacityBytes();
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const

@@ -20,11 +20,12 @@ namespace scour::sph::gpu
 
 // Launches the lean kernel (multiphase or single phase) with the register cap of `variant`
 // (selectInteractionKernel's) over the v.n particles on the stream; fluidCell: wall pruning;
-// active: restrictToCells' mask (null: every particle).
+// wallEnd: the wall/fluid split (InteractionKernel.H); active: restrictToCells' mask (null:
+// every particle).
 void launchFastLeanInteraction(int variant, bool multiphase, const ParticleView<float>& v,
                                const CellGridView<float>& g, const Parameters<float>& p,
-                               const std::uint8_t* fluidCell, const std::uint8_t* active,
-                               cudaStream_t stream);
+                               const std::uint8_t* fluidCell, const std::uint32_t* wallEnd,
+                               const std::uint8_t* active, cudaStream_t stream);
 
 // Gives the fast kernels all of the unified cache as L1, as the backend does for the others.
 void configureFastLeanInteraction();

@@ -12,7 +12,7 @@ namespace
 {
 
 using FastKernel = void (*)(ParticleView<float>, CellGridView<float>, Parameters<float>,
-                            const std::uint8_t*, const std::uint8_t*);
+                            const std::uint8_t*, const std::uint32_t*, const std::uint8_t*);
 
 // The variants of selectInteractionKernel (CudaBackendImpl.H): 0 no cap, 1 80, 2 64, 3 72
 // registers.
@@ -39,12 +39,12 @@ FastKernel selectFastKernel(int variant, bool multiphase)
 
 void launchFastLeanInteraction(int variant, bool multiphase, const ParticleView<float>& v,
                                const CellGridView<float>& g, const Parameters<float>& p,
-                               const std::uint8_t* fluidCell, const std::uint8_t* active,
-                               cudaStream_t stream)
+                               const std::uint8_t* fluidCell, const std::uint32_t* wallEnd,
+                               const std::uint8_t* active, cudaStream_t stream)
 {
     const unsigned blocks = (v.n + interactionBlock - 1) / interactionBlock;
     selectFastKernel(variant, multiphase)<<<blocks, interactionBlock, 0, stream>>>(
-        v, g, p, fluidCell, active);
+        v, g, p, fluidCell, wallEnd, active);
     SCOUR_CUDA_LAUNCHED("computeInteraction (lean, fast division)");
 }
 

@@ -46,6 +46,11 @@ __device__ bool fluidInSearchBlock(std::uint32_t key, const CellGridView<Real>& 
 // fluidCell non-null: wall pruning.  A DBC wall particle with no fluid in its search block runs
 // computeInteraction on its own cell only (range 0): that cell holds no fluid either, so every
 // candidate is a skipped wall-wall pair and the outputs are bit-identical to the full search.
+// wallEnd non-null: the wall/fluid split of the cell ranges (CudaBackend::setWallSplit): the
+// particles are sorted by (cell, wall), so the fluid of a cell is [cellBegin, wallEnd) and its
+// walls [wallEnd, cellEnd).  A DBC wall particle sums over fluid neighbours only (wall-wall pairs
+// are skipped), so it walks the fluid ranges only: the same fluid candidates in the same order as
+// the full ranges give it, none of the wall ones.
 // restrictToCells: active null (all particles) or one flag a cell, read at the particle's key.
 __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std::uint32_t key)
 {
@@ -57,16 +62,23 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
                       const std::uint8_t* __restrict__ fluidCell,
+                      const std::uint32_t* __restrict__ wallEnd,
                       const std::uint8_t* __restrict__ active)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
         CellGridView<Real> gi = g;
-        if (fluidCell != nullptr && p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]) &&
-            !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
+        if (p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]))
         {
-            gi.range = 0;
+            if (wallEnd != nullptr)
+            {
+                gi.cellEnd = wallEnd;
+            }
+            if (fluidCell != nullptr && !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
+            {
+                gi.range = 0;
+            }
         }
         computeInteraction<Multiphase, Lean>(i, v, gi, p);
     }
