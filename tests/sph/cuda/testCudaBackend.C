@@ -504,6 +504,137 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
     EXPECT_EQ(stateDiffering, 0u);
 }
 
+TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
+{
+    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, on by default; the
+    // CPU backend sorts the same way: tests/sph/testWallSplit.C) against the cell-only order of
+    // the sessions before, on the dam break uploaded walls first, so that the cell-only sort
+    // puts the walls of a mixed cell before its fluid.  At the first evaluation (the same state):
+    // the walls' drho/dt bit-identical (the same fluid neighbours in the same order; the skipped
+    // wall candidates are wall-wall pairs), the fluid's derivatives within 1e-5 of each
+    // component's largest magnitude (the same terms summed in another order where a cell holds
+    // both kinds: a few ulps of the largest terms, ~30 g, against a net g: ~1e-6; a dropped
+    // neighbour gives ~1e-2); the same pair count.  After three Symplectic steps the positions
+    // within 1e-6 dp (the round-off of the fluid next to the walls, three steps of it; the
+    // agreement tests' float tolerance is 1e-4 dp after ten).  With the split on, the CUDA and
+    // the CPU backends hold the particles in the same order (ids compared in order).
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    ParticleSet ps = c.particles;
+    std::reverse(ps.position.begin(), ps.position.end());
+    std::reverse(ps.velocity.begin(), ps.velocity.end());
+    std::reverse(ps.density.begin(), ps.density.end());
+    std::reverse(ps.mass.begin(), ps.mass.end());
+    std::reverse(ps.type.begin(), ps.type.end());
+    std::reverse(ps.id.begin(), ps.id.end());
+    std::reverse(ps.ghostOffset.begin(), ps.ghostOffset.end());
+    gpu::CudaBackend<float> split, cellOnly;
+    std::unique_ptr<Backend<float>> cpu = makeBackend<float>("cpu");
+    EXPECT_TRUE(split.wallSplit()); // the default: the agreement tests run the split
+    cellOnly.setWallSplit(false);
+    for (Backend<float>* b :
+         {static_cast<Backend<float>*>(&split), static_cast<Backend<float>*>(&cellOnly), cpu.get()})
+    {
+        b->setParameters(p, grid);
+        b->uploadParticles(ps);
+        b->sortParticles();
+        b->computeInteraction();
+    }
+    EXPECT_TRUE(split.wallSplit());
+    EXPECT_FALSE(cellOnly.wallSplit());
+    ParticleSet a, b, h;
+    split.downloadParticles(a);
+    cellOnly.downloadParticles(b);
+    cpu->downloadParticles(h);
+    expectSameParticles(a, h, 0.0); // the CPU's order (split there too), the same positions
+    // By id: the derivatives of both orders.
+    const auto byId = [](const Backend<float>& x, const ParticleSet& order)
+    {
+        std::vector<Real4<float>> acc, shift;
+        x.downloadDerivatives(acc, shift);
+        std::vector<Real4<float>> out(acc.size());
+        for (std::size_t i = 0; i < acc.size(); ++i)
+        {
+            out[order.id[i]] = acc[i];
+        }
+        return out;
+    };
+    ASSERT_EQ(a.size(), b.size());
+    std::vector<std::uint8_t> fluidById(a.size(), 0);
+    std::size_t wallFirst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_LT(a.id[i], a.size());
+        fluidById[a.id[i]] = isFluid(a.type[i]) ? 1 : 0;
+        // Without the split: a wall followed by a fluid particle of its cell somewhere.
+        wallFirst += i > 0 && !isFluid(b.type[i - 1]) && isFluid(b.type[i]) &&
+                             cellKeyOfPosition(b.position[i - 1], grid) ==
+                                 cellKeyOfPosition(b.position[i], grid)
+                         ? 1
+                         : 0;
+        // With it, never.
+        EXPECT_FALSE(i > 0 && !isFluid(a.type[i - 1]) && isFluid(a.type[i]) &&
+                     cellKeyOfPosition(a.position[i - 1], grid) ==
+                         cellKeyOfPosition(a.position[i], grid))
+            << "wall before fluid at " << i;
+    }
+    EXPECT_GT(wallFirst, 100u);
+    const std::vector<Real4<float>> da = byId(split, a), db = byId(cellOnly, b);
+    double scale[4] = {0, 0, 0, 0};
+    for (const Real4<float>& d : db)
+    {
+        scale[0] = std::max(scale[0], double(std::abs(d.x)));
+        scale[1] = std::max(scale[1], double(std::abs(d.y)));
+        scale[2] = std::max(scale[2], double(std::abs(d.z)));
+        scale[3] = std::max(scale[3], double(std::abs(d.w)));
+    }
+    ASSERT_GT(scale[2], 9.0);
+    std::size_t wallsDiffering = 0, fluidBeyond = 0;
+    for (std::size_t id = 0; id < da.size(); ++id)
+    {
+        const Real4<float>& x = da[id];
+        const Real4<float>& y = db[id];
+        if (fluidById[id] == 0)
+        {
+            wallsDiffering += x.x == y.x && x.y == y.y && x.z == y.z && x.w == y.w ? 0 : 1;
+            continue;
+        }
+        fluidBeyond += std::abs(double(x.x) - y.x) <= 1e-5 * scale[0] &&
+                               std::abs(double(x.y) - y.y) <= 1e-5 * scale[1] &&
+                               std::abs(double(x.z) - y.z) <= 1e-5 * scale[2] &&
+                               std::abs(double(x.w) - y.w) <= 1e-5 * scale[3]
+                           ? 0
+                           : 1;
+    }
+    EXPECT_EQ(wallsDiffering, 0u);
+    EXPECT_EQ(fluidBeyond, 0u);
+    EXPECT_EQ(split.countPairs(), cellOnly.countPairs());
+    expectSameDerivatives<float>(*cpu, split, p);
+
+    for (int s = 0; s < 3; ++s)
+    {
+        symplecticStep<float>(split, 2e-4f, 2e-4 * s);
+        symplecticStep<float>(cellOnly, 2e-4f, 2e-4 * s);
+    }
+    split.downloadParticles(a);
+    cellOnly.downloadParticles(b);
+    std::vector<Vec3<double>> positionById(b.size());
+    for (std::size_t i = 0; i < b.size(); ++i)
+    {
+        positionById[b.id[i]] = b.position[i];
+    }
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        const Vec3<double>& y = positionById[a.id[i]];
+        worst = std::max({worst, std::abs(a.position[i].x - y.x), std::abs(a.position[i].y - y.y),
+                          std::abs(a.position[i].z - y.z)});
+    }
+    EXPECT_LE(worst, 1e-6 * 0.05);
+}
+
 TEST(CudaBackend, SmallProfileMemoryAndPairCount)
 {
     Pair<float> pair = makePair<float>(0.05);
@@ -520,8 +651,9 @@ TEST(CudaBackend, SmallProfileMemoryAndPairCount)
     // Float, DBC, Symplectic, no shifting: the persistent arrays once, positions as cell + offset
     // (relPosMass, velRho, velRho0 16 B each, pos0 a float3 offset 12 B, type, id, exclusion,
     // cellKey 4 B each: 76 B) and the evaluation pool 20 B (accDrho, viscDt; no shiftDivr without
-    // shifting; the sort's buffers and scratch live in it): 96 B, plus the cell table (9 B a cell:
-    // about 5 B a particle at this coarse dp) and CUB's storage.  Above 96 (the arrays alone) and
+    // shifting; the sort's buffers and scratch live in it): 96 B, plus the cell table (13 B a
+    // cell with the wall split's fluid ends: about 7 B a particle at this coarse dp) and CUB's
+    // storage.  Above 96 (the arrays alone) and
     // below 120 bytes a particle, the target (it was 152 with double positions and
     // shiftDivr, 300 with a second copy of the persistent arrays).
     const double perParticle = double(cuda.deviceBytes()) / cuda.particleCount();

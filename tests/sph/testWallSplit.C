@@ -1,0 +1,236 @@
+// The wall/fluid split of the cell ranges in the CPU backend (CpuBackend::setWallSplit,
+// neighbours/CellGrid.H: wallSplitSortKey, markFluidEnd; docs/performance.md, session 7): the
+// sort orders by (cell, wall), fluid first in each cell, and a DBC wall particle walks the fluid
+// ranges only.  On the SPHERIC #2 dam break at dp = 0.05 m (bench/SphericDamBreak.H), its grid
+// moved and its particles uploaded walls first (prepare, below), so that the two orders differ
+// wherever a cell holds both kinds:
+//  - the order: within every cell no wall precedes a fluid particle with the split, and the fluid
+//    particles (the walls) keep the relative order the cell-only sort gives them (both sorts are
+//    stable over the same keys);
+//  - the walls' drho/dt (their only output) bit-identical: the same fluid neighbours in the same
+//    order, the wall candidates skipped are wall-wall pairs, which add nothing;
+//  - the fluid's derivatives equal to round-off: the same terms summed in another order where a
+//    cell holds both kinds (fluid first, then walls);
+//  - the pairs computeInteraction evaluates, counted, the same.
+
+#include "SphericDamBreak.H"
+#include "backends/cpu/CpuBackend.H"
+#include "core/FinaliseParameters.H"
+#include "neighbours/CellGrid.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace
+{
+
+using namespace scour::sph;
+
+// The dam break as the tests below run it: its grid moved by one lattice spacing (the tank's
+// wall planes, on cell boundaries in the benchmark, then cut through cells: a layer of walls and
+// one of fluid share each cell along them, as in cases whose walls the cells do not follow), a
+// swirling velocity on the fluid (so that the walls' drho/dt and every fluid term act), and its
+// particles in reverse order (walls first), so that the cell-only sort puts the walls of a
+// mixed cell before its fluid.
+void prepare(bench::SphericDamBreak& c)
+{
+    const double dp = c.params.dp;
+    c.params.domainMin = {c.params.domainMin.x - dp, c.params.domainMin.y - dp,
+                          c.params.domainMin.z - dp};
+    ParticleSet& ps = c.particles;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (isFluid(ps.type[i]))
+        {
+            const Vec3<double>& x = ps.position[i];
+            ps.velocity[i] = {0.5 * std::sin(7 * x.z), 0.3 * std::cos(5 * x.x),
+                              0.4 * std::sin(6 * x.y)};
+        }
+    }
+}
+
+ParticleSet reversed(const ParticleSet& ps)
+{
+    ParticleSet r = ps;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        const std::size_t k = ps.size() - 1 - i;
+        r.position[i] = ps.position[k];
+        r.velocity[i] = ps.velocity[k];
+        r.density[i] = ps.density[k];
+        r.mass[i] = ps.mass[k];
+        r.type[i] = ps.type[k];
+        r.id[i] = ps.id[k];
+        r.ghostOffset[i] = ps.ghostOffset[k];
+    }
+    return r;
+}
+
+struct SplitRun
+{
+    CpuBackend<float> backend;
+    ParticleSet particles;                         // downloaded after the sort, in the sorted order
+    std::map<std::uint32_t, Real4<float>> accDrho; // by id
+};
+
+void evaluate(SplitRun& run, bool split, const Parameters<float>& p, const CellGridView<float>& g,
+              const ParticleSet& ps)
+{
+    run.backend.setWallSplit(split);
+    run.backend.setParameters(p, g);
+    run.backend.uploadParticles(ps);
+    run.backend.sortParticles();
+    run.backend.downloadParticles(run.particles);
+    run.backend.computeInteraction();
+    std::vector<Real4<float>> acc, shift;
+    run.backend.downloadDerivatives(acc, shift);
+    ASSERT_EQ(acc.size(), run.particles.size());
+    for (std::size_t i = 0; i < acc.size(); ++i)
+    {
+        run.accDrho[run.particles.id[i]] = acc[i];
+    }
+}
+
+// The ids of one kind, in the sorted order.
+std::vector<std::uint32_t> idsOfKind(const ParticleSet& ps, bool fluid)
+{
+    std::vector<std::uint32_t> ids;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        if (isFluid(ps.type[i]) == fluid)
+        {
+            ids.push_back(ps.id[i]);
+        }
+    }
+    return ids;
+}
+
+// Cells in which a wall comes before a fluid particle of the same cell (keys of the downloaded
+// positions, the split's canonical cells).
+std::size_t wallBeforeFluid(const ParticleSet& ps, const CellGridView<float>& g)
+{
+    std::size_t count = 0;
+    bool wallSeen = false;
+    std::uint32_t cell = ~0u;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        const std::uint32_t k = cellKeyOfPosition(ps.position[i], g);
+        EXPECT_TRUE(cell == ~0u || k >= cell) << "not sorted by cell at " << i;
+        if (k != cell)
+        {
+            cell = k;
+            wallSeen = false;
+        }
+        if (!isFluid(ps.type[i]))
+        {
+            wallSeen = true;
+        }
+        else if (wallSeen)
+        {
+            ++count;
+            wallSeen = false; // count each such cell once
+        }
+    }
+    return count;
+}
+
+TEST(WallSplit, CpuWallsBitIdenticalFluidWithinRoundOff)
+{
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    prepare(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> g = makeCellGrid(p);
+    const ParticleSet ps = reversed(c.particles);
+    SplitRun split, cellOnly;
+    evaluate(split, true, p, g, ps);
+    evaluate(cellOnly, false, p, g, ps);
+    EXPECT_TRUE(split.backend.wallSplit());
+    EXPECT_FALSE(cellOnly.backend.wallSplit());
+
+    // The orders: walls first in the mixed cells without the split (uploaded first, stable
+    // sort), never with it; each kind in the same relative order.
+    EXPECT_GT(wallBeforeFluid(cellOnly.particles, g), 100u);
+    EXPECT_EQ(wallBeforeFluid(split.particles, g), 0u);
+    EXPECT_EQ(idsOfKind(split.particles, true), idsOfKind(cellOnly.particles, true));
+    EXPECT_EQ(idsOfKind(split.particles, false), idsOfKind(cellOnly.particles, false));
+
+    // Walls: drho/dt bit for bit (and a non-trivial one: the walls under the column get fluid
+    // neighbours with a density gradient).  Fluid: each component within 1e-5 of its largest
+    // magnitude over the particles: a reordered float sum of ~270 terms errs by a few ulps of
+    // its largest terms (the pressure terms, ~30 g here, against a net g), ~1e-6 of max |a|;
+    // a dropped or doubled neighbour gives ~1e-2.
+    double scale[4] = {0, 0, 0, 0};
+    for (const auto& [id, d] : cellOnly.accDrho)
+    {
+        scale[0] = std::max(scale[0], double(std::abs(d.x)));
+        scale[1] = std::max(scale[1], double(std::abs(d.y)));
+        scale[2] = std::max(scale[2], double(std::abs(d.z)));
+        scale[3] = std::max(scale[3], double(std::abs(d.w)));
+    }
+    ASSERT_GT(scale[2], 9.0); // gravity at least: not a comparison of zeros
+    std::size_t wallsDiffering = 0, wallsNonZero = 0, fluidBeyond = 0, fluidDiffering = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+    {
+        const std::uint32_t id = ps.id[i];
+        const Real4<float> a = split.accDrho.at(id), b = cellOnly.accDrho.at(id);
+        const bool same = a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
+        if (!isFluid(ps.type[i]))
+        {
+            wallsDiffering += same ? 0 : 1;
+            wallsNonZero += b.w != 0.0f ? 1 : 0;
+            continue;
+        }
+        fluidDiffering += same ? 0 : 1;
+        const double d[4] = {double(a.x) - double(b.x), double(a.y) - double(b.y),
+                             double(a.z) - double(b.z), double(a.w) - double(b.w)};
+        bool within = true;
+        for (int k = 0; k < 4; ++k)
+        {
+            worst = std::max(worst, std::abs(d[k]) / scale[k]);
+            within = within && std::abs(d[k]) <= 1e-5 * scale[k];
+        }
+        fluidBeyond += within ? 0 : 1;
+    }
+    EXPECT_EQ(wallsDiffering, 0u);
+    EXPECT_GT(wallsNonZero, 1000u);
+    EXPECT_EQ(fluidBeyond, 0u) << "worst relative difference " << worst;
+    // The reordering reaches the fluid next to the walls: some sums differ in the last bits
+    // (the test compares two different summation orders, not one order twice).
+    EXPECT_GT(fluidDiffering, 0u);
+    EXPECT_EQ(split.backend.countPairs(), cellOnly.backend.countPairs());
+}
+
+TEST(WallSplit, CpuSplitWithoutWallPruningIsBitIdenticalToPruning)
+{
+    // With the split, a wall's walk is the fluid ranges of its search block: with the pruning
+    // off it visits every cell (their fluid ranges are empty where there is no fluid), with it
+    // on only its own cell where no fluid is near.  The same candidates that matter: every
+    // output bit-identical.
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    prepare(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> g = makeCellGrid(p);
+    const ParticleSet ps = reversed(c.particles);
+    SplitRun pruned, full;
+    full.backend.setWallPruning(false);
+    evaluate(pruned, true, p, g, ps);
+    evaluate(full, true, p, g, ps);
+    std::size_t differing = 0;
+    for (const auto& [id, a] : pruned.accDrho)
+    {
+        const Real4<float> b = full.accDrho.at(id);
+        differing += a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w ? 0 : 1;
+    }
+    EXPECT_EQ(pruned.accDrho.size(), ps.size());
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(pruned.backend.countPairs(), full.backend.countPairs());
+}
+
+} // namespace
