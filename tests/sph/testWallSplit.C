@@ -16,12 +16,15 @@
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
+#include "interaction/ComputeInteraction.H"
 #include "neighbours/CellGrid.H"
+#include "neighbours/NeighbourIteration.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -231,6 +234,105 @@ TEST(WallSplit, CpuSplitWithoutWallPruningIsBitIdenticalToPruning)
     EXPECT_EQ(pruned.accDrho.size(), ps.size());
     EXPECT_EQ(differing, 0u);
     EXPECT_EQ(pruned.backend.countPairs(), full.backend.countPairs());
+}
+
+// The walk by kind (computeInteraction<..., KnownKinds = true>, the CUDA backend's
+// SCOUR_CUDA_WALL_SPLIT=2; forEachNeighbourByKind: two loops a cell, the neighbour's kind known
+// at compile time) against the one loop of the split order, compiled for the host: the same
+// (j, r_ij) sequence, so every derivative must be bit-identical (the host compiles no FMA; on the
+// GPU the two kernels may contract differently: testCudaBackend holds them to round-off).  The
+// particles as the CPU backend sorts them with the split, the state of the dam break (moved
+// grid, swirl: prepare) and, multiphase, arbitrary viscosities and pore pressures.
+template <bool Multiphase> void knownKindsOnTheHost(bench::SphericDamBreak c)
+{
+    prepare(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(leanPathApplies(p));
+    const CellGridView<float> grid = makeCellGrid(p);
+    CpuBackend<float> backend;
+    backend.setParameters(p, grid);
+    backend.uploadParticles(reversed(c.particles));
+    backend.sortParticles();
+    ParticleSet ps;
+    backend.downloadParticles(ps);
+    const auto n = unsigned(ps.size());
+    std::vector<std::uint32_t> key(n), type(ps.type), begin(grid.numCells, 0),
+        end(grid.numCells, 0), fluidEnd(grid.numCells, 0);
+    std::vector<Real4<float>> relPosMass(n), velRho(n), accA(n), accB(n);
+    std::vector<float> viscDtA(n), viscDtB(n), viscosity(n), porePressure(n);
+    std::vector<SymTensor<float>> strainA(n), strainB(n);
+    std::vector<Real4<float>> sedimentA(n), sedimentB(n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        Vec3<float> offset;
+        key[i] = splitPosition(ps.position[i], grid, offset);
+        relPosMass[i] = {offset.x, offset.y, offset.z, float(ps.mass[i])};
+        velRho[i] = {float(ps.velocity[i].x), float(ps.velocity[i].y), float(ps.velocity[i].z),
+                     float(ps.density[i])};
+        viscosity[i] = 1e-3f + 0.5f * float(i % 7);
+        porePressure[i] = 9810.0f * float(0.65 - ps.position[i].z);
+    }
+    for (unsigned i = 0; i < n; ++i)
+    {
+        ASSERT_TRUE(i == 0 || key[i] >= key[i - 1]) << "not sorted by cell";
+        markCellRange(i, key.data(), n, grid.numCells, begin.data(), end.data());
+        markFluidEnd(i, key.data(), type.data(), n, grid.numCells, fluidEnd.data());
+    }
+    CellGridView<float> g = grid;
+    g.cellBegin = begin.data();
+    g.cellEnd = end.data();
+    ParticleView<float> v;
+    v.n = n;
+    v.relPosMass = relPosMass.data();
+    v.velRho = velRho.data();
+    v.type = type.data();
+    v.cellKey = key.data();
+    v.viscosity = Multiphase ? viscosity.data() : nullptr;
+    v.porePressure = Multiphase ? porePressure.data() : nullptr;
+    for (int walk = 0; walk < 2; ++walk)
+    {
+        v.accDrho = walk == 0 ? accA.data() : accB.data();
+        v.viscDt = walk == 0 ? viscDtA.data() : viscDtB.data();
+        v.strain = Multiphase ? (walk == 0 ? strainA.data() : strainB.data()) : nullptr;
+        v.sediment = Multiphase ? (walk == 0 ? sedimentA.data() : sedimentB.data()) : nullptr;
+        for (unsigned i = 0; i < n; ++i)
+        {
+            if (walk == 0)
+            {
+                computeInteraction<Multiphase, true>(i, v, g, p);
+            }
+            else
+            {
+                computeInteraction<Multiphase, true, true>(i, v, g, p, fluidEnd.data());
+            }
+        }
+    }
+    const auto sameBits = [](const auto& a, const auto& b)
+    { return std::memcmp(&a, &b, sizeof a) == 0; };
+    std::size_t differing = 0, nonZeroWalls = 0;
+    for (unsigned i = 0; i < n; ++i)
+    {
+        bool same = sameBits(accA[i], accB[i]) && sameBits(viscDtA[i], viscDtB[i]);
+        if constexpr (Multiphase)
+        {
+            same = same && sameBits(strainA[i], strainB[i]) && sameBits(sedimentA[i], sedimentB[i]);
+        }
+        differing += same ? 0 : 1;
+        nonZeroWalls += !isFluid(type[i]) && accA[i].w != 0.0f ? 1 : 0;
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_GT(nonZeroWalls, 1000u); // the walls' sums are not empty
+}
+
+TEST(WallSplit, KnownKindWalkIsBitIdenticalOnTheHost)
+{
+    knownKindsOnTheHost<false>(bench::makeSphericDamBreak(0.05));
+}
+
+TEST(WallSplit, KnownKindWalkIsBitIdenticalOnTheHostMultiphase)
+{
+    knownKindsOnTheHost<true>(bench::makeSphericSedimentDamBreak(0.05));
 }
 
 } // namespace

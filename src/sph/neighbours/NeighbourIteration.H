@@ -307,6 +307,58 @@ SPH_HD void forEachNeighbourOfPointDevice(const Vec3<Real>& relPos, int cx, int 
         });
 }
 
+// The kind of the neighbours a walk hands over, when the walk knows it (forEachNeighbourByKind):
+// 0 unknown, 1 fluid, 2 wall; f receives it as a compile-time constant.
+template <int Kind> struct NeighbourKind
+{
+    static constexpr int value = Kind;
+};
+
+// The device walk over the particles sorted by (cell, wall) (the wall split, CellGrid.H):
+// f(j, r, rr, NeighbourKind<1>{}) for the fluid of each cell [cellBegin, cellFluidEnd), then
+// f(j, r, rr, NeighbourKind<2>{}) for its walls [cellFluidEnd, cellEnd) when withWalls (a DBC
+// wall particle needs fluid neighbours only).  The cells of forEachSearchCell and, within a
+// cell, the sorted order, with the arithmetic of forEachNeighbourOfPointDevice: f sees the
+// (j, r, rr) sequence of the one loop over each cell (withWalls) bit for bit.
+template <class Real, class F>
+SPH_HD void forEachNeighbourByKind(unsigned i, const ParticleView<Real>& v,
+                                   const CellGridView<Real>& g, const std::uint32_t* cellFluidEnd,
+                                   bool withWalls, Real support2, F&& f)
+{
+    int cx, cy, cz;
+    cellCoordinates(v.cellKey[i], g, cx, cy, cz);
+    const Vec3<Real> relPos = v.relPosMass[i].xyz();
+    const auto candidates =
+        [&](std::uint32_t begin, std::uint32_t end, const Vec3<Real>& shift, auto kind)
+    {
+        for (std::uint32_t j = begin; j < end; ++j)
+        {
+            const Real4<Real> pj = v.relPosMass[j];
+            const Vec3<Real> r{(relPos.x - pj.x) - shift.x, (relPos.y - pj.y) - shift.y,
+                               (relPos.z - pj.z) - shift.z};
+            const Real rr = norm2(r);
+            if (rr < support2)
+            {
+                f(j, r, rr, kind);
+            }
+        }
+    };
+    forEachSearchCell(cx, cy, cz, g,
+                      [&](std::uint32_t cell, int dx, int dy, int dz)
+                      {
+                          const Vec3<Real> shift{Real(dx) * g.cellSizeReal.x,
+                                                 Real(dy) * g.cellSizeReal.y,
+                                                 Real(dz) * g.cellSizeReal.z};
+                          const std::uint32_t fluidEnd = cellFluidEnd[cell];
+                          candidates(g.cellBegin[cell], fluidEnd, shift, NeighbourKind<1>{});
+                          if (withWalls)
+                          {
+                              candidates(fluidEnd, g.cellEnd[cell], shift, NeighbourKind<2>{});
+                          }
+                          return true;
+                      });
+}
+
 // Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
 // (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
 // particle is included (rr = 0): callers skip j == i.  f is called in the order of the cells of

@@ -601,10 +601,10 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
             wallsDiffering += x.x == y.x && x.y == y.y && x.z == y.z && x.w == y.w ? 0 : 1;
             continue;
         }
-        fluidBeyond += std::abs(double(x.x) - y.x) <= 1e-5 * scale[0] &&
-                               std::abs(double(x.y) - y.y) <= 1e-5 * scale[1] &&
-                               std::abs(double(x.z) - y.z) <= 1e-5 * scale[2] &&
-                               std::abs(double(x.w) - y.w) <= 1e-5 * scale[3]
+        fluidBeyond += std::abs(double(x.x) - double(y.x)) <= 1e-5 * scale[0] &&
+                               std::abs(double(x.y) - double(y.y)) <= 1e-5 * scale[1] &&
+                               std::abs(double(x.z) - double(y.z)) <= 1e-5 * scale[2] &&
+                               std::abs(double(x.w) - double(y.w)) <= 1e-5 * scale[3]
                            ? 0
                            : 1;
     }
@@ -633,6 +633,87 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
                           std::abs(a.position[i].z - y.z)});
     }
     EXPECT_LE(worst, 1e-6 * 0.05);
+}
+
+// The walk by kind (setKnownKindLoops, SCOUR_CUDA_WALL_SPLIT=2: two loops a cell with the
+// neighbour's kind known at compile time) against the split's one loop: the same pairs in the
+// same order (bit-identical on the host: tests/sph/testWallSplit.C), but the kernels are compiled
+// apart and nvcc may contract multiplies and adds into FMAs differently (as between the lean and
+// the general multiphase kernels, SmallLeanMultiphasePathAgreesWithinRoundOff).  Asserted after
+// three Symplectic steps (and the sediment state's update, multiphase): each derivative component
+// within 1e-5 of its largest magnitude (a few ulps of the largest terms; a dropped or doubled
+// neighbour gives ~1e-2) and the positions within 1e-6 dp; the kernel taken is the walk by kind.
+void knownKindsAgree(bench::SphericDamBreak c)
+{
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    a.setKnownKindLoops(true);
+    b.setKnownKindLoops(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setParameters(p, grid);
+        x->uploadParticles(c.particles);
+        for (int s = 0; s <= 3; ++s)
+        {
+            const float dt = 1e-4f;
+            for (const IntegrationStage stage :
+                 {IntegrationStage::SymplecticPredictor, IntegrationStage::SymplecticCorrector})
+            {
+                x->sortParticles();
+                x->computeInteraction();
+                if (p.multiphase)
+                {
+                    x->updateSedimentState();
+                }
+                if (s < 3)
+                {
+                    x->integrate(stage, dt, double(dt) * s);
+                }
+            }
+        }
+    }
+    EXPECT_TRUE(a.knownKinds());
+    EXPECT_FALSE(b.knownKinds());
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    float scale[4] = {0, 0, 0, 0};
+    for (const Real4<float>& d : accB)
+    {
+        scale[0] = std::max(scale[0], std::abs(d.x));
+        scale[1] = std::max(scale[1], std::abs(d.y));
+        scale[2] = std::max(scale[2], std::abs(d.z));
+        scale[3] = std::max(scale[3], std::abs(d.w));
+    }
+    ASSERT_GT(scale[2], 9.0f);
+    std::size_t beyond = 0;
+    for (std::size_t i = 0; i < accA.size(); ++i)
+    {
+        beyond += std::abs(accA[i].x - accB[i].x) <= 1e-5f * scale[0] &&
+                          std::abs(accA[i].y - accB[i].y) <= 1e-5f * scale[1] &&
+                          std::abs(accA[i].z - accB[i].z) <= 1e-5f * scale[2] &&
+                          std::abs(accA[i].w - accB[i].w) <= 1e-5f * scale[3]
+                      ? 0
+                      : 1;
+    }
+    EXPECT_EQ(beyond, 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 1e-6 * c.params.dp);
+}
+
+TEST(CudaBackend, SmallKnownKindWalkAgreesWithinRoundOff)
+{
+    knownKindsAgree(bench::makeSphericDamBreak(0.05));
+}
+
+TEST(CudaBackend, SmallKnownKindWalkAgreesWithinRoundOffMultiphase)
+{
+    knownKindsAgree(bench::makeSphericSedimentDamBreak(0.05));
 }
 
 TEST(CudaBackend, SmallProfileMemoryAndPairCount)

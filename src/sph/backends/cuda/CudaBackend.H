@@ -110,6 +110,12 @@ public:
     // kinds in another order (fluid, then walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
+    // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
+    // off): a fluid particle walks each cell's fluid and walls as two loops with the neighbour's
+    // kind known at compile time (ComputeInteraction.H, KnownKinds).  The same pairs in the same
+    // order as the split's one loop; not the fast-division kernels.
+    void setKnownKindLoops(bool on) { knownKinds_ = on; }
+    bool knownKinds() const; // on, the last sort split and the lean path taken
     // The cell table built in one pass over the sorted particles (default) or per cell with two
     // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
     // bit-identical results.
@@ -183,6 +189,7 @@ private:
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
     bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor

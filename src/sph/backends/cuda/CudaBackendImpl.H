@@ -280,9 +280,31 @@ using InteractionKernel = void (*)(ParticleView<Real>, CellGridView<Real>, Param
 // (__launch_bounds__ minimum blocks a SM: 0 none, 1 six blocks of 128, 80 registers, 2 eight
 // blocks, 64 registers, 3 seven blocks, 72 registers: where the single-phase lean path spills
 // nothing, ptxas -v, sm_90, float, 2026-12-13; docs/performance.md, session 5).
-template <class Real>
-InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean)
+// knownKinds (the lean paths only): the walk by kind (SCOUR_CUDA_WALL_SPLIT=2).
+template <class Real, bool Multiphase> InteractionKernel<Real> selectKnownKindsKernel(int variant)
 {
+    switch (variant)
+    {
+    case 1:
+        return interactionKernel<Real, 6, Multiphase, true, true>;
+    case 3:
+        return interactionKernel<Real, 7, Multiphase, true, true>;
+    case 2:
+        return interactionKernel<Real, 8, Multiphase, true, true>;
+    default:
+        return interactionKernel<Real, 1, Multiphase, true, true>;
+    }
+}
+
+template <class Real>
+InteractionKernel<Real> selectInteractionKernel(int variant, bool multiphase, bool lean,
+                                                bool knownKinds = false)
+{
+    if (lean && knownKinds)
+    {
+        return multiphase ? selectKnownKindsKernel<Real, true>(variant)
+                          : selectKnownKindsKernel<Real, false>(variant);
+    }
     switch (variant)
     {
     case 1:
@@ -723,8 +745,10 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
     {
-        // 0: sorted by cell only, 1 (default): by (cell, wall), walls walk the fluid only.
+        // 0: sorted by cell only, 1 (default): by (cell, wall), walls walk the fluid only;
+        // 2: also the walk by kind (two loops a cell, the lean paths).
         wallSplit_ = std::atoi(env) != 0;
+        knownKinds_ = std::atoi(env) == 2;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
     {
@@ -737,13 +761,13 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     {
         for (const bool multi : {false, true})
         {
-            for (const bool lean : {false, true})
+            for (const int lean : {0, 1, 2}) // 2: lean, the walk by kind
             {
-                SCOUR_CUDA_CHECK(
-                    cudaFuncSetAttribute(selectInteractionKernel<Real>(v, multi, lean),
-                                         cudaFuncAttributePreferredSharedMemoryCarveout,
-                                         int(cudaSharedmemCarveoutMaxL1)),
-                    "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
+                SCOUR_CUDA_CHECK(cudaFuncSetAttribute(
+                                     selectInteractionKernel<Real>(v, multi, lean != 0, lean == 2),
+                                     cudaFuncAttributePreferredSharedMemoryCarveout,
+                                     int(cudaSharedmemCarveoutMaxL1)),
+                                 "cudaFuncSetAttribute (L1 carve-out of computeInteraction)");
             }
         }
     }
@@ -1534,6 +1558,11 @@ template <class Real> bool CudaBackend<Real>::wallSplit() const
     return wallSplit_ && wallSplitFits(grid_.numCells);
 }
 
+template <class Real> bool CudaBackend<Real>::knownKinds() const
+{
+    return knownKinds_ && splitSorted_ && lean();
+}
+
 template <class Real> const std::uint32_t* CudaBackend<Real>::wallEnd() const
 {
     return splitSorted_ ? cellFluidEnd_.data() : nullptr;
@@ -1572,7 +1601,7 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
         }
     }
     const InteractionKernel<Real> kernel =
-        selectInteractionKernel<Real>(variant_, multiphase(), lean());
+        selectInteractionKernel<Real>(variant_, multiphase(), lean(), knownKinds());
     kernel<<<blocksFor(n_, interactionBlock), interactionBlock, 0, stream_>>>(
         view(), grid(), params_, pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(),
         activeCells());
@@ -1897,7 +1926,7 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
     SCOUR_CUDA_CHECK(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
     cudaFuncAttributes a{};
     const InteractionKernel<Real> kernel =
-        selectInteractionKernel<Real>(variant_, multiphase(), lean());
+        selectInteractionKernel<Real>(variant_, multiphase(), lean(), knownKinds());
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
     int blocksPerSm = 0;
@@ -1919,6 +1948,7 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
                   fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
+                  : knownKinds() ? " lean, walk by kind"
                   : lean()       ? " lean"
                                  : "",
                   variant_, pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes,

@@ -57,7 +57,9 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
     return active == nullptr || active[key] != 0;
 }
 
-template <class Real, int MinBlocks, bool Multiphase, bool Lean = false>
+// KnownKinds (SCOUR_CUDA_WALL_SPLIT=2, lean paths only; wallEnd non-null): computeInteraction's
+// walk by kind, two loops per cell (ComputeInteraction.H).
+template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -80,7 +82,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
                 gi.range = 0;
             }
         }
-        computeInteraction<Multiphase, Lean>(i, v, gi, p);
+        computeInteraction<Multiphase, Lean, KnownKinds>(i, v, gi, p, wallEnd);
     }
 }
 
