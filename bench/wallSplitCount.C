@@ -298,12 +298,16 @@ int main(int argc, char** argv)
                 "(range %d)\n",
                 dp, sediment, c.particles.size(), walls, 100.0 * double(walls) / n, g.numCells,
                 g.range);
-    // Two weightings: the candidate as cheap as its arithmetic, and as a latency-bound load.
-    const Weights weights[2] = {{12, 10, 40, 170}, {20, 25, 40, 170}};
+    // Two weightings: the candidate as cheap as its arithmetic, and as a latency-bound load;
+    // models 2 and 3: the same with the walk by kind (SCOUR_CUDA_WALL_SPLIT=2: a pair body
+    // without the neighbour's type load and kind test, about 6 instructions fewer for a fluid
+    // particle's pair and 4 for a wall's, single phase), on the split order only.
+    const Weights weights[4] = {
+        {12, 10, 40, 170}, {20, 25, 40, 170}, {12, 10, 36, 164}, {20, 25, 36, 164}};
     for (int split = 0; split <= 1; ++split)
     {
         const Walk w = sorted(c, g, split != 0);
-        for (int m = 0; m < 2; ++m)
+        for (int m = 0; m < (split != 0 ? 4 : 2); ++m)
         {
             const Totals t = count(w, g, support2, weights[m]);
             if (m == 0)
