@@ -73,7 +73,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
         CellGridView<Real> gi = g;
         if (p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]))
         {
-            if (wallEnd != nullptr)
+            // (The walk by kind reads wallEnd itself: no per-thread end pointer.)
+            if (!KnownKinds && wallEnd != nullptr)
             {
                 gi.cellEnd = wallEnd;
             }
