@@ -229,6 +229,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     cellCount_.assign(2 * std::size_t(grid_.numCells) + 1, 0); // room for the split's keys
     fluidCell_.assign(grid_.numCells, 0);
     cellEndWalls_.assign(grid_.numCells, 0);
+    splitSorted_ = false; // the tables of the new grid are built by the next sort
     fluidNear_.assign(grid_.numCells, 0);
     fluidNearTmp_.assign(grid_.numCells, 0);
     // The shifting gradient and div(r) only when shifting is on (as the CUDA backend).
