@@ -174,162 +174,156 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
     }
 
-    // kind: NeighbourKind<0> (unknown: the type is read), <1> (fluid) or <2> (wall).
-    const auto pair = [&](unsigned j, const Vec3<Real>& rij, Real rr, auto kind)
-    {
-        constexpr int knownKind = decltype(kind)::value;
-        if (j == i)
+    // kind: NeighbourKind<0> (unknown: the type is read; the one loop of forEachNeighbour), <1>
+    // (fluid) or <2> (wall) (KnownKinds: forEachNeighbourByKind).
+    forEachNeighbourMaybeByKind<KnownKinds>(
+        i, v, g, cellFluidEnd, fluidI, p.support * p.support,
+        [&](unsigned j, const Vec3<Real>& rij, Real rr, auto kind)
         {
-            return;
-        }
-        // Multiphase reads the type for the phase index of every neighbour.
-        const std::uint32_t tj =
-            knownKind == 0 || Multiphase ? v.type[j] : std::uint32_t(kindFluid);
-        const bool fluidJ = knownKind == 0 ? isFluid(tj) : knownKind == 1;
-        if (!fluidI && !fluidJ)
-        {
-            return; // wall-wall pairs do not interact
-        }
-        const Real4<Real> vrj = v.velRho[j];
-        const Real massj = v.relPosMass[j].w;
-        const Real rhoj = vrj.w;
-        const Real r = std::sqrt(rr);
-        // The lean multiphase path has the Wendland kernel fixed (leanMultiphaseApplies):
-        // SmoothingKernel's operations without its branch on the kernel type.
-        const Real F = fixedWendland ? WendlandC2::gradF(r * kernel.invH, kernel.alpha, kernel.h)
-                                     : kernel.gradF(r);
-        const Vec3<Real> uij{ui.x - vrj.x, ui.y - vrj.y, ui.z - vrj.z};
-        const Real uDotR = dot(uij, rij);
-        const Real volumej = massj / rhoj;
-        continuity += volumej * uDotR * F;
-        if (!fluidI)
-        {
-            return;
-        }
-        const Real vdt = std::fabs(uDotR) / (rr + p.eta2);
-        viscMax = vdt > viscMax ? vdt : viscMax;
-        std::uint32_t phaseJ = 0;
-        [[maybe_unused]] bool sedimentJ = false; // multiphase only
-        Real Pj, cj;
-        if constexpr (Multiphase && Lean)
-        {
-            // Phase 0 or 1, both gamma = 7: the same values as the general branch below.
-            phaseJ = phaseIndex(tj);
-            const bool second = phaseJ != 0;
-            sedimentJ =
-                fluidJ && (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
-            const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;
-            Pj = TaitEquationOfState<Real>::pressureGamma7(second ? p.phase[1].B : p.phase[0].B,
-                                                           invRho0J, rhoj);
-            cj = TaitEquationOfState<Real>::soundSpeedGamma7(second ? p.phase[1].c0 : p.phase[0].c0,
-                                                             invRho0J, rhoj);
-        }
-        else if constexpr (Multiphase)
-        {
-            phaseJ = phaseIndex(tj);
-            const PhaseParameters<Real>& phJ = p.phase[phaseJ];
-            sedimentJ = fluidJ && phJ.kind == PhaseKind::Sediment;
-            const TaitEquationOfState<Real> eosJ(phJ);
-            Pj = eosJ.pressure(rhoj);
-            cj = eosJ.soundSpeed(rhoj);
-        }
-        else
-        {
-            Pj = eos.pressure(rhoj);
-            cj = useArtificial ? eos.soundSpeed(rhoj) : Real(0);
-        }
-        if (useDiffusion && fluidJ && phaseJ == phaseI)
-        {
-            diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
-        }
-        const Real pressureTerm =
-            monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
-        const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
-        acc += pressureAcc;
-        const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
-        if (useArtificial)
-        {
-            const Real piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
-            acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
-        }
-        if constexpr (Multiphase)
-        {
-            SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
-            if (sedimentI || sedimentJ)
+            constexpr int knownKind = decltype(kind)::value;
+            if (j == i)
             {
-                // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
-                // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
-                const Real muj = fluidJ ? v.viscosity[j] : muI;
-                const Vec3<Real> visc =
-                    apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
-                    viscFactor;
-                if (wallFriction && !fluidJ)
+                return;
+            }
+            // Multiphase reads the type for the phase index of every neighbour.
+            const std::uint32_t tj =
+                knownKind == 0 || Multiphase ? v.type[j] : std::uint32_t(kindFluid);
+            const bool fluidJ = knownKind == 0 ? isFluid(tj) : knownKind == 1;
+            if (!fluidI && !fluidJ)
+            {
+                return; // wall-wall pairs do not interact
+            }
+            const Real4<Real> vrj = v.velRho[j];
+            const Real massj = v.relPosMass[j].w;
+            const Real rhoj = vrj.w;
+            const Real r = std::sqrt(rr);
+            // The lean multiphase path has the Wendland kernel fixed (leanMultiphaseApplies):
+            // SmoothingKernel's operations without its branch on the kernel type.
+            const Real F = fixedWendland
+                               ? WendlandC2::gradF(r * kernel.invH, kernel.alpha, kernel.h)
+                               : kernel.gradF(r);
+            const Vec3<Real> uij{ui.x - vrj.x, ui.y - vrj.y, ui.z - vrj.z};
+            const Real uDotR = dot(uij, rij);
+            const Real volumej = massj / rhoj;
+            continuity += volumej * uDotR * F;
+            if (!fluidI)
+            {
+                return;
+            }
+            const Real vdt = std::fabs(uDotR) / (rr + p.eta2);
+            viscMax = vdt > viscMax ? vdt : viscMax;
+            std::uint32_t phaseJ = 0;
+            [[maybe_unused]] bool sedimentJ = false; // multiphase only
+            Real Pj, cj;
+            if constexpr (Multiphase && Lean)
+            {
+                // Phase 0 or 1, both gamma = 7: the same values as the general branch below.
+                phaseJ = phaseIndex(tj);
+                const bool second = phaseJ != 0;
+                sedimentJ =
+                    fluidJ && (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
+                const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;
+                Pj = TaitEquationOfState<Real>::pressureGamma7(second ? p.phase[1].B : p.phase[0].B,
+                                                               invRho0J, rhoj);
+                cj = TaitEquationOfState<Real>::soundSpeedGamma7(
+                    second ? p.phase[1].c0 : p.phase[0].c0, invRho0J, rhoj);
+            }
+            else if constexpr (Multiphase)
+            {
+                phaseJ = phaseIndex(tj);
+                const PhaseParameters<Real>& phJ = p.phase[phaseJ];
+                sedimentJ = fluidJ && phJ.kind == PhaseKind::Sediment;
+                const TaitEquationOfState<Real> eosJ(phJ);
+                Pj = eosJ.pressure(rhoj);
+                cj = eosJ.soundSpeed(rhoj);
+            }
+            else
+            {
+                Pj = eos.pressure(rhoj);
+                cj = useArtificial ? eos.soundSpeed(rhoj) : Real(0);
+            }
+            if (useDiffusion && fluidJ && phaseJ == phaseI)
+            {
+                diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
+            }
+            const Real pressureTerm =
+                monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
+            const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
+            acc += pressureAcc;
+            const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
+            if (useArtificial)
+            {
+                const Real piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
+            }
+            if constexpr (Multiphase)
+            {
+                SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
+                if (sedimentI || sedimentJ)
                 {
-                    viscousWall += visc;
-                    pressureWall += pressureAcc;
+                    // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
+                    // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
+                    const Real muj = fluidJ ? v.viscosity[j] : muI;
+                    const Vec3<Real> visc =
+                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij) *
+                        viscFactor;
+                    if (wallFriction && !fluidJ)
+                    {
+                        viscousWall += visc;
+                        pressureWall += pressureAcc;
+                    }
+                    else
+                    {
+                        acc += visc;
+                    }
                 }
-                else
+                else if (!useArtificial)
                 {
-                    acc += visc;
+                    acc += laminar.acceleration(massj, rhoi, rhoj, F, rr, uij) * viscFactor;
+                }
+                if (fluidJ)
+                {
+                    const Real W = fixedWendland ? WendlandC2::value(r * kernel.invH, kernel.alpha)
+                                                 : kernel.value(r);
+                    const Real volumeKernel = volumej * W;
+                    fluidVolume += volumeKernel;
+                    if (sedimentJ)
+                    {
+                        sedimentVolume += volumeKernel;
+                    }
+                    if (sedimentI)
+                    {
+                        pore.add(sedimentJ ? v.porePressure[j] : Pj, volumeKernel, rij, !sedimentJ);
+                    }
+                    if (sedimentI != sedimentJ)
+                    {
+                        const Real K = sedimentI ? phI.seepageCoefficient
+                                       : Lean    ? (phaseJ != 0 ? p.phase[1].seepageCoefficient
+                                                                : p.phase[0].seepageCoefficient)
+                                                 : p.phase[phaseJ].seepageCoefficient;
+                        if (K > Real(0))
+                        {
+                            acc += seepageTerm(massj, rhoi, rhoj, K, W, uij);
+                        }
+                    }
                 }
             }
             else if (!useArtificial)
             {
                 acc += laminar.acceleration(massj, rhoi, rhoj, F, rr, uij) * viscFactor;
+                if (useSps)
+                {
+                    const SymTensor<Real> tauj = fluidJ ? v.stress[j] : zeroSymTensor<Real>();
+                    acc += SpsTurbulence<Real>::acceleration(massj, taui, rhoi, tauj, rhoj, F, rij);
+                    SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
+                }
             }
-            if (fluidJ)
+            if (useShifting)
             {
-                const Real W = fixedWendland ? WendlandC2::value(r * kernel.invH, kernel.alpha)
-                                             : kernel.value(r);
-                const Real volumeKernel = volumej * W;
-                fluidVolume += volumeKernel;
-                if (sedimentJ)
-                {
-                    sedimentVolume += volumeKernel;
-                }
-                if (sedimentI)
-                {
-                    pore.add(sedimentJ ? v.porePressure[j] : Pj, volumeKernel, rij, !sedimentJ);
-                }
-                if (sedimentI != sedimentJ)
-                {
-                    const Real K = sedimentI ? phI.seepageCoefficient
-                                   : Lean    ? (phaseJ != 0 ? p.phase[1].seepageCoefficient
-                                                            : p.phase[0].seepageCoefficient)
-                                             : p.phase[phaseJ].seepageCoefficient;
-                    if (K > Real(0))
-                    {
-                        acc += seepageTerm(massj, rhoi, rhoj, K, W, uij);
-                    }
-                }
+                gradC += shifting.gradientTerm(volumej, kernel.value(r), F, rij);
+                divr += FreeSurfaceDetection::divergenceTerm(volumej, F, rr);
             }
-        }
-        else if (!useArtificial)
-        {
-            acc += laminar.acceleration(massj, rhoi, rhoj, F, rr, uij) * viscFactor;
-            if (useSps)
-            {
-                const SymTensor<Real> tauj = fluidJ ? v.stress[j] : zeroSymTensor<Real>();
-                acc += SpsTurbulence<Real>::acceleration(massj, taui, rhoi, tauj, rhoj, F, rij);
-                SpsTurbulence<Real>::addStrainRate(strain, volumej, F, rij, -uij);
-            }
-        }
-        if (useShifting)
-        {
-            gradC += shifting.gradientTerm(volumej, kernel.value(r), F, rij);
-            divr += FreeSurfaceDetection::divergenceTerm(volumej, F, rr);
-        }
-    };
-    if constexpr (KnownKinds)
-    {
-        forEachNeighbourByKind(i, v, g, cellFluidEnd, fluidI, p.support * p.support, pair);
-    }
-    else
-    {
-        forEachNeighbour(i, v, g, p.support * p.support,
-                         [&](unsigned j, const Vec3<Real>& rij, Real rr)
-                         { pair(j, rij, rr, NeighbourKind<0>{}); });
-    }
+        });
 
     if (fluidI)
     {

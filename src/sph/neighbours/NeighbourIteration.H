@@ -385,4 +385,23 @@ SPH_HD void forEachNeighbour(unsigned i, const ParticleView<Real>& v, const Cell
     forEachNeighbourOfPoint(v.relPosMass[i].xyz(), cx, cy, cz, v, g, support2, f);
 }
 
+// computeInteraction's walk: KnownKinds, forEachNeighbourByKind (cellFluidEnd, withWalls);
+// otherwise forEachNeighbour, the kind handed over as unknown (NeighbourKind<0>).
+template <bool KnownKinds, class Real, class F>
+SPH_HD void
+forEachNeighbourMaybeByKind(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
+                            const std::uint32_t* cellFluidEnd, bool withWalls, Real support2, F&& f)
+{
+    if constexpr (KnownKinds)
+    {
+        forEachNeighbourByKind(i, v, g, cellFluidEnd, withWalls, support2, f);
+    }
+    else
+    {
+        forEachNeighbour(i, v, g, support2,
+                         [&](unsigned j, const Vec3<Real>& r, Real rr)
+                         { f(j, r, rr, NeighbourKind<0>{}); });
+    }
+}
+
 } // namespace scour::sph
