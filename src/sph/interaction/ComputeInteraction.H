@@ -90,9 +90,16 @@ template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
     return p.multiphase != 0 ? leanMultiphaseApplies(p) : leanInteractionApplies(p);
 }
 
-template <bool Multiphase, bool Lean = false, class Real>
+// KnownKinds = true (the CUDA backend's SCOUR_CUDA_WALL_SPLIT=2; the particles sorted by (cell,
+// wall), cellFluidEnd the end of each cell's fluid, neighbours/CellGrid.H): a fluid particle
+// walks each cell as two loops, its fluid [cellBegin, cellFluidEnd) and its walls
+// [cellFluidEnd, cellEnd), with the neighbour's kind known at compile time (no type load or kind
+// test a pair in single phase); a DBC wall walks the fluid ranges only.  The same (j, r_ij)
+// sequence as the one loop over the split order (forEachNeighbourByKind), so the same sums.
+template <bool Multiphase, bool Lean = false, bool KnownKinds = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
-                               const Parameters<Real>& p)
+                               const Parameters<Real>& p,
+                               const std::uint32_t* cellFluidEnd = nullptr)
 {
     const std::uint32_t ti = v.type[i];
     const bool fluidI = isFluid(ti);
@@ -170,16 +177,21 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
     }
 
-    forEachNeighbour(
-        i, v, g, p.support * p.support,
-        [&](unsigned j, const Vec3<Real>& rij, Real rr)
+    // kind: NeighbourKind<0> (unknown: the type is read; the one loop of forEachNeighbour), <1>
+    // (fluid) or <2> (wall) (KnownKinds: forEachNeighbourByKind).
+    forEachNeighbourMaybeByKind<KnownKinds>(
+        i, v, g, cellFluidEnd, fluidI, p.support * p.support,
+        [&](unsigned j, const Vec3<Real>& rij, Real rr, auto kind)
         {
+            constexpr int knownKind = decltype(kind)::value;
             if (j == i)
             {
                 return;
             }
-            const std::uint32_t tj = v.type[j];
-            const bool fluidJ = isFluid(tj);
+            // Multiphase reads the type for the phase index of every neighbour.
+            const std::uint32_t tj =
+                knownKind == 0 || Multiphase ? v.type[j] : std::uint32_t(kindFluid);
+            const bool fluidJ = knownKind == 0 ? isFluid(tj) : knownKind == 1;
             if (!fluidI && !fluidJ)
             {
                 return; // wall-wall pairs do not interact
@@ -204,7 +216,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             const Real vdt = std::fabs(uDotR) / (rr + p.eta2);
             viscMax = vdt > viscMax ? vdt : viscMax;
             std::uint32_t phaseJ = 0;
-            bool sedimentJ = false;
+            [[maybe_unused]] bool sedimentJ = false; // multiphase only
             Real Pj, cj;
             if constexpr (Multiphase && Lean)
             {
