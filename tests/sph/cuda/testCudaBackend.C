@@ -27,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -44,6 +45,40 @@ template <> struct Tolerances<double>
 {
     static constexpr double derivative = 1e-9, rateFloor = 1e-12, reduction = 1e-9, position = 1e-9;
 };
+
+// The largest magnitude of each component of a set of derivatives: the scale that round-off
+// differences are measured against.
+std::array<double, 4> componentScales(const std::vector<Real4<float>>& rows)
+{
+    std::array<double, 4> scale{0, 0, 0, 0};
+    for (const Real4<float>& d : rows)
+    {
+        scale[0] = std::max(scale[0], double(std::abs(d.x)));
+        scale[1] = std::max(scale[1], double(std::abs(d.y)));
+        scale[2] = std::max(scale[2], double(std::abs(d.z)));
+        scale[3] = std::max(scale[3], double(std::abs(d.w)));
+    }
+    return scale;
+}
+
+// The rows of a and b that differ in some component by more than relative x that component's
+// scale.
+std::size_t rowsBeyondRoundOff(const std::vector<Real4<float>>& a,
+                               const std::vector<Real4<float>>& b,
+                               const std::array<double, 4>& scale, double relative)
+{
+    std::size_t beyond = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        beyond += std::abs(double(a[i].x) - double(b[i].x)) <= relative * scale[0] &&
+                          std::abs(double(a[i].y) - double(b[i].y)) <= relative * scale[1] &&
+                          std::abs(double(a[i].z) - double(b[i].z)) <= relative * scale[2] &&
+                          std::abs(double(a[i].w) - double(b[i].w)) <= relative * scale[3]
+                      ? 0
+                      : 1;
+    }
+    return beyond;
+}
 
 template <class Real> struct Pair
 {
@@ -462,27 +497,8 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
     a.downloadDerivatives(accA, shiftA);
     b.downloadDerivatives(accB, shiftB);
     ASSERT_EQ(accA.size(), accB.size());
-    float scale[4] = {0, 0, 0, 0};
-    for (const Real4<float>& d : accB)
-    {
-        scale[0] = std::max(scale[0], std::abs(d.x));
-        scale[1] = std::max(scale[1], std::abs(d.y));
-        scale[2] = std::max(scale[2], std::abs(d.z));
-        scale[3] = std::max(scale[3], std::abs(d.w));
-    }
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < accA.size(); ++i)
-    {
-        const float da[4] = {accA[i].x - accB[i].x, accA[i].y - accB[i].y, accA[i].z - accB[i].z,
-                             accA[i].w - accB[i].w};
-        bool within = true;
-        for (int k = 0; k < 4; ++k)
-        {
-            within = within && std::abs(da[k]) <= 1e-3f * scale[k];
-        }
-        differing += within ? 0 : 1;
-    }
-    EXPECT_EQ(differing, 0u) << "derivatives beyond round-off";
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, componentScales(accB), 1e-3), 0u)
+        << "derivatives beyond round-off";
     ParticleSet pa, pb;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
@@ -582,14 +598,7 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
     }
     EXPECT_GT(wallFirst, 100u);
     const std::vector<Real4<float>> da = byId(split, a), db = byId(cellOnly, b);
-    double scale[4] = {0, 0, 0, 0};
-    for (const Real4<float>& d : db)
-    {
-        scale[0] = std::max(scale[0], double(std::abs(d.x)));
-        scale[1] = std::max(scale[1], double(std::abs(d.y)));
-        scale[2] = std::max(scale[2], double(std::abs(d.z)));
-        scale[3] = std::max(scale[3], double(std::abs(d.w)));
-    }
+    const std::array<double, 4> scale = componentScales(db);
     ASSERT_GT(scale[2], 9.0);
     std::size_t wallsDiffering = 0, fluidBeyond = 0;
     for (std::size_t id = 0; id < da.size(); ++id)
@@ -680,26 +689,9 @@ void knownKindsAgree(bench::SphericDamBreak c)
     a.downloadDerivatives(accA, shiftA);
     b.downloadDerivatives(accB, shiftB);
     ASSERT_EQ(accA.size(), accB.size());
-    float scale[4] = {0, 0, 0, 0};
-    for (const Real4<float>& d : accB)
-    {
-        scale[0] = std::max(scale[0], std::abs(d.x));
-        scale[1] = std::max(scale[1], std::abs(d.y));
-        scale[2] = std::max(scale[2], std::abs(d.z));
-        scale[3] = std::max(scale[3], std::abs(d.w));
-    }
-    ASSERT_GT(scale[2], 9.0f);
-    std::size_t beyond = 0;
-    for (std::size_t i = 0; i < accA.size(); ++i)
-    {
-        beyond += std::abs(accA[i].x - accB[i].x) <= 1e-5f * scale[0] &&
-                          std::abs(accA[i].y - accB[i].y) <= 1e-5f * scale[1] &&
-                          std::abs(accA[i].z - accB[i].z) <= 1e-5f * scale[2] &&
-                          std::abs(accA[i].w - accB[i].w) <= 1e-5f * scale[3]
-                      ? 0
-                      : 1;
-    }
-    EXPECT_EQ(beyond, 0u);
+    const std::array<double, 4> scale = componentScales(accB);
+    ASSERT_GT(scale[2], 9.0);
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 1e-5), 0u);
     ParticleSet pa, pb;
     a.downloadParticles(pa);
     b.downloadParticles(pb);
