@@ -251,6 +251,7 @@ template <bool Multiphase> void knownKindsOnTheHost(bench::SphericDamBreak c)
     ASSERT_TRUE(leanPathApplies(p));
     const CellGridView<float> grid = makeCellGrid(p);
     CpuBackend<float> backend;
+    backend.setWallSplit(true);
     backend.setParameters(p, grid);
     backend.uploadParticles(reversed(c.particles));
     backend.sortParticles();

@@ -19,6 +19,7 @@
 
 #include "SphericDamBreak.H"
 #include "backends/BackendFactory.H"
+#include "backends/cpu/CpuBackend.H"
 #include "backends/cuda/CudaBackend.H"
 #include "core/FinaliseParameters.H"
 #include "interaction/ComputeInteraction.H"
@@ -522,14 +523,14 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
 
 TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
 {
-    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, on by default; the
-    // CPU backend sorts the same way: tests/sph/testWallSplit.C) against the cell-only order of
-    // the sessions before, on the dam break uploaded walls first, so that the cell-only sort
-    // puts the walls of a mixed cell before its fluid.  At the first evaluation (the same state):
-    // the walls' drho/dt bit-identical (the same fluid neighbours in the same order; the skipped
-    // wall candidates are wall-wall pairs), the fluid's derivatives within 1e-5 of each
-    // component's largest magnitude (the same terms summed in another order where a cell holds
-    // both kinds: a few ulps of the largest terms, ~30 g, against a net g: ~1e-6; a dropped
+    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, off by default until
+    // this has run on a GPU; the CPU backend sorts the same way: tests/sph/testWallSplit.C) against
+    // the cell-only order of the sessions before, on the dam break uploaded walls first, so that
+    // the cell-only sort puts the walls of a mixed cell before its fluid.  At the first evaluation
+    // (the same state): the walls' drho/dt bit-identical (the same fluid neighbours in the same
+    // order; the skipped wall candidates are wall-wall pairs), the fluid's derivatives within 1e-5
+    // of each component's largest magnitude (the same terms summed in another order where a cell
+    // holds both kinds: a few ulps of the largest terms, ~30 g, against a net g: ~1e-6; a dropped
     // neighbour gives ~1e-2); the same pair count.  After three Symplectic steps the positions
     // within 1e-6 dp (the round-off of the fluid next to the walls, three steps of it; the
     // agreement tests' float tolerance is 1e-4 dp after ten).  With the split on, the CUDA and
@@ -547,8 +548,9 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
     std::reverse(ps.id.begin(), ps.id.end());
     std::reverse(ps.ghostOffset.begin(), ps.ghostOffset.end());
     gpu::CudaBackend<float> split, cellOnly;
-    std::unique_ptr<Backend<float>> cpu = makeBackend<float>("cpu");
-    EXPECT_TRUE(split.wallSplit()); // the default: the agreement tests run the split
+    auto cpu = std::make_unique<CpuBackend<float>>();
+    split.setWallSplit(true);
+    cpu->setWallSplit(true);
     cellOnly.setWallSplit(false);
     for (Backend<float>* b :
          {static_cast<Backend<float>*>(&split), static_cast<Backend<float>*>(&cellOnly), cpu.get()})
@@ -658,6 +660,8 @@ void knownKindsAgree(bench::SphericDamBreak c)
     finaliseParameters(p);
     const CellGridView<float> grid = makeCellGrid(p);
     gpu::CudaBackend<float> a, b;
+    a.setWallSplit(true);
+    b.setWallSplit(true);
     a.setKnownKindLoops(true);
     b.setKnownKindLoops(false);
     for (gpu::CudaBackend<float>* x : {&a, &b})

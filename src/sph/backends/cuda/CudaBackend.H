@@ -103,11 +103,12 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default on; SCOUR_CUDA_WALL_SPLIT=0 turns it
-    // off): the sort orders by (cell, wall), fluid first in each cell, as the CPU backend's
-    // setWallSplit, and DBC wall particles walk the fluid ranges only (InteractionKernel.H).  The
-    // walls' sums are bit-identical; a fluid particle meets the neighbours of a cell holding both
-    // kinds in another order (fluid, then walls), so its sums change by round-off.
+    // The wall/fluid split of each cell's range (default off until it has run on a GPU:
+    // SCOUR_CUDA_WALL_SPLIT=1 or 2 turns it on; docs/performance.md, session 7): the sort orders by
+    // (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and DBC wall
+    // particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
+    // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
+    // order (fluid, then walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
     // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
@@ -188,7 +189,7 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
     bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};

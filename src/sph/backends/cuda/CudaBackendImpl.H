@@ -745,7 +745,7 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
     {
-        // 0: sorted by cell only, 1 (default): by (cell, wall), walls walk the fluid only;
+        // 0 (default): sorted by cell only, 1: by (cell, wall), walls walk the fluid only;
         // 2: also the walk by kind (two loops a cell, the lean paths).
         wallSplit_ = std::atoi(env) != 0;
         knownKinds_ = std::atoi(env) == 2;
