@@ -553,7 +553,8 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
     cpu->setWallSplit(true);
     cellOnly.setWallSplit(false);
     for (Backend<float>* b :
-         {static_cast<Backend<float>*>(&split), static_cast<Backend<float>*>(&cellOnly), cpu.get()})
+         {static_cast<Backend<float>*>(&split), static_cast<Backend<float>*>(&cellOnly),
+          static_cast<Backend<float>*>(cpu.get())})
     {
         b->setParameters(p, grid);
         b->uploadParticles(ps);
