@@ -2,7 +2,7 @@
 // neighbours/CellGrid.H: wallSplitSortKey, markFluidEnd; docs/performance.md, session 7): the
 // sort orders by (cell, wall), fluid first in each cell, and a DBC wall particle walks the fluid
 // ranges only.  On the SPHERIC #2 dam break at dp = 0.05 m (bench/SphericDamBreak.H), its grid
-// moved and its particles uploaded walls first (prepare, below), so that the two orders differ
+// moved and its particles uploaded walls first (MixedCellDamBreak.H), so that the two orders differ
 // wherever a cell holds both kinds:
 //  - the order: within every cell no wall precedes a fluid particle with the split, and the fluid
 //    particles (the walls) keep the relative order the cell-only sort gives them (both sorts are
@@ -13,6 +13,7 @@
 //    cell holds both kinds (fluid first, then walls);
 //  - the pairs computeInteraction evaluates, counted, the same.
 
+#include "MixedCellDamBreak.H"
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
@@ -32,46 +33,6 @@ namespace
 {
 
 using namespace scour::sph;
-
-// The dam break as the tests below run it: its grid moved by one lattice spacing (the tank's
-// wall planes, on cell boundaries in the benchmark, then cut through cells: a layer of walls and
-// one of fluid share each cell along them, as in cases whose walls the cells do not follow), a
-// swirling velocity on the fluid (so that the walls' drho/dt and every fluid term act), and its
-// particles in reverse order (walls first), so that the cell-only sort puts the walls of a
-// mixed cell before its fluid.
-void prepare(bench::SphericDamBreak& c)
-{
-    const double dp = c.params.dp;
-    c.params.domainMin = {c.params.domainMin.x - dp, c.params.domainMin.y - dp,
-                          c.params.domainMin.z - dp};
-    ParticleSet& ps = c.particles;
-    for (std::size_t i = 0; i < ps.size(); ++i)
-    {
-        if (isFluid(ps.type[i]))
-        {
-            const Vec3<double>& x = ps.position[i];
-            ps.velocity[i] = {0.5 * std::sin(7 * x.z), 0.3 * std::cos(5 * x.x),
-                              0.4 * std::sin(6 * x.y)};
-        }
-    }
-}
-
-ParticleSet reversed(const ParticleSet& ps)
-{
-    ParticleSet r = ps;
-    for (std::size_t i = 0; i < ps.size(); ++i)
-    {
-        const std::size_t k = ps.size() - 1 - i;
-        r.position[i] = ps.position[k];
-        r.velocity[i] = ps.velocity[k];
-        r.density[i] = ps.density[k];
-        r.mass[i] = ps.mass[k];
-        r.type[i] = ps.type[k];
-        r.id[i] = ps.id[k];
-        r.ghostOffset[i] = ps.ghostOffset[k];
-    }
-    return r;
-}
 
 struct SplitRun
 {
@@ -144,11 +105,11 @@ std::size_t wallBeforeFluid(const ParticleSet& ps, const CellGridView<float>& g)
 TEST(WallSplit, CpuWallsBitIdenticalFluidWithinRoundOff)
 {
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
-    prepare(c);
+    mixCellsOfDamBreak(c);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     const CellGridView<float> g = makeCellGrid(p);
-    const ParticleSet ps = reversed(c.particles);
+    const ParticleSet ps = wallsFirst(c.particles);
     SplitRun split, cellOnly;
     evaluate(split, true, p, g, ps);
     evaluate(cellOnly, false, p, g, ps);
@@ -216,11 +177,11 @@ TEST(WallSplit, CpuSplitWithoutWallPruningIsBitIdenticalToPruning)
     // on only its own cell where no fluid is near.  The same candidates that matter: every
     // output bit-identical.
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
-    prepare(c);
+    mixCellsOfDamBreak(c);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     const CellGridView<float> g = makeCellGrid(p);
-    const ParticleSet ps = reversed(c.particles);
+    const ParticleSet ps = wallsFirst(c.particles);
     SplitRun pruned, full;
     full.backend.setWallPruning(false);
     evaluate(pruned, true, p, g, ps);
@@ -242,10 +203,10 @@ TEST(WallSplit, CpuSplitWithoutWallPruningIsBitIdenticalToPruning)
 // (j, r_ij) sequence, so every derivative must be bit-identical (the host compiles no FMA; on the
 // GPU the two kernels may contract differently: testCudaBackend holds them to round-off).  The
 // particles as the CPU backend sorts them with the split, the state of the dam break (moved
-// grid, swirl: prepare) and, multiphase, arbitrary viscosities and pore pressures.
+// grid, swirl: mixCellsOfDamBreak) and, multiphase, arbitrary viscosities and pore pressures.
 template <bool Multiphase> void knownKindsOnTheHost(bench::SphericDamBreak c)
 {
-    prepare(c);
+    mixCellsOfDamBreak(c);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     ASSERT_TRUE(leanPathApplies(p));
@@ -253,7 +214,7 @@ template <bool Multiphase> void knownKindsOnTheHost(bench::SphericDamBreak c)
     CpuBackend<float> backend;
     backend.setWallSplit(true);
     backend.setParameters(p, grid);
-    backend.uploadParticles(reversed(c.particles));
+    backend.uploadParticles(wallsFirst(c.particles));
     backend.sortParticles();
     ParticleSet ps;
     backend.downloadParticles(ps);

@@ -17,6 +17,7 @@
 //  - after 10 full Symplectic steps: positions within 1e-4 dp (float) or 1e-9 dp (double), far
 //    below any physical displacement (dt c0 ~ 0.2 dp a step).
 
+#include "../MixedCellDamBreak.H"
 #include "SphericDamBreak.H"
 #include "backends/BackendFactory.H"
 #include "backends/cpu/CpuBackend.H"
@@ -523,10 +524,11 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
 
 TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
 {
-    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, off by default until
-    // this has run on a GPU; the CPU backend sorts the same way: tests/sph/testWallSplit.C) against
-    // the cell-only order of the sessions before, on the dam break uploaded walls first, so that
-    // the cell-only sort puts the walls of a mixed cell before its fluid.  At the first evaluation
+    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, the default of both
+    // backends; the CPU backend sorts the same way: tests/sph/testWallSplit.C) against
+    // the cell-only order of the sessions before, on the dam break with walls and fluid in shared
+    // cells, uploaded walls first (MixedCellDamBreak.H), so that the cell-only sort puts the walls
+    // of a mixed cell before its fluid.  At the first evaluation
     // (the same state): the walls' drho/dt bit-identical (the same fluid neighbours in the same
     // order; the skipped wall candidates are wall-wall pairs), the fluid's derivatives within 1e-5
     // of each component's largest magnitude (the same terms summed in another order where a cell
@@ -536,17 +538,11 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
     // agreement tests' float tolerance is 1e-4 dp after ten).  With the split on, the CUDA and
     // the CPU backends hold the particles in the same order (ids compared in order).
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    mixCellsOfDamBreak(c);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     const CellGridView<float> grid = makeCellGrid(p);
-    ParticleSet ps = c.particles;
-    std::reverse(ps.position.begin(), ps.position.end());
-    std::reverse(ps.velocity.begin(), ps.velocity.end());
-    std::reverse(ps.density.begin(), ps.density.end());
-    std::reverse(ps.mass.begin(), ps.mass.end());
-    std::reverse(ps.type.begin(), ps.type.end());
-    std::reverse(ps.id.begin(), ps.id.end());
-    std::reverse(ps.ghostOffset.begin(), ps.ghostOffset.end());
+    const ParticleSet ps = wallsFirst(c.particles);
     gpu::CudaBackend<float> split, cellOnly;
     auto cpu = std::make_unique<CpuBackend<float>>();
     split.setWallSplit(true);
@@ -657,6 +653,7 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
 // neighbour gives ~1e-2) and the positions within 1e-6 dp; the kernel taken is the walk by kind.
 void knownKindsAgree(bench::SphericDamBreak c)
 {
+    mixCellsOfDamBreak(c); // cells with both kinds: both loops of a cell walk something
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     const CellGridView<float> grid = makeCellGrid(p);
