@@ -103,22 +103,19 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default on since it ran on an H100, 2026-12-14:
-    // 1.2-1.6% off the step; SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md, sessions 7
-    // and 8): the sort orders by (cell, wall), fluid first in each cell, as the CPU backend's
-    // setWallSplit, and DBC wall particles walk the fluid ranges only (InteractionKernel.H).  The
-    // walls' sums are bit-identical; a fluid particle meets the neighbours of a cell holding both
-    // kinds in another order (fluid, then walls), so its sums change by round-off.
+    // The wall/fluid split of each cell's range (default off until it has run on a GPU:
+    // SCOUR_CUDA_WALL_SPLIT=1 or 2 turns it on; docs/performance.md, session 7): the sort orders by
+    // (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and DBC wall
+    // particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
+    // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
+    // order (fluid, then walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
-    // With the split, the lean interaction paths' walk by kind: a fluid particle walks each cell's
-    // fluid and walls as two loops with the neighbour's kind known at compile time
-    // (ComputeInteraction.H, KnownKinds).  The same pairs in the same order as the split's one
-    // loop; not the fast-division kernels.  Default: the multiphase path only, where it took 13%
-    // off the interaction on an H100 (single phase 0.7% at dp 0.01 but 12% slower at dp 0.02);
-    // SCOUR_CUDA_WALL_SPLIT=2 takes it on both paths, 1 on neither; setKnownKindLoops(on) on both
-    // or neither.
-    void setKnownKindLoops(bool on) { knownKinds_ = knownKindsSinglePhase_ = on; }
+    // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
+    // off): a fluid particle walks each cell's fluid and walls as two loops with the neighbour's
+    // kind known at compile time (ComputeInteraction.H, KnownKinds).  The same pairs in the same
+    // order as the split's one loop; not the fast-division kernels.
+    void setKnownKindLoops(bool on) { knownKinds_ = on; }
     bool knownKinds() const; // on, the last sort split and the lean path taken
     // The cell table built in one pass over the sorted particles (default) or per cell with two
     // binary searches of the sorted keys (SCOUR_CUDA_CELL_TABLE=0): the same non-empty ranges,
@@ -192,10 +189,9 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
-    bool knownKinds_ = true; // the walk by kind (multiphase; SCOUR_CUDA_WALL_SPLIT=1: off)
-    bool knownKindsSinglePhase_ = false; // SCOUR_CUDA_WALL_SPLIT=2: also single phase
-    bool splitSorted_ = false;           // the last sort split the cells (cellFluidEnd_ valid)
+    bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
+    bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
+    bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

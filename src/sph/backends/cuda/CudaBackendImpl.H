@@ -745,12 +745,10 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
     {
-        // 0: sorted by cell only, 1: by (cell, wall), walls walk the fluid only; 2: also the walk
-        // by kind (two loops a cell, the lean paths) single phase and multiphase.  Unset: 1 and
-        // the walk by kind on the multiphase path.
-        const int mode = std::atoi(env);
-        wallSplit_ = mode != 0;
-        knownKinds_ = knownKindsSinglePhase_ = mode == 2;
+        // 0 (default): sorted by cell only, 1: by (cell, wall), walls walk the fluid only;
+        // 2: also the walk by kind (two loops a cell, the lean paths).
+        wallSplit_ = std::atoi(env) != 0;
+        knownKinds_ = std::atoi(env) == 2;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_CELL_TABLE"))
     {
@@ -1562,7 +1560,7 @@ template <class Real> bool CudaBackend<Real>::wallSplit() const
 
 template <class Real> bool CudaBackend<Real>::knownKinds() const
 {
-    return knownKinds_ && splitSorted_ && lean() && (multiphase() || knownKindsSinglePhase_);
+    return knownKinds_ && splitSorted_ && lean();
 }
 
 template <class Real> const std::uint32_t* CudaBackend<Real>::wallEnd() const
