@@ -524,19 +524,19 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
 
 TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
 {
-    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, the default of both
-    // backends; the CPU backend sorts the same way: tests/sph/testWallSplit.C) against
-    // the cell-only order of the sessions before, on the dam break with walls and fluid in shared
-    // cells, uploaded walls first (MixedCellDamBreak.H), so that the cell-only sort puts the walls
-    // of a mixed cell before its fluid.  At the first evaluation
-    // (the same state): the walls' drho/dt bit-identical (the same fluid neighbours in the same
-    // order; the skipped wall candidates are wall-wall pairs), the fluid's derivatives within 1e-5
-    // of each component's largest magnitude (the same terms summed in another order where a cell
-    // holds both kinds: a few ulps of the largest terms, ~30 g, against a net g: ~1e-6; a dropped
-    // neighbour gives ~1e-2); the same pair count.  After three Symplectic steps the positions
-    // within 1e-6 dp (the round-off of the fluid next to the walls, three steps of it; the
-    // agreement tests' float tolerance is 1e-4 dp after ten).  With the split on, the CUDA and
-    // the CPU backends hold the particles in the same order (ids compared in order).
+    // The wall/fluid split of the cell ranges (CudaBackend::setWallSplit, off by default until
+    // this test has passed on a GPU; the CPU backend sorts the same way: tests/sph/testWallSplit.C)
+    // against the cell-only order of the sessions before, on the dam break with walls and fluid in
+    // shared cells, uploaded walls first (MixedCellDamBreak.H), so that the cell-only sort puts the
+    // walls of a mixed cell before its fluid.  At the first evaluation (the same state): the walls'
+    // drho/dt bit-identical (the same fluid neighbours in the same order; the skipped wall
+    // candidates are wall-wall pairs), the fluid's derivatives within 1e-5 of each component's
+    // largest magnitude (the same terms summed in another order where a cell holds both kinds: a
+    // few ulps of the largest terms, ~30 g, against a net g: ~1e-6; a dropped neighbour gives
+    // ~1e-2); the same pair count.  After three Symplectic steps the positions within 1e-6 dp (the
+    // round-off of the fluid next to the walls, three steps of it; the agreement tests' float
+    // tolerance is 1e-4 dp after ten).  With the split on, the CUDA and the CPU backends hold the
+    // particles in the same order (ids compared in order).
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
     mixCellsOfDamBreak(c);
     Parameters<float> p = convertParameters<float>(c.params);

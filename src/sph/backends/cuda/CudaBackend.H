@@ -103,8 +103,9 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default off until it has run on a GPU:
-    // SCOUR_CUDA_WALL_SPLIT=1 or 2 turns it on; docs/performance.md, session 7): the sort orders by
+    // The wall/fluid split of each cell's range (default off until its tests have passed on a GPU;
+    // measured faster on an H100: docs/performance.md, session 8; SCOUR_CUDA_WALL_SPLIT=1 or 2
+    // turns it on): the sort orders by
     // (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and DBC wall
     // particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
     // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
