@@ -29,6 +29,7 @@
 #include "core/Parameters.H"
 #include "core/ParticleType.H"
 #include "core/ParticleView.H"
+#include "kernels/ApproximateArithmetic.H"
 #include "kernels/SmoothingKernel.H"
 #include "kernels/WendlandC2.H"
 #include "neighbours/NeighbourIteration.H"
@@ -96,7 +97,20 @@ template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
 // [cellFluidEnd, cellEnd), with the neighbour's kind known at compile time (no type load or kind
 // test a pair in single phase); a DBC wall walks the fluid ranges only.  The same (j, r_ij)
 // sequence as the one loop over the split order (forEachNeighbourByKind), so the same sums.
-template <bool Multiphase, bool Lean = false, bool KnownKinds = false, class Real>
+//
+// Reciprocal = true (the lean paths only; the CUDA backend's SCOUR_CUDA_RECIPROCAL=1, an A/B
+// switch, off by default; docs/performance.md, session 8): the divisions of a pair replaced by
+// multiplies with reciprocals, the same formulas otherwise.  In the lean single-phase kernel's
+// SASS (sm_90, float) the five IEEE divisions of a fluid pair (Wendland gradient / (h h),
+// m_j / rho_j, the pressure term, the viscous time-step term, the artificial viscosity's two)
+// are 82 of its ~215 instructions and its square root 13: here the Wendland constant
+// -5 alpha / h^2 is computed once a particle, 1 / rho_i once a particle, and a pair takes three
+// approximate reciprocals (1 / rho_j, 1 / (r^2 + eta^2) shared by the time-step term and the
+// artificial viscosity, 1 / (rho_i + rho_j)) and an approximate square root
+// (ApproximateArithmetic.H; IEEE on the host).  Results within round-off of the default path's
+// (a few ulps a term), not bitwise.
+template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
+          class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p,
                                const std::uint32_t* cellFluidEnd = nullptr)
@@ -137,11 +151,16 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const bool useSps = !Lean && p.viscosity == ViscosityModel::LaminarSps;
     const bool useShifting = !Lean && p.shifting != ShiftingModel::None;
     const bool monaghanForm = p.pressureGradient == PressureGradientForm::Monaghan;
+    constexpr bool reciprocal = Reciprocal && Lean;
+    const bool wendland = fixedWendland || p.kernel == KernelType::WendlandC2;
+    const Real wendlandFactor =
+        reciprocal ? WendlandC2::gradFactor(kernel.alpha, kernel.h) : Real(0);
 
     const Vec3<Real> ui = vri.xyz();
     const Real rhoi = vri.w;
     const Real Pi = eos.pressure(rhoi);
     const Real ci = eos.soundSpeed(rhoi);
+    const Real invRhoi = reciprocal ? Real(1) / rhoi : Real(0);
     const SymTensor<Real> taui = useSps ? v.stress[i] : zeroSymTensor<Real>();
     const Real muI = Multiphase ? v.viscosity[i] : Real(0);
     // Lean multiphase (leanMultiphaseApplies): 1 / rho0 of the two phases, once per particle;
@@ -199,21 +218,25 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             const Real4<Real> vrj = v.velRho[j];
             const Real massj = v.relPosMass[j].w;
             const Real rhoj = vrj.w;
-            const Real r = std::sqrt(rr);
+            const Real r = reciprocal ? approximateSqrt(rr) : std::sqrt(rr);
             // The lean multiphase path has the Wendland kernel fixed (leanMultiphaseApplies):
             // SmoothingKernel's operations without its branch on the kernel type.
-            const Real F = fixedWendland
-                               ? WendlandC2::gradF(r * kernel.invH, kernel.alpha, kernel.h)
-                               : kernel.gradF(r);
+            const Real F =
+                reciprocal && wendland ? WendlandC2::gradFScaled(r * kernel.invH, wendlandFactor)
+                : fixedWendland        ? WendlandC2::gradF(r * kernel.invH, kernel.alpha, kernel.h)
+                                       : kernel.gradF(r);
             const Vec3<Real> uij{ui.x - vrj.x, ui.y - vrj.y, ui.z - vrj.z};
             const Real uDotR = dot(uij, rij);
-            const Real volumej = massj / rhoj;
+            const Real invRhoj = reciprocal ? approximateReciprocal(rhoj) : Real(0);
+            const Real volumej = reciprocal ? massj * invRhoj : massj / rhoj;
             continuity += volumej * uDotR * F;
             if (!fluidI)
             {
                 return;
             }
-            const Real vdt = std::fabs(uDotR) / (rr + p.eta2);
+            const Real invD = reciprocal ? approximateReciprocal(rr + p.eta2) : Real(0);
+            const Real vdt =
+                reciprocal ? std::fabs(uDotR) * invD : std::fabs(uDotR) / (rr + p.eta2);
             viscMax = vdt > viscMax ? vdt : viscMax;
             std::uint32_t phaseJ = 0;
             [[maybe_unused]] bool sedimentJ = false; // multiphase only
@@ -250,13 +273,19 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
             }
             const Real pressureTerm =
-                monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj) : (Pi + Pj) / (rhoi * rhoj);
+                reciprocal     ? (monaghanForm ? Pi / (rhoi * rhoi) + Pj * (invRhoj * invRhoj)
+                                               : (Pi + Pj) * (invRhoi * invRhoj))
+                : monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj)
+                               : (Pi + Pj) / (rhoi * rhoj);
             const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
             acc += pressureAcc;
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
-                const Real piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                const Real piij =
+                    reciprocal ? artificial.piFromReciprocals(uDotR, invD, ci, cj,
+                                                              approximateReciprocal(rhoi + rhoj))
+                               : artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
                 acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
             }
             if constexpr (Multiphase)

@@ -40,6 +40,23 @@ struct WendlandC2
         const Real t = Real(1) - Real(0.5) * q;
         return Real(-5) * alpha * t * t * t / (h * h);
     }
+
+    // gradF with its constant -5 alpha / h^2 computed once (gradFactor): no division a pair
+    // (the interaction's reciprocal path, ApproximateArithmetic.H); within an ulp or two of gradF.
+    template <class Real> SPH_HD static Real gradFactor(Real alpha, Real h)
+    {
+        return Real(-5) * alpha / (h * h);
+    }
+
+    template <class Real> SPH_HD static Real gradFScaled(Real q, Real factor)
+    {
+        if (q >= Real(2))
+        {
+            return 0;
+        }
+        const Real t = Real(1) - Real(0.5) * q;
+        return factor * t * t * t;
+    }
 };
 
 } // namespace scour::sph

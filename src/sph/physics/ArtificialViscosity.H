@@ -27,6 +27,19 @@ template <class Real> struct ArtificialViscosity
         return -alpha * (ci + cj) * mu / (rhoi + rhoj);
     }
 
+    // Pi_ij from the reciprocals invD = 1 / (r_ij^2 + eta^2) and invRhoSum = 1 / (rho_i + rho_j)
+    // (the interaction's reciprocal path, ApproximateArithmetic.H: invD is shared with the
+    // viscous time-step term): the same formula with two multiplies for the two divisions.
+    SPH_HD Real piFromReciprocals(Real uDotR, Real invD, Real ci, Real cj, Real invRhoSum) const
+    {
+        if (uDotR >= Real(0))
+        {
+            return 0;
+        }
+        const Real mu = h * uDotR * invD;
+        return -alpha * (ci + cj) * mu * invRhoSum;
+    }
+
     // Contribution of neighbour j to a_i: -m_j Pi_ij F r_ij.
     SPH_HD Vec3<Real> acceleration(Real massj, Real piij, Real F, const Vec3<Real>& rij) const
     {

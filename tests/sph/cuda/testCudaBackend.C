@@ -752,4 +752,105 @@ TEST(CudaBackend, SmallProfileMemoryAndPairCount)
     EXPECT_NE(cuda.kernelReport().find("registers"), std::string::npos);
 }
 
+// The reciprocal path (setReciprocal, SCOUR_CUDA_RECIPROCAL=1; kernels/ApproximateArithmetic.H):
+// the divisions of a pair as multiplies by approximate reciprocals (PTX rcp.approx.ftz, at most
+// 1 ulp) and the square root as rr rsqrt(rr) (relative error 2^-22.9), the Wendland constant
+// once a particle.  Each pair term then moves by a few ulps (~5e-7 relative); the sums of a
+// particle add ~270 terms whose magnitudes reach ~100 times the sum (the pressure terms cancel
+// to g), so a derivative moves by up to ~5e-5 of its component's largest magnitude: asserted
+// within 1e-4 after three Symplectic steps (and the sediment state's update, multiphase),
+// against the default kernels on the same card; a wrong reciprocal (e.g. 1 / rho_i for
+// 1 / rho_j) or a dropped term gives differences of order 1e-2 to 1.  The positions within
+// 1e-5 dp (the step's motion is ~1e-3 dp); the kernel taken is the reciprocal one.
+void reciprocalAgrees(bench::SphericDamBreak c, bool knownKinds)
+{
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(leanPathApplies(p));
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setWallSplit(knownKinds);
+        x->setKnownKindLoops(knownKinds);
+    }
+    a.setReciprocal(true);
+    b.setReciprocal(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setParameters(p, grid);
+        x->uploadParticles(c.particles);
+        for (int s = 0; s <= 3; ++s)
+        {
+            const float dt = 1e-4f;
+            for (const IntegrationStage stage :
+                 {IntegrationStage::SymplecticPredictor, IntegrationStage::SymplecticCorrector})
+            {
+                x->sortParticles();
+                x->computeInteraction();
+                if (p.multiphase)
+                {
+                    x->updateSedimentState();
+                }
+                if (s < 3)
+                {
+                    x->integrate(stage, dt, double(dt) * s);
+                }
+            }
+        }
+    }
+    EXPECT_TRUE(a.reciprocal());
+    EXPECT_FALSE(b.reciprocal());
+    EXPECT_EQ(a.knownKinds(), knownKinds);
+    EXPECT_NE(a.kernelReport().find("reciprocals"), std::string::npos);
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    const std::array<double, 4> scale = componentScales(accB);
+    ASSERT_GT(scale[2], 9.0);
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 1e-4), 0u);
+    // Not bitwise: the approximations do change the sums (else the switch took the old kernel).
+    EXPECT_GT(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 1e-5 * c.params.dp);
+}
+
+TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOff)
+{
+    reciprocalAgrees(bench::makeSphericDamBreak(0.05), false);
+}
+
+TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffWalkByKind)
+{
+    reciprocalAgrees(bench::makeSphericDamBreak(0.05), true);
+}
+
+TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffMultiphase)
+{
+    reciprocalAgrees(bench::makeSphericSedimentDamBreak(0.05), false);
+}
+
+TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)
+{
+    // Against the CPU backend (IEEE divisions) within the CPU-GPU tolerances of the IEEE
+    // kernels (expectSameDerivatives: 2e-4 of max |a|), after a step of motion, as the
+    // fast-division experiment is held (SmallFastDivisionAgreesWithTheCpuWithinRoundOff).
+    Pair<float> pair = makePair<float>(0.05);
+    auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
+    cuda.setReciprocal(true);
+    EXPECT_TRUE(cuda.reciprocal());
+    symplecticStep<float>(*pair.cpu, 2e-4f, 0.0);
+    symplecticStep<float>(cuda, 2e-4f, 0.0);
+    pair.cpu->sortParticles();
+    cuda.sortParticles();
+    pair.cpu->computeInteraction();
+    cuda.computeInteraction();
+    expectSameDerivatives<float>(*pair.cpu, cuda, pair.params);
+    cuda.setReciprocal(false);
+    EXPECT_FALSE(cuda.reciprocal());
+}
+
 } // namespace

@@ -130,6 +130,12 @@ public:
     // round-off of the default kernels', not bitwise.
     void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
     bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
+    // An A/B switch (ReciprocalInteraction.H): the lean kernels with the divisions of a pair as
+    // multiplies by approximate reciprocals and the square root as rr rsqrt(rr), float only
+    // (SCOUR_CUDA_RECIPROCAL=1; default off, taken before the fast-division kernels).  Results
+    // within round-off of the default kernels', not bitwise.
+    void setReciprocal(bool on) { reciprocalAllowed_ = on; }
+    bool reciprocal() const; // the reciprocal kernels are taken (allowed, float, lean path)
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -189,6 +195,7 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
+    bool reciprocalAllowed_ = false;   // SCOUR_CUDA_RECIPROCAL=1: ReciprocalInteraction.H
     bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
     bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)

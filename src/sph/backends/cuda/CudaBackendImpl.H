@@ -9,6 +9,7 @@
 #include "backends/cuda/CudaBackend.H"
 #include "backends/cuda/FastInteraction.H"
 #include "backends/cuda/InteractionKernel.H"
+#include "backends/cuda/ReciprocalInteraction.H"
 
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
@@ -734,9 +735,15 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // 1: the lean kernels with approximate division (float only; an experiment).
         fastDivisionAllowed_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_RECIPROCAL"))
+    {
+        // 1: the lean kernels with reciprocals for the divisions of a pair (float only; A/B).
+        reciprocalAllowed_ = std::atoi(env) != 0;
+    }
     if constexpr (std::is_same_v<Real, float>)
     {
         configureFastLeanInteraction();
+        configureReciprocalLeanInteraction();
     }
     if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
     {
@@ -1590,6 +1597,15 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     beginPhase(phaseInteraction);
     if constexpr (std::is_same_v<Real, float>)
     {
+        if (reciprocal())
+        {
+            launchReciprocalLeanInteraction(variant_, multiphase(), knownKinds(), view(), grid(),
+                                            params_, pruneWalls_ ? fluidCell_.data() : nullptr,
+                                            wallEnd(), activeCells(), stream_);
+            endPhase();
+            ++interactions_;
+            return;
+        }
         if (fastDivision())
         {
             launchFastLeanInteraction(variant_, multiphase(), view(), grid(), params_,
@@ -1859,6 +1875,11 @@ template <class Real> bool CudaBackend<Real>::lean() const
                                          : leanInteractionApplies(params_));
 }
 
+template <class Real> bool CudaBackend<Real>::reciprocal() const
+{
+    return reciprocalAllowed_ && sizeof(Real) == sizeof(float) && lean();
+}
+
 template <class Real> bool CudaBackend<Real>::fastDivision() const
 {
     return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
@@ -1925,8 +1946,15 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
     cudaDeviceProp prop{};
     SCOUR_CUDA_CHECK(cudaGetDeviceProperties(&prop, device), "cudaGetDeviceProperties");
     cudaFuncAttributes a{};
-    const InteractionKernel<Real> kernel =
-        selectInteractionKernel<Real>(variant_, multiphase(), lean(), knownKinds());
+    const void* kernel = reinterpret_cast<const void*>(
+        selectInteractionKernel<Real>(variant_, multiphase(), lean(), knownKinds()));
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        if (reciprocal())
+        {
+            kernel = reciprocalLeanKernel(variant_, multiphase(), knownKinds());
+        }
+    }
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
     int blocksPerSm = 0;
@@ -1947,10 +1975,12 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
-                  fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
-                  : knownKinds() ? " lean, walk by kind"
-                  : lean()       ? " lean"
-                                 : "",
+                  reciprocal() && knownKinds() ? " lean, reciprocals, walk by kind"
+                  : reciprocal()               ? " lean, reciprocals"
+                  : fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
+                  : knownKinds()   ? " lean, walk by kind"
+                  : lean()         ? " lean"
+                                   : "",
                   variant_, pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes,
                   interactionBlock, blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,

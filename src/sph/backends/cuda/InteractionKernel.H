@@ -58,8 +58,10 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
 }
 
 // KnownKinds (SCOUR_CUDA_WALL_SPLIT=2, lean paths only; wallEnd non-null): computeInteraction's
-// walk by kind, two loops per cell (ComputeInteraction.H).
-template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false>
+// walk by kind, two loops per cell (ComputeInteraction.H).  Reciprocal (SCOUR_CUDA_RECIPROCAL=1,
+// lean paths only, ReciprocalInteraction.H): the divisions of a pair as reciprocals.
+template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
+          bool Reciprocal = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -83,7 +85,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
                 gi.range = 0;
             }
         }
-        computeInteraction<Multiphase, Lean, KnownKinds>(i, v, gi, p, wallEnd);
+        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal>(i, v, gi, p, wallEnd);
     }
 }
 

@@ -1,0 +1,38 @@
+#pragma once
+// The lean interaction kernels (single phase and multiphase, the one loop a cell or the walk by
+// kind; InteractionKernel.H) in float with the divisions of a pair replaced by reciprocals and
+// the square root by the reciprocal square root (computeInteraction's Reciprocal path,
+// kernels/ApproximateArithmetic.H).  An A/B switch, never the default until measured
+// (SCOUR_CUDA_RECIPROCAL=1; docs/performance.md, "Session 8: the interaction kernel is
+// issue-bound (ncu)"): the results differ from the default kernels' (and the CPU backend's) by
+// round-off, a few ulps a term.
+
+#include "core/CellGridView.H"
+#include "core/Parameters.H"
+#include "core/ParticleView.H"
+
+#include <cuda_runtime.h>
+
+#include <cstdint>
+
+namespace scour::sph::gpu
+{
+
+// Launches the reciprocal lean kernel (multiphase or single phase, the walk by kind or not) with
+// the register cap of `variant` (selectInteractionKernel's) over the v.n particles on the stream;
+// fluidCell: wall pruning; wallEnd: the wall/fluid split (InteractionKernel.H; required by the
+// walk by kind); active: restrictToCells' mask (null: every particle).
+void launchReciprocalLeanInteraction(int variant, bool multiphase, bool knownKinds,
+                                     const ParticleView<float>& v, const CellGridView<float>& g,
+                                     const Parameters<float>& p, const std::uint8_t* fluidCell,
+                                     const std::uint32_t* wallEnd, const std::uint8_t* active,
+                                     cudaStream_t stream);
+
+// The kernel launchReciprocalLeanInteraction takes for these arguments (for its attributes).
+const void* reciprocalLeanKernel(int variant, bool multiphase, bool knownKinds);
+
+// Gives the reciprocal kernels all of the unified cache as L1, as the backend does for the
+// others.
+void configureReciprocalLeanInteraction();
+
+} // namespace scour::sph::gpu
