@@ -14,3 +14,9 @@ endif()
 add_executable(wallSplitCount wallSplitCount.C)
 target_link_libraries(wallSplitCount PRIVATE sph)
 scour_warnings(wallSplitCount)
+
+# Host-only SIMT model of the interaction kernel's issued instructions (docs/performance.md,
+# session 8).
+add_executable(warpIssueModel warpIssueModel.C)
+target_link_libraries(warpIssueModel PRIVATE sph)
+scour_warnings(warpIssueModel)

@@ -1,0 +1,332 @@
+// warpIssueModel: the instructions the CUDA interaction kernel's warps issue, modelled on the
+// host (no GPU) from the SASS budget of docs/performance.md ("Session 8: the interaction kernel
+// is issue-bound (ncu)"; bench/sassBudget counts the weights): the SPHERIC #2 dam break
+// (SphericDamBreak.H) at its initial state, sorted as the backends sort it, and warps of 32
+// consecutive particles walking the (dz, dy, dx) loop of forEachNeighbourOfPointDevice in step,
+// with the wall pruning of InteractionKernel.H (bench/wallSplitCount's SIMT model).  At each cell
+// the warp runs the longest of its lanes' candidate loops; each candidate step costs a candidate
+// test, the early end of a hit if a lane hits (j == i, wall-wall), the wall pair body if a wall
+// lane has a pair and the fluid pair body if a fluid lane has one: the warp issues the union of
+// its lanes' paths.  Also: the lanes' own work (no divergence), and two compacting walks, each
+// lane buffering its pairs (3 instructions a candidate) and the warp then running the bodies
+// densely (12 a body to read a buffer entry back and recompute r): per row of 5 cells (the most
+// pairs of any lane in the row) and over the whole walk (the most of any lane: the bound).
+// Weights (SASS of the lean single-phase kernel, variant 2, sm_90): default and with the
+// reciprocal path (SCOUR_CUDA_RECIPROCAL=1).
+//
+// Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2]
+//   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
+//   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1).
+// Prints one line per weighting, MODEL ...
+
+#include "SphericDamBreak.H"
+#include "core/FinaliseParameters.H"
+#include "neighbours/CellGrid.H"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+using namespace scour::sph;
+
+struct Walk
+{
+    std::vector<std::uint32_t> key;
+    std::vector<Vec3<float>> rel;
+    std::vector<std::uint32_t> type;
+    std::vector<std::uint32_t> begin, end, fluidEnd;
+    std::vector<std::uint8_t> fluidCell;
+};
+
+Walk sorted(const bench::SphericDamBreak& c, const CellGridView<float>& g, bool split)
+{
+    const auto n = unsigned(c.particles.size());
+    std::vector<std::uint32_t> key(n);
+    std::vector<Vec3<float>> offset(n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        key[i] = splitPosition(c.particles.position[i], g, offset[i]);
+    }
+    const auto sortKey = [&](unsigned i)
+    {
+        const std::uint32_t wall = isFluid(c.particles.type[i]) ? 0u : 1u;
+        return split ? 2u * key[i] + wall : key[i];
+    };
+    std::vector<unsigned> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](unsigned a, unsigned b) { return sortKey(a) < sortKey(b); });
+    Walk w;
+    w.key.resize(n);
+    w.rel.resize(n);
+    w.type.resize(n);
+    for (unsigned d = 0; d < n; ++d)
+    {
+        w.key[d] = key[order[d]];
+        w.rel[d] = offset[order[d]];
+        w.type[d] = c.particles.type[order[d]];
+    }
+    w.begin.assign(g.numCells, 0);
+    w.end.assign(g.numCells, 0);
+    w.fluidEnd.assign(g.numCells, 0);
+    w.fluidCell.assign(g.numCells, 0);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        markCellRange(i, w.key.data(), n, g.numCells, w.begin.data(), w.end.data());
+        if (isFluid(w.type[i]))
+        {
+            w.fluidCell[w.key[i]] = 1;
+        }
+    }
+    for (std::uint32_t cell = 0; cell < g.numCells; ++cell)
+    {
+        std::uint32_t e = w.begin[cell];
+        while (e < w.end[cell] && isFluid(w.type[e]))
+        {
+            ++e;
+        }
+        // The old order interleaves the kinds: there a wall's range is the whole cell.
+        w.fluidEnd[cell] = split ? e : w.end[cell];
+    }
+    return w;
+}
+
+// Instructions: a cell's loop head, a candidate (to the distance branch and the latch), a hit
+// that ends early, a wall particle's pair body, a fluid particle's.
+struct Weights
+{
+    const char* name;
+    double cell, candidate, earlyEnd, wallPair, fluidPair;
+};
+
+struct Totals
+{
+    double cells = 0, candidates = 0, pairs = 0, fluidLanes = 0, fluidLanePairs = 0;
+    double cellSteps = 0, candidateSteps = 0, earlySteps = 0, wallBodies = 0, fluidBodies = 0;
+    double issued = 0;     // the warps' instructions (the union of the lanes' paths)
+    double laneWork = 0;   // the lanes' own instructions, summed
+    double rowBodies = 0;  // bodies a warp runs with the per-row compaction
+    double walkBodies = 0; // with the whole-walk compaction
+};
+
+constexpr double bufferWrite = 3, bufferRead = 12;
+
+bool inGrid(int kx, int ky, int kz, const CellGridView<float>& g)
+{
+    return kx >= 0 && ky >= 0 && kz >= 0 && kx < g.nx && ky < g.ny && kz < g.nz;
+}
+
+std::uint32_t cellIndex(int kx, int ky, int kz, const CellGridView<float>& g)
+{
+    return std::uint32_t(kx) +
+           std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+}
+
+Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridView<float>& g,
+             float support2, const Weights& wt)
+{
+    const auto n = unsigned(w.key.size());
+    Totals t;
+    constexpr unsigned warp = 32;
+    std::vector<int> cx(warp), cy(warp), cz(warp), range(warp);
+    std::vector<bool> fluid(warp);
+    const int R = g.range;
+    for (unsigned first = 0; first < n; first += warp)
+    {
+        const unsigned lanes = std::min(warp, n - first);
+        std::vector<double> walkFluid(lanes, 0), walkWall(lanes, 0);
+        for (unsigned l = 0; l < lanes; ++l)
+        {
+            const unsigned i = order[first + l];
+            cellCoordinates(w.key[i], g, cx[l], cy[l], cz[l]);
+            fluid[l] = isFluid(w.type[i]);
+            t.fluidLanes += fluid[l] ? 1 : 0;
+            range[l] = R;
+            bool any = fluid[l];
+            for (int dz = -R; dz <= R && !any; ++dz)
+                for (int dy = -R; dy <= R && !any; ++dy)
+                    for (int dx = -R; dx <= R && !any; ++dx)
+                    {
+                        const int kx = cx[l] + dx, ky = cy[l] + dy, kz = cz[l] + dz;
+                        any = inGrid(kx, ky, kz, g) && w.fluidCell[cellIndex(kx, ky, kz, g)] != 0;
+                    }
+            if (!any)
+            {
+                range[l] = 0; // wall pruning: its own cell only
+            }
+        }
+        for (int dz = -R; dz <= R; ++dz)
+            for (int dy = -R; dy <= R; ++dy)
+            {
+                std::vector<double> rowFluid(lanes, 0), rowWall(lanes, 0);
+                for (int dx = -R; dx <= R; ++dx)
+                {
+                    bool anyLane = false;
+                    std::uint32_t longest = 0;
+                    std::vector<std::uint32_t> lb(lanes, 0), le(lanes, 0);
+                    for (unsigned l = 0; l < lanes; ++l)
+                    {
+                        const int kx = cx[l] + dx, ky = cy[l] + dy, kz = cz[l] + dz;
+                        if (std::abs(dx) > range[l] || std::abs(dy) > range[l] ||
+                            std::abs(dz) > range[l] || !inGrid(kx, ky, kz, g))
+                        {
+                            continue;
+                        }
+                        anyLane = true;
+                        const std::uint32_t cell = cellIndex(kx, ky, kz, g);
+                        lb[l] = w.begin[cell];
+                        le[l] = w.end[cell];
+                        longest = std::max(longest, le[l] - lb[l]);
+                        t.cells += 1;
+                        t.candidates += le[l] - lb[l];
+                        t.laneWork += wt.cell + double(le[l] - lb[l]) * wt.candidate;
+                    }
+                    if (!anyLane)
+                    {
+                        continue;
+                    }
+                    t.cellSteps += 1;
+                    t.candidateSteps += longest;
+                    const Vec3<float> shift{float(dx) * g.cellSizeReal.x,
+                                            float(dy) * g.cellSizeReal.y,
+                                            float(dz) * g.cellSizeReal.z};
+                    for (std::uint32_t k = 0; k < longest; ++k)
+                    {
+                        bool early = false, wallBody = false, fluidBody = false;
+                        for (unsigned l = 0; l < lanes; ++l)
+                        {
+                            const std::uint32_t j = lb[l] + k;
+                            if (j >= le[l])
+                            {
+                                continue;
+                            }
+                            const unsigned i = order[first + l];
+                            const Vec3<float>& a = w.rel[i];
+                            const Vec3<float>& b = w.rel[j];
+                            const Vec3<float> r{(a.x - b.x) - shift.x, (a.y - b.y) - shift.y,
+                                                (a.z - b.z) - shift.z};
+                            if (!(norm2(r) < support2))
+                            {
+                                continue;
+                            }
+                            early = true;
+                            if (j == i || (!fluid[l] && !isFluid(w.type[j])))
+                            {
+                                t.laneWork += wt.earlyEnd;
+                                continue;
+                            }
+                            t.pairs += 1;
+                            if (fluid[l])
+                            {
+                                fluidBody = true;
+                                rowFluid[l] += 1;
+                                t.fluidLanePairs += 1;
+                                t.laneWork += wt.fluidPair;
+                            }
+                            else
+                            {
+                                wallBody = true;
+                                rowWall[l] += 1;
+                                t.laneWork += wt.wallPair;
+                            }
+                        }
+                        t.earlySteps += early ? 1 : 0;
+                        t.wallBodies += wallBody ? 1 : 0;
+                        t.fluidBodies += fluidBody ? 1 : 0;
+                    }
+                }
+                double mostFluid = 0, mostWall = 0;
+                for (unsigned l = 0; l < lanes; ++l)
+                {
+                    mostFluid = std::max(mostFluid, rowFluid[l]);
+                    mostWall = std::max(mostWall, rowWall[l]);
+                    walkFluid[l] += rowFluid[l];
+                    walkWall[l] += rowWall[l];
+                }
+                t.rowBodies +=
+                    mostFluid * (wt.fluidPair + bufferRead) + mostWall * (wt.wallPair + bufferRead);
+            }
+        t.walkBodies +=
+            *std::max_element(walkFluid.begin(), walkFluid.end()) * (wt.fluidPair + bufferRead) +
+            *std::max_element(walkWall.begin(), walkWall.end()) * (wt.wallPair + bufferRead);
+    }
+    t.issued = t.cellSteps * wt.cell + t.candidateSteps * wt.candidate +
+               t.earlySteps * wt.earlyEnd + t.wallBodies * wt.wallPair +
+               t.fluidBodies * wt.fluidPair;
+    return t;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    double dp = 0.01;
+    int sediment = 0, sortOrder = 0;
+    for (int a = 1; a + 1 < argc; a += 2)
+    {
+        const std::string opt = argv[a];
+        if (opt == "-dp")
+        {
+            dp = std::atof(argv[a + 1]);
+        }
+        else if (opt == "-sediment")
+        {
+            sediment = std::atoi(argv[a + 1]);
+        }
+        else if (opt == "-order")
+        {
+            sortOrder = std::atoi(argv[a + 1]);
+        }
+        else
+        {
+            std::fprintf(stderr, "warpIssueModel: unknown option %s (-dp, -sediment, -order)\n",
+                         opt.c_str());
+            return 1;
+        }
+    }
+    const bench::SphericDamBreak c =
+        sediment != 0 ? bench::makeSphericSedimentDamBreak(dp) : bench::makeSphericDamBreak(dp);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> g = makeCellGrid(p);
+    const float support2 = p.support * p.support;
+    const Walk w = sorted(c, g, sortOrder != 0);
+    std::vector<unsigned> order(w.key.size());
+    std::iota(order.begin(), order.end(), 0u);
+    if (sortOrder == 2)
+    {
+        std::stable_partition(order.begin(), order.end(),
+                              [&](unsigned i) { return isFluid(w.type[i]); });
+    }
+    const double n = double(w.key.size());
+    const double warps = std::ceil(n / 32.0);
+    // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
+    // understate the pair bodies (the multiphase ones are 2-3x longer).
+    const Weights weights[2] = {{"default", 18, 24, 8, 87, 229},
+                                {"reciprocal", 18, 27, 8, 47, 135}};
+    for (const Weights& wt : weights)
+    {
+        const Totals t = count(w, order, g, support2, wt);
+        const double walk = t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
+        std::printf("MODEL %s dp %g sediment %d order %d: per particle %.1f cells, %.1f "
+                    "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
+                    "%.1f candidate steps, %.1f early ends, %.1f wall bodies, %.1f fluid bodies: "
+                    "%.0f instructions a warp (%.4g in all), lanes' own work %.0f a particle "
+                    "(%.1f lanes active); compacting a row %.0f a warp, the whole walk %.0f\n",
+                    wt.name, dp, sediment, sortOrder, t.cells / n, t.candidates / n, t.pairs / n,
+                    t.fluidLanePairs / std::max(1.0, t.fluidLanes), t.cellSteps / warps,
+                    t.candidateSteps / warps, t.earlySteps / warps, t.wallBodies / warps,
+                    t.fluidBodies / warps, t.issued / warps, t.issued, t.laneWork / n,
+                    t.laneWork / t.issued,
+                    (walk + t.earlySteps * wt.earlyEnd + t.rowBodies) / warps,
+                    (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps);
+    }
+    return 0;
+}
