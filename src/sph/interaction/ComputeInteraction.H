@@ -103,7 +103,7 @@ template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
 // multiplies with reciprocals, the same formulas otherwise.  In the lean single-phase kernel's
 // SASS (sm_90, float) the five IEEE divisions of a fluid pair (Wendland gradient / (h h),
 // m_j / rho_j, the pressure term, the viscous time-step term, the artificial viscosity's two)
-// are 82 of its ~215 instructions and its square root 13: here the Wendland constant
+// are 82 of its 229 instructions and its square root 12: here the Wendland constant
 // -5 alpha / h^2 is computed once a particle, 1 / rho_i once a particle, and a pair takes three
 // approximate reciprocals (1 / rho_j, 1 / (r^2 + eta^2) shared by the time-step term and the
 // artificial viscosity, 1 / (rho_i + rho_j)) and an approximate square root
