@@ -6,7 +6,7 @@
 // gives at most 1 ulp for the reciprocal and a relative error of 2^-22.9 for the reciprocal
 // square root; subnormal inputs flushed to zero, which the operands here never are: densities
 // near rho0, squared distances plus eta^2 = 0.01 h^2) instead of the IEEE-rounded division and
-// square root (13 to 15 SASS instructions each with a slow-path branch in the lean kernel,
+// square root (12 to 15 SASS instructions each with a slow-path branch in the lean kernel,
 // sm_90, CUDA 13.0; CUDA's __fdividef, with its range check, is 5).  Elsewhere (the host,
 // double) they are the IEEE operations.
 
