@@ -14,3 +14,11 @@ endif()
 add_executable(wallSplitCount wallSplitCount.C)
 target_link_libraries(wallSplitCount PRIVATE sph)
 scour_warnings(wallSplitCount)
+
+# One planar granular collapse with the levers of the a = 6 run-out as options (the set-up of
+# tests/sph/testGranularCollapse.C; docs/sedimentModel.md, "Granular collapse (session 8)"); on
+# the GPU through bench/deviceCollapseSweep.
+add_executable(granularCollapseSweep granularCollapseSweep.C)
+target_include_directories(granularCollapseSweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+target_link_libraries(granularCollapseSweep PRIVATE sph)
+scour_warnings(granularCollapseSweep)

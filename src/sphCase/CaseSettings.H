@@ -55,14 +55,17 @@ struct PhaseProperties
     bool holdUnyielded = true;             // unyielded sediment keeps its position
     std::string yieldMatch = "shearPlane"; // shearPlane | planeStrain (DruckerPragerYield.H)
     std::string wallFriction = "viscous";  // viscous | coulomb | staticCoulomb (WallFriction.H)
-    std::string rheology = "HBP";          // HBP (HerschelBulkleyPapanastasiou) | Bingham | muI
-    double consistency = 0;                // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
-    double powerIndex = 1;                 // n of HBP
-    double papanastasiouM = 100;           // m of HBP [s]
-    double muMax = 1000;                   // cap of the apparent viscosity [Pa s]
-    double permeability = 0;               // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
-    std::string suspension = "none";       // none | Vand (SuspensionViscosity.H)
-    double cvMax = 0.3;                    // Vand viscosity for c_v <= cvMax
+    // alpha of the artificial viscosity of its pairs (SedimentArtificialViscosity.H); < 0: that
+    // of sphDict
+    double artificialViscosity = -1;
+    std::string rheology = "HBP";    // HBP (HerschelBulkleyPapanastasiou) | Bingham | muI
+    double consistency = 0;          // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
+    double powerIndex = 1;           // n of HBP
+    double papanastasiouM = 100;     // m of HBP [s]
+    double muMax = 1000;             // cap of the apparent viscosity [Pa s]
+    double permeability = 0;         // Darcy k [m/s]; 0: no seepage force (SeepageForce.H)
+    std::string suspension = "none"; // none | Vand (SuspensionViscosity.H)
+    double cvMax = 0.3;              // Vand viscosity for c_v <= cvMax
     // muI (physics/MuIRheology.H): mu_s (default tan(frictionAngle)), mu_2, I0, d [m], rho_s
     // [kg/m^3] of the inertial number (default the phase's grainDensity)
     double muS = 0, mu2 = 0, muI0 = 0.279, grainDiameter = 0.5e-3, muIGrainDensity = 0;

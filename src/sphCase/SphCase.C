@@ -349,6 +349,10 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     ph.holdUnyielded = pd.getOrDefault<bool>("holdUnyielded", true);
     // Coulomb friction of cohesionless sediment on the base (physics/WallFriction.H).
     ph.wallFriction = word(pd, "wallFriction", "viscous", {"viscous", "coulomb", "staticCoulomb"});
+    // The artificial viscosity coefficient of the pairs with this sediment's particles
+    // (physics/SedimentArtificialViscosity.H); not given: sphDict's alpha.
+    ph.artificialViscosity =
+        pd.getCheckOrDefault<double>("artificialViscosity", -1.0, nonNegative(), ">= 0");
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -455,10 +459,23 @@ void readPhases(const Dictionary& d, SphCase& c)
     const Dictionary empty = Dictionary::parse("", d.name() + ".<none>");
     const std::vector<std::string> liquidKeys{"type",      "rho0",           "gamma", "c0",
                                               "coefSound", "referenceDepth", "nu"};
-    const std::vector<std::string> sedimentKeys{
-        "type",       "rho0",           "grainDensity",  "porosity",    "gamma",    "c0",
-        "coefSound",  "referenceDepth", "frictionAngle", "cohesion",    "rheology", "permeability",
-        "suspension", "yieldMatch",     "holdUnyielded", "wallFriction"};
+    const std::vector<std::string> sedimentKeys{"type",
+                                                "rho0",
+                                                "grainDensity",
+                                                "porosity",
+                                                "gamma",
+                                                "c0",
+                                                "coefSound",
+                                                "referenceDepth",
+                                                "frictionAngle",
+                                                "cohesion",
+                                                "rheology",
+                                                "permeability",
+                                                "suspension",
+                                                "yieldMatch",
+                                                "holdUnyielded",
+                                                "wallFriction",
+                                                "artificialViscosity"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -567,6 +584,7 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.frictionAngle = ph.frictionAngle * degree;
         e.cohesion = ph.cohesion;
         e.holdUnyielded = ph.holdUnyielded ? 1 : 0;
+        e.artificialAlpha = ph.artificialViscosity;
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb

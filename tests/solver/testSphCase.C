@@ -453,8 +453,12 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_EQ(plug.parameters.phase[1].wallFriction, sph::WallFrictionModel::Coulomb);
     SphCase held = parse("dp 0.01;", "phases (water sand);\n"
                                      "water { rho0 1000; coefSound 10; }\n"
-                                     "sand { type sediment; wallFriction staticCoulomb; }\n");
+                                     "sand { type sediment; wallFriction staticCoulomb; "
+                                     "artificialViscosity 0.02; }\n");
     EXPECT_EQ(held.parameters.phase[1].wallFriction, sph::WallFrictionModel::StaticCoulomb);
+    // The sediment's own artificial viscosity; not given: -1, sphDict's alpha (finaliseParameters).
+    EXPECT_EQ(held.parameters.phase[1].artificialAlpha, 0.02);
+    EXPECT_EQ(shear.parameters.phase[1].artificialAlpha, -1);
     // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
     // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
     const double c0 = 10 * std::sqrt(9.81 * 0.3);

@@ -30,155 +30,42 @@
 // same mu(I) sand keeps the wedge (testSedimentBed) and meets five of the six numbers (a = 0.5 at
 // 20 across, asserted; a = 2 and the a = 6 height at 16 across; the a = 6 run-out 0.78); the
 // three aspect ratios at 20 across are the GPU executable's tests (testGranularCollapseCuda).
+#include "GranularCollapseCase.H"
 #include "SphTestCases.H"
 
+#include "core/FinaliseParameters.H"
+#include "physics/SedimentArtificialViscosity.H"
 #include "physics/WallFriction.H"
-#include "setup/LayeredHydrostatic.H"
-#include "solver/Solver.H"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 
 using namespace scour::sph;
 using namespace scour::sph::test;
+using namespace scour::sph::collapse;
 
 namespace
 {
-
-constexpr double g = 9.81;
-constexpr double pi = 3.14159265358979323846;
-
-double lawRunOut(double a)
-{
-    return a < 2.3 ? 1.2 * a : 1.9 * std::pow(a, 2.0 / 3.0);
-}
-
-double lawHeight(double a)
-{
-    return a < 1.15 ? a : std::pow(a, 0.4);
-}
-
-struct Deposit
-{
-    double runOut = 0;        // (L - L0)/L0, L the furthest particle edge along the floor
-    double height = 0;        // H/L0, H the highest particle top
-    double kineticEnergy = 0; // per unit mass, mean over the sand [m^2/s^2]
-};
-
-Deposit measure(const ParticleSet& ps, double dp, double L0)
-{
-    double front = 0, top = 0, ke = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i)
-    {
-        if (!isFluid(ps.type[i]))
-        {
-            continue;
-        }
-        front = std::max(front, ps.position[i].x + 0.5 * dp);
-        top = std::max(top, ps.position[i].z + 0.5 * dp);
-        const Vec3<double>& u = ps.velocity[i];
-        ke += 0.5 * (u.x * u.x + u.z * u.z);
-        ++n;
-    }
-    return {(front - L0) / L0, top / L0, ke / n};
-}
-
-// The set-up: L0 = 50 mm, `across` particles over L0 (dp = L0/across), the dry sand of
-// testSedimentBed (bulk density 0.6 x 2650 kg/m^3 set directly, phi = 32 degrees, no cohesion,
-// HBP m = 100 s, n = 1, K = 1 Pa s, muMax = 1000 Pa s: the engine's default, with which deposits
-// stop; 100 Pa s lets them creep on, see the doc), artificial viscosity alpha = 0.1, Fourtakas
-// diffusion, c0 = 10 sqrt(g H0), lithostatic start, mDBC walls of 3 layers (on DBC walls the thin
-// front floats about 1.8 dp above the floor and runs out twice as far: the doc), the back wall at
-// x = 0 and a floor long enough for 1.6 times the law's run-out.
-struct Collapse
-{
-    ParticleSet initial;
-    Parameters<double> params;
-    double L0 = 0.05, dp = 0, T = 0;
-};
-
-Collapse column(double a, int across, double lawForTheFloor)
-{
-    Collapse c;
-    const double L0 = c.L0, dp = L0 / across, H0 = a * L0;
-    c.dp = dp;
-    c.T = std::sqrt(H0 / g);
-    const double Lf = L0 * (1 + 1.6 * lawForTheFloor) + 4 * dp;
-    Parameters<double>& p = c.params;
-    p.dimension = 2;
-    p.dp = dp;
-    p.coefh = 1.5;
-    p.numPhases = 2;
-    const double c0 = 10 * std::sqrt(g * H0);
-    p.phase[0].kind = PhaseKind::Liquid; // the pore fluid the engine requires (no particles)
-    p.phase[0].rho0 = 1000;
-    p.phase[0].c0 = c0;
-    p.phase[0].nu = 1e-6;
-    PhaseParameters<double>& s = p.phase[1];
-    s.kind = PhaseKind::Sediment;
-    s.porosity = 0.4;
-    s.grainDensity = 0;
-    s.rho0 = 0.6 * 2650;
-    s.c0 = c0;
-    s.frictionAngle = 32 * pi / 180;
-    s.cohesion = 0;
-    s.rheology = RheologyModel::HerschelBulkleyPapanastasiou;
-    s.papanastasiouM = 100;
-    s.powerIndex = 1;
-    s.consistency = 1;
-    s.muMax = 1000;
-    p.viscosity = ViscosityModel::Artificial;
-    p.alpha = 0.1;
-    p.diffusion = DensityDiffusionModel::Fourtakas;
-    p.boundary = BoundaryModel::Mdbc;
-    const int layers = 3;
-    p.domainMin = {-(layers + 1) * dp, 0, -(layers + 1) * dp};
-    p.domainMax = {Lf + (layers + 1) * dp, 0, 1.3 * H0};
-    HydrostaticLayers dry;
-    dry.dry = true;
-    dry.bedTop = H0;
-    fillBox(c.initial, {0, 0, 0}, {L0, 0, H0}, dp, 2, 1000, fluidCode(1),
-            [&](const Vec3<double>& x) { return layeredDensity(x.z, 1, dry, p); });
-    const std::size_t nSand = c.initial.size();
-    TankWalls floor;
-    floor.xMax = false;
-    addTankWalls(c.initial, {0, 0, 0}, {Lf, 0, H0}, dp, layers, 2, 1000, kindFixedBoundary, floor);
-    for (std::size_t i = nSand; i < c.initial.size(); ++i)
-    {
-        c.initial.density[i] = layeredDensity(c.initial.position[i].z, 0, dry, p);
-    }
-    setMassesFromDensity(c.initial, 0, c.initial.size(), dp, 2);
-    return c;
-}
 
 // Runs to 4 T and 5 T (T = sqrt(H0/g)), checks that the deposit is at rest and that no particle
 // was excluded, and returns the deposit at 5 T (the law's run-out and height are printed).
 Deposit collapseAgainst(const Collapse& c, double a, const char* law, double runOut, double height)
 {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto solver = makeSolver({testBackend(), false}, c.params, c.initial);
-    solver->advanceTo(4 * c.T);
-    const Deposit four = measure(solver->particles(), c.dp, c.L0);
-    solver->advanceTo(5 * c.T);
-    const Deposit five = measure(solver->particles(), c.dp, c.L0);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const CollapseRun r = runCollapse(c, {testBackend(), false});
+    const Deposit& five = r.five;
     std::cout << "a = " << a << ", " << std::lround(c.L0 / c.dp) << " particles across L0: run-out "
               << five.runOut << " (" << law << " " << runOut << ", ratio " << five.runOut / runOut
               << "), height " << five.height << " (" << law << " " << height << ", ratio "
               << five.height / height << "), kinetic energy " << five.kineticEnergy
-              << " m^2/s^2, the front moved " << (five.runOut - four.runOut) * c.L0 / c.dp
-              << " dp from 4 T to 5 T (" << seconds << " s)\n";
-    EXPECT_TRUE(solver->excluded().empty());
-    // At rest: the front moves by less than 1 dp between 4 T and 5 T, and the kinetic energy per
-    // unit mass is below 1e-3 g H0 (the potential energy released is of the order of g H0 / 4;
-    // measured 6e-6 g H0 and less).
-    EXPECT_LT(std::fabs(five.runOut - four.runOut) * c.L0, c.dp);
+              << " m^2/s^2, the front moved " << (five.runOut - r.four.runOut) * c.L0 / c.dp
+              << " dp from 4 T to 5 T (" << r.seconds << " s)\n";
+    EXPECT_EQ(r.excluded, 0u);
+    // At rest (GranularCollapseCase.H, atRest): the front moves by less than 1 dp between 4 T and
+    // 5 T, and the kinetic energy per unit mass is below 1e-3 g H0 (the potential energy released
+    // is of the order of g H0 / 4; measured 6e-6 g H0 and less).
+    EXPECT_LT(std::fabs(five.runOut - r.four.runOut) * c.L0, c.dp);
     EXPECT_LT(five.kineticEnergy, 1e-3 * g * a * c.L0);
     return five;
 }
@@ -258,35 +145,6 @@ TEST(GranularCollapse, CoulombBaseBoundsTheTangentialWallForce)
 
 #endif
 
-namespace
-{
-
-// The mu(I) rheology with mu_s = tan(phi) and mu_2 (0: mu_s plus Jop et al.'s increment
-// tan(32.76 deg) - tan(20.9 deg)), I0 = 0.279, d = 0.5 mm, rho_s = 2650 kg/m^3, on the Coulomb
-// base.
-void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, double mu2)
-{
-    s.rheology = RheologyModel::MuI;
-    s.frictionAngle = phiDegrees * pi / 180;
-    s.muS = 0; // tan(frictionAngle)
-    s.mu2 = mu2;
-    s.muI0 = 0.279;
-    s.muIGrainDiameter = 0.5e-3;
-    s.muIGrainDensity = 2650;
-    s.wallFriction = WallFrictionModel::Coulomb;
-}
-
-// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb): the one model of
-// session 7 (docs/sedimentModel.md, "Granular collapse (session 7)"), that of the slope tests
-// SedimentBed.*OfMuISandOnTheStaticCoulombBase*.
-void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
-{
-    muIOnTheCoulombBase(s, phiDegrees, 0);
-    s.wallFriction = WallFrictionModel::StaticCoulomb;
-}
-
-} // namespace
-
 #ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
 // The mu(I) rheology (sphProperties rheology { model muI; }, physics/MuIRheology.H; measured on
 // these collapses in docs/sedimentModel.md, "mu(I) rheology (session 6)") with the friction of
@@ -361,6 +219,30 @@ TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
     ASSERT_LT(scale, 1.0); // the set-up: this holding force exceeds the bound
     near(staticCoulombWallFriction(weak, hold, n30 * 2.0, t, down),
          n30 * dot(weak, n30) + across * scale);
+}
+
+// The artificial viscosity of the pairs with sediment (sphProperties artificialViscosity of a
+// sediment phase, SedimentArtificialViscosity.H): the sediment's coefficient on its pairs (a wall
+// neighbour included), the smaller of two sediments', sphDict's alpha on liquid pairs; not given,
+// finaliseParameters sets sphDict's alpha, so that the default is unchanged (exact: copies).
+TEST(GranularCollapse, SedimentPairsTakeTheSedimentsArtificialViscosity)
+{
+    EXPECT_EQ(sedimentPairArtificialAlpha(0.1, false, 0.1, false, 0.1), 0.1);
+    EXPECT_EQ(sedimentPairArtificialAlpha(0.1, true, 0.0, false, 0.1), 0.0);
+    EXPECT_EQ(sedimentPairArtificialAlpha(0.1, false, 0.1, true, 0.02), 0.02);
+    EXPECT_EQ(sedimentPairArtificialAlpha(0.1, true, 0.05, true, 0.02), 0.02);
+    EXPECT_EQ(sedimentPairArtificialAlpha(0.1, true, 0.02, true, 0.05), 0.02);
+    Collapse c = column(0.5, 10, lawRunOut(0.5));
+    Parameters<double> byDefault = c.params;
+    finaliseParameters(byDefault);
+    EXPECT_EQ(byDefault.phase[1].artificialAlpha, c.params.alpha);
+    EXPECT_EQ(byDefault.phase[0].artificialAlpha, c.params.alpha);
+    Parameters<double> own = c.params;
+    own.phase[1].artificialAlpha = 0;
+    finaliseParameters(own);
+    EXPECT_EQ(own.phase[1].artificialAlpha, 0.0);
+    EXPECT_EQ(convertParameters<float>(own).phase[1].artificialAlpha, 0.0f);
+    EXPECT_EQ(convertParameters<float>(byDefault).phase[1].artificialAlpha, 0.1f);
 }
 
 // The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et

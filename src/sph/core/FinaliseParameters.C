@@ -108,6 +108,10 @@ template <class Real> void finalisePhases(Parameters<Real>& p)
                                         " must be positive");
         }
         ph.B = ph.c0 * ph.c0 * ph.rho0 / ph.gamma;
+        if (ph.kind != PhaseKind::Sediment || ph.artificialAlpha < Real(0))
+        {
+            ph.artificialAlpha = p.alpha; // the sediment's own only where given
+        }
     }
     for (int k = 0; k < p.numPhases; ++k)
     {
@@ -229,6 +233,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.cvMax = To(a.cvMax);
         b.holdUnyielded = a.holdUnyielded;
         b.wallFriction = a.wallFriction;
+        b.artificialAlpha = To(a.artificialAlpha);
         b.B = To(a.B);
         b.yieldAlpha = To(a.yieldAlpha);
         b.yieldKappa = To(a.yieldKappa);

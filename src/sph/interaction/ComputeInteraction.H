@@ -42,6 +42,7 @@
 #include "physics/MuIRheology.H"
 #include "physics/ParticleShifting.H"
 #include "physics/PorePressure.H"
+#include "physics/SedimentArtificialViscosity.H"
 #include "physics/SedimentRheology.H"
 #include "physics/SeepageForce.H"
 #include "physics/SpsTurbulence.H"
@@ -256,7 +257,25 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
-                const Real piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                // Multiphase: a sediment phase's own coefficient on its pairs
+                // (SedimentArtificialViscosity.H); sphDict's alpha by default.
+                Real piij;
+                if constexpr (Multiphase)
+                {
+                    const Real alphaJ = !sedimentJ ? p.alpha
+                                        : Lean     ? (phaseJ != 0 ? p.phase[1].artificialAlpha
+                                                                  : p.phase[0].artificialAlpha)
+                                                   : p.phase[phaseJ].artificialAlpha;
+                    const ArtificialViscosity<Real> pair{
+                        sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
+                                                    sedimentJ, alphaJ),
+                        p.h, p.eta2};
+                    piij = pair.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                }
+                else
+                {
+                    piij = artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                }
                 acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
             }
             if constexpr (Multiphase)
