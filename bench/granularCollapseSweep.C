@@ -10,12 +10,15 @@
 // Default model: the one of session 7, mu(I) sand on the static Coulomb base, alpha = 0.1,
 // muMax = 1000 Pa s, unyielded sand held still, c0 = 10 sqrt(g H0), float.
 //
+//   body/law: the same run-out of the connected deposit (GranularCollapseCase.H, Deposit),
+//   detached: the particles beyond it.
+//
 // Usage: granularCollapseSweep [-device cpu|cuda] [-a 6] [-across 10]
 //          [-alphaSediment 0.1]  artificial viscosity of the pairs with a sand particle
 //                                (sphProperties artificialViscosity of the sediment phase)
 //          [-base static|coulomb|viscous] [-rheology muI|hbp] [-muMax 1000] [-hold 1|0]
 //          [-c0 10] (c0 / sqrt(g H0)) [-real float|double] [-history 0] (every that many T: the
-//          front and top, one HISTORY line each)
+//          front and top, one HISTORY line each) [-dump FILE] (the sand's x z at 5 T)
 
 #include "GranularCollapseCase.H"
 
@@ -44,6 +47,7 @@ struct Options
     double c0 = 10;
     bool doublePrecision = false;
     double history = 0;
+    std::string dump; // file for the sand's x z at 5 T
 };
 
 double number(const std::string& option, const std::string& v)
@@ -109,6 +113,10 @@ Options parse(int argc, char** argv)
         {
             o.doublePrecision = v == "double";
         }
+        else if (a == "-dump")
+        {
+            o.dump = v;
+        }
         else if (a == "-history")
         {
             o.history = number(a, v);
@@ -166,11 +174,28 @@ int run(int argc, char** argv)
             std::fflush(stdout);
         });
     std::printf("COLLAPSE a=%g across=%d %s runout/law=%.4f height/law=%.4f KE=%.3e atRest=%d "
-                "frontMoved=%.2fdp body/law=%.4f excluded=%zu steps=%llu wall=%.1fs\n",
+                "frontMoved=%.2fdp body/law=%.4f detached=%zu excluded=%zu steps=%llu wall=%.1fs\n",
                 o.a, o.across, options, r.five.runOut / lawRunOut(o.a),
                 r.five.height / lawHeight(o.a), r.five.kineticEnergy, atRest(r, c, o.a) ? 1 : 0,
                 (r.five.runOut - r.four.runOut) * c.L0 / c.dp, r.five.bodyRunOut / lawRunOut(o.a),
-                r.excluded, static_cast<unsigned long long>(r.steps), r.seconds);
+                r.five.detached, r.excluded, static_cast<unsigned long long>(r.steps), r.seconds);
+    if (!o.dump.empty())
+    {
+        std::FILE* f = std::fopen(o.dump.c_str(), "w");
+        if (f == nullptr)
+        {
+            throw std::runtime_error("granularCollapseSweep: cannot write " + o.dump);
+        }
+        std::fprintf(f, "# x z [m] of the sand at 5 T: %s\n", options);
+        for (std::size_t i = 0; i < r.final.size(); ++i)
+        {
+            if (isFluid(r.final.type[i]))
+            {
+                std::fprintf(f, "%.5f %.5f\n", r.final.position[i].x, r.final.position[i].z);
+            }
+        }
+        std::fclose(f);
+    }
     return 0;
 }
 

@@ -47,6 +47,7 @@ struct Deposit
     // floor, the first gap of more than 2 dp between the particles' positions ends it (a grain
     // thrown ahead of the front counts in runOut, not here).
     double bodyRunOut = 0;
+    std::size_t detached = 0; // particles beyond the connected deposit
 };
 
 inline Deposit measure(const ParticleSet& ps, double dp, double L0)
@@ -74,7 +75,8 @@ inline Deposit measure(const ParticleSet& ps, double dp, double L0)
         ++k;
     }
     const double body = xs.empty() ? 0 : xs[k] + 0.5 * dp;
-    return {(front - L0) / L0, top / L0, ke / n, (body - L0) / L0};
+    return {(front - L0) / L0, top / L0, ke / n, (body - L0) / L0,
+            xs.empty() ? 0 : xs.size() - 1 - k};
 }
 
 // The set-up: L0 = 50 mm, `across` particles over L0 (dp = L0/across), the dry sand of
@@ -178,6 +180,7 @@ struct CollapseRun
     std::uint64_t steps = 0;
     double seconds = 0;
     std::size_t excluded = 0;
+    ParticleSet final; // the particles at 5 T
 };
 
 inline CollapseRun runCollapse(const Collapse& c, const SolverOptions& options,
@@ -202,6 +205,7 @@ inline CollapseRun runCollapse(const Collapse& c, const SolverOptions& options,
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.steps = solver->stepCount();
     r.excluded = solver->excluded().size();
+    r.final = solver->particles();
     return r;
 }
 
