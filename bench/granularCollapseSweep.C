@@ -16,6 +16,8 @@
 // Usage: granularCollapseSweep [-device cpu|cuda] [-a 6] [-across 10]
 //          [-alphaSediment 0.1]  artificial viscosity of the pairs with a sand particle
 //                                (sphProperties artificialViscosity of the sediment phase)
+//          [-alphaWall X]        the same on the sand's pairs with the walls (default
+//                                alphaSediment; sphProperties wallArtificialViscosity)
 //          [-base static|coulomb|viscous] [-rheology muI|hbp] [-muMax 1000] [-hold 1|0]
 //          [-c0 10] (c0 / sqrt(g H0)) [-real float|double] [-history 0] (every that many T: the
 //          front and top, one HISTORY line each) [-dump FILE] (the sand's x z at 5 T)
@@ -40,6 +42,7 @@ struct Options
     double a = 6;
     int across = 10;
     double alphaSediment = 0.1;
+    double alphaWall = -1; // < 0: alphaSediment
     std::string base = "static";
     std::string rheology = "muI";
     double muMax = 1000;
@@ -88,6 +91,10 @@ Options parse(int argc, char** argv)
         else if (a == "-alphaSediment")
         {
             o.alphaSediment = number(a, v);
+        }
+        else if (a == "-alphaWall")
+        {
+            o.alphaWall = number(a, v);
         }
         else if (a == "-base")
         {
@@ -158,11 +165,15 @@ int run(int argc, char** argv)
     sand.muMax = o.muMax;
     sand.holdUnyielded = o.hold;
     sand.artificialAlpha = o.alphaSediment;
+    sand.wallArtificialAlpha = o.alphaWall;
     char options[256];
     std::snprintf(options, sizeof options,
-                  "device=%s alphaSediment=%g base=%s rheology=%s muMax=%g hold=%d c0=%g real=%s",
-                  o.device.c_str(), o.alphaSediment, o.base.c_str(), o.rheology.c_str(), o.muMax,
-                  o.hold, o.c0, o.doublePrecision ? "double" : "float");
+                  "device=%s alphaSediment=%g alphaWall=%g base=%s rheology=%s muMax=%g hold=%d "
+                  "c0=%g real=%s",
+                  o.device.c_str(), o.alphaSediment,
+                  o.alphaWall < 0 ? o.alphaSediment : o.alphaWall, o.base.c_str(),
+                  o.rheology.c_str(), o.muMax, o.hold, o.c0,
+                  o.doublePrecision ? "double" : "float");
     const CollapseRun r = runCollapse(
         c, {o.device, o.doublePrecision}, o.history,
         [&](double t, const Deposit& d)

@@ -58,6 +58,8 @@ struct PhaseProperties
     // alpha of the artificial viscosity of its pairs (SedimentArtificialViscosity.H); < 0: that
     // of sphDict
     double artificialViscosity = -1;
+    // the same on its pairs with walls; < 0: artificialViscosity
+    double wallArtificialViscosity = -1;
     std::string rheology = "HBP";    // HBP (HerschelBulkleyPapanastasiou) | Bingham | muI
     double consistency = 0;          // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
     double powerIndex = 1;           // n of HBP

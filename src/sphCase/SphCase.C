@@ -353,6 +353,8 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
     // (physics/SedimentArtificialViscosity.H); not given: sphDict's alpha.
     ph.artificialViscosity =
         pd.getCheckOrDefault<double>("artificialViscosity", -1.0, nonNegative(), ">= 0");
+    ph.wallArtificialViscosity =
+        pd.getCheckOrDefault<double>("wallArtificialViscosity", -1.0, nonNegative(), ">= 0");
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -475,7 +477,8 @@ void readPhases(const Dictionary& d, SphCase& c)
                                                 "yieldMatch",
                                                 "holdUnyielded",
                                                 "wallFriction",
-                                                "artificialViscosity"};
+                                                "artificialViscosity",
+                                                "wallArtificialViscosity"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -585,6 +588,7 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.cohesion = ph.cohesion;
         e.holdUnyielded = ph.holdUnyielded ? 1 : 0;
         e.artificialAlpha = ph.artificialViscosity;
+        e.wallArtificialAlpha = ph.wallArtificialViscosity;
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb

@@ -222,9 +222,10 @@ TEST(GranularCollapse, StaticCoulombBaseHoldsUpToTheBoundAndSlidesAtIt)
 }
 
 // The artificial viscosity of the pairs with sediment (sphProperties artificialViscosity of a
-// sediment phase, SedimentArtificialViscosity.H): the sediment's coefficient on its pairs (a wall
-// neighbour included), the smaller of two sediments', sphDict's alpha on liquid pairs; not given,
-// finaliseParameters sets sphDict's alpha, so that the default is unchanged (exact: copies).
+// sediment phase, SedimentArtificialViscosity.H): the sediment's coefficient on its pairs, the
+// smaller of two sediments', sphDict's alpha on liquid pairs; not given, finaliseParameters sets
+// sphDict's alpha, so that the default is unchanged (exact: copies); on the sediment's wall pairs
+// wallArtificialViscosity, by default the sediment's coefficient.
 TEST(GranularCollapse, SedimentPairsTakeTheSedimentsArtificialViscosity)
 {
     EXPECT_EQ(sedimentPairArtificialAlpha(0.1, false, 0.1, false, 0.1), 0.1);
@@ -243,6 +244,15 @@ TEST(GranularCollapse, SedimentPairsTakeTheSedimentsArtificialViscosity)
     EXPECT_EQ(own.phase[1].artificialAlpha, 0.0);
     EXPECT_EQ(convertParameters<float>(own).phase[1].artificialAlpha, 0.0f);
     EXPECT_EQ(convertParameters<float>(byDefault).phase[1].artificialAlpha, 0.1f);
+    // The wall pairs: the sediment's coefficient unless given.
+    EXPECT_EQ(byDefault.phase[1].wallArtificialAlpha, c.params.alpha);
+    EXPECT_EQ(own.phase[1].wallArtificialAlpha, 0.0);
+    Parameters<double> wall = c.params;
+    wall.phase[1].wallArtificialAlpha = 0.02;
+    finaliseParameters(wall);
+    EXPECT_EQ(wall.phase[1].artificialAlpha, c.params.alpha);
+    EXPECT_EQ(wall.phase[1].wallArtificialAlpha, 0.02);
+    EXPECT_EQ(convertParameters<float>(wall).phase[1].wallArtificialAlpha, 0.02f);
 }
 
 // The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et

@@ -112,6 +112,10 @@ template <class Real> void finalisePhases(Parameters<Real>& p)
         {
             ph.artificialAlpha = p.alpha; // the sediment's own only where given
         }
+        if (ph.kind != PhaseKind::Sediment || ph.wallArtificialAlpha < Real(0))
+        {
+            ph.wallArtificialAlpha = ph.artificialAlpha;
+        }
     }
     for (int k = 0; k < p.numPhases; ++k)
     {
@@ -234,6 +238,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.holdUnyielded = a.holdUnyielded;
         b.wallFriction = a.wallFriction;
         b.artificialAlpha = To(a.artificialAlpha);
+        b.wallArtificialAlpha = To(a.wallArtificialAlpha);
         b.B = To(a.B);
         b.yieldAlpha = To(a.yieldAlpha);
         b.yieldKappa = To(a.yieldKappa);

@@ -151,6 +151,8 @@ template <class Real> struct PhaseParameters
     // Artificial viscosity coefficient of the pairs with a particle of this sediment phase
     // (physics/SedimentArtificialViscosity.H); < 0: Parameters::alpha (finaliseParameters).
     Real artificialAlpha = Real(-1);
+    // The same on its pairs with wall particles; < 0: artificialAlpha (finaliseParameters).
+    Real wallArtificialAlpha = Real(-1);
     // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
     Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
     Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9

@@ -267,8 +267,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                                                                   : p.phase[0].artificialAlpha)
                                                    : p.phase[phaseJ].artificialAlpha;
                     const ArtificialViscosity<Real> pair{
-                        sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
-                                                    sedimentJ, alphaJ),
+                        sedimentI && !fluidJ
+                            ? phI.wallArtificialAlpha
+                            : sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
+                                                          sedimentJ, alphaJ),
                         p.h, p.eta2};
                     piij = pair.pi(uDotR, rr, ci, cj, rhoi, rhoj);
                 }

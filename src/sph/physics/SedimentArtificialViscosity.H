@@ -9,9 +9,14 @@
 // in the fast spreading of a collapsing column takes energy that the frictional stress alone
 // should account for (docs/sedimentModel.md, "Granular collapse (session 8)").
 //
-// The pair's coefficient: the sediment phase's when one particle of the pair is sediment (a wall
-// neighbour is not: the sediment particle's coefficient), the smaller of the two when both are,
-// sphDict's alpha otherwise; symmetric in i and j, so the pair forces stay equal and opposite.
+// The pair's coefficient: the sediment phase's when one particle of the pair is sediment, the
+// smaller of the two when both are, sphDict's alpha otherwise; symmetric in i and j, so the pair
+// forces stay equal and opposite.  A wall neighbour of a sediment particle: the phase's wall
+// coefficient (PhaseParameters::wallArtificialAlpha, sphProperties `wallArtificialViscosity`;
+// default its artificialAlpha): on a Coulomb base the artificial term of the wall pairs is a
+// drag beside the base's friction law, of order alpha c0 h / r^2 times the approach speed, which
+// scales with the numerical sound speed (measured in docs/sedimentModel.md, "Granular collapse
+// (session 8)").
 
 #include "core/HostDevice.H"
 
