@@ -7,8 +7,9 @@
 // less than 1 dp from 4 to 5 T, KE < 1e-3 g H0).  Not a test: bench/deviceCollapseSweep runs lists
 // of these lines on the GPU (docs/sedimentModel.md, "Granular collapse (session 8)").
 //
-// Default model: the one of session 7, mu(I) sand on the static Coulomb base, alpha = 0.1,
-// muMax = 1000 Pa s, unyielded sand held still, c0 = 10 sqrt(g H0), float.
+// Default model: the one of session 8, mu(I) sand on the static Coulomb base, alpha = 0.1 on the
+// sand's pairs and 0 on its wall pairs (-alphaWall 0.1: session 7's), muMax = 1000 Pa s,
+// unyielded sand held still, c0 = 10 sqrt(g H0), float.
 //
 //   body/law: the same run-out of the connected deposit (GranularCollapseCase.H, Deposit),
 //   detached: the particles beyond it.
@@ -16,8 +17,9 @@
 // Usage: granularCollapseSweep [-device cpu|cuda] [-a 6] [-across 10]
 //          [-alphaSediment 0.1]  artificial viscosity of the pairs with a sand particle
 //                                (sphProperties artificialViscosity of the sediment phase)
-//          [-alphaWall X]        the same on the sand's pairs with the walls (default
-//                                alphaSediment; sphProperties wallArtificialViscosity)
+//          [-alphaWall X]        the same on the sand's pairs with the walls (default: the
+//                                model's, 0 for mu(I) (session 8), alphaSediment for hbp;
+//                                sphProperties wallArtificialViscosity; 0.1: session 7's model)
 //          [-base static|coulomb|viscous] [-rheology muI|hbp] [-muMax 1000] [-hold 1|0]
 //          [-c0 10] (c0 / sqrt(g H0)) [-real float|double] [-history 0] (every that many T: the
 //          front and top, one HISTORY line each) [-dump FILE] (the sand's x z at 5 T)
@@ -42,7 +44,7 @@ struct Options
     double a = 6;
     int across = 10;
     double alphaSediment = 0.1;
-    double alphaWall = -1; // < 0: alphaSediment
+    double alphaWall = -1; // < 0: the model's (mu(I): 0; hbp: alphaSediment)
     std::string base = "static";
     std::string rheology = "muI";
     double muMax = 1000;
@@ -165,15 +167,18 @@ int run(int argc, char** argv)
     sand.muMax = o.muMax;
     sand.holdUnyielded = o.hold;
     sand.artificialAlpha = o.alphaSediment;
-    sand.wallArtificialAlpha = o.alphaWall;
+    if (o.alphaWall >= 0)
+    {
+        sand.wallArtificialAlpha = o.alphaWall;
+    }
+    const double alphaWall =
+        sand.wallArtificialAlpha < 0 ? o.alphaSediment : sand.wallArtificialAlpha;
     char options[256];
     std::snprintf(options, sizeof options,
                   "device=%s alphaSediment=%g alphaWall=%g base=%s rheology=%s muMax=%g hold=%d "
                   "c0=%g real=%s",
-                  o.device.c_str(), o.alphaSediment,
-                  o.alphaWall < 0 ? o.alphaSediment : o.alphaWall, o.base.c_str(),
-                  o.rheology.c_str(), o.muMax, o.hold, o.c0,
-                  o.doublePrecision ? "double" : "float");
+                  o.device.c_str(), o.alphaSediment, alphaWall, o.base.c_str(), o.rheology.c_str(),
+                  o.muMax, o.hold, o.c0, o.doublePrecision ? "double" : "float");
     const CollapseRun r = runCollapse(
         c, {o.device, o.doublePrecision}, o.history,
         [&](double t, const Deposit& d)

@@ -162,13 +162,19 @@ inline void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, d
     s.wallFriction = WallFrictionModel::Coulomb;
 }
 
-// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb): the one model of
-// session 7 (docs/sedimentModel.md, "Granular collapse (session 7)"), that of the slope tests
-// SedimentBed.*OfMuISandOnTheStaticCoulombBase*.
+// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb) without the artificial
+// viscosity on the sand's wall pairs (wallArtificialViscosity 0; the sand's own pairs keep
+// alpha): the one model of session 8 (docs/sedimentModel.md, "Granular collapse (session 8)"),
+// that of the slope tests SedimentBed.*OfMuISandOnTheStaticCoulombBase*.  On the base, the
+// static Coulomb law is the whole tangential friction; the artificial term of the wall pairs
+// added a drag of order alpha c0 h (the numerical sound speed) beside it, which shortened the
+// a = 6 run-out (0.78 of the law at 16 across with it, 0.92 without).  Session 7's model:
+// wallArtificialAlpha = -1 (sphDict's alpha on every pair).
 inline void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
 {
     muIOnTheCoulombBase(s, phiDegrees, 0);
     s.wallFriction = WallFrictionModel::StaticCoulomb;
+    s.wallArtificialAlpha = 0;
 }
 
 // A run to 4 T and 5 T (T = sqrt(H0/g)): the deposits there, the steps, the wall time and the

@@ -28,8 +28,11 @@
 // that base fails the wedge; its a = 0.5 case and a glass-bead one against Lajeunesse et al.
 // (2005) follow.  Session 7: the static Coulomb base (wallFriction staticCoulomb), with which the
 // same mu(I) sand keeps the wedge (testSedimentBed) and meets five of the six numbers (a = 0.5 at
-// 20 across, asserted; a = 2 and the a = 6 height at 16 across; the a = 6 run-out 0.78); the
-// three aspect ratios at 20 across are the GPU executable's tests (testGranularCollapseCuda).
+// 20 across, asserted; a = 2 and the a = 6 height at 16 across; the a = 6 run-out 0.78).
+// Session 8: the same without the artificial viscosity on the sand's wall pairs
+// (wallArtificialViscosity 0, GranularCollapseCase.H), which brings the a = 6 run-out to 0.917
+// at 16 across and keeps the rest; the three aspect ratios at 20 across are the GPU executable's
+// tests (testGranularCollapseCuda).
 #include "GranularCollapseCase.H"
 #include "SphTestCases.H"
 
@@ -255,15 +258,16 @@ TEST(GranularCollapse, SedimentPairsTakeTheSedimentsArtificialViscosity)
     EXPECT_EQ(convertParameters<float>(wall).phase[1].wallArtificialAlpha, 0.02f);
 }
 
-// The one model of session 7: mu(I) sand (as above) on the static Coulomb base, against Lube et
-// al. (2005).  Measured (5 T, run-out and height over the law): a = 0.5 at 10, 16 and 20
-// particles across 0.65, 0.81, 0.92 (height 1.00 at each); a = 2 at 10 across 0.93, 0.80, at 16
-// across 0.895, 0.871; a = 6 at 10 across 0.82, 1.00, at 16 across 0.78, 1.09 (the run-out not
-// within 15%).  The run-out of the thin a = 0.5 front grows with the resolution
-// (docs/sedimentModel.md, "Granular collapse (session 7)"): 20 across is the coarsest at which it
-// is within 15%, and the cheapest case that meets both numbers (a = 2 needs 16 across and about
-// 150-300 s), so CI runs a = 0.5 at 20 across: 60 s on one core at a load average of 2 (97-172 s
-// under more).
+// The one model of session 8: mu(I) sand (as above) on the static Coulomb base, no artificial
+// viscosity on its wall pairs (GranularCollapseCase.H), against Lube et al. (2005).  Measured (5 T,
+// run-out and height over the law; docs/sedimentModel.md, "Granular collapse (session 8)"):
+// a = 0.5 at 10, 16 and 20 particles across 0.64, 0.80, 0.90 (height 1.00 at each); a = 2 at 10
+// across 1.06, 0.82, at 16 across 1.06, 0.89; a = 6 at 10 across 1.00, 1.00, at 16 across 0.92,
+// 1.085.  (Session 7's model, alpha on the wall pairs too: a = 0.5 0.65, 0.81, 0.92; a = 6 at 16
+// across 0.78.)  The run-out of the thin a = 0.5 front grows with the resolution: 20 across is
+// the coarsest at which it is within 15%, and the cheapest case that meets both numbers (a = 2
+// needs 16 across and 5-10 min, a = 6 16 min on one core), so CI runs a = 0.5 at 20 across: 46 s
+// on one core at a load average of 1.5 (60-172 s under more).
 TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
 {
     const double a = 0.5;
@@ -277,13 +281,15 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 #endif
 
 #ifdef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
-// The six collapse numbers with the one model (mu(I) sand on the static Coulomb base) at
-// 20 particles across L0, on the GPU only (testGranularCollapseCuda): on one CPU core a = 2 takes
-// about 10 min and a = 6 about 40 min at this resolution.  Each case as above: at rest by 5 T, no
-// particle excluded, run-out and final height within 15% of Lube et al. (2005) (a = 6: the
-// branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15).  Measured on the CPU: a = 0.5 at 20
-// across 0.92, 1.00; a = 2 and 6 at 16 across 0.895, 0.871 and 0.78, 1.09 (docs/sedimentModel.md,
-// "Granular collapse (session 7)"); 20 across not measured on the CPU.
+// The six collapse numbers with the one model (mu(I) sand on the static Coulomb base, no
+// artificial viscosity on its wall pairs) at 20 particles across L0, on the GPU only
+// (testGranularCollapseCuda): on one CPU core a = 2 takes about 10 min and a = 6 about 40 min at
+// this resolution.  Each case as above: at rest by 5 T, no particle excluded, run-out and final
+// height within 15% of Lube et al. (2005) (a = 6: the branch 1.9 a^(2/3) for a > 2.3 and a^0.4
+// for a > 1.15).  Measured on the CPU: a = 0.5 at 20 across 0.90, 1.00; a = 2 and 6 at 16 across
+// 1.06, 0.89 and 0.92, 1.085 (docs/sedimentModel.md, "Granular collapse (session 8)"); a = 2 and 6
+// at 20 across not measured on the CPU (the a = 6 run-out fell from 1.00 at 10 across to 0.92 at
+// 16).
 namespace
 {
 

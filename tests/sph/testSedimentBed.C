@@ -245,7 +245,8 @@ Parameters<double> drySand(double dp, double c0, double phiDegrees, double muMax
 
 // The sand model of a slope test: the HBP sand of drySand on the viscous wall (the default), or
 // the one model of the collapses in testGranularCollapse.C, mu(I) sand on the static Coulomb base
-// (docs/sedimentModel.md, "Granular collapse (session 7)").
+// without the artificial viscosity on its wall pairs (docs/sedimentModel.md, "Granular collapse
+// (session 7)" and "(session 8)").
 enum class SandModel
 {
     HbpViscousWall,
@@ -255,9 +256,11 @@ enum class SandModel
 // mu(I) with the sand's friction (Jop, Forterre & Pouliquen 2006): mu_s = tan(phi), mu_2 = mu_s
 // plus Jop et al.'s increment tan(32.76 deg) - tan(20.9 deg) (the engine's default), I0 = 0.279,
 // d = 0.5 mm, rho_s = 2650 kg/m^3 (the grains of the bulk density 0.6 x 2650), on the static
-// Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H).  The walls and the
-// cap muMax stay those of each test's set-up (the wedge: mDBC and 1000 Pa s as the collapses;
-// the infinite slope: DBC and 100 Pa s, see there).
+// Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H), the artificial
+// viscosity alpha = 0.1 on the sand's own pairs and none on its wall pairs (sphProperties
+// wallArtificialViscosity 0, SedimentArtificialViscosity.H: the base's friction is the static
+// Coulomb law alone).  The walls and the cap muMax stay those of each test's set-up (the wedge:
+// mDBC and 1000 Pa s as the collapses; the infinite slope: DBC and 100 Pa s, see there).
 void useSandModel(Parameters<double>& p, SandModel model)
 {
     if (model == SandModel::MuIStaticCoulombBase)
@@ -270,6 +273,7 @@ void useSandModel(Parameters<double>& p, SandModel model)
         s.muIGrainDiameter = 0.5e-3;
         s.muIGrainDensity = 2650;
         s.wallFriction = WallFrictionModel::StaticCoulomb;
+        s.wallArtificialAlpha = 0;
     }
 }
 
@@ -445,14 +449,15 @@ TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
 }
 
 // The same criteria and set-up (DBC floor, muMax = 100 Pa s) with the sediment model and base
-// law of the collapses (mu(I) sand on the static Coulomb base, testGranularCollapse.C):
-// measured at 30 degrees none yielded; at 34 degrees 97% yielded, mean speed 0.36 m/s; at 42
-// degrees 100%, 1.07 m/s (9 s on one core).  With the collapses' mDBC floor and muMax =
-// 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session 7)"): with
-// 1000 Pa s 10% of the sand at 30 degrees (one row's worth, presumably the top row, where p and
-// so mu(I) p are near 0) is flagged yielded, mean speed 3 mm/s, on either floor; on mDBC with 100
-// Pa s 30 and 34 degrees pass and at 42 degrees only 80% is yielded (two rows' worth unyielded,
-// presumably the bottom rows sliding on the base; not inspected), mean speed 0.82 m/s.
+// law of the collapses (mu(I) sand on the static Coulomb base, no artificial viscosity on its
+// wall pairs, testGranularCollapse.C): measured at 30 degrees none yielded; at 34 degrees 99%
+// yielded, mean speed 0.37 m/s; at 42 degrees 100%, 1.09 m/s (4 s on one core; session 7's model,
+// alpha 0.1 on the wall pairs too: 97%, 0.36 m/s and 100%, 1.07 m/s).  With the collapses' mDBC
+// floor and muMax = 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session
+// 7)"): with 1000 Pa s 10% of the sand at 30 degrees (one row's worth, presumably the top row,
+// where p and so mu(I) p are near 0) is flagged yielded, mean speed 3 mm/s, on either floor; on
+// mDBC with 100 Pa s 30 and 34 degrees pass and at 42 degrees only 80% is yielded (two rows' worth
+// unyielded, presumably the bottom rows sliding on the base; not inspected), mean speed 0.82 m/s.
 TEST(SedimentBed, InfiniteSlopeOfMuISandOnTheStaticCoulombBaseFailsAtTheFrictionAngle)
 {
     infiniteSlopeFailsAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
@@ -597,16 +602,18 @@ TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
 }
 
 // The wedge with the one model of the collapses (testGranularCollapse.C): mu(I) sand on the
-// static Coulomb base, the same geometry, walls and criteria.  Measured (dp = 5 mm, 20 dp high):
-// the face at 29.9 degrees at 6 T and 30.2 at 8 T (within 3 degrees of phi = 32, moving 0.3),
-// the crest at 62% of its height, the toe advanced 4.5 dp; 57 s on one core (88-136 s under
-// load).  Not at a finer spacing: at dp = 3.125 mm (32 dp high) 25.0 and 27.0 degrees, still
-// moving; mu(I) sand on the viscous wall 27.2 and 27.7, the default model of the test above 28.1
-// and 27.9: every model rests lower at that spacing (docs/sedimentModel.md, "Granular collapse
-// (session 7)").  The Coulomb base (wallFriction coulomb) with the same mu(I) sand
-// gives 26.7 and 28.0 degrees (fails: 5.3 below phi at 6 T, moving 1.3): below its bound the base's
-// friction is the viscous wall term of the particle's own mu(I) p/|gammaDot|, which vanishes with p
-// in the thin toe (WallFriction.H).
+// static Coulomb base without the artificial viscosity on its wall pairs, the same geometry,
+// walls and criteria.  Measured (dp = 5 mm, 20 dp high): the face at 29.87 degrees at 6 T and
+// 30.13 at 8 T (within 3 degrees of phi = 32, moving 0.26), the crest at 62% of its height, the
+// toe advanced 4.5 dp; 72 s on one core at a load average of 1.5 (session 7's model, alpha 0.1
+// on the wall pairs too: 29.9 and 30.2; with no artificial viscosity at all, 27.4 and 29.3,
+// moving 1.9 degrees: fails).  Not at a finer spacing (session 7, its model; this one not measured
+// there): at dp = 3.125 mm (32 dp high) 25.0 and 27.0 degrees, still moving; mu(I) sand on the
+// viscous wall 27.2 and 27.7, the default model of the test above 28.1 and 27.9: every model rests
+// lower at that spacing (docs/sedimentModel.md, "Granular collapse (session 7)").  The Coulomb base
+// (wallFriction coulomb) with the same mu(I) sand gives 26.7 and 28.0 degrees (fails: 5.3 below phi
+// at 6 T, moving 1.3): below its bound the base's friction is the viscous wall term of the
+// particle's own mu(I) p/|gammaDot|, which vanishes with p in the thin toe (WallFriction.H).
 TEST(SedimentBed, SteeperWedgeOfMuISandOnTheStaticCoulombBaseComesToRestAtTheFrictionAngle)
 {
     steeperWedgeComesToRestAtTheFrictionAngle(SandModel::MuIStaticCoulombBase);
