@@ -63,7 +63,9 @@ Deposit collapseAgainst(const Collapse& c, double a, const char* law, double run
               << "), height " << five.height << " (" << law << " " << height << ", ratio "
               << five.height / height << "), kinetic energy " << five.kineticEnergy
               << " m^2/s^2, the front moved " << (five.runOut - r.four.runOut) * c.L0 / c.dp
-              << " dp from 4 T to 5 T (" << r.seconds << " s)\n";
+              << " dp from 4 T to 5 T; the connected deposit's run-out " << five.bodyRunOut
+              << " (ratio " << five.bodyRunOut / runOut << "), " << five.detached
+              << " particles beyond it (" << r.seconds << " s)\n";
     EXPECT_EQ(r.excluded, 0u);
     // At rest (GranularCollapseCase.H, atRest): the front moves by less than 1 dp between 4 T and
     // 5 T, and the kinetic energy per unit mass is below 1e-3 g H0 (the potential energy released
