@@ -20,3 +20,11 @@ scour_warnings(wallSplitCount)
 add_executable(warpIssueModel warpIssueModel.C)
 target_link_libraries(warpIssueModel PRIVATE sph)
 scour_warnings(warpIssueModel)
+
+# One planar granular collapse with the levers of the a = 6 run-out as options (the set-up of
+# tests/sph/testGranularCollapse.C; docs/sedimentModel.md, "Granular collapse (session 8)"); on
+# the GPU through bench/deviceCollapseSweep.
+add_executable(granularCollapseSweep granularCollapseSweep.C)
+target_include_directories(granularCollapseSweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+target_link_libraries(granularCollapseSweep PRIVATE sph)
+scour_warnings(granularCollapseSweep)

@@ -43,6 +43,7 @@
 #include "physics/MuIRheology.H"
 #include "physics/ParticleShifting.H"
 #include "physics/PorePressure.H"
+#include "physics/SedimentArtificialViscosity.H"
 #include "physics/SedimentRheology.H"
 #include "physics/SeepageForce.H"
 #include "physics/SpsTurbulence.H"
@@ -282,10 +283,31 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             const Real viscFactor = fluidJ ? Real(1) : p.viscosityBoundaryFactor;
             if (useArtificial)
             {
-                const Real piij =
-                    reciprocal ? artificial.piFromReciprocals(uDotR, invD, ci, cj,
-                                                              approximateReciprocal(rhoi + rhoj))
-                               : artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                // Multiphase: a sediment phase's own coefficient on its pairs
+                // (SedimentArtificialViscosity.H); sphDict's alpha by default.
+                Real piij;
+                if constexpr (Multiphase)
+                {
+                    const Real alphaJ = !sedimentJ ? p.alpha
+                                        : Lean     ? (phaseJ != 0 ? p.phase[1].artificialAlpha
+                                                                  : p.phase[0].artificialAlpha)
+                                                   : p.phase[phaseJ].artificialAlpha;
+                    const ArtificialViscosity<Real> pair{
+                        sedimentI && !fluidJ
+                            ? phI.wallArtificialAlpha
+                            : sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
+                                                          sedimentJ, alphaJ),
+                        p.h, p.eta2};
+                    piij = reciprocal ? pair.piFromReciprocals(uDotR, invD, ci, cj,
+                                                               approximateReciprocal(rhoi + rhoj))
+                                      : pair.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                }
+                else
+                {
+                    piij = reciprocal ? artificial.piFromReciprocals(
+                                            uDotR, invD, ci, cj, approximateReciprocal(rhoi + rhoj))
+                                      : artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
+                }
                 acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
             }
             if constexpr (Multiphase)
