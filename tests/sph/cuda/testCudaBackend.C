@@ -643,6 +643,34 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
     EXPECT_LE(worst, 1e-6 * 0.05);
 }
 
+// Three Symplectic steps of dt = 1e-4 s from the uploaded particles, then the derivatives of the
+// state they reach (and its sediment state, multiphase): what the comparisons of the walk by
+// kind and of the reciprocal path read.
+void threeStepsThenEvaluate(gpu::CudaBackend<float>& x, const Parameters<float>& p,
+                            const CellGridView<float>& grid, const ParticleSet& particles)
+{
+    x.setParameters(p, grid);
+    x.uploadParticles(particles);
+    for (int s = 0; s <= 3; ++s)
+    {
+        const float dt = 1e-4f;
+        for (const IntegrationStage stage :
+             {IntegrationStage::SymplecticPredictor, IntegrationStage::SymplecticCorrector})
+        {
+            x.sortParticles();
+            x.computeInteraction();
+            if (p.multiphase)
+            {
+                x.updateSedimentState();
+            }
+            if (s < 3)
+            {
+                x.integrate(stage, dt, double(dt) * s);
+            }
+        }
+    }
+}
+
 // The walk by kind (setKnownKindLoops, SCOUR_CUDA_WALL_SPLIT=2: two loops a cell with the
 // neighbour's kind known at compile time) against the split's one loop: the same pairs in the
 // same order (bit-identical on the host: tests/sph/testWallSplit.C), but the kernels are compiled
@@ -664,26 +692,7 @@ void knownKindsAgree(bench::SphericDamBreak c)
     b.setKnownKindLoops(false);
     for (gpu::CudaBackend<float>* x : {&a, &b})
     {
-        x->setParameters(p, grid);
-        x->uploadParticles(c.particles);
-        for (int s = 0; s <= 3; ++s)
-        {
-            const float dt = 1e-4f;
-            for (const IntegrationStage stage :
-                 {IntegrationStage::SymplecticPredictor, IntegrationStage::SymplecticCorrector})
-            {
-                x->sortParticles();
-                x->computeInteraction();
-                if (p.multiphase)
-                {
-                    x->updateSedimentState();
-                }
-                if (s < 3)
-                {
-                    x->integrate(stage, dt, double(dt) * s);
-                }
-            }
-        }
+        threeStepsThenEvaluate(*x, p, grid, c.particles);
     }
     EXPECT_TRUE(a.knownKinds());
     EXPECT_FALSE(b.knownKinds());
@@ -775,26 +784,7 @@ void reciprocalAgrees(bench::SphericDamBreak c, bool knownKinds)
     b.setReciprocal(false);
     for (gpu::CudaBackend<float>* x : {&a, &b})
     {
-        x->setParameters(p, grid);
-        x->uploadParticles(c.particles);
-        for (int s = 0; s <= 3; ++s)
-        {
-            const float dt = 1e-4f;
-            for (const IntegrationStage stage :
-                 {IntegrationStage::SymplecticPredictor, IntegrationStage::SymplecticCorrector})
-            {
-                x->sortParticles();
-                x->computeInteraction();
-                if (p.multiphase)
-                {
-                    x->updateSedimentState();
-                }
-                if (s < 3)
-                {
-                    x->integrate(stage, dt, double(dt) * s);
-                }
-            }
-        }
+        threeStepsThenEvaluate(*x, p, grid, c.particles);
     }
     EXPECT_TRUE(a.reciprocal());
     EXPECT_FALSE(b.reciprocal());
