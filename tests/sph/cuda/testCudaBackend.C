@@ -431,6 +431,20 @@ TEST(CudaBackend, SmallGatherSwapIsBitIdentical)
     expectSameParticles(pa, pc, 1e-4 * 0.05);
 }
 
+// One Symplectic step of motion on both backends of the pair, then their derivatives of the
+// state reached, within expectSameDerivatives' CPU-GPU tolerances (the switches of the CUDA
+// kernels that change the round-off are held to them).
+void expectSameDerivativesAfterAStep(Pair<float>& pair)
+{
+    symplecticStep<float>(*pair.cpu, 2e-4f, 0.0);
+    symplecticStep<float>(*pair.cuda, 2e-4f, 0.0);
+    pair.cpu->sortParticles();
+    pair.cuda->sortParticles();
+    pair.cpu->computeInteraction();
+    pair.cuda->computeInteraction();
+    expectSameDerivatives<float>(*pair.cpu, *pair.cuda, pair.params);
+}
+
 TEST(CudaBackend, SmallFastDivisionAgreesWithTheCpuWithinRoundOff)
 {
     // The fast-division experiment (FastInteraction.H: approximate division and square root,
@@ -441,13 +455,7 @@ TEST(CudaBackend, SmallFastDivisionAgreesWithTheCpuWithinRoundOff)
     auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
     cuda.setFastDivision(true);
     EXPECT_TRUE(cuda.fastDivision());
-    symplecticStep<float>(*pair.cpu, 2e-4f, 0.0);
-    symplecticStep<float>(cuda, 2e-4f, 0.0);
-    pair.cpu->sortParticles();
-    cuda.sortParticles();
-    pair.cpu->computeInteraction();
-    cuda.computeInteraction();
-    expectSameDerivatives<float>(*pair.cpu, cuda, pair.params);
+    expectSameDerivativesAfterAStep(pair);
     cuda.setFastDivision(false);
     EXPECT_FALSE(cuda.fastDivision());
 }
@@ -829,13 +837,7 @@ TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)
     auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
     cuda.setReciprocal(true);
     EXPECT_TRUE(cuda.reciprocal());
-    symplecticStep<float>(*pair.cpu, 2e-4f, 0.0);
-    symplecticStep<float>(cuda, 2e-4f, 0.0);
-    pair.cpu->sortParticles();
-    cuda.sortParticles();
-    pair.cpu->computeInteraction();
-    cuda.computeInteraction();
-    expectSameDerivatives<float>(*pair.cpu, cuda, pair.params);
+    expectSameDerivativesAfterAStep(pair);
     cuda.setReciprocal(false);
     EXPECT_FALSE(cuda.reciprocal());
 }
