@@ -340,6 +340,7 @@ TEST(CudaBackend, SmallLeanPathIsBitIdentical)
     auto& b = dynamic_cast<gpu::CudaBackend<float>&>(*general.cuda);
     a.setLeanInteraction(true);
     b.setLeanInteraction(false);
+    a.setReciprocal(false); // the reciprocal lean kernels: ReciprocalPathAgrees* below
     EXPECT_TRUE(a.lean());
     EXPECT_FALSE(b.lean());
     for (int s = 0; s < 3; ++s)
@@ -453,6 +454,7 @@ TEST(CudaBackend, SmallFastDivisionAgreesWithTheCpuWithinRoundOff)
     // after a step of motion.
     Pair<float> pair = makePair<float>(0.05);
     auto& cuda = dynamic_cast<gpu::CudaBackend<float>&>(*pair.cuda);
+    cuda.setReciprocal(false); // taken before the fast-division kernels
     cuda.setFastDivision(true);
     EXPECT_TRUE(cuda.fastDivision());
     expectSameDerivativesAfterAStep(pair);
@@ -481,6 +483,7 @@ TEST(CudaBackend, SmallLeanMultiphasePathAgreesWithinRoundOff)
     gpu::CudaBackend<float> a, b;
     a.setLeanInteraction(true);
     b.setLeanInteraction(false);
+    a.setReciprocal(false); // the reciprocal lean kernels: ReciprocalPathAgrees* below
     for (gpu::CudaBackend<float>* x : {&a, &b})
     {
         x->setParameters(p, grid);

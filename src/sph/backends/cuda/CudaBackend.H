@@ -103,19 +103,19 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default off until its tests have passed on a GPU;
-    // measured faster on an H100: docs/performance.md, session 8; SCOUR_CUDA_WALL_SPLIT=1 or 2
-    // turns it on): the sort orders by
-    // (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and DBC wall
-    // particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
+    // The wall/fluid split of each cell's range (default on since its tests passed on an H100,
+    // 2026-12-14; SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md, sessions 7 to 9): the
+    // sort orders by (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and
+    // DBC wall particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
     // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
     // order (fluid, then walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
-    // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
-    // off): a fluid particle walks each cell's fluid and walls as two loops with the neighbour's
-    // kind known at compile time (ComputeInteraction.H, KnownKinds).  The same pairs in the same
-    // order as the split's one loop; not the fast-division kernels.
+    // With the split, the lean interaction paths' walk by kind (default on; SCOUR_CUDA_WALL_SPLIT=1
+    // keeps the split without it): a fluid particle walks each cell's fluid and walls as two loops
+    // with the neighbour's kind known at compile time (ComputeInteraction.H, KnownKinds).  The same
+    // pairs in the same order as the split's one loop; not the fast-division kernels.  On an H100
+    // at dp 0.01 with the reciprocals: -4.6% single phase, -13% with the sediment bed (session 9).
     void setKnownKindLoops(bool on) { knownKinds_ = on; }
     bool knownKinds() const; // on, the last sort split and the lean path taken
     // The cell table built in one pass over the sorted particles (default) or per cell with two
@@ -131,10 +131,11 @@ public:
     // round-off of the default kernels', not bitwise.
     void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
     bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
-    // An A/B switch (ReciprocalInteraction.H): the lean kernels with the divisions of a pair as
-    // multiplies by approximate reciprocals and the square root as rr rsqrt(rr), float only
-    // (SCOUR_CUDA_RECIPROCAL=1; default off, taken before the fast-division kernels).  Results
-    // within round-off of the default kernels', not bitwise.
+    // The lean kernels with the divisions of a pair as multiplies by approximate reciprocals and
+    // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only (default on since it
+    // took 17-19% off the step on an H100, 2026-12-14, docs/performance.md session 9;
+    // SCOUR_CUDA_RECIPROCAL=0 turns it off; taken before the fast-division kernels).  Results
+    // within round-off of the IEEE kernels', not bitwise.
     void setReciprocal(bool on) { reciprocalAllowed_ = on; }
     bool reciprocal() const; // the reciprocal kernels are taken (allowed, float, lean path)
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
@@ -196,9 +197,9 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool reciprocalAllowed_ = false;   // SCOUR_CUDA_RECIPROCAL=1: ReciprocalInteraction.H
-    bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
-    bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
+    bool reciprocalAllowed_ = true;    // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
+    bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool knownKinds_ = true;           // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
