@@ -20,9 +20,15 @@
 //          [-alphaWall X]        the same on the sand's pairs with the walls (default: the
 //                                model's, 0 for mu(I) (session 8), alphaSediment for hbp;
 //                                sphProperties wallArtificialViscosity; 0.1: session 7's model)
+//          [-impactDamping 0|1]  1: on the base only the normal part of the wall pairs'
+//                                artificial viscosity (sphProperties baseImpactDamping,
+//                                BaseImpactDamping.H)
 //          [-base static|coulomb|viscous] [-rheology muI|hbp] [-muMax 1000] [-hold 1|0]
 //          [-c0 10] (c0 / sqrt(g H0)) [-real float|double] [-history 0] (every that many T: the
 //          front and top, one HISTORY line each) [-dump FILE] (the sand's x z at 5 T)
+//          [-frames FILE] (at every -history sample and at 5 T: t/T, id, x, z, u, w, rho of each
+//          sand particle, one line each: where the particles beyond the connected deposit come
+//          from)
 
 #include "GranularCollapseCase.H"
 
@@ -49,10 +55,12 @@ struct Options
     std::string rheology = "muI";
     double muMax = 1000;
     int hold = 1;
+    int impactDamping = 0; // baseImpactDamping (BaseImpactDamping.H)
     double c0 = 10;
     bool doublePrecision = false;
     double history = 0;
-    std::string dump; // file for the sand's x z at 5 T
+    std::string dump;   // file for the sand's x z at 5 T
+    std::string frames; // file for the sand's t/T id x z u w at each sample
 };
 
 double number(const std::string& option, const std::string& v)
@@ -110,6 +118,10 @@ Options parse(int argc, char** argv)
         {
             o.muMax = number(a, v);
         }
+        else if (a == "-impactDamping")
+        {
+            o.impactDamping = int(number(a, v));
+        }
         else if (a == "-hold")
         {
             o.hold = int(number(a, v));
@@ -125,6 +137,10 @@ Options parse(int argc, char** argv)
         else if (a == "-dump")
         {
             o.dump = v;
+        }
+        else if (a == "-frames")
+        {
+            o.frames = v;
         }
         else if (a == "-history")
         {
@@ -166,6 +182,7 @@ int run(int argc, char** argv)
                                               : WallFrictionModel::Viscous;
     sand.muMax = o.muMax;
     sand.holdUnyielded = o.hold;
+    sand.baseImpactDamping = o.impactDamping;
     sand.artificialAlpha = o.alphaSediment;
     if (o.alphaWall >= 0)
     {
@@ -175,14 +192,38 @@ int run(int argc, char** argv)
         sand.wallArtificialAlpha < 0 ? o.alphaSediment : sand.wallArtificialAlpha;
     char options[256];
     std::snprintf(options, sizeof options,
-                  "device=%s alphaSediment=%g alphaWall=%g base=%s rheology=%s muMax=%g hold=%d "
-                  "c0=%g real=%s",
-                  o.device.c_str(), o.alphaSediment, alphaWall, o.base.c_str(), o.rheology.c_str(),
-                  o.muMax, o.hold, o.c0, o.doublePrecision ? "double" : "float");
+                  "device=%s alphaSediment=%g alphaWall=%g impactDamping=%d base=%s rheology=%s "
+                  "muMax=%g hold=%d c0=%g real=%s",
+                  o.device.c_str(), o.alphaSediment, alphaWall, o.impactDamping, o.base.c_str(),
+                  o.rheology.c_str(), o.muMax, o.hold, o.c0,
+                  o.doublePrecision ? "double" : "float");
+    std::FILE* frames = nullptr;
+    if (!o.frames.empty())
+    {
+        frames = std::fopen(o.frames.c_str(), "w");
+        if (frames == nullptr)
+        {
+            throw std::runtime_error("granularCollapseSweep: cannot write " + o.frames);
+        }
+        std::fprintf(frames, "# t/T id x z u w [m, m/s] rho [kg/m^3] of the sand: %s\n", options);
+    }
+    auto writeFrame = [&](double t, const ParticleSet& ps)
+    {
+        for (std::size_t i = 0; frames != nullptr && i < ps.size(); ++i)
+        {
+            if (isFluid(ps.type[i]))
+            {
+                std::fprintf(frames, "%g %u %.5f %.5f %.4f %.4f %.2f\n", t, ps.id[i],
+                             ps.position[i].x, ps.position[i].z, ps.velocity[i].x, ps.velocity[i].z,
+                             ps.density[i]);
+            }
+        }
+    };
     const CollapseRun r = runCollapse(
         c, {o.device, o.doublePrecision}, o.history,
-        [&](double t, const Deposit& d)
+        [&](double t, const Deposit& d, const ParticleSet& ps)
         {
+            writeFrame(t, ps);
             std::printf("HISTORY a=%g across=%d %s t/T=%g runout/law=%.4f height/law=%.4f "
                         "KE=%.3e body/law=%.4f\n",
                         o.a, o.across, options, t, d.runOut / lawRunOut(o.a),
@@ -195,6 +236,11 @@ int run(int argc, char** argv)
                 r.five.height / lawHeight(o.a), r.five.kineticEnergy, atRest(r, c, o.a) ? 1 : 0,
                 (r.five.runOut - r.four.runOut) * c.L0 / c.dp, r.five.bodyRunOut / lawRunOut(o.a),
                 r.five.detached, r.excluded, static_cast<unsigned long long>(r.steps), r.seconds);
+    writeFrame(5, r.final);
+    if (frames != nullptr)
+    {
+        std::fclose(frames);
+    }
     if (!o.dump.empty())
     {
         std::FILE* f = std::fopen(o.dump.c_str(), "w");

@@ -60,6 +60,9 @@ struct PhaseProperties
     double artificialViscosity = -1;
     // the same on its pairs with walls; < 0: artificialViscosity
     double wallArtificialViscosity = -1;
+    // on a Coulomb base only the normal part of the wall pairs' artificial viscosity
+    // (BaseImpactDamping.H)
+    bool baseImpactDamping = false;
     std::string rheology = "HBP";    // HBP (HerschelBulkleyPapanastasiou) | Bingham | muI
     double consistency = 0;          // mu: K of HBP [Pa s^n] / mu_d of Bingham [Pa s]
     double powerIndex = 1;           // n of HBP

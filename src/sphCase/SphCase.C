@@ -355,6 +355,9 @@ void readSediment(const Dictionary& pd, PhaseProperties& ph, const Dictionary& e
         pd.getCheckOrDefault<double>("artificialViscosity", -1.0, nonNegative(), ">= 0");
     ph.wallArtificialViscosity =
         pd.getCheckOrDefault<double>("wallArtificialViscosity", -1.0, nonNegative(), ">= 0");
+    // On a Coulomb base, the wall pairs' artificial viscosity along the base's normal only (the
+    // impact damping; physics/BaseImpactDamping.H).
+    ph.baseImpactDamping = pd.getOrDefault<bool>("baseImpactDamping", false);
     ph.permeability = pd.getCheckOrDefault<double>("permeability", 0.0, nonNegative(), ">= 0 m/s");
     {
         const Dictionary& rd = subDictOrEmpty(pd, "rheology", empty);
@@ -478,7 +481,8 @@ void readPhases(const Dictionary& d, SphCase& c)
                                                 "holdUnyielded",
                                                 "wallFriction",
                                                 "artificialViscosity",
-                                                "wallArtificialViscosity"};
+                                                "wallArtificialViscosity",
+                                                "baseImpactDamping"};
     std::vector<const Dictionary*> dicts;
     for (const std::string& name : names)
     {
@@ -589,6 +593,7 @@ void readPhases(const Dictionary& d, SphCase& c)
         e.holdUnyielded = ph.holdUnyielded ? 1 : 0;
         e.artificialAlpha = ph.artificialViscosity;
         e.wallArtificialAlpha = ph.wallArtificialViscosity;
+        e.baseImpactDamping = ph.baseImpactDamping ? 1 : 0;
         e.yieldMatch = ph.yieldMatch == "planeStrain" ? sph::YieldMatch::PlaneStrain
                                                       : sph::YieldMatch::ShearPlane;
         e.wallFriction = ph.wallFriction == "coulomb" ? sph::WallFrictionModel::Coulomb

@@ -178,8 +178,8 @@ inline void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegr
 }
 
 // A run to 4 T and 5 T (T = sqrt(H0/g)): the deposits there, the steps, the wall time and the
-// number of excluded particles.  historyEvery > 0: `history` is called with the time (in T) and
-// the deposit every historyEvery T before 4 T.
+// number of excluded particles.  historyEvery > 0: `history` is called with the time (in T), the
+// deposit and the particles every historyEvery T before 4 T.
 struct CollapseRun
 {
     Deposit four, five;
@@ -189,9 +189,9 @@ struct CollapseRun
     ParticleSet final; // the particles at 5 T
 };
 
-inline CollapseRun runCollapse(const Collapse& c, const SolverOptions& options,
-                               double historyEvery = 0,
-                               const std::function<void(double, const Deposit&)>& history = nullptr)
+inline CollapseRun runCollapse(
+    const Collapse& c, const SolverOptions& options, double historyEvery = 0,
+    const std::function<void(double, const Deposit&, const ParticleSet&)>& history = nullptr)
 {
     const auto t0 = std::chrono::steady_clock::now();
     auto solver = makeSolver(options, c.params, c.initial);
@@ -201,7 +201,8 @@ inline CollapseRun runCollapse(const Collapse& c, const SolverOptions& options,
         for (int k = 1; k * historyEvery < 4 - 1e-9; ++k)
         {
             solver->advanceTo(k * historyEvery * c.T);
-            history(k * historyEvery, measure(solver->particles(), c.dp, c.L0));
+            const ParticleSet& ps = solver->particles();
+            history(k * historyEvery, measure(ps, c.dp, c.L0), ps);
         }
     }
     solver->advanceTo(4 * c.T);

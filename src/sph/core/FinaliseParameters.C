@@ -239,6 +239,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
         b.wallFriction = a.wallFriction;
         b.artificialAlpha = To(a.artificialAlpha);
         b.wallArtificialAlpha = To(a.wallArtificialAlpha);
+        b.baseImpactDamping = a.baseImpactDamping;
         b.B = To(a.B);
         b.yieldAlpha = To(a.yieldAlpha);
         b.yieldKappa = To(a.yieldKappa);

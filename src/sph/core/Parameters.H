@@ -153,6 +153,9 @@ template <class Real> struct PhaseParameters
     Real artificialAlpha = Real(-1);
     // The same on its pairs with wall particles; < 0: artificialAlpha (finaliseParameters).
     Real wallArtificialAlpha = Real(-1);
+    // 1 (with wallFriction Coulomb or StaticCoulomb): on the base only the normal part of the wall
+    // pairs' artificial viscosity (physics/BaseImpactDamping.H); 0: all of it.
+    int baseImpactDamping = 0;
     // mu(I) (physics/MuIRheology.H); defaults: the glass beads of Jop et al. (2006)
     Real muS = Real(0);                   // static friction mu_s; 0: tan(frictionAngle)
     Real mu2 = Real(0);                   // limiting friction mu_2; 0: mu_s + tan 32.76 - tan 20.9

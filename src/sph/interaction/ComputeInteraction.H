@@ -35,6 +35,7 @@
 #include "neighbours/NeighbourIteration.H"
 #include "physics/ApparentViscosityTerm.H"
 #include "physics/ArtificialViscosity.H"
+#include "physics/BaseImpactDamping.H"
 #include "physics/BodyForce.H"
 #include "physics/DensityDiffusion.H"
 #include "physics/DruckerPragerYield.H"
@@ -192,6 +193,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     Vec3<Real> viscousWall{0, 0, 0};
     Vec3<Real> pressureWall{0, 0, 0};
     Vec3<Real> stickWall{0, 0, 0}; // the wall term at the cap muMax (staticCoulombWallFriction)
+    // baseImpactDamping (BaseImpactDamping.H): the wall pairs' artificial viscosity kept apart,
+    // its normal part applied on the base.
+    const bool impactDamping = wallFriction && phI.baseImpactDamping != 0;
+    Vec3<Real> artificialWall{0, 0, 0};
     if (sedimentI)
     {
         pore.addSelf(v.porePressure[i], selfVolumeKernel);
@@ -308,7 +313,16 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                                             uDotR, invD, ci, cj, approximateReciprocal(rhoi + rhoj))
                                       : artificial.pi(uDotR, rr, ci, cj, rhoi, rhoj);
                 }
-                acc += artificial.acceleration(massj, piij * viscFactor, F, rij);
+                const Vec3<Real> artificialAcc =
+                    artificial.acceleration(massj, piij * viscFactor, F, rij);
+                if (Multiphase && impactDamping && !fluidJ)
+                {
+                    artificialWall += artificialAcc;
+                }
+                else
+                {
+                    acc += artificialAcc;
+                }
             }
             if constexpr (Multiphase)
             {
@@ -395,9 +409,23 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         {
             if (wallFriction)
             {
-                acc += staticBase ? staticCoulombWallFriction(viscousWall, stickWall, pressureWall,
+                // The base's normal force: its pressure term and, with the impact damping, the
+                // damping's normal push (BaseImpactDamping.H).
+                Vec3<Real> normalWall = pressureWall;
+                if (impactDamping)
+                {
+                    bool onBase = false;
+                    const Vec3<Real> damping =
+                        baseImpactDamping(artificialWall, pressureWall, p.gravity, onBase);
+                    acc += damping;
+                    if (onBase)
+                    {
+                        normalWall += damping;
+                    }
+                }
+                acc += staticBase ? staticCoulombWallFriction(viscousWall, stickWall, normalWall,
                                                               phI.yieldAlpha, p.gravity)
-                                  : coulombWallFriction(viscousWall, pressureWall, phI.yieldAlpha,
+                                  : coulombWallFriction(viscousWall, normalWall, phI.yieldAlpha,
                                                         p.gravity);
             }
         }
