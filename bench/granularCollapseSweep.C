@@ -7,9 +7,11 @@
 // less than 1 dp from 4 to 5 T, KE < 1e-3 g H0).  Not a test: bench/deviceCollapseSweep runs lists
 // of these lines on the GPU (docs/sedimentModel.md, "Granular collapse (session 8)").
 //
-// Default model: the one of session 8, mu(I) sand on the static Coulomb base, alpha = 0.1 on the
-// sand's pairs and 0 on its wall pairs (-alphaWall 0.1: session 7's), muMax = 1000 Pa s,
-// unyielded sand held still, c0 = 10 sqrt(g H0), float.
+// Default model: the one of session 9 (GranularCollapseCase.H, muIOnTheStaticCoulombBase), mu(I)
+// sand on the static Coulomb base, alpha = 0.1 on the sand's pairs and on its wall pairs, the
+// latter as the base's impact damping (only its normal part on the base: -impactDamping 1);
+// session 8's: -alphaWall 0; session 7's: -impactDamping 0 (the whole term on the wall pairs);
+// muMax = 1000 Pa s, unyielded sand held still, c0 = 10 sqrt(g H0), float.
 //
 //   body/law: the same run-out of the connected deposit (GranularCollapseCase.H, Deposit),
 //   detached: the particles beyond it.
@@ -17,12 +19,13 @@
 // Usage: granularCollapseSweep [-device cpu|cuda] [-a 6] [-across 10]
 //          [-alphaSediment 0.1]  artificial viscosity of the pairs with a sand particle
 //                                (sphProperties artificialViscosity of the sediment phase)
-//          [-alphaWall X]        the same on the sand's pairs with the walls (default: the
-//                                model's, 0 for mu(I) (session 8), alphaSediment for hbp;
-//                                sphProperties wallArtificialViscosity; 0.1: session 7's model)
+//          [-alphaWall X]        the same on the sand's pairs with the walls (default
+//                                alphaSediment; sphProperties wallArtificialViscosity; 0:
+//                                session 8's model)
 //          [-impactDamping 0|1]  1: on the base only the normal part of the wall pairs'
-//                                artificial viscosity (sphProperties baseImpactDamping,
-//                                BaseImpactDamping.H)
+//                                artificial viscosity, counted in the base's normal force
+//                                (sphProperties baseImpactDamping, BaseImpactDamping.H; default:
+//                                the model's, 1 for mu(I), 0 for hbp)
 //          [-base static|coulomb|viscous] [-rheology muI|hbp] [-muMax 1000] [-hold 1|0]
 //          [-c0 10] (c0 / sqrt(g H0)) [-real float|double] [-history 0] (every that many T: the
 //          front and top, one HISTORY line each) [-dump FILE] (the sand's x z at 5 T)
@@ -50,12 +53,12 @@ struct Options
     double a = 6;
     int across = 10;
     double alphaSediment = 0.1;
-    double alphaWall = -1; // < 0: the model's (mu(I): 0; hbp: alphaSediment)
+    double alphaWall = -1; // < 0: alphaSediment
     std::string base = "static";
     std::string rheology = "muI";
     double muMax = 1000;
     int hold = 1;
-    int impactDamping = 0; // baseImpactDamping (BaseImpactDamping.H)
+    int impactDamping = -1; // baseImpactDamping (BaseImpactDamping.H); < 0: the model's
     double c0 = 10;
     bool doublePrecision = false;
     double history = 0;
@@ -182,7 +185,10 @@ int run(int argc, char** argv)
                                               : WallFrictionModel::Viscous;
     sand.muMax = o.muMax;
     sand.holdUnyielded = o.hold;
-    sand.baseImpactDamping = o.impactDamping;
+    if (o.impactDamping >= 0)
+    {
+        sand.baseImpactDamping = o.impactDamping;
+    }
     sand.artificialAlpha = o.alphaSediment;
     if (o.alphaWall >= 0)
     {
@@ -194,8 +200,8 @@ int run(int argc, char** argv)
     std::snprintf(options, sizeof options,
                   "device=%s alphaSediment=%g alphaWall=%g impactDamping=%d base=%s rheology=%s "
                   "muMax=%g hold=%d c0=%g real=%s",
-                  o.device.c_str(), o.alphaSediment, alphaWall, o.impactDamping, o.base.c_str(),
-                  o.rheology.c_str(), o.muMax, o.hold, o.c0,
+                  o.device.c_str(), o.alphaSediment, alphaWall, sand.baseImpactDamping,
+                  o.base.c_str(), o.rheology.c_str(), o.muMax, o.hold, o.c0,
                   o.doublePrecision ? "double" : "float");
     std::FILE* frames = nullptr;
     if (!o.frames.empty())

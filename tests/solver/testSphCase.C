@@ -454,7 +454,8 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     SphCase held = parse("dp 0.01;", "phases (water sand);\n"
                                      "water { rho0 1000; coefSound 10; }\n"
                                      "sand { type sediment; wallFriction staticCoulomb; "
-                                     "artificialViscosity 0.02; wallArtificialViscosity 0; }\n");
+                                     "artificialViscosity 0.02; wallArtificialViscosity 0; "
+                                     "baseImpactDamping yes; }\n");
     EXPECT_EQ(held.parameters.phase[1].wallFriction, sph::WallFrictionModel::StaticCoulomb);
     // The sediment's own artificial viscosity (and on its wall pairs); not given: sphDict's alpha
     // (finaliseParameters, which completeParameters ran for `shear`).
@@ -462,6 +463,9 @@ TEST(SphCase, TwoPhaseSedimentMapsOntoTheEngine)
     EXPECT_EQ(shear.parameters.phase[1].artificialAlpha, shear.parameters.alpha);
     EXPECT_EQ(held.parameters.phase[1].wallArtificialAlpha, 0);
     EXPECT_EQ(shear.parameters.phase[1].wallArtificialAlpha, shear.parameters.alpha);
+    // The base's impact damping (BaseImpactDamping.H): off unless given.
+    EXPECT_EQ(held.parameters.phase[1].baseImpactDamping, 1);
+    EXPECT_EQ(shear.parameters.phase[1].baseImpactDamping, 0);
     // The sediment without c0 or coefSound takes the water's c0 = 10 sqrt(g 0.3) (fluid depth
     // 0.3 m of both phases), its own B = c0^2 rho_sat / gamma.
     const double c0 = 10 * std::sqrt(9.81 * 0.3);

@@ -162,19 +162,27 @@ inline void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, d
     s.wallFriction = WallFrictionModel::Coulomb;
 }
 
-// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb) without the artificial
-// viscosity on the sand's wall pairs (wallArtificialViscosity 0; the sand's own pairs keep
-// alpha): the one model of session 8 (docs/sedimentModel.md, "Granular collapse (session 8)"),
-// that of the slope tests SedimentBed.*OfMuISandOnTheStaticCoulombBase*.  On the base, the
-// static Coulomb law is the whole tangential friction; the artificial term of the wall pairs
-// added a drag of order alpha c0 h (the numerical sound speed) beside it, which shortened the
-// a = 6 run-out (0.78 of the law at 16 across with it, 0.92 without).  Session 7's model:
-// wallArtificialAlpha = -1 (sphDict's alpha on every pair).
-inline void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees)
+// The same mu(I) on the static Coulomb base (wallFriction staticCoulomb) with the sand's wall
+// pairs' artificial viscosity (alpha = 0.1, as its own pairs) as the base's impact damping
+// (baseImpactDamping yes, BaseImpactDamping.H): on the base only its normal part, counted in the
+// base's normal force N; on the back wall all of it.  The one model of session 9
+// (docs/sedimentModel.md, "Granular collapse (session 9)"), that of the slope tests
+// SedimentBed.*OfMuISandOnTheStaticCoulombBase*.  Why: with the whole artificial term on the
+// wall pairs (session 7's model) its tangential part is a drag of order alpha c0 h beside the
+// Coulomb law, which shortened the a = 6 run-out (0.78 of the law at 16 across); without any
+// (session 8's, wallArtificialAlpha = 0) nothing damps a particle's approach to the base, the
+// grains of the thin front bounce and sink on the walls' pressure cushion with N below their
+// weight, decelerate at 0.4-0.6 g instead of tan(phi) g and slide away from the deposit (a = 2
+// at 16 across: three lone particles 0.45-0.8 L0 ahead, the connected deposit 0.715 of the law).
+// Session 8's model: impactDamping = false (wallArtificialAlpha = 0); session 7's: the whole term
+// (impactDamping = false, wallArtificialAlpha = -1).
+inline void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees,
+                                      bool impactDamping = true)
 {
     muIOnTheCoulombBase(s, phiDegrees, 0);
     s.wallFriction = WallFrictionModel::StaticCoulomb;
-    s.wallArtificialAlpha = 0;
+    s.wallArtificialAlpha = impactDamping ? -1 : 0;
+    s.baseImpactDamping = impactDamping ? 1 : 0;
 }
 
 // A run to 4 T and 5 T (T = sqrt(H0/g)): the deposits there, the steps, the wall time and the

@@ -32,11 +32,33 @@
 // Session 8: the same without the artificial viscosity on the sand's wall pairs
 // (wallArtificialViscosity 0, GranularCollapseCase.H), which brings the a = 6 run-out to 0.917
 // at 16 across and keeps the rest; the three aspect ratios at 20 across are the GPU executable's
-// tests (testGranularCollapseCuda).
+// tests (testGranularCollapseCuda).  Session 9: by the connected deposit's run-out (below) that
+// model's a = 2 run-out was 0.715 of the law at 16 across (three lone particles slid 0.45-0.8 L0
+// ahead: without any damping of their approach to the base they sank into the walls' pressure
+// cushion, with a normal force below their weight, and slid on at 0.4-0.6 g instead of
+// tan(phi) g), and a = 6 0.838; the wall pairs' artificial viscosity back as the base's impact
+// damping (its normal part only, counted in the base's normal force: baseImpactDamping,
+// BaseImpactDamping.H; GranularCollapseCase.H) gives a = 2 0.904 and a = 6 (below) at 16 across.
+//
+// The run-out measured (GranularCollapseCase.H, Deposit::bodyRunOut): the front of the connected
+// deposit, its last particle before the first gap of more than 2 dp along the floor.  Why: Lube
+// et al. (2004, 2005) and Lajeunesse et al. (2005) measure L_inf at the front of the continuous
+// deposit; a particle of 2.5-5 mm (five to ten grains) that slid ahead of it on its own is not
+// part of it.  The furthest particle's edge (Deposit::runOut, the measure of sessions 4-8) is
+// printed beside it, and asserted within 30%: it bounds the connected front from above (a lone
+// particle ahead), the connected measure from below (a tail broken by one gap), so the two
+// together say that the deposit does not end in a sparse tail that the 15% hides.
+//
+// The tolerance, 15%: the issue's.  Not tighter, because the laws are empirical fits whose
+// prefactor depends on the material (1.2 a for Lube et al.'s sands, 1.8 a for Lajeunesse et al.'s
+// glass beads; the data file has them from secondary sources), the model's sand is not theirs
+// (phi = 32 degrees, mu(I) constants of glass beads shifted to tan(phi)), and at 10-20 particles
+// across the run-outs still change by 5-15% with the resolution (docs/sedimentModel.md).
 #include "GranularCollapseCase.H"
 #include "SphTestCases.H"
 
 #include "core/FinaliseParameters.H"
+#include "physics/BaseImpactDamping.H"
 #include "physics/SedimentArtificialViscosity.H"
 #include "physics/WallFriction.H"
 
@@ -53,19 +75,22 @@ namespace
 {
 
 // Runs to 4 T and 5 T (T = sqrt(H0/g)), checks that the deposit is at rest and that no particle
-// was excluded, and returns the deposit at 5 T (the law's run-out and height are printed).
+// was excluded, and returns the deposit at 5 T (the law's run-out and height are printed, the
+// run-out by both measures: the connected deposit's, which the tests assert within 15%, and the
+// furthest particle's).
 Deposit collapseAgainst(const Collapse& c, double a, const char* law, double runOut, double height)
 {
     const CollapseRun r = runCollapse(c, {testBackend(), false});
     const Deposit& five = r.five;
-    std::cout << "a = " << a << ", " << std::lround(c.L0 / c.dp) << " particles across L0: run-out "
-              << five.runOut << " (" << law << " " << runOut << ", ratio " << five.runOut / runOut
-              << "), height " << five.height << " (" << law << " " << height << ", ratio "
-              << five.height / height << "), kinetic energy " << five.kineticEnergy
-              << " m^2/s^2, the front moved " << (five.runOut - r.four.runOut) * c.L0 / c.dp
-              << " dp from 4 T to 5 T; the connected deposit's run-out " << five.bodyRunOut
-              << " (ratio " << five.bodyRunOut / runOut << "), " << five.detached
-              << " particles beyond it (" << r.seconds << " s)\n";
+    std::cout << "a = " << a << ", " << std::lround(c.L0 / c.dp)
+              << " particles across L0: the connected deposit's run-out " << five.bodyRunOut << " ("
+              << law << " " << runOut << ", ratio " << five.bodyRunOut / runOut << "), "
+              << five.detached << " particles beyond it, the furthest particle's run-out "
+              << five.runOut << " (ratio " << five.runOut / runOut << "), height " << five.height
+              << " (" << law << " " << height << ", ratio " << five.height / height
+              << "), kinetic energy " << five.kineticEnergy << " m^2/s^2, the front moved "
+              << (five.runOut - r.four.runOut) * c.L0 / c.dp << " dp from 4 T to 5 T (" << r.seconds
+              << " s)\n";
     EXPECT_EQ(r.excluded, 0u);
     // At rest (GranularCollapseCase.H, atRest): the front moves by less than 1 dp between 4 T and
     // 5 T, and the kinetic energy per unit mass is below 1e-3 g H0 (the potential energy released
@@ -73,6 +98,17 @@ Deposit collapseAgainst(const Collapse& c, double a, const char* law, double run
     EXPECT_LT(std::fabs(five.runOut - r.four.runOut) * c.L0, c.dp);
     EXPECT_LT(five.kineticEnergy, 1e-3 * g * a * c.L0);
     return five;
+}
+
+// The run-out and the final height against the law: the connected deposit's run-out and the
+// height within 15% (the tolerance), the furthest particle's run-out within 30% (see the
+// head of the file: a tail or lone particles beyond the connected deposit of more than about 15%
+// of the law).
+void expectRunOutAndHeight(const Deposit& d, double runOutLaw, double heightLaw)
+{
+    EXPECT_NEAR(d.bodyRunOut / runOutLaw, 1.0, 0.15);
+    EXPECT_NEAR(d.runOut / runOutLaw, 1.0, 0.3);
+    EXPECT_NEAR(d.height / heightLaw, 1.0, 0.15);
 }
 
 #ifndef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
@@ -167,9 +203,8 @@ TEST(GranularCollapse, MuIGlassBeadsAspectRatio0p5FollowsLajeunesse2005)
     const double a = 0.5, runOutLaw = 1.8 * a, heightLaw = a;
     Collapse c = column(a, 10, runOutLaw);
     muIOnTheCoulombBase(c.params.phase[1], 20.9, std::tan(32.76 * pi / 180));
-    const Deposit d = collapseAgainst(c, a, "Lajeunesse 2005", runOutLaw, heightLaw);
-    EXPECT_NEAR(d.runOut / runOutLaw, 1.0, 0.15);
-    EXPECT_NEAR(d.height / heightLaw, 1.0, 0.15);
+    expectRunOutAndHeight(collapseAgainst(c, a, "Lajeunesse 2005", runOutLaw, heightLaw), runOutLaw,
+                          heightLaw);
 }
 
 // mu(I) with the sand's friction, mu_s = tan(32 deg), mu_2 = mu_s + tan(32.76 deg) - tan(20.9
@@ -184,9 +219,8 @@ TEST(GranularCollapse, MuISandAspectRatio0p5At16AcrossFollowsLube2005)
     const double a = 0.5;
     Collapse c = column(a, 16, lawRunOut(a));
     muIOnTheCoulombBase(c.params.phase[1], 32, 0);
-    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
-    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
-    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+    expectRunOutAndHeight(collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a)),
+                          lawRunOut(a), lawHeight(a));
 }
 
 // The static Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H): on the base
@@ -260,6 +294,45 @@ TEST(GranularCollapse, SedimentPairsTakeTheSedimentsArtificialViscosity)
     EXPECT_EQ(convertParameters<float>(wall).phase[1].wallArtificialAlpha, 0.02f);
 }
 
+// The base's impact damping (sphProperties baseImpactDamping, BaseImpactDamping.H): on the base
+// the normal part of the wall pairs' artificial acceleration (flagged as the base's, to be
+// counted in its normal force), on a side wall all of it; a normal part towards the base (not
+// one of an approaching pair's pushes) is dropped.  Exact arithmetic on hand cases (1e-12); the
+// flag is copied to float parameters.
+TEST(GranularCollapse, BaseImpactDampingKeepsTheNormalPartOnTheBase)
+{
+    const Vec3<double> down{0, 0, -g};
+    bool onBase = false;
+    auto near = [](const Vec3<double>& a, const Vec3<double>& b)
+    {
+        EXPECT_NEAR(a.x, b.x, 1e-12);
+        EXPECT_NEAR(a.y, b.y, 1e-12);
+        EXPECT_NEAR(a.z, b.z, 1e-12);
+    };
+    // Sliding along +x on the floor: the drag -3 dropped, the push 2 off the floor kept.
+    near(baseImpactDamping(Vec3<double>{-3, 0, 2}, Vec3<double>{0, 0, 5}, down, onBase), {0, 0, 2});
+    EXPECT_TRUE(onBase);
+    // A side wall (normal along x): all of it, not the base's.
+    near(baseImpactDamping(Vec3<double>{-3, 0, 2}, Vec3<double>{5, 0, 0}, down, onBase),
+         {-3, 0, 2});
+    EXPECT_FALSE(onBase);
+    // A base tilted by 30 degrees: the part along its normal n.
+    const double a30 = 30 * pi / 180;
+    const Vec3<double> n30{std::sin(a30), 0, std::cos(a30)};
+    const Vec3<double> push{-1, 0, 4};
+    near(baseImpactDamping(push, n30 * 3.0, down, onBase), n30 * dot(push, n30));
+    EXPECT_TRUE(onBase);
+    // Towards the base: nothing.
+    near(baseImpactDamping(Vec3<double>{1, 0, -2}, Vec3<double>{0, 0, 5}, down, onBase), {0, 0, 0});
+    Collapse c = column(0.5, 10, lawRunOut(0.5));
+    EXPECT_EQ(c.params.phase[1].baseImpactDamping, 0); // off by default
+    muIOnTheStaticCoulombBase(c.params.phase[1], 32);
+    finaliseParameters(c.params);
+    EXPECT_EQ(convertParameters<float>(c.params).phase[1].baseImpactDamping, 1);
+    // The model's wall pairs keep the sand's alpha.
+    EXPECT_EQ(c.params.phase[1].wallArtificialAlpha, c.params.alpha);
+}
+
 // The one model of session 8: mu(I) sand (as above) on the static Coulomb base, no artificial
 // viscosity on its wall pairs (GranularCollapseCase.H), against Lube et al. (2005).  Measured (5 T,
 // run-out and height over the law; docs/sedimentModel.md, "Granular collapse (session 8)"):
@@ -275,9 +348,8 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
     const double a = 0.5;
     Collapse c = column(a, 20, lawRunOut(a));
     muIOnTheStaticCoulombBase(c.params.phase[1], 32);
-    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
-    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
-    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+    expectRunOutAndHeight(collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a)),
+                          lawRunOut(a), lawHeight(a));
 }
 
 #endif
@@ -299,9 +371,8 @@ void muISandOnTheStaticCoulombBaseAt20Across(double a)
 {
     Collapse c = column(a, 20, lawRunOut(a));
     muIOnTheStaticCoulombBase(c.params.phase[1], 32);
-    const Deposit d = collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a));
-    EXPECT_NEAR(d.runOut / lawRunOut(a), 1.0, 0.15);
-    EXPECT_NEAR(d.height / lawHeight(a), 1.0, 0.15);
+    expectRunOutAndHeight(collapseAgainst(c, a, "Lube 2005", lawRunOut(a), lawHeight(a)),
+                          lawRunOut(a), lawHeight(a));
 }
 
 } // namespace

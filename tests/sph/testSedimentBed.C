@@ -273,7 +273,7 @@ void useSandModel(Parameters<double>& p, SandModel model)
         s.muIGrainDiameter = 0.5e-3;
         s.muIGrainDensity = 2650;
         s.wallFriction = WallFrictionModel::StaticCoulomb;
-        s.wallArtificialAlpha = 0;
+        s.baseImpactDamping = 1;
     }
 }
 
