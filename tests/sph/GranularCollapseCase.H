@@ -171,9 +171,9 @@ inline void muIOnTheCoulombBase(PhaseParameters<double>& s, double phiDegrees, d
 // wall pairs (session 7's model) its tangential part is a drag of order alpha c0 h beside the
 // Coulomb law, which shortened the a = 6 run-out (0.78 of the law at 16 across); without any
 // (session 8's, wallArtificialAlpha = 0) nothing damps a particle's approach to the base, the
-// grains of the thin front bounce and sink on the walls' pressure cushion with N below their
-// weight, decelerate at 0.4-0.6 g instead of tan(phi) g and slide away from the deposit (a = 2
-// at 16 across: three lone particles 0.45-0.8 L0 ahead, the connected deposit 0.715 of the law).
+// grains at the tip of the thin front sink into the walls' pressure cushion with N below their
+// weight, decelerate at 0.45 g instead of tan(phi) g = 0.62 g and slide away from the deposit (a =
+// 2 at 16 across: three lone particles 0.45-0.8 L0 ahead, the connected deposit 0.715 of the law).
 // Session 8's model: impactDamping = false (wallArtificialAlpha = 0); session 7's: the whole term
 // (impactDamping = false, wallArtificialAlpha = -1).
 inline void muIOnTheStaticCoulombBase(PhaseParameters<double>& s, double phiDegrees,

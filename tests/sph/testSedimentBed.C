@@ -245,8 +245,8 @@ Parameters<double> drySand(double dp, double c0, double phiDegrees, double muMax
 
 // The sand model of a slope test: the HBP sand of drySand on the viscous wall (the default), or
 // the one model of the collapses in testGranularCollapse.C, mu(I) sand on the static Coulomb base
-// without the artificial viscosity on its wall pairs (docs/sedimentModel.md, "Granular collapse
-// (session 7)" and "(session 8)").
+// with the wall pairs' artificial viscosity as the base's impact damping (docs/sedimentModel.md,
+// "Granular collapse (session 7)", "(session 8)" and "(session 9)").
 enum class SandModel
 {
     HbpViscousWall,
@@ -257,8 +257,9 @@ enum class SandModel
 // plus Jop et al.'s increment tan(32.76 deg) - tan(20.9 deg) (the engine's default), I0 = 0.279,
 // d = 0.5 mm, rho_s = 2650 kg/m^3 (the grains of the bulk density 0.6 x 2650), on the static
 // Coulomb base (sphProperties wallFriction staticCoulomb, WallFriction.H), the artificial
-// viscosity alpha = 0.1 on the sand's own pairs and none on its wall pairs (sphProperties
-// wallArtificialViscosity 0, SedimentArtificialViscosity.H: the base's friction is the static
+// viscosity alpha = 0.1 on the sand's own pairs and on its wall pairs, there as the base's
+// impact damping (sphProperties baseImpactDamping yes, BaseImpactDamping.H: on the base only its
+// normal part, counted in the base's normal force; the base's tangential friction is the static
 // Coulomb law alone).  The walls and the cap muMax stay those of each test's set-up (the wedge:
 // mDBC and 1000 Pa s as the collapses; the infinite slope: DBC and 100 Pa s, see there).
 void useSandModel(Parameters<double>& p, SandModel model)
@@ -453,10 +454,12 @@ TEST(SedimentBed, InfiniteSlopeFailsAtTheFrictionAngle)
 }
 
 // The same criteria and set-up (DBC floor, muMax = 100 Pa s) with the sediment model and base
-// law of the collapses (mu(I) sand on the static Coulomb base, no artificial viscosity on its
-// wall pairs, testGranularCollapse.C): measured at 30 degrees none yielded; at 34 degrees 99%
-// yielded, mean speed 0.37 m/s; at 42 degrees 100%, 1.09 m/s (4 s on one core; session 7's model,
-// alpha 0.1 on the wall pairs too: 97%, 0.36 m/s and 100%, 1.07 m/s).  With the collapses' mDBC
+// law of the collapses (mu(I) sand on the static Coulomb base, the wall pairs' artificial
+// viscosity as the base's impact damping, testGranularCollapse.C): measured at 30 degrees none
+// yielded; at 34 degrees 98.9% yielded, mean speed 0.38 m/s; at 42 degrees 100%, 1.09 m/s (4 s
+// on one core; session 8's model, no artificial viscosity on the wall pairs: 99%, 0.37 m/s and
+// 100%, 1.09 m/s; session 7's, the whole term on the wall pairs: 97%, 0.36 m/s and 100%, 1.07
+// m/s).  With the collapses' mDBC
 // floor and muMax = 1000 Pa s it does not pass (docs/sedimentModel.md, "Granular collapse (session
 // 7)"): with 1000 Pa s 10% of the sand at 30 degrees (one row's worth, presumably the top row,
 // where p and so mu(I) p are near 0) is flagged yielded, mean speed 3 mm/s, on either floor; on
@@ -606,12 +609,13 @@ TEST(SedimentBed, SteeperWedgeComesToRestAtTheFrictionAngle)
 }
 
 // The wedge with the one model of the collapses (testGranularCollapse.C): mu(I) sand on the
-// static Coulomb base without the artificial viscosity on its wall pairs, the same geometry,
-// walls and criteria.  Measured (dp = 5 mm, 20 dp high): the face at 29.87 degrees at 6 T and
-// 30.13 at 8 T (within 3 degrees of phi = 32, moving 0.26), the crest at 62% of its height, the
-// toe advanced 4.5 dp; 72 s on one core at a load average of 1.5 (session 7's model, alpha 0.1
-// on the wall pairs too: 29.9 and 30.2; with no artificial viscosity at all, 27.4 and 29.3,
-// moving 1.9 degrees: fails).  Not at a finer spacing (session 7, its model; this one not measured
+// static Coulomb base with the wall pairs' artificial viscosity as the base's impact damping, the
+// same geometry, walls and criteria.  Measured (dp = 5 mm, 20 dp high): the face at 31.13
+// degrees at 6 T and 30.51 at 8 T (within 3 degrees of phi = 32, moving 0.62), the crest at 62%
+// of its height, the toe advanced 4.5 dp; 97 s on one core at a load average of 3-4 (session 8's
+// model, no artificial viscosity on the wall pairs: 29.87 and 30.13; session 7's, the whole term
+// on the wall pairs: 29.9 and 30.2; with no artificial viscosity at all, 27.4 and 29.3, moving
+// 1.9 degrees: fails).  Not at a finer spacing (session 7, its model; this one not measured
 // there): at dp = 3.125 mm (32 dp high) 25.0 and 27.0 degrees, still moving; mu(I) sand on the
 // viscous wall 27.2 and 27.7, the default model of the test above 28.1 and 27.9: every model rests
 // lower at that spacing (docs/sedimentModel.md, "Granular collapse (session 7)").  The Coulomb base

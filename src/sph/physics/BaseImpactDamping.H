@@ -17,9 +17,17 @@
 // hits the floor does not rebound; its normal momentum is lost), which nothing else in the
 // model supplies: the walls' pressure term is a spring (the weakly compressible EOS), and the
 // viscous wall term's normal part carries the particle's own mu(I) p / |gammaDot|, near zero
-// for a grain ahead of the front.  Without it a particle that lands on the base bounces off
-// the pressure cushion (measured: docs/sedimentModel.md, "Granular collapse (session 9)").  So
-// on the base the normal part is kept, the tangential part left to the friction law.
+// for a grain ahead of the front.  Without it (session 8's model) the particles at the tip of a
+// thin front, squeezed between the layer and the floor as it settles, sink into the walls'
+// pressure cushion and slide on ahead of the deposit at 0.45 g where Coulomb's law on their
+// weight gives tan(32 deg) g = 0.62 g (docs/sedimentModel.md, "Granular collapse (session 9)").
+// So on the base the normal part is kept, the tangential part left to the friction law.
+//
+// And it is counted in the Coulomb law's normal force N: while the damping's push carries part of
+// a sinking particle's weight, the walls' pressure term alone is less than that weight, and the
+// bound tan(phi) N with it (measured: with the normal part applied but not counted in N the lone
+// particles slid at 0.25-0.4 g; counted, they decelerate at 0.6-1 g and stay within about 2 dp of
+// the deposit).
 //
 // The base: walls whose pressure acceleration on the particle is within 45 degrees of -g
 // (wallIsBase, WallFriction.H), the same walls as the Coulomb law's.
