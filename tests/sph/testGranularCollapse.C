@@ -35,9 +35,9 @@
 // tests (testGranularCollapseCuda).  Session 9: by the connected deposit's run-out (below) that
 // model's a = 2 run-out was 0.715 of the law at 16 across (three lone particles slid 0.45-0.8 L0
 // ahead: without any damping of their approach to the base they sank into the walls' pressure
-// cushion, with a normal force below their weight, and slid on at 0.4-0.6 g instead of
-// tan(phi) g), and a = 6 0.838; the wall pairs' artificial viscosity back as the base's impact
-// damping (its normal part only, counted in the base's normal force: baseImpactDamping,
+// cushion, with a normal force below their weight, and slid on at 0.45 g instead of
+// tan(phi) g = 0.62 g), and a = 6 0.838; the wall pairs' artificial viscosity back as the base's
+// impact damping (its normal part only, counted in the base's normal force: baseImpactDamping,
 // BaseImpactDamping.H; GranularCollapseCase.H) gives a = 2 0.904 and a = 6 (below) at 16 across.
 //
 // The run-out measured (GranularCollapseCase.H, Deposit::bodyRunOut): the front of the connected
@@ -333,16 +333,17 @@ TEST(GranularCollapse, BaseImpactDampingKeepsTheNormalPartOnTheBase)
     EXPECT_EQ(c.params.phase[1].wallArtificialAlpha, c.params.alpha);
 }
 
-// The one model of session 8: mu(I) sand (as above) on the static Coulomb base, no artificial
-// viscosity on its wall pairs (GranularCollapseCase.H), against Lube et al. (2005).  Measured (5 T,
-// run-out and height over the law; docs/sedimentModel.md, "Granular collapse (session 8)"):
-// a = 0.5 at 10, 16 and 20 particles across 0.64, 0.80, 0.90 (height 1.00 at each); a = 2 at 10
-// across 1.06, 0.82, at 16 across 1.06, 0.89; a = 6 at 10 across 1.00, 1.00, at 16 across 0.92,
-// 1.085.  (Session 7's model, alpha on the wall pairs too: a = 0.5 0.65, 0.81, 0.92; a = 6 at 16
-// across 0.78.)  The run-out of the thin a = 0.5 front grows with the resolution: 20 across is
-// the coarsest at which it is within 15%, and the cheapest case that meets both numbers (a = 2
-// needs 16 across and 5-10 min, a = 6 16 min on one core), so CI runs a = 0.5 at 20 across: 46 s
-// on one core at a load average of 1.5 (60-172 s under more).
+// The one model of session 9: mu(I) sand (as above) on the static Coulomb base, the wall pairs'
+// artificial viscosity as the base's impact damping (GranularCollapseCase.H), against Lube et al.
+// (2005).  Measured (5 T, over the law: connected deposit's run-out, furthest particle's, height;
+// docs/sedimentModel.md, "Granular collapse (session 9)"): a = 0.5 at 16 across 0.953, 0.953,
+// 0.997 and at 20 across 0.914, 0.914, 0.999; a = 2 at 16 across 0.904, 0.9965, 0.865; a = 6 at
+// 16 across 0.886, 0.886, 1.130.  Session 8's model (no artificial viscosity on the wall
+// pairs): a = 0.5 at 20 across 0.904 (nothing beyond), height 0.999; a = 2 at 16 across 0.715,
+// 1.056, 0.887; a = 6 at 16 across 0.838, 0.917, 1.085.  The a = 0.5 run-out depends on the
+// resolution (0.64, 0.80 and 0.90 of the law at 10, 16 and 20 across with session 8's model) and
+// a = 2 and 6 need 16 across (3.5 and 16 min on one quiet core), so CI runs a = 0.5 at 20 across:
+// about 46 s on one quiet core (85-245 s at a load average of 3-8).
 TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFollowsLube2005)
 {
     const double a = 0.5;
@@ -355,15 +356,16 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 #endif
 
 #ifdef SCOUR_GRANULAR_COLLAPSE_GPU_RESOLUTION
-// The issue's six collapse numbers with the one model (mu(I) sand on the static Coulomb base, no
-// artificial viscosity on its wall pairs) at 20 particles across L0, on the GPU only
-// (testGranularCollapseCuda): on one CPU core a = 2 takes about 10 min and a = 6 about 40 min at
-// this resolution.  Each case as above: at rest by 5 T, no particle excluded, run-out and final
-// height within 15% of Lube et al. (2005) (a = 6: the branch 1.9 a^(2/3) for a > 2.3 and a^0.4
-// for a > 1.15).  Measured on the CPU: a = 0.5 at 20 across 0.90, 1.00; a = 2 and 6 at 16 across
-// 1.06, 0.89 and 0.92, 1.085 (docs/sedimentModel.md, "Granular collapse (session 8)"); a = 2 and 6
-// at 20 across not measured on the CPU (the a = 6 run-out fell from 1.00 at 10 across to 0.92 at
-// 16).
+// The issue's six collapse numbers with the one model (mu(I) sand on the static Coulomb base, the
+// wall pairs' artificial viscosity as the base's impact damping) at 20 particles across L0, on
+// the GPU only (testGranularCollapseCuda): on one CPU core a = 2 takes about 10 min and a = 6
+// about 40 min at this resolution.  Each case as above: at rest by 5 T, no particle excluded, the
+// connected deposit's run-out and the final height within 15% of Lube et al. (2005) (a = 6: the
+// branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15), the furthest particle's run-out within
+// 30%.  Measured on the CPU: a = 0.5 at 20 across 0.914, 0.914, 0.999; a = 2 and 6 at 16 across
+// 0.904, 0.9965, 0.865 and 0.886, 0.886, 1.130 (docs/sedimentModel.md, "Granular collapse
+// (session 9)"); a = 2 and 6 at 20 across not measured (the a = 2 height, 0.865 at 16 across, is
+// the number nearest its bound).
 namespace
 {
 
