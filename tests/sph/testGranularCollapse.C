@@ -364,8 +364,9 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 // branch 1.9 a^(2/3) for a > 2.3 and a^0.4 for a > 1.15), the furthest particle's run-out within
 // 30%.  Measured on the CPU: a = 0.5 at 20 across 0.914, 0.914, 0.999; a = 2 and 6 at 16 across
 // 0.904, 0.9965, 0.865 and 0.886, 0.886, 1.130 (docs/sedimentModel.md, "Granular collapse
-// (session 9)"); a = 2 and 6 at 20 across not measured (the a = 2 height, 0.865 at 16 across, is
-// the number nearest its bound).
+// (session 9)"); a = 2 at 20 across 0.934, 0.934, 0.884 (18 min on the CPU at a load of 4-5);
+// a = 6 at 20 across not measured (its height, 1.130 at 16 across, is the number nearest its
+// bound).
 namespace
 {
 
