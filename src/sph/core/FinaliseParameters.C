@@ -180,6 +180,7 @@ template <class Real> void finaliseParameters(Parameters<Real>& p)
     finalisePhases(p);
     p.h = p.coefh * p.dp;
     p.support = Real(2) * p.h;
+    p.support2 = p.support * p.support;
     p.B = p.c0 * p.c0 * p.rho0 / p.gamma;
     p.eta2 = Real(0.01) * p.h * p.h;
     p.kernelAlpha = kernelNormalisation(p.kernel, p.dimension, p.h);
@@ -290,6 +291,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     }
     d.h = To(s.h);
     d.support = To(s.support);
+    d.support2 = d.support * d.support; // the product in To, as finaliseParameters forms it
     d.B = To(s.B);
     d.eta2 = To(s.eta2);
     d.kernelAlpha = To(s.kernelAlpha);

@@ -249,6 +249,7 @@ template <class Real> struct Parameters
     // --- derived by finaliseParameters()
     Real h = Real(0);           // smoothing length
     Real support = Real(0);     // kernel support radius 2h
+    Real support2 = Real(0);    // support^2 in Real (the interaction's reciprocal path)
     Real B = Real(0);           // Tait constant c0^2 rho0 / gamma
     Real eta2 = Real(0);        // 0.01 h^2, the singularity guard of the viscous terms
     Real kernelAlpha = Real(0); // kernel normalisation for this dimension

@@ -92,6 +92,26 @@ template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
     return p.multiphase != 0 ? leanMultiphaseApplies(p) : leanInteractionApplies(p);
 }
 
+// Whether the reciprocal path (computeInteraction with Reciprocal = true, below) applies: the
+// lean paths, and multiphase only where no sediment phase selects a Coulomb wall friction
+// (WallFriction.H), whose separate wall sums that path leaves out.
+template <class Real> SPH_HD bool reciprocalPathApplies(const Parameters<Real>& p)
+{
+    if (!leanPathApplies(p))
+    {
+        return false;
+    }
+    for (int k = 0; p.multiphase != 0 && k < p.numPhases; ++k)
+    {
+        if (p.phase[k].kind == PhaseKind::Sediment &&
+            p.phase[k].wallFriction != WallFrictionModel::Viscous)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
 // KnownKinds = true (the CUDA backend's SCOUR_CUDA_WALL_SPLIT=2; the particles sorted by (cell,
 // wall), cellFluidEnd the end of each cell's fluid, neighbours/CellGrid.H): a fluid particle
 // walks each cell as two loops, its fluid [cellBegin, cellFluidEnd) and its walls
@@ -109,7 +129,16 @@ template <class Real> SPH_HD bool leanPathApplies(const Parameters<Real>& p)
 // approximate reciprocals (1 / rho_j, 1 / (r^2 + eta^2) shared by the time-step term and the
 // artificial viscosity, 1 / (rho_i + rho_j)) and an approximate square root
 // (ApproximateArithmetic.H; IEEE on the host).  Results within round-off of the default path's
-// (a few ulps a term), not bitwise.
+// (a few ulps a term), not bitwise.  Multiphase (session 9), the same for the sediment pairs'
+// divisions (the apparent-viscosity term's pair mean and its 1 / (rho_i rho_j (r^2 + eta^2)),
+// the seepage force's 1 / (rho_i rho_j): ApparentViscosityTerm.H, SeepageForce.H, from the
+// pair's 1 / rho_i, 1 / rho_j and 1 / (r^2 + eta^2)), and two changes of the code only: the
+// walk's bound support^2 read from the parameters (Parameters::support2, the same float: no
+// register held for it) and the Coulomb wall friction's sums (nine accumulators held through the
+// walk, the static base's second viscous term) left out, the runs that select it kept on the
+// default kernels (reciprocalPathApplies).  In the lean multiphase kernel at the 64-register cap
+// (sm_90, float, bench/sassBudget -regions) ptxas's spills fall from 270 / 276 B to 174 / 172 B,
+// a candidate from 31 to 24 instructions (docs/performance.md, session 9).
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
           class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
@@ -186,7 +215,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     // Cohesionless frictional sediment with a Coulomb base: the wall neighbours' viscous and
     // pressure accelerations, kept apart for the bound of WallFriction.H (the static base: also
     // their viscous term at the cap muMax, the force that holds the particle).
-    const bool wallFriction = sedimentI && phI.wallFriction != WallFrictionModel::Viscous &&
+    // (Not on the reciprocal multiphase path: reciprocalPathApplies.)
+    constexpr bool wallFrictionSums = !(Multiphase && reciprocal);
+    const bool wallFriction = wallFrictionSums && sedimentI &&
+                              phI.wallFriction != WallFrictionModel::Viscous &&
                               phI.yieldKappa == Real(0) && phI.yieldAlpha > Real(0);
     const bool staticBase = wallFriction && phI.wallFriction == WallFrictionModel::StaticCoulomb;
     Vec3<Real> viscousWall{0, 0, 0};
@@ -200,7 +232,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     // kind: NeighbourKind<0> (unknown: the type is read; the one loop of forEachNeighbour), <1>
     // (fluid) or <2> (wall) (KnownKinds: forEachNeighbourByKind).
     forEachNeighbourMaybeByKind<KnownKinds>(
-        i, v, g, cellFluidEnd, fluidI, p.support * p.support,
+        i, v, g, cellFluidEnd, fluidI, reciprocal ? p.support2 : p.support * p.support,
         [&](unsigned j, const Vec3<Real>& rij, Real rr, auto kind)
         {
             constexpr int knownKind = decltype(kind)::value;
@@ -273,9 +305,12 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             {
                 diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
             }
+            // 1 / (rho_i rho_j) on the reciprocal path: the pressure term's, the apparent
+            // viscosity's and the seepage force's.
+            const Real invRhoiRhoj = reciprocal ? invRhoi * invRhoj : Real(0);
             const Real pressureTerm =
                 reciprocal     ? (monaghanForm ? Pi / (rhoi * rhoi) + Pj * (invRhoj * invRhoj)
-                                               : (Pi + Pj) * (invRhoi * invRhoj))
+                                               : (Pi + Pj) * invRhoiRhoj)
                 : monaghanForm ? Pi / (rhoi * rhoi) + Pj / (rhoj * rhoj)
                                : (Pi + Pj) / (rhoi * rhoj);
             const Vec3<Real> pressureAcc = rij * (-massj * pressureTerm * F);
@@ -318,9 +353,14 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     // A wall neighbour carries the viscosity of i (ApparentViscosityTerm.H); the
                     // sphDict viscosity boundaryFactor scales it as it does the other wall terms.
                     const Real muj = fluidJ ? v.viscosity[j] : muI;
+                    const bool samePhase = fluidJ && phaseJ == phaseI;
                     const Vec3<Real> visc =
-                        apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2, uij,
-                                              p.sedimentPairs, fluidJ && phaseJ == phaseI) *
+                        (reciprocal
+                             ? apparentViscosityTermFromReciprocals(massj, muI, muj, F, rr, p.eta2,
+                                                                    invD, invRhoiRhoj, uij,
+                                                                    p.sedimentPairs, samePhase)
+                             : apparentViscosityTerm(massj, muI, rhoi, muj, rhoj, F, rr, p.eta2,
+                                                     uij, p.sedimentPairs, samePhase)) *
                         viscFactor;
                     if (wallFriction && !fluidJ)
                     {
@@ -330,8 +370,12 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                         {
                             // The wall term at muMax, with the guard of the wall term above.
                             stickWall +=
-                                apparentViscosityTerm(massj, phI.muMax, rhoi, phI.muMax, rhoj, F,
-                                                      rr, p.eta2, uij, p.sedimentPairs, false) *
+                                (reciprocal ? apparentViscosityTermFromReciprocals(
+                                                  massj, phI.muMax, phI.muMax, F, rr, p.eta2, invD,
+                                                  invRhoiRhoj, uij, p.sedimentPairs, false)
+                                            : apparentViscosityTerm(massj, phI.muMax, rhoi,
+                                                                    phI.muMax, rhoj, F, rr, p.eta2,
+                                                                    uij, p.sedimentPairs, false)) *
                                 viscFactor;
                         }
                     }
@@ -366,7 +410,9 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                                                  : p.phase[phaseJ].seepageCoefficient;
                         if (K > Real(0))
                         {
-                            acc += seepageTerm(massj, rhoi, rhoj, K, W, uij);
+                            acc += reciprocal
+                                       ? seepageTermFromReciprocal(massj, invRhoiRhoj, K, W, uij)
+                                       : seepageTerm(massj, rhoi, rhoj, K, W, uij);
                         }
                     }
                 }

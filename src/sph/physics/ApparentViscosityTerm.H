@@ -52,6 +52,7 @@
 #include "core/HostDevice.H"
 #include "core/Parameters.H"
 #include "core/Vec3.H"
+#include "kernels/ApproximateArithmetic.H"
 
 #include <cmath>
 
@@ -95,6 +96,34 @@ SPH_HD Vec3<Real> apparentViscosityTerm(Real massj, Real mui, Real rhoi, Real mu
     const Real mu = series && samePhase ? seriesViscosity(mui, muj) : pairViscosity(mui, muj);
     const Real guarded = series ? (rr > eta2 ? rr : eta2) : rr + eta2;
     const Real c = massj * Real(2) * mu * F * rr / (rhoi * rhoj * guarded);
+    return uij * c;
+}
+
+// The same term on the interaction's reciprocal path (computeInteraction with Reciprocal = true,
+// kernels/ApproximateArithmetic.H): its divisions as multiplies by reciprocals.  The caller holds
+// invRhoiRhoj = (1 / rho_i)(1 / rho_j) (the pressure term's) and invD = 1 / (r^2 + eta^2) (the
+// viscous time-step term's), which is the Harmonic form's guard, so that this form takes one
+// approximate reciprocal of its own, the harmonic mean's 1 / (mu_i + mu_j); the Series form adds
+// the reciprocal of its floor max(r^2, eta^2) (and keeps the IEEE operations of its series mean,
+// seriesViscosity, a rarely chosen form).  On the host and in double the reciprocals are IEEE
+// divisions: within an ulp or two of apparentViscosityTerm.
+template <class Real> SPH_HD Real pairViscosityFromReciprocal(Real mui, Real muj)
+{
+    const Real sum = mui + muj;
+    return sum > Real(0) ? Real(2) * mui * muj * approximateReciprocal(sum) : Real(0);
+}
+
+template <class Real>
+SPH_HD Vec3<Real> apparentViscosityTermFromReciprocals(Real massj, Real mui, Real muj, Real F,
+                                                       Real rr, Real eta2, Real invD,
+                                                       Real invRhoiRhoj, const Vec3<Real>& uij,
+                                                       SedimentViscousPairs form, bool samePhase)
+{
+    const bool series = form == SedimentViscousPairs::Series;
+    const Real mu =
+        series && samePhase ? seriesViscosity(mui, muj) : pairViscosityFromReciprocal(mui, muj);
+    const Real invGuarded = series ? approximateReciprocal(rr > eta2 ? rr : eta2) : invD;
+    const Real c = massj * Real(2) * mu * F * rr * (invRhoiRhoj * invGuarded);
     return uij * c;
 }
 

@@ -19,4 +19,13 @@ SPH_HD Vec3<Real> seepageTerm(Real massj, Real rhoi, Real rhoj, Real K, Real W,
     return uij * (-massj * K * W / (rhoi * rhoj));
 }
 
+// The same term on the interaction's reciprocal path (computeInteraction with Reciprocal = true):
+// invRhoiRhoj = (1 / rho_i)(1 / rho_j), the pressure term's, for the division.
+template <class Real>
+SPH_HD Vec3<Real> seepageTermFromReciprocal(Real massj, Real invRhoiRhoj, Real K, Real W,
+                                            const Vec3<Real>& uij)
+{
+    return uij * (-massj * K * W * invRhoiRhoj);
+}
+
 } // namespace scour::sph

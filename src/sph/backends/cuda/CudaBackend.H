@@ -136,7 +136,9 @@ public:
     // (SCOUR_CUDA_RECIPROCAL=1; default off, taken before the fast-division kernels).  Results
     // within round-off of the default kernels', not bitwise.
     void setReciprocal(bool on) { reciprocalAllowed_ = on; }
-    bool reciprocal() const; // the reciprocal kernels are taken (allowed, float, lean path)
+    // The reciprocal kernels are taken: allowed, float, the lean path, no Coulomb wall friction
+    // (reciprocalPathApplies).
+    bool reciprocal() const;
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall

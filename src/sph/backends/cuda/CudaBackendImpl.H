@@ -1877,7 +1877,9 @@ template <class Real> bool CudaBackend<Real>::lean() const
 
 template <class Real> bool CudaBackend<Real>::reciprocal() const
 {
-    return reciprocalAllowed_ && sizeof(Real) == sizeof(float) && lean();
+    // reciprocalPathApplies: not with a Coulomb wall friction (the default kernels then).
+    return reciprocalAllowed_ && sizeof(Real) == sizeof(float) && lean() &&
+           reciprocalPathApplies(params_);
 }
 
 template <class Real> bool CudaBackend<Real>::fastDivision() const
