@@ -11,6 +11,8 @@ scour_add_gtest(testLeanInteraction LABELS unit SOURCES testLeanInteraction.C LI
 target_include_directories(testLeanInteraction PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 scour_add_gtest(testWallSplit LABELS unit SOURCES testWallSplit.C LIBS sph)
 target_include_directories(testWallSplit PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+scour_add_gtest(testReciprocalPath LABELS unit SOURCES testReciprocalPath.C LIBS sph)
+target_include_directories(testReciprocalPath PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 scour_add_gtest(testSphEngine LABELS unit SOURCES testSphEngine.C LIBS sph)
 scour_add_gtest(testSphPhysics LABELS physics SOURCES testSphPhysics.C LIBS sph)
 scour_add_gtest(testSphRestart LABELS unit SOURCES testSphRestart.C LIBS sph)

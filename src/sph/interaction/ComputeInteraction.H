@@ -199,6 +199,24 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real invRho0Phase1 =
         Multiphase && Lean && p.numPhases > 1 ? Real(1) / p.phase[1].rho0 : Real(0);
 
+    // The reciprocal multiphase path: the pair's artificial-viscosity coefficient
+    // (SedimentArtificialViscosity.H) by the neighbour's kind and phase, once a particle (the
+    // same values; a select a pair instead of the phase's constants and sedimentPairArtificialAlpha
+    // at every pair: ~15 SASS instructions a pair fewer).
+    [[maybe_unused]] Real alphaWithPhase0 = 0, alphaWithPhase1 = 0, alphaWithWall = 0;
+    if constexpr (Multiphase && reciprocal)
+    {
+        const auto withPhase = [&](const PhaseParameters<Real>& phJ)
+        {
+            return sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
+                                               phJ.kind == PhaseKind::Sediment,
+                                               phJ.artificialAlpha);
+        };
+        alphaWithPhase0 = withPhase(p.phase[0]);
+        alphaWithPhase1 = withPhase(p.phase[1]);
+        alphaWithWall = sedimentI ? phI.wallArtificialAlpha : p.alpha;
+    }
+
     Vec3<Real> acc{0, 0, 0};
     Real continuity = 0; // sum_j V_j u_ij . grad_i W_ij
     Real diffusionSum = 0;
@@ -323,16 +341,26 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 Real piij;
                 if constexpr (Multiphase)
                 {
-                    const Real alphaJ = !sedimentJ ? p.alpha
-                                        : Lean     ? (phaseJ != 0 ? p.phase[1].artificialAlpha
-                                                                  : p.phase[0].artificialAlpha)
-                                                   : p.phase[phaseJ].artificialAlpha;
-                    const ArtificialViscosity<Real> pair{
-                        sedimentI && !fluidJ
-                            ? phI.wallArtificialAlpha
-                            : sedimentPairArtificialAlpha(p.alpha, sedimentI, phI.artificialAlpha,
-                                                          sedimentJ, alphaJ),
-                        p.h, p.eta2};
+                    Real alphaPair;
+                    if constexpr (Lean && reciprocal)
+                    {
+                        alphaPair = !fluidJ       ? alphaWithWall
+                                    : phaseJ != 0 ? alphaWithPhase1
+                                                  : alphaWithPhase0;
+                    }
+                    else
+                    {
+                        const Real alphaJ = !sedimentJ ? p.alpha
+                                            : Lean     ? (phaseJ != 0 ? p.phase[1].artificialAlpha
+                                                                      : p.phase[0].artificialAlpha)
+                                                       : p.phase[phaseJ].artificialAlpha;
+                        alphaPair = sedimentI && !fluidJ
+                                        ? phI.wallArtificialAlpha
+                                        : sedimentPairArtificialAlpha(p.alpha, sedimentI,
+                                                                      phI.artificialAlpha,
+                                                                      sedimentJ, alphaJ);
+                    }
+                    const ArtificialViscosity<Real> pair{alphaPair, p.h, p.eta2};
                     piij = reciprocal ? pair.piFromReciprocals(uDotR, invD, ci, cj,
                                                                approximateReciprocal(rhoi + rhoj))
                                       : pair.pi(uDotR, rr, ci, cj, rhoi, rhoj);

@@ -769,18 +769,36 @@ TEST(CudaBackend, SmallProfileMemoryAndPairCount)
 // The reciprocal path (setReciprocal, SCOUR_CUDA_RECIPROCAL=1; kernels/ApproximateArithmetic.H):
 // the divisions of a pair as multiplies by approximate reciprocals (PTX rcp.approx.ftz, at most
 // 1 ulp) and the square root as rr rsqrt(rr) (relative error 2^-22.9), the Wendland constant
-// once a particle.  Each pair term then moves by a few ulps (~5e-7 relative); the sums of a
+// once a particle; multiphase also the sediment pairs' divisions (the apparent-viscosity term,
+// the seepage force; session 9), the walk's bound from Parameters::support2, the pair's
+// artificial-viscosity coefficient selected from three held once a particle, and no Coulomb
+// wall-friction sums.  Each pair term then moves by a few ulps (~5e-7 relative); the sums of a
 // particle add ~270 terms whose magnitudes reach ~100 times the sum (the pressure terms cancel
 // to g), so a derivative moves by up to ~5e-5 of its component's largest magnitude: asserted
 // within 1e-4 after three Symplectic steps (and the sediment state's update, multiphase),
 // against the default kernels on the same card; a wrong reciprocal (e.g. 1 / rho_i for
 // 1 / rho_j) or a dropped term gives differences of order 1e-2 to 1.  The positions within
 // 1e-5 dp (the step's motion is ~1e-3 dp); the kernel taken is the reciprocal one.
-void reciprocalAgrees(bench::SphericDamBreak c, bool knownKinds)
+// Multiphase, the sediment particles' derivatives are also held against their own largest
+// magnitudes (the bed's terms, smaller than the water's impact, are not hidden in its scale),
+// and with `sedimentState` (a swirling velocity, MixedCellDamBreak.H: every viscous and seepage
+// term acts, the strain rates are physical rather than the round-off of a bed at rest, so the
+// viscosity they give is determined): each sediment particle's pore pressure and apparent
+// viscosity within 1e-3 of the field's largest magnitude (the state follows the strain sums, held
+// to 1e-4, through the rheology, whose d ln mu / d ln gammaDot is at most 1 in magnitude; a
+// dropped viscous or seepage term moves the bed's strain by order one) and its density within
+// 1e-6 relative (six steps of dt = 1e-4 s move it by ~1e-4 of itself).  On the host (IEEE
+// reciprocals) the two paths agree within 1e-5: tests/sph/testReciprocalPath.C.
+void reciprocalAgrees(bench::SphericDamBreak c, bool knownKinds, bool sedimentState = false)
 {
+    if (sedimentState)
+    {
+        mixCellsOfDamBreak(c);
+    }
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     ASSERT_TRUE(leanPathApplies(p));
+    ASSERT_TRUE(reciprocalPathApplies(p));
     const CellGridView<float> grid = makeCellGrid(p);
     gpu::CudaBackend<float> a, b;
     for (gpu::CudaBackend<float>* x : {&a, &b})
@@ -811,6 +829,52 @@ void reciprocalAgrees(bench::SphericDamBreak c, bool knownKinds)
     a.downloadParticles(pa);
     b.downloadParticles(pb);
     expectSameParticles(pa, pb, 1e-5 * c.params.dp);
+    if (!p.multiphase)
+    {
+        return;
+    }
+    ASSERT_EQ(pa.size(), accA.size());
+    std::vector<Real4<float>> sedA, sedB;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        if (isFluid(pa.type[i]) && phaseIndex(pa.type[i]) == 1)
+        {
+            sedA.push_back(accA[i]);
+            sedB.push_back(accB[i]);
+        }
+    }
+    ASSERT_GT(sedA.size(), 2000u);
+    EXPECT_EQ(rowsBeyondRoundOff(sedA, sedB, componentScales(sedB), 1e-4), 0u)
+        << "sediment derivatives beyond round-off of their own scale";
+    if (!sedimentState)
+    {
+        return;
+    }
+    ASSERT_EQ(pa.porePressure.size(), pa.size());
+    ASSERT_EQ(pb.apparentViscosity.size(), pb.size());
+    double poreScale = 0, muScale = 0;
+    for (std::size_t i = 0; i < pb.size(); ++i)
+    {
+        poreScale = std::max(poreScale, std::abs(pb.porePressure[i]));
+        muScale = std::max(muScale, std::abs(pb.apparentViscosity[i]));
+    }
+    EXPECT_GT(poreScale, 1000.0); // ~rho_w g H under the water column
+    EXPECT_GT(muScale, 1.0);
+    std::size_t stateBeyond = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        if (!(isFluid(pa.type[i]) && phaseIndex(pa.type[i]) == 1))
+        {
+            continue;
+        }
+        stateBeyond +=
+            std::abs(pa.porePressure[i] - pb.porePressure[i]) <= 1e-3 * poreScale &&
+                    std::abs(pa.apparentViscosity[i] - pb.apparentViscosity[i]) <= 1e-3 * muScale &&
+                    std::abs(pa.density[i] - pb.density[i]) <= 1e-6 * pb.density[i]
+                ? 0
+                : 1;
+    }
+    EXPECT_EQ(stateBeyond, 0u);
 }
 
 TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOff)
@@ -826,6 +890,37 @@ TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffWalkByKind)
 TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffMultiphase)
 {
     reciprocalAgrees(bench::makeSphericSedimentDamBreak(0.05), false);
+}
+
+// Session 9: the sediment pairs' terms acting (a swirl), on both walks.
+TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState)
+{
+    reciprocalAgrees(bench::makeSphericSedimentDamBreak(0.05), false, true);
+}
+
+TEST(CudaBackend, ReciprocalPathAgreesWithinRoundOffMultiphaseWalkByKind)
+{
+    reciprocalAgrees(bench::makeSphericSedimentDamBreak(0.05), true, true);
+}
+
+TEST(CudaBackend, ReciprocalPathIsNotTakenWithACoulombWallFriction)
+{
+    // The reciprocal multiphase kernels leave out the Coulomb wall friction's sums
+    // (reciprocalPathApplies): with it selected the backend keeps the default kernels.
+    bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
+    c.params.phase[1].wallFriction = WallFrictionModel::Coulomb;
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(leanPathApplies(p));
+    gpu::CudaBackend<float> a;
+    a.setReciprocal(true);
+    a.setParameters(p, makeCellGrid(p));
+    a.uploadParticles(c.particles);
+    EXPECT_TRUE(a.lean());
+    EXPECT_FALSE(a.reciprocal());
+    a.sortParticles();
+    a.computeInteraction();
+    EXPECT_EQ(a.kernelReport().find("reciprocals"), std::string::npos);
 }
 
 TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)

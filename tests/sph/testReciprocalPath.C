@@ -1,0 +1,213 @@
+// The interaction's reciprocal path (computeInteraction with Reciprocal = true: the CUDA
+// backend's SCOUR_CUDA_RECIPROCAL=1; kernels/ApproximateArithmetic.H) compiled for the host, where
+// its reciprocals are IEEE divisions: against the default path on the SPHERIC #2 dam break over
+// the saturated bed at dp = 0.05 m (bench/SphericDamBreak.H) with a swirling velocity
+// (MixedCellDamBreak.H) and arbitrary apparent viscosities and pore pressures, so that every term
+// of every pairing acts (water-water, water-sediment with the seepage force, sediment-sediment
+// and sediment-wall with the apparent-viscosity term, the pore-pressure sweep).  The two paths
+// differ in the rounding of the reformulated divisions only (a / (b c) against a (1/b)(1/c), the
+// Wendland constant -5 alpha / h^2 formed once): ~1 ulp a term, summed over ~270 terms whose
+// magnitudes reach ~100 times the sum, so ~1e-5 of a component's largest magnitude at most
+// (measured in session 8 for the other terms: 1.1e-6).  Asserted: every output within 1e-5 of its
+// component's largest magnitude, and, so that the tolerance is known to see the sediment terms,
+// the same comparison fails where the sediment's viscosities are halved in one of the two runs.
+// Also the path's conditions (reciprocalPathApplies) and Parameters::support2.
+
+#include "MixedCellDamBreak.H"
+#include "SphericDamBreak.H"
+#include "backends/cpu/CpuBackend.H"
+#include "core/FinaliseParameters.H"
+#include "interaction/ComputeInteraction.H"
+#include "neighbours/CellGrid.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace
+{
+
+using namespace scour::sph;
+
+// The outputs of one computeInteraction over every particle, flattened: accDrho (4), viscDt,
+// and multiphase the strain rate (6) and the sediment sums (4) of each particle.
+struct Outputs
+{
+    std::vector<std::array<double, 15>> rows;
+    std::vector<std::uint32_t> type;
+};
+
+// The dam break sorted by the CPU backend, then computeInteraction<Multiphase, lean,
+// cell-only walk, Reciprocal> for every particle on the host; muScale multiplies the sediment
+// particles' viscosities (the sensitivity check).
+template <bool Multiphase, bool Reciprocal>
+Outputs evaluate(const bench::SphericDamBreak& c, const Parameters<float>& p,
+                 const CellGridView<float>& grid, float muScale = 1)
+{
+    CpuBackend<float> backend;
+    backend.setParameters(p, grid);
+    backend.uploadParticles(c.particles);
+    backend.sortParticles();
+    ParticleSet ps;
+    backend.downloadParticles(ps);
+    const auto n = unsigned(ps.size());
+    std::vector<std::uint32_t> key(n), type(ps.type), begin(grid.numCells, 0),
+        end(grid.numCells, 0);
+    std::vector<Real4<float>> relPosMass(n), velRho(n), acc(n), sediment(n);
+    std::vector<float> viscDt(n), viscosity(n), porePressure(n);
+    std::vector<SymTensor<float>> strain(n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        Vec3<float> offset;
+        key[i] = splitPosition(ps.position[i], grid, offset);
+        relPosMass[i] = {offset.x, offset.y, offset.z, float(ps.mass[i])};
+        velRho[i] = {float(ps.velocity[i].x), float(ps.velocity[i].y), float(ps.velocity[i].z),
+                     float(ps.density[i])};
+        // Water 1e-3 Pa s; the sediment between 0.1 and 50 Pa s (its HBP range up to the cap
+        // muMax of the benchmark), so that the pair means see jumps of mu.
+        const bool sed = isFluid(type[i]) && phaseIndex(type[i]) == 1;
+        viscosity[i] = sed ? muScale * (0.1f + 8.3f * float(i % 7)) : 1e-3f;
+        porePressure[i] = 9810.0f * float(0.65 - ps.position[i].z);
+    }
+    for (unsigned i = 0; i < n; ++i)
+    {
+        markCellRange(i, key.data(), n, grid.numCells, begin.data(), end.data());
+    }
+    CellGridView<float> g = grid;
+    g.cellBegin = begin.data();
+    g.cellEnd = end.data();
+    ParticleView<float> v;
+    v.n = n;
+    v.relPosMass = relPosMass.data();
+    v.velRho = velRho.data();
+    v.type = type.data();
+    v.cellKey = key.data();
+    v.accDrho = acc.data();
+    v.viscDt = viscDt.data();
+    v.viscosity = Multiphase ? viscosity.data() : nullptr;
+    v.porePressure = Multiphase ? porePressure.data() : nullptr;
+    v.strain = Multiphase ? strain.data() : nullptr;
+    v.sediment = Multiphase ? sediment.data() : nullptr;
+    for (unsigned i = 0; i < n; ++i)
+    {
+        computeInteraction<Multiphase, true, false, Reciprocal>(i, v, g, p);
+    }
+    Outputs out;
+    out.type = type;
+    out.rows.resize(n);
+    for (unsigned i = 0; i < n; ++i)
+    {
+        const SymTensor<float>& s = strain[i];
+        out.rows[i] = {acc[i].x, acc[i].y,      acc[i].z,      acc[i].w,      viscDt[i],
+                       s.xx,     s.yy,          s.zz,          s.xy,          s.xz,
+                       s.yz,     sediment[i].x, sediment[i].y, sediment[i].z, sediment[i].w};
+        if (!Multiphase)
+        {
+            std::fill(out.rows[i].begin() + 5, out.rows[i].end(), 0.0);
+        }
+    }
+    return out;
+}
+
+// The rows (of the particles `of` selects) where some output differs from the other run's by
+// more than `relative` of that output's largest magnitude over those particles.
+template <class Select>
+std::size_t rowsBeyond(const Outputs& a, const Outputs& b, double relative, Select of)
+{
+    std::array<double, 15> scale{};
+    for (std::size_t i = 0; i < b.rows.size(); ++i)
+    {
+        for (std::size_t k = 0; of(b.type[i]) && k < scale.size(); ++k)
+        {
+            scale[k] = std::max(scale[k], std::abs(b.rows[i][k]));
+        }
+    }
+    std::size_t beyond = 0;
+    for (std::size_t i = 0; i < a.rows.size(); ++i)
+    {
+        bool close = true;
+        for (std::size_t k = 0; of(a.type[i]) && k < scale.size(); ++k)
+        {
+            close = close && std::abs(a.rows[i][k] - b.rows[i][k]) <= relative * scale[k];
+        }
+        beyond += close ? 0 : 1;
+    }
+    return beyond;
+}
+
+const auto everyParticle = [](std::uint32_t) { return true; };
+const auto sedimentParticles = [](std::uint32_t t) { return isFluid(t) && phaseIndex(t) == 1; };
+
+TEST(ReciprocalPath, AgreesWithTheDefaultPathOnTheHostSinglePhase)
+{
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    mixCellsOfDamBreak(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(reciprocalPathApplies(p));
+    const CellGridView<float> grid = makeCellGrid(p);
+    const Outputs a = evaluate<false, true>(c, p, grid);
+    const Outputs b = evaluate<false, false>(c, p, grid);
+    ASSERT_GT(a.rows.size(), 20000u);
+    EXPECT_EQ(rowsBeyond(a, b, 1e-5, everyParticle), 0u);
+    EXPECT_GT(rowsBeyond(a, b, 0.0, everyParticle), 0u); // the reformulation does round apart
+}
+
+TEST(ReciprocalPath, AgreesWithTheDefaultPathOnTheHostMultiphase)
+{
+    bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
+    mixCellsOfDamBreak(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(reciprocalPathApplies(p));
+    ASSERT_EQ(p.sedimentPairs, SedimentViscousPairs::Harmonic);
+    ASSERT_GT(p.phase[1].seepageCoefficient, 0.0f); // the seepage force acts
+    const CellGridView<float> grid = makeCellGrid(p);
+    const Outputs a = evaluate<true, true>(c, p, grid);
+    const Outputs b = evaluate<true, false>(c, p, grid);
+    EXPECT_EQ(rowsBeyond(a, b, 1e-5, everyParticle), 0u);
+    EXPECT_EQ(rowsBeyond(a, b, 1e-5, sedimentParticles), 0u);
+    EXPECT_GT(rowsBeyond(a, b, 0.0, sedimentParticles), 0u);
+    // The sediment's viscous term is seen at that tolerance: halving the viscosities moves most
+    // sediment particles' derivatives beyond it.
+    const Outputs halved = evaluate<true, false>(c, p, grid, 0.5f);
+    EXPECT_GT(rowsBeyond(halved, b, 1e-5, sedimentParticles), 1000u);
+
+    // The Series form (its own floor max(r^2, eta^2) as a reciprocal, its IEEE series mean).
+    Parameters<float> series = p;
+    series.sedimentPairs = SedimentViscousPairs::Series;
+    const Outputs sa = evaluate<true, true>(c, series, grid);
+    const Outputs sb = evaluate<true, false>(c, series, grid);
+    EXPECT_EQ(rowsBeyond(sa, sb, 1e-5, everyParticle), 0u);
+    EXPECT_GT(rowsBeyond(sa, b, 1e-5, sedimentParticles), 1000u); // Series differs from Harmonic
+}
+
+TEST(ReciprocalPath, AppliesToTheLeanPathsWithoutACoulombWallFriction)
+{
+    Parameters<float> p = convertParameters<float>(bench::makeSphericSedimentDamBreak(0.05).params);
+    finaliseParameters(p);
+    EXPECT_TRUE(reciprocalPathApplies(p));
+    // The path leaves out the Coulomb wall friction's separate wall sums.
+    for (const WallFrictionModel m : {WallFrictionModel::Coulomb, WallFrictionModel::StaticCoulomb})
+    {
+        Parameters<float> friction = p;
+        friction.phase[1].wallFriction = m;
+        EXPECT_FALSE(reciprocalPathApplies(friction));
+    }
+    Parameters<float> general = p;
+    general.phase[1].gamma = 6; // not the lean multiphase path
+    EXPECT_FALSE(reciprocalPathApplies(general));
+    // support2 is the float product support * support that the other paths form, after
+    // finaliseParameters and after the conversion from double alike.
+    EXPECT_EQ(p.support2, p.support * p.support);
+    Parameters<double> d = bench::makeSphericSedimentDamBreak(0.05).params;
+    finaliseParameters(d);
+    const Parameters<float> f = convertParameters<float>(d);
+    EXPECT_EQ(f.support2, f.support * f.support);
+    EXPECT_EQ(d.support2, d.support * d.support);
+}
+
+} // namespace
