@@ -12,9 +12,10 @@
 // densely (12 a body to read a buffer entry back and recompute r): per row of 5 cells (the most
 // pairs of any lane in the row) and over the whole walk (the most of any lane: the bound).
 // Weights (SASS of the lean single-phase kernel, variant 2, sm_90): default and with the
-// reciprocal path (SCOUR_CUDA_RECIPROCAL=1).
+// reciprocal path (SCOUR_CUDA_RECIPROCAL=1); with -sediment 1 those of the lean multiphase kernel
+// with its branches (a warp runs a branch where one of its lanes' pairs takes it; session 9).
 //
-// Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2]
+// Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2] [-knownKinds 0|1]
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
 //   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1).
 // Prints one line per weighting, MODEL ...
@@ -46,12 +47,19 @@ struct Weights
 {
     const char* name;
     double cell, candidate, earlyEnd, wallPair, fluidPair;
+    // Multiphase (bench/sassBudget -multiphase -regions): fluidPair is the common part of a fluid
+    // particle's pair, and these the branches a warp runs when one of its lanes' pairs takes
+    // them: a fluid neighbour (W, c_v), a pair with a sediment particle (the apparent-viscosity
+    // term), a sediment particle's fluid neighbour (the pore-pressure sweep), a water-sediment
+    // pair (the seepage force).
+    double fluidNeighbour = 0, sedimentPair = 0, pore = 0, seepage = 0;
 };
 
 struct Totals
 {
     double cells = 0, candidates = 0, pairs = 0, fluidLanes = 0, fluidLanePairs = 0;
     double cellSteps = 0, candidateSteps = 0, earlySteps = 0, wallBodies = 0, fluidBodies = 0;
+    double fluidNeighbourSteps = 0, sedimentPairSteps = 0, poreSteps = 0, seepageSteps = 0;
     double issued = 0;     // the warps' instructions (the union of the lanes' paths)
     double laneWork = 0;   // the lanes' own instructions, summed
     double rowBodies = 0;  // bodies a warp runs with the per-row compaction
@@ -59,6 +67,12 @@ struct Totals
 };
 
 constexpr double bufferWrite = 3, bufferRead = 12;
+
+// The benchmark's sediment is its phase 1 (SphericDamBreak.H).
+bool sedimentType(std::uint32_t type)
+{
+    return isFluid(type) && phaseIndex(type) == 1;
+}
 
 bool inGrid(int kx, int ky, int kz, const CellGridView<float>& g)
 {
@@ -142,6 +156,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                     for (std::uint32_t k = 0; k < longest; ++k)
                     {
                         bool early = false, wallBody = false, fluidBody = false;
+                        bool fluidJ = false, sedimentPair = false, pore = false, seepage = false;
                         for (unsigned l = 0; l < lanes; ++l)
                         {
                             const std::uint32_t j = lb[l] + k;
@@ -167,6 +182,13 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                             t.pairs += 1;
                             if (fluid[l])
                             {
+                                const bool fj = isFluid(w.type[j]);
+                                const bool si = sedimentType(w.type[i]);
+                                const bool sj = fj && sedimentType(w.type[j]);
+                                fluidJ = fluidJ || fj;
+                                sedimentPair = sedimentPair || si || sj;
+                                pore = pore || (si && fj);
+                                seepage = seepage || (fj && si != sj);
                                 fluidBody = true;
                                 rowFluid[l] += 1;
                                 t.fluidLanePairs += 1;
@@ -182,6 +204,10 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                         t.earlySteps += early ? 1 : 0;
                         t.wallBodies += wallBody ? 1 : 0;
                         t.fluidBodies += fluidBody ? 1 : 0;
+                        t.fluidNeighbourSteps += fluidJ ? 1 : 0;
+                        t.sedimentPairSteps += sedimentPair ? 1 : 0;
+                        t.poreSteps += pore ? 1 : 0;
+                        t.seepageSteps += seepage ? 1 : 0;
                     }
                 }
                 double mostFluid = 0, mostWall = 0;
@@ -201,7 +227,9 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
     }
     t.issued = t.cellSteps * wt.cell + t.candidateSteps * wt.candidate +
                t.earlySteps * wt.earlyEnd + t.wallBodies * wt.wallPair +
-               t.fluidBodies * wt.fluidPair;
+               t.fluidBodies * wt.fluidPair + t.fluidNeighbourSteps * wt.fluidNeighbour +
+               t.sedimentPairSteps * wt.sedimentPair + t.poreSteps * wt.pore +
+               t.seepageSteps * wt.seepage;
     return t;
 }
 
@@ -211,6 +239,7 @@ int main(int argc, char** argv)
 {
     double dp = 0.01;
     int sediment = 0, sortOrder = 0;
+    bool knownKinds = false;
     for (int a = 1; a + 1 < argc; a += 2)
     {
         const std::string opt = argv[a];
@@ -226,10 +255,15 @@ int main(int argc, char** argv)
         {
             sortOrder = std::atoi(argv[a + 1]);
         }
+        else if (opt == "-knownKinds")
+        {
+            knownKinds = std::atoi(argv[a + 1]) != 0;
+        }
         else
         {
-            std::fprintf(stderr, "warpIssueModel: unknown option %s (-dp, -sediment, -order)\n",
-                         opt.c_str());
+            std::fprintf(
+                stderr, "warpIssueModel: unknown option %s (-dp, -sediment, -order, -knownKinds)\n",
+                opt.c_str());
             return 1;
         }
     }
@@ -250,10 +284,40 @@ int main(int argc, char** argv)
     const double n = double(w.key.size());
     const double warps = std::ceil(n / 32.0);
     // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
-    // understate the pair bodies (the multiphase ones are 2-3x longer).
-    const Weights weights[2] = {{"default", 18, 24, 8, 87, 229},
-                                {"reciprocal", 18, 27, 8, 47, 135}};
-    for (const Weights& wt : weights)
+    // understate the pair bodies (the multiphase ones are 2-3x longer): -sediment 1 takes those
+    // of the lean multiphase kernel, variant 2 (64 registers) and variant 1 (80), the cell walk
+    // (bench/sassBudget -multiphase [-reciprocal] -minBlocks 8|6 -regions, 2026-12-14): the
+    // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
+    // instructions ptxas placed under a guard predicate counted in the common part (if-converted:
+    // issued by every pair), "lo" with them in their branches (predicated inside a branch the
+    // warp skips); the truth lies between.  The cell (18) and early-end (8) weights are the
+    // single-phase kernel's.
+    const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
+                                              {"reciprocal", 18, 27, 8, 47, 135}};
+    const std::vector<Weights> multiphase = {
+        {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
+        {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
+        {"mp-reciprocal-s8-v2-hi", 18, 34, 8, 44, 246, 7, 91, 3, 25},
+        {"mp-reciprocal-s8-v2-lo", 18, 34, 8, 44, 197, 15, 107, 18, 33},
+        {"mp-reciprocal-s9-v2-hi", 18, 27, 8, 42, 230, 7, 24, 4, 5},
+        {"mp-reciprocal-s9-v2-lo", 18, 27, 8, 42, 184, 15, 35, 19, 17},
+        {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
+        {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
+        {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
+        {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17}};
+    // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
+    // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
+    // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
+    const std::vector<Weights> multiphaseByKind = {
+        {"mp-kk-default-v2-hi", 18, 29, 8, 77, 319, 7, 51, 3, 26},
+        {"mp-kk-default-v2-lo", 18, 29, 8, 77, 281, 15, 57, 20, 33},
+        {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
+        {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
+        {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
+        {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18}};
+    for (const Weights& wt : sediment == 0 ? singlePhase
+                             : knownKinds  ? multiphaseByKind
+                                           : multiphase)
     {
         const Totals t = count(w, order, g, support2, wt);
         const double walk = t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
@@ -261,14 +325,18 @@ int main(int argc, char** argv)
                     "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
                     "%.1f candidate steps, %.1f early ends, %.1f wall bodies, %.1f fluid bodies: "
                     "%.0f instructions a warp (%.4g in all), lanes' own work %.0f a particle "
-                    "(%.1f lanes active); compacting a row %.0f a warp, the whole walk %.0f\n",
+                    "(%.1f lanes active); compacting a row %.0f a warp, the whole walk %.0f; "
+                    "multiphase branches a warp: %.1f fluid neighbour, %.1f sediment pair, %.1f "
+                    "pore, %.1f seepage\n",
                     wt.name, dp, sediment, sortOrder, t.cells / n, t.candidates / n, t.pairs / n,
                     t.fluidLanePairs / std::max(1.0, t.fluidLanes), t.cellSteps / warps,
                     t.candidateSteps / warps, t.earlySteps / warps, t.wallBodies / warps,
                     t.fluidBodies / warps, t.issued / warps, t.issued, t.laneWork / n,
                     t.laneWork / t.issued,
                     (walk + t.earlySteps * wt.earlyEnd + t.rowBodies) / warps,
-                    (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps);
+                    (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
+                    t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
+                    t.seepageSteps / warps);
     }
     return 0;
 }
