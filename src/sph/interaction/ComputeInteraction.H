@@ -132,13 +132,15 @@ template <class Real> SPH_HD bool reciprocalPathApplies(const Parameters<Real>& 
 // (a few ulps a term), not bitwise.  Multiphase (session 9), the same for the sediment pairs'
 // divisions (the apparent-viscosity term's pair mean and its 1 / (rho_i rho_j (r^2 + eta^2)),
 // the seepage force's 1 / (rho_i rho_j): ApparentViscosityTerm.H, SeepageForce.H, from the
-// pair's 1 / rho_i, 1 / rho_j and 1 / (r^2 + eta^2)), and two changes of the code only: the
+// pair's 1 / rho_i, 1 / rho_j and 1 / (r^2 + eta^2)), and three changes of the code only: the
 // walk's bound support^2 read from the parameters (Parameters::support2, the same float: no
-// register held for it) and the Coulomb wall friction's sums (nine accumulators held through the
-// walk, the static base's second viscous term) left out, the runs that select it kept on the
-// default kernels (reciprocalPathApplies).  In the lean multiphase kernel at the 64-register cap
-// (sm_90, float, bench/sassBudget -regions) ptxas's spills fall from 270 / 276 B to 174 / 172 B,
-// a candidate from 31 to 24 instructions (docs/performance.md, session 9).
+// register held for it), the pair's artificial-viscosity coefficient selected from three values
+// formed once a particle (the same values), and the Coulomb wall friction's sums (nine
+// accumulators held through the walk, the static base's second viscous term) left out, the runs
+// that select it kept on the default kernels (reciprocalPathApplies).  In the lean multiphase
+// kernel at the 64-register cap (sm_90, float, bench/sassBudget -regions) ptxas's spills fall
+// from 270 / 276 B to 180 / 176 B, a candidate from 31 to 24 instructions, the pair's common part
+// from 246 to 230 (docs/performance.md, session 9).
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
           class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
@@ -202,7 +204,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     // The reciprocal multiphase path: the pair's artificial-viscosity coefficient
     // (SedimentArtificialViscosity.H) by the neighbour's kind and phase, once a particle (the
     // same values; a select a pair instead of the phase's constants and sedimentPairArtificialAlpha
-    // at every pair: ~15 SASS instructions a pair fewer).
+    // at every pair: ~12 SASS instructions a pair fewer).
     [[maybe_unused]] Real alphaWithPhase0 = 0, alphaWithPhase1 = 0, alphaWithWall = 0;
     if constexpr (Multiphase && reciprocal)
     {
@@ -397,13 +399,10 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                         if (staticBase)
                         {
                             // The wall term at muMax, with the guard of the wall term above.
+                            // (Never on the reciprocal path: wallFrictionSums.)
                             stickWall +=
-                                (reciprocal ? apparentViscosityTermFromReciprocals(
-                                                  massj, phI.muMax, phI.muMax, F, rr, p.eta2, invD,
-                                                  invRhoiRhoj, uij, p.sedimentPairs, false)
-                                            : apparentViscosityTerm(massj, phI.muMax, rhoi,
-                                                                    phI.muMax, rhoj, F, rr, p.eta2,
-                                                                    uij, p.sedimentPairs, false)) *
+                                apparentViscosityTerm(massj, phI.muMax, rhoi, phI.muMax, rhoj, F,
+                                                      rr, p.eta2, uij, p.sedimentPairs, false) *
                                 viscFactor;
                         }
                     }
