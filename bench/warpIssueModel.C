@@ -290,8 +290,9 @@ int main(int argc, char** argv)
     // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
     // instructions ptxas placed under a guard predicate counted in the common part (if-converted:
     // issued by every pair), "lo" with them in their branches (predicated inside a branch the
-    // warp skips); the truth lies between.  The cell (18) and early-end (8) weights are the
-    // single-phase kernel's.
+    // warp skips); the truth lies between.  "jumps": each instruction placed by the jumps of its
+    // branch's `if` line (sassBudget's BRA targets; the central estimate).  The cell (18) and
+    // early-end (8) weights are the single-phase kernel's.
     const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
                                               {"reciprocal", 18, 27, 8, 47, 135}};
     const std::vector<Weights> multiphase = {
@@ -304,7 +305,12 @@ int main(int argc, char** argv)
         {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
         {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
         {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
-        {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17}};
+        {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17},
+        {"mp-default-v2-jumps", 18, 34, 8, 89, 322, 17, 120, 16, 28},
+        {"mp-reciprocal-s8-v2-jumps", 18, 34, 8, 44, 211, 16, 130, 16, 28},
+        {"mp-reciprocal-s9-v2-jumps", 18, 27, 8, 42, 191, 17, 33, 16, 13},
+        {"mp-default-v1-jumps", 18, 28, 8, 89, 312, 17, 114, 16, 28},
+        {"mp-reciprocal-s9-v1-jumps", 18, 26, 8, 42, 174, 16, 33, 15, 13}};
     // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
     // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
     // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
@@ -314,7 +320,10 @@ int main(int argc, char** argv)
         {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
         {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
         {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
-        {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18}};
+        {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
+        {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
+        {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
+        {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13}};
     for (const Weights& wt : sediment == 0 ? singlePhase
                              : knownKinds  ? multiphaseByKind
                                            : multiphase)
