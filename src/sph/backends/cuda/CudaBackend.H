@@ -103,16 +103,17 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default on since its tests passed on an H100,
-    // 2026-12-14; SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md, sessions 7 to 9): the
-    // sort orders by (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and
-    // DBC wall particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
-    // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
-    // order (fluid, then walls), so its sums change by round-off.
+    // The wall/fluid split of each cell's range (default off until the whole `cuda` suite has run
+    // with it on a GPU; its own tests passed on an H100, 2026-12-14; SCOUR_CUDA_WALL_SPLIT=1 or 2
+    // turns it on; docs/performance.md, sessions 7 to 9): the sort orders by (cell, wall), fluid
+    // first in each cell, as the CPU backend's setWallSplit, and DBC wall particles walk the fluid
+    // ranges only (InteractionKernel.H).  The walls' sums are bit-identical; a fluid particle meets
+    // the neighbours of a cell holding both kinds in another order (fluid, then walls), so its sums
+    // change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
-    // With the split, the lean interaction paths' walk by kind (default on; SCOUR_CUDA_WALL_SPLIT=1
-    // keeps the split without it): a fluid particle walks each cell's fluid and walls as two loops
+    // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
+    // off, as the split): a fluid particle walks each cell's fluid and walls as two loops
     // with the neighbour's kind known at compile time (ComputeInteraction.H, KnownKinds).  The same
     // pairs in the same order as the split's one loop; not the fast-division kernels.  On an H100
     // at dp 0.01 with the reciprocals: -4.6% single phase, -13% with the sediment bed (session 9).
@@ -132,10 +133,11 @@ public:
     void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
     bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
     // The lean kernels with the divisions of a pair as multiplies by approximate reciprocals and
-    // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only (default on since it
-    // took 17-19% off the step on an H100, 2026-12-14, docs/performance.md session 9;
-    // SCOUR_CUDA_RECIPROCAL=0 turns it off; taken before the fast-division kernels).  Results
-    // within round-off of the IEEE kernels', not bitwise.
+    // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only
+    // (SCOUR_CUDA_RECIPROCAL=1; default off until the whole `cuda` suite has run with it on a GPU:
+    // its own tests passed and it took 17-19% off the step on an H100, 2026-12-14,
+    // docs/performance.md session 9; taken before the fast-division kernels).  Results within
+    // round-off of the IEEE kernels', not bitwise.
     void setReciprocal(bool on) { reciprocalAllowed_ = on; }
     // The reciprocal kernels are taken: allowed, float, the lean path, no Coulomb wall friction
     // (reciprocalPathApplies).
@@ -199,9 +201,9 @@ private:
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool reciprocalAllowed_ = true;    // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
-    bool wallSplit_ = true;            // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
-    bool knownKinds_ = true;           // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
+    bool reciprocalAllowed_ = false;   // SCOUR_CUDA_RECIPROCAL=1: ReciprocalInteraction.H
+    bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
+    bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor

@@ -737,7 +737,7 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_RECIPROCAL"))
     {
-        // 0: the lean kernels with IEEE divisions (A/B); default: reciprocals (float only).
+        // 1: the lean kernels with reciprocals for the divisions of a pair (float only; A/B).
         reciprocalAllowed_ = std::atoi(env) != 0;
     }
     if constexpr (std::is_same_v<Real, float>)
@@ -752,8 +752,8 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
     {
-        // 0: sorted by cell only, 1: by (cell, wall), walls walk the fluid only; 2 (default):
-        // also the walk by kind (two loops a cell, the lean paths).
+        // 0 (default): sorted by cell only, 1: by (cell, wall), walls walk the fluid only;
+        // 2: also the walk by kind (two loops a cell, the lean paths).
         wallSplit_ = std::atoi(env) != 0;
         knownKinds_ = std::atoi(env) == 2;
     }
