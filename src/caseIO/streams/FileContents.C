@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <unistd.h>
 
 namespace scour
@@ -16,9 +17,19 @@ namespace scour
 
 namespace fs = std::filesystem;
 
+// A path that cannot even be examined (a component over NAME_MAX, a loop of links, no
+// permission) is a file that is not there: the throwing overloads of std::filesystem would
+// escape the callers' FatalIOError reports (found by fuzz_dictionary: #sincludeEtc of a 300-byte
+// name terminated the reader).
+static bool isRegularFile(const fs::path& file)
+{
+    std::error_code ec;
+    return fs::is_regular_file(file, ec);
+}
+
 bool fileOrGzExists(const fs::path& file)
 {
-    return fs::is_regular_file(file) || fs::is_regular_file(fs::path(file.string() + ".gz"));
+    return isRegularFile(file) || isRegularFile(fs::path(file.string() + ".gz"));
 }
 
 static bool isGzipped(const std::string& bytes)
@@ -88,10 +99,10 @@ static std::string gzipBytes(std::string_view bytes, const fs::path& file)
 FileContents readFileContents(const fs::path& file)
 {
     fs::path actual = file;
-    if (!fs::is_regular_file(actual))
+    if (!isRegularFile(actual))
     {
         const fs::path gz(file.string() + ".gz");
-        if (fs::is_regular_file(gz))
+        if (isRegularFile(gz))
         {
             actual = gz;
         }

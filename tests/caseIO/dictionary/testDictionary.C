@@ -566,6 +566,22 @@ TEST(Dictionary, IncludesRememberTheirFile)
     // A missing #include (not #sinclude) is an error at its line.
     writeText(dir / "system" / "main3", "a 1;\n\n#include \"missing\"\n");
     EXPECT_THROW(Dictionary::read(dir / "system" / "main3"), FatalIOError);
+    // A name the file system cannot even examine (a component over NAME_MAX, 255 bytes on
+    // Linux) is a missing file: an error at its line for #include, skipped for #sinclude, never
+    // an escaping std::filesystem exception (found by fuzz_dictionary).
+    const std::string tooLong(300, 'T');
+    writeText(dir / "system" / "main4", "a 1;\n#include \"" + tooLong + "\"\n");
+    try
+    {
+        Dictionary::read(dir / "system" / "main4");
+        ADD_FAILURE();
+    }
+    catch (const FatalIOError& e)
+    {
+        EXPECT_EQ(e.line(), 2);
+    }
+    writeText(dir / "system" / "main5", "a 1;\n#sincludeEtc \"" + tooLong + "\"\nb 2;\n");
+    EXPECT_EQ(Dictionary::read(dir / "system" / "main5").get<int>("b"), 2);
     fs::remove_all(dir);
 }
 
