@@ -3,9 +3,12 @@
 // DualSPHysics runs it for its GPU figures (anchors.md): closed tank 3.22 x 1 x 1 m, water column
 // 1.228 x 1 x 0.55 m against the x = 3.22 wall, a box obstacle 0.16 x 0.40 x 0.16 m on the floor
 // at x = 0.66, y = 0.30; three layers of fixed boundary particles (DBC), h = 2 dp, Wendland C2,
-// Symplectic, Fourtakas density diffusion delta = 0.1, artificial viscosity alpha = 0.05,
-// c0 = 20 sqrt(g H).  Built with the engine's set-up helpers (setup/LatticeFill.H).
-// At dp = 0.01 m: about 1.13 M particles (DualSPHysics: 1 116 258).
+// Symplectic, Fourtakas density diffusion delta = 0.1, c0 = 20 sqrt(g H), and the artificial
+// viscosity of issue 7: alpha = 0.05 with 0.1 against the walls at dp = 0.01 and coarser, 0.1 with
+// 0.2 against the walls at the finer resolutions (dp = 0.006); the wall value as the sphDict
+// viscosity boundaryFactor 2 (DualSPHysics' ViscoBoundFactor), which costs the kernels nothing.
+// Built with the engine's set-up helpers (setup/LatticeFill.H). At dp = 0.01 m: about 1.13 M
+// particles (DualSPHysics: 1 116 258).
 
 #include "core/Parameters.H"
 #include "core/ParticleSet.H"
@@ -44,7 +47,8 @@ inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = Ce
     p.gamma = 7;
     p.c0 = 20.0 * std::sqrt(9.81 * H);
     p.viscosity = ViscosityModel::Artificial;
-    p.alpha = 0.05;
+    p.alpha = dp > 0.008 ? 0.05 : 0.1;
+    p.viscosityBoundaryFactor = 2.0;
     p.diffusion = DensityDiffusionModel::Fourtakas;
     p.delta = 0.1;
     p.boundary = BoundaryModel::Dbc;

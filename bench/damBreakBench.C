@@ -17,7 +17,10 @@
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2|3 (default 2)]
-//                      [-prune 1|0] [-sediment 0|1]
+//                      [-prune 1|0] [-sediment 0|1] [-endTime T]
+// -endTime T: after the warm-up, step until the physical time reaches T s (the runs: 2 s at
+// dp 0.01, the first 0.5 s at dp 0.006) instead of -steps N; the figures are then those of the
+// whole run (medians over its steps), and its wall time is printed.
 
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
@@ -58,6 +61,7 @@ struct Options
     int variant = 2; // the CUDA backend's default
     bool prune = true;
     bool sediment = false;
+    double endTime = 0; // > 0: step to this physical time instead of `steps` steps
 };
 
 Options parse(int argc, char** argv)
@@ -106,6 +110,14 @@ Options parse(int argc, char** argv)
         else if (a == "-sediment")
         {
             o.sediment = std::atoi(v.c_str()) != 0;
+        }
+        else if (a == "-endTime")
+        {
+            o.endTime = std::atof(v.c_str());
+            if (!(o.endTime > 0 && o.endTime <= 10))
+            {
+                throw std::invalid_argument("damBreakBench: -endTime must lie in (0, 10] s");
+            }
         }
         else
         {
@@ -210,23 +222,32 @@ template <class Real> int run(const Options& o)
     const double cpuStart = processCpuSeconds();
     const auto start = std::chrono::steady_clock::now();
     auto last = start;
-    for (int s = 0; s < o.steps; ++s)
+    const double t0Physical = sim.time();
+    for (int s = 0; o.endTime > 0 ? sim.time() < o.endTime : s < o.steps; ++s)
     {
         sim.step();
         const auto now = std::chrono::steady_clock::now();
         ms.push_back(std::chrono::duration<double, std::milli>(now - last).count());
         last = now;
     }
+    const int timedSteps = std::max<int>(1, int(ms.size()));
     const double totalMs = std::chrono::duration<double, std::milli>(last - start).count();
-    const double cpuMsPerStep = (processCpuSeconds() - cpuStart) * 1e3 / o.steps;
+    const double cpuMsPerStep = (processCpuSeconds() - cpuStart) * 1e3 / timedSteps;
     const double med = median(ms);
-    const double mean = totalMs / o.steps;
+    const double mean = totalMs / timedSteps;
+    if (o.endTime > 0)
+    {
+        std::printf("  run to t = %.4f s: %d steps from t = %.4f s in %.1f s of wall time (mean "
+                    "%.3f ms/step)\n",
+                    sim.time(), timedSteps, t0Physical, totalMs * 1e-3, mean);
+    }
     const double active = double(sim.backend().particleCount());
     const double nsPerParticleStep = med * 1e6 / active;
 
     std::printf("  setup %.2f s; %d warm-up + %d timed steps, t = %.4f s, last dt %.3e s, "
                 "%zu excluded\n",
-                setupS, o.warmup, o.steps, sim.time(), sim.lastTimeStep(), sim.excluded().size());
+                setupS, o.warmup, timedSteps, sim.time(), sim.lastTimeStep(),
+                sim.excluded().size());
     std::printf("  ms/step: median %.3f, mean %.3f, min %.3f, max %.3f; steps/s %.1f; "
                 "ns per particle-step %.3f (DualSPHysics v5.4 on an H100: 5.17)\n",
                 med, mean, *std::min_element(ms.begin(), ms.end()),
@@ -238,7 +259,7 @@ template <class Real> int run(const Options& o)
     if (cuda != nullptr)
     {
         const gpu::CudaProfile p = cuda->profile();
-        const double steps = double(o.steps);
+        const double steps = double(timedSteps);
         splitN = p.neighbourMs / steps;
         splitI = p.interactionMs / steps;
         splitU = p.updateMs / steps;
@@ -280,7 +301,7 @@ template <class Real> int run(const Options& o)
     if (cpu != nullptr)
     {
         const CpuProfile p = cpu->profile();
-        const double steps = double(o.steps);
+        const double steps = double(timedSteps);
         splitN = p.neighbourMs / steps;
         splitI = p.interactionMs / steps;
         splitU = p.updateMs / steps;
@@ -306,13 +327,21 @@ template <class Real> int run(const Options& o)
                     "594 ms/step, 2.99 us, 0.070 G/s)\n",
                     pairs / active, gips, nsPerParticleStep * 1e-3);
     }
+    std::string runText;
+    if (o.endTime > 0)
+    {
+        char text[96];
+        std::snprintf(text, sizeof text, "  run to t=%.3f s: %d steps, %.1f s", sim.time(),
+                      timedSteps, totalMs * 1e-3);
+        runText = text;
+    }
     std::printf("BENCH damBreak %-4s %-6s dp %.4f  particles %9.0f  ms/step %8.3f  ns/p-step "
                 "%7.3f  steps/s %7.1f  Gint/s %6.2f  peak MiB %8.1f  B/p %6.1f  split(ms) "
-                "%.3f/%.3f/%.3f  variant %d prune %d%s%s\n",
+                "%.3f/%.3f/%.3f  variant %d prune %d%s%s%s\n",
                 o.device.c_str(), sizeof(Real) == 4 ? "float" : "double", o.dp, active, med,
                 nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
                 splitU, o.variant, o.prune ? 1 : 0, lean ? "  lean" : "",
-                o.sediment ? "  sediment" : "");
+                o.sediment ? "  sediment" : "", runText.c_str());
     return 0;
 }
 
