@@ -55,6 +55,84 @@ struct Weights
     double fluidNeighbour = 0, sedimentPair = 0, pore = 0, seepage = 0;
 };
 
+// Session 10: a buffer of C hits a lane (the hit's j and its cell offset, or its r_ij), the warp
+// flushing every lane's buffer when one lane may overflow: the flush runs the bodies m = 0, 1, ...
+// up to the fullest lane's count, each step issuing the fluid-fluid body where a lane's m-th entry
+// is one, the fluid-wall body (the walk by kind: its own code) and the wall's body likewise.
+// check: 0 a vote after every candidate step (flush when a lane is full), 1 a vote before every
+// cell (flush when a lane's count plus the cell's candidates may exceed C; the candidate loop
+// itself stays the lanes' own).  The costs (SASS estimates, to be counted by bench/sassBudget on
+// the kernel): write a hit's entry, a candidate step's vote (check 0), a cell's vote (check 1),
+// read an entry back (with r recomputed from j and the cell offset, or read as stored), a flush's
+// fixed cost.
+struct Buffered
+{
+    const char* name;
+    unsigned capacity;
+    int check;
+    double write, candidateVote, cellVote, read, flush;
+};
+
+const Buffered bufferedWalks[] = {
+    {"buf8-candidate-recompute", 8, 0, 4, 5, 0, 25, 10},
+    {"buf16-candidate-recompute", 16, 0, 4, 5, 0, 25, 10},
+    {"buf8-cell-recompute", 8, 1, 4, 0, 12, 25, 10},
+    {"buf16-cell-recompute", 16, 1, 4, 0, 12, 25, 10},
+    {"buf8-candidate-stored-r", 8, 0, 5, 5, 0, 9, 10},
+    {"buf16-candidate-stored-r", 16, 0, 5, 5, 0, 9, 10},
+    {"buf16-cell-stored-r", 16, 1, 5, 0, 12, 9, 10},
+    {"buf32-cell-recompute", 32, 1, 4, 0, 12, 25, 10},
+};
+constexpr unsigned numBuffered = sizeof(bufferedWalks) / sizeof(bufferedWalks[0]);
+
+// One lane's buffer: the kinds of its entries (0 fluid-fluid, 1 fluid-wall, 2 wall-fluid).
+struct LaneBuffers
+{
+    std::vector<std::vector<int>> entries;
+    double issued = 0, flushes = 0, bodySteps = 0, fluidBodySteps = 0;
+
+    // An entry: its kind in bits 0-1, then the multiphase branches its pair takes (bit 2 a fluid
+    // neighbour, 3 a sediment pair, 4 the pore-pressure sweep, 5 the seepage force).
+    void flush(const Buffered& b, const Weights& wt)
+    {
+        std::size_t most = 0;
+        for (const auto& e : entries)
+        {
+            most = std::max(most, e.size());
+        }
+        if (most == 0)
+        {
+            return;
+        }
+        flushes += 1;
+        issued += b.flush;
+        for (std::size_t m = 0; m < most; ++m)
+        {
+            bool kinds[3] = {false, false, false};
+            int branches = 0;
+            for (const auto& e : entries)
+            {
+                if (m < e.size())
+                {
+                    kinds[e[m] & 3] = true;
+                    branches |= e[m];
+                }
+            }
+            bodySteps += 1;
+            fluidBodySteps += kinds[0] || kinds[1] ? 1 : 0;
+            // The fluid-wall body of the walk by kind: the fluid body's weight (its own code).
+            issued += b.read + (kinds[0] ? wt.fluidPair : 0) + (kinds[1] ? wt.fluidPair : 0) +
+                      (kinds[2] ? wt.wallPair : 0) + ((branches & 4) ? wt.fluidNeighbour : 0) +
+                      ((branches & 8) ? wt.sedimentPair : 0) + ((branches & 16) ? wt.pore : 0) +
+                      ((branches & 32) ? wt.seepage : 0);
+        }
+        for (auto& e : entries)
+        {
+            e.clear();
+        }
+    }
+};
+
 struct Totals
 {
     double cells = 0, candidates = 0, pairs = 0, fluidLanes = 0, fluidLanePairs = 0;
@@ -64,6 +142,9 @@ struct Totals
     double laneWork = 0;   // the lanes' own instructions, summed
     double rowBodies = 0;  // bodies a warp runs with the per-row compaction
     double walkBodies = 0; // with the whole-walk compaction
+    // The buffered walks (bufferedWalks): instructions, flushes, body steps, fluid body steps.
+    double bufIssued[numBuffered] = {}, bufFlushes[numBuffered] = {};
+    double bufBodySteps[numBuffered] = {}, bufFluidBodySteps[numBuffered] = {};
 };
 
 constexpr double bufferWrite = 3, bufferRead = 12;
@@ -86,7 +167,7 @@ std::uint32_t cellIndex(int kx, int ky, int kz, const CellGridView<float>& g)
 }
 
 Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridView<float>& g,
-             float support2, const Weights& wt)
+             float support2, const Weights& wt, bool knownKinds)
 {
     const auto n = unsigned(w.key.size());
     Totals t;
@@ -98,6 +179,11 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
     {
         const unsigned lanes = std::min(warp, n - first);
         std::vector<double> walkFluid(lanes, 0), walkWall(lanes, 0);
+        std::vector<LaneBuffers> buf(numBuffered);
+        for (LaneBuffers& lb : buf)
+        {
+            lb.entries.assign(lanes, {});
+        }
         for (unsigned l = 0; l < lanes; ++l)
         {
             const unsigned i = order[first + l];
@@ -150,11 +236,33 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                     }
                     t.cellSteps += 1;
                     t.candidateSteps += longest;
+                    for (unsigned b = 0; b < numBuffered; ++b)
+                    {
+                        const Buffered& bw = bufferedWalks[b];
+                        if (bw.check != 1)
+                        {
+                            continue;
+                        }
+                        buf[b].issued += bw.cellVote;
+                        bool overflow = false;
+                        for (unsigned l = 0; l < lanes; ++l)
+                        {
+                            overflow = overflow ||
+                                       buf[b].entries[l].size() +
+                                               std::min<std::size_t>(le[l] - lb[l], bw.capacity) >
+                                           bw.capacity;
+                        }
+                        if (overflow)
+                        {
+                            buf[b].flush(bw, wt);
+                        }
+                    }
                     const Vec3<float> shift{float(dx) * g.cellSizeReal.x,
                                             float(dy) * g.cellSizeReal.y,
                                             float(dz) * g.cellSizeReal.z};
                     for (std::uint32_t k = 0; k < longest; ++k)
                     {
+                        std::vector<int> laneEntry(lanes, -1);
                         bool early = false, wallBody = false, fluidBody = false;
                         bool fluidJ = false, sedimentPair = false, pore = false, seepage = false;
                         for (unsigned l = 0; l < lanes; ++l)
@@ -190,6 +298,9 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                                 pore = pore || (si && fj);
                                 seepage = seepage || (fj && si != sj);
                                 fluidBody = true;
+                                laneEntry[l] = (knownKinds && !fj ? 1 : 0) | (fj ? 4 : 0) |
+                                               (si || sj ? 8 : 0) | (si && fj ? 16 : 0) |
+                                               (fj && si != sj ? 32 : 0);
                                 rowFluid[l] += 1;
                                 t.fluidLanePairs += 1;
                                 t.laneWork += wt.fluidPair;
@@ -197,8 +308,31 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                             else
                             {
                                 wallBody = true;
+                                laneEntry[l] = 2;
                                 rowWall[l] += 1;
                                 t.laneWork += wt.wallPair;
+                            }
+                        }
+                        // The buffered walks: a hit that ends early (j == i; wall-wall with the
+                        // one loop) is not written (the write's predicate).
+                        for (unsigned b = 0; b < numBuffered; ++b)
+                        {
+                            const Buffered& bw = bufferedWalks[b];
+                            buf[b].issued += wt.candidate + bw.write + bw.candidateVote;
+                            bool full = false;
+                            for (unsigned l = 0; l < lanes; ++l)
+                            {
+                                if (laneEntry[l] >= 0)
+                                {
+                                    buf[b].entries[l].push_back(laneEntry[l]);
+                                }
+                                full = full || buf[b].entries[l].size() >= bw.capacity;
+                            }
+                            if (full)
+                            {
+                                // check 1: a cell of more than C candidates, taken in pieces.
+                                buf[b].issued += bw.check == 1 ? bw.cellVote : 0;
+                                buf[b].flush(bw, wt);
                             }
                         }
                         t.earlySteps += early ? 1 : 0;
@@ -221,6 +355,14 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                 t.rowBodies +=
                     mostFluid * (wt.fluidPair + bufferRead) + mostWall * (wt.wallPair + bufferRead);
             }
+        for (unsigned b = 0; b < numBuffered; ++b)
+        {
+            buf[b].flush(bufferedWalks[b], wt);
+            t.bufIssued[b] += buf[b].issued;
+            t.bufFlushes[b] += buf[b].flushes;
+            t.bufBodySteps[b] += buf[b].bodySteps;
+            t.bufFluidBodySteps[b] += buf[b].fluidBodySteps;
+        }
         t.walkBodies +=
             *std::max_element(walkFluid.begin(), walkFluid.end()) * (wt.fluidPair + bufferRead) +
             *std::max_element(walkWall.begin(), walkWall.end()) * (wt.wallPair + bufferRead);
@@ -295,6 +437,19 @@ int main(int argc, char** argv)
     // early-end (8) weights are the single-phase kernel's.
     const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
                                               {"reciprocal", 18, 27, 8, 47, 135}};
+    // Session 10, single phase on the walk by kind (-knownKinds 1 -order 1), the reciprocal
+    // kernel at variant 2 (bench/sassBudget -reciprocal -knownKinds: a candidate 22 + 3, a fluid
+    // pair 126, a wall's 42), and the levers by their instruction cuts: (B) the neighbour's
+    // pressure and sound speed read from a per-particle array (-12 of the EOS, +3 for the 8-byte
+    // load and its address), (C) the density diffusion's per-particle constants (-8 of its 22).
+    const std::vector<Weights> singlePhaseByKind = {{"kk-reciprocal", 18, 25, 8, 42, 126},
+                                                    {"kk-reciprocal-B", 18, 25, 8, 42, 117},
+                                                    {"kk-reciprocal-C", 18, 25, 8, 42, 118},
+                                                    {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
+                                                    // (C) as implemented: the Taylor branch of
+                                                    // the hydrostatic difference only
+                                                    // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
+                                                    {"kk-reciprocal-taylor", 18, 25, 8, 40, 113}};
     const std::vector<Weights> multiphase = {
         {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
         {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
@@ -323,12 +478,19 @@ int main(int argc, char** argv)
         {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
         {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
         {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
-        {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13}};
-    for (const Weights& wt : sediment == 0 ? singlePhase
+        {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13},
+        // Session 10's levers on it: (B) the neighbour's EOS (16) from a per-particle array (+3),
+        // (C) the density diffusion's per-particle constants (-8 of ~30).
+        {"mp-kk-reciprocal-s9-v2-jumps-B", 18, 29, 8, 37, 180, 0, 32, 21, 13},
+        {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
+        // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
+        // -multiphase -knownKinds -reciprocal -taylor -regions.
+        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 184, 0, 32, 18, 14}};
+    for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
                              : knownKinds  ? multiphaseByKind
                                            : multiphase)
     {
-        const Totals t = count(w, order, g, support2, wt);
+        const Totals t = count(w, order, g, support2, wt, knownKinds);
         const double walk = t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
         std::printf("MODEL %s dp %g sediment %d order %d: per particle %.1f cells, %.1f "
                     "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
@@ -346,6 +508,15 @@ int main(int argc, char** argv)
                     (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
                     t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
                     t.seepageSteps / warps);
+        for (unsigned b = 0; b < numBuffered; ++b)
+        {
+            const double issued = t.cellSteps * wt.cell + t.bufIssued[b];
+            std::printf("BUFFERED %s %s: %.0f instructions a warp (%+.1f%% against the walk "
+                        "above), %.1f flushes, %.1f body steps (%.1f with a fluid body) a warp\n",
+                        wt.name, bufferedWalks[b].name, issued / warps,
+                        100.0 * (issued / t.issued - 1.0), t.bufFlushes[b] / warps,
+                        t.bufBodySteps[b] / warps, t.bufFluidBodySteps[b] / warps);
+        }
     }
     return 0;
 }

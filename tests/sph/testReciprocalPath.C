@@ -12,6 +12,10 @@
 // component's largest magnitude, and, so that the tolerance is known to see the sediment terms,
 // the same comparison fails where the sediment's viscosities are halved in one of the two runs.
 // Also the path's conditions (reciprocalPathApplies) and Parameters::support2.
+// Session 10: the density diffusion's Taylor branch only (computeInteraction's TaylorDiffusion,
+// the CUDA backend's SCOUR_CUDA_TAYLOR_DIFFUSION=1) gives the reciprocal path's outputs bit for
+// bit where taylorDiffusionApplies, and its condition holds on the benchmark and fails where
+// |e| can reach 0.01 (there the two branches do differ).
 
 #include "MixedCellDamBreak.H"
 #include "SphericDamBreak.H"
@@ -19,12 +23,15 @@
 #include "core/FinaliseParameters.H"
 #include "interaction/ComputeInteraction.H"
 #include "neighbours/CellGrid.H"
+#include "physics/DensityDiffusion.H"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <vector>
 
 namespace
@@ -43,7 +50,7 @@ struct Outputs
 // The dam break sorted by the CPU backend, then computeInteraction<Multiphase, lean,
 // cell-only walk, Reciprocal> for every particle on the host; muScale multiplies the sediment
 // particles' viscosities (the sensitivity check).
-template <bool Multiphase, bool Reciprocal>
+template <bool Multiphase, bool Reciprocal, bool Taylor = false>
 Outputs evaluate(const bench::SphericDamBreak& c, const Parameters<float>& p,
                  const CellGridView<float>& grid, float muScale = 1)
 {
@@ -93,7 +100,7 @@ Outputs evaluate(const bench::SphericDamBreak& c, const Parameters<float>& p,
     v.sediment = Multiphase ? sediment.data() : nullptr;
     for (unsigned i = 0; i < n; ++i)
     {
-        computeInteraction<Multiphase, true, false, Reciprocal>(i, v, g, p);
+        computeInteraction<Multiphase, true, false, Reciprocal, Taylor>(i, v, g, p);
     }
     Outputs out;
     out.type = type;
@@ -208,6 +215,87 @@ TEST(ReciprocalPath, AppliesToTheLeanPathsWithoutACoulombWallFriction)
     const Parameters<float> f = convertParameters<float>(d);
     EXPECT_EQ(f.support2, f.support * f.support);
     EXPECT_EQ(d.support2, d.support * d.support);
+}
+
+TEST(TaylorDiffusion, IsBitwiseTheReciprocalPathWhereItApplies)
+{
+    for (const bool multiphase : {false, true})
+    {
+        bench::SphericDamBreak c = multiphase ? bench::makeSphericSedimentDamBreak(0.05)
+                                              : bench::makeSphericDamBreak(0.05);
+        mixCellsOfDamBreak(c);
+        Parameters<float> p = convertParameters<float>(c.params);
+        finaliseParameters(p);
+        ASSERT_EQ(p.diffusion, DensityDiffusionModel::Fourtakas); // the branch is exercised
+        ASSERT_TRUE(taylorDiffusionApplies(p));
+        const CellGridView<float> grid = makeCellGrid(p);
+        const Outputs a = multiphase ? evaluate<true, true, true>(c, p, grid)
+                                     : evaluate<false, true, true>(c, p, grid);
+        const Outputs b =
+            multiphase ? evaluate<true, true>(c, p, grid) : evaluate<false, true>(c, p, grid);
+        ASSERT_EQ(a.rows.size(), b.rows.size());
+        EXPECT_EQ(rowsBeyond(a, b, 0.0, everyParticle), 0u) << "multiphase " << multiphase;
+        // The diffusion acts: without it the density derivatives move.
+        Parameters<float> none = p;
+        none.diffusion = DensityDiffusionModel::None;
+        const Outputs d =
+            multiphase ? evaluate<true, true>(c, none, grid) : evaluate<false, true>(c, none, grid);
+        EXPECT_GT(rowsBeyond(d, b, 1e-5, everyParticle), 100u) << "multiphase " << multiphase;
+    }
+}
+
+TEST(TaylorDiffusion, AppliesWhereTheHydrostaticTermStaysSmall)
+{
+    // The benchmark, single phase and with the bed: |e| <= (rho0 / B) |g| support, 5-7e-3
+    // (printed).
+    for (const double dp : {0.05, 0.02})
+    {
+        for (const bool multiphase : {false, true})
+        {
+            const bench::SphericDamBreak c = multiphase ? bench::makeSphericSedimentDamBreak(dp)
+                                                        : bench::makeSphericDamBreak(dp);
+            Parameters<float> p = convertParameters<float>(c.params);
+            finaliseParameters(p);
+            EXPECT_TRUE(taylorDiffusionApplies(p)) << dp << " " << multiphase;
+            std::printf("dp %g multiphase %d: (rho0 / B) |g| support = %.3g\n", dp, int(multiphase),
+                        double(p.rho0 / p.B * 9.81f * p.support));
+        }
+    }
+    // A sound speed ten times lower: rho0 / B a hundred times larger, |e| up to ~0.1, beyond the
+    // series' range; then the two branches differ on some pairs, so the condition is needed.
+    Parameters<float> p = convertParameters<float>(bench::makeSphericDamBreak(0.05).params);
+    finaliseParameters(p);
+    Parameters<float> slow = p;
+    slow.c0 = p.c0 / 10;
+    slow.B = p.B / 100;
+    EXPECT_FALSE(taylorDiffusionApplies(slow));
+    Parameters<float> linear = slow;
+    linear.diffusion = DensityDiffusionModel::MolteniColagrossi;
+    EXPECT_TRUE(taylorDiffusionApplies(linear)); // no hydrostatic term: nothing to approximate
+    const DensityDiffusion<float> fast(p), lowC(slow);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1, 1);
+    std::size_t differ = 0, tried = 0;
+    for (int n = 0; n < 20000; ++n)
+    {
+        Vec3<float> r{u(rng), u(rng), u(rng)};
+        const float len = std::sqrt(dot(r, r));
+        if (len > 1 || len == 0)
+        {
+            continue;
+        }
+        r = r * (p.support * 0.999f);
+        ++tried;
+        // Within the support the Taylor branch is the one taken: the same bits.
+        EXPECT_EQ(fast.term<true>(1000.5f, 1001.25f, 1e-6f, -3.5e4f, r),
+                  fast.term<false>(1000.5f, 1001.25f, 1e-6f, -3.5e4f, r));
+        differ += lowC.term<true>(1000.5f, 1001.25f, 1e-6f, -3.5e4f, r) !=
+                          lowC.term<false>(1000.5f, 1001.25f, 1e-6f, -3.5e4f, r)
+                      ? 1
+                      : 0;
+    }
+    EXPECT_GT(tried, 5000u);
+    EXPECT_GT(differ, 0u);
 }
 
 } // namespace

@@ -113,6 +113,29 @@ template <class Real> SPH_HD bool reciprocalPathApplies(const Parameters<Real>& 
     return true;
 }
 
+// Whether the Taylor branch of the Fourtakas hydrostatic difference is the one every pair takes
+// (taylorHydrostaticHolds for the single phase, or for each phase): computeInteraction's
+// TaylorDiffusion then gives the same values.  True where the model is not Fourtakas.
+template <class Real> SPH_HD bool taylorDiffusionApplies(const Parameters<Real>& p)
+{
+    if (p.diffusion != DensityDiffusionModel::Fourtakas)
+    {
+        return true;
+    }
+    if (p.multiphase == 0)
+    {
+        return taylorHydrostaticHolds(p.rho0 / p.B, p.gravity, p.support);
+    }
+    for (int k = 0; k < p.numPhases; ++k)
+    {
+        if (!taylorHydrostaticHolds(p.phase[k].rho0 / p.phase[k].B, p.gravity, p.support))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
 // KnownKinds = true (the CUDA backend's SCOUR_CUDA_WALL_SPLIT=2; the particles sorted by (cell,
 // wall), cellFluidEnd the end of each cell's fluid, neighbours/CellGrid.H): a fluid particle
 // walks each cell as two loops, its fluid [cellBegin, cellFluidEnd) and its walls
@@ -142,8 +165,14 @@ template <class Real> SPH_HD bool reciprocalPathApplies(const Parameters<Real>& 
 // kernel at the 64-register cap (sm_90, float, bench/sassBudget -regions) ptxas's spills fall
 // from 270 / 276 B to 180 / 176 B, a candidate from 31 to 24 instructions, the pair's common part
 // from 246 to 230 (docs/performance.md, session 9).
+//
+// TaylorDiffusion = true (the reciprocal lean kernels with the walk by kind, the CUDA backend's
+// SCOUR_CUDA_TAYLOR_DIFFUSION=1, where taylorDiffusionApplies; docs/performance.md, session 10):
+// the Fourtakas hydrostatic difference without its range test and pow branch
+// (DensityDiffusion.H): the branch every pair takes where taylorDiffusionApplies, so the same
+// values bit for bit; in the SASS 13 instructions a fluid pair fewer and 16 B fewer spills.
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
-          class Real>
+          bool TaylorDiffusion = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p,
                                const std::uint32_t* cellFluidEnd = nullptr)
@@ -328,7 +357,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             }
             if (useDiffusion && fluidJ && phaseJ == phaseI)
             {
-                diffusionSum += diffusion.term(rhoi, rhoj, volumej, F, rij);
+                diffusionSum +=
+                    diffusion.template term<TaylorDiffusion>(rhoi, rhoj, volumej, F, rij);
             }
             // 1 / (rho_i rho_j) on the reciprocal path: the pressure term's, the apparent
             // viscosity's and the seepage force's.

@@ -44,13 +44,17 @@ template <class Real> struct DensityDiffusion
     // (g points down, so P grows with depth); P_j^H - P_i^H = rho0 g.(x_j - x_i) = -rho0 g.r_ij,
     // converted to a density difference by the Tait EOS linearised about the pair as in
     // Fourtakas et al. (2019) eq. 16: rho0 [(1 + (P_j^H - P_i^H)/B)^(1/gamma) - 1].
+    // TaylorOnly (the CUDA backend's SCOUR_CUDA_TAYLOR_DIFFUSION=1, where
+    // taylorHydrostaticHolds): the range test and the pow branch left out, the Taylor branch
+    // taken always; the same value wherever |e| < 0.01 holds for every pair.
+    template <bool TaylorOnly = false>
     SPH_HD Real hydrostaticDifference(const Vec3<Real>& rij) const
     {
         const Real e = -rho0OverB * dot(gravity, rij);
         // (1 + e)^(1/gamma) - 1 by its Taylor series when |e| is small (always, in practice:
         // |e| <= 2 g h gamma / c0^2 ~ 1e-3), which is exact to float round-off for |e| < 0.01
         // (next term ~ e^4 / gamma) and avoids a pow per pair in the force loop.
-        if (e > Real(-0.01) && e < Real(0.01))
+        if (TaylorOnly || (e > Real(-0.01) && e < Real(0.01)))
         {
             const Real a1 = invGamma;
             const Real a2 = a1 * (a1 - Real(1)) * Real(0.5);
@@ -61,15 +65,27 @@ template <class Real> struct DensityDiffusion
     }
 
     // Contribution of fluid neighbour j to D_i.
+    template <bool TaylorOnly = false>
     SPH_HD Real term(Real rhoi, Real rhoj, Real volumej, Real F, const Vec3<Real>& rij) const
     {
         Real drho = rhoj - rhoi;
         if (model == DensityDiffusionModel::Fourtakas)
         {
-            drho -= hydrostaticDifference(rij);
+            drho -= hydrostaticDifference<TaylorOnly>(rij);
         }
         return Real(-2) * coefficient * drho * F * volumej;
     }
 };
+
+// Whether |e| = (rho0 / B) |g . r_ij| stays below 0.01 for every pair within the support, with
+// 1% to spare for the round-off of e (a few ulps): the Taylor branch of hydrostaticDifference is
+// then the one taken at every pair, and TaylorOnly gives the same values.  The benchmark (SPHERIC
+// #2, single phase / with the bed): (rho0 / B) |g| support = 6.4e-3 / 5.4e-3 at dp 0.05, 2.6e-3 /
+// 2.2e-3 at dp 0.02 (it scales with dp).
+template <class Real>
+SPH_HD bool taylorHydrostaticHolds(Real rho0OverB, const Vec3<Real>& gravity, Real support)
+{
+    return rho0OverB * std::sqrt(dot(gravity, gravity)) * support < Real(0.0099);
+}
 
 } // namespace scour::sph

@@ -926,6 +926,102 @@ TEST(CudaBackend, ReciprocalPathIsNotTakenWithACoulombWallFriction)
     EXPECT_EQ(a.kernelReport().find("reciprocals"), std::string::npos);
 }
 
+// Session 10: the density diffusion's Taylor branch only (setTaylorDiffusion,
+// SCOUR_CUDA_TAYLOR_DIFFUSION=1) on the reciprocal kernels with the walk by kind.  Where
+// taylorDiffusionApplies every pair takes that branch in the reciprocal kernels too, so the
+// kernels compute the same values: asserted bitwise against the reciprocal walk-by-kind kernels
+// after three Symplectic steps (derivatives, positions, densities; multiphase with the swirl,
+// the pore pressures and viscosities as well), and the kernel taken is the Taylor one.
+void taylorIsBitwise(bench::SphericDamBreak c, bool sedimentState)
+{
+    if (sedimentState)
+    {
+        mixCellsOfDamBreak(c);
+    }
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(reciprocalPathApplies(p));
+    ASSERT_TRUE(taylorDiffusionApplies(p));
+    ASSERT_EQ(p.diffusion, DensityDiffusionModel::Fourtakas);
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setWallSplit(true);
+        x->setKnownKindLoops(true);
+        x->setReciprocal(true);
+    }
+    a.setTaylorDiffusion(true);
+    b.setTaylorDiffusion(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        threeStepsThenEvaluate(*x, p, grid, c.particles);
+    }
+    EXPECT_TRUE(a.taylorDiffusion());
+    EXPECT_FALSE(b.taylorDiffusion());
+    EXPECT_TRUE(b.reciprocal() && b.knownKinds());
+    EXPECT_NE(a.kernelReport().find("Taylor diffusion"), std::string::npos);
+    EXPECT_EQ(b.kernelReport().find("Taylor diffusion"), std::string::npos);
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    const std::array<double, 4> scale = componentScales(accB);
+    ASSERT_GT(scale[3], 0.0); // drho/dt acts
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        differ += pa.density[i] == pb.density[i] ? 0 : 1;
+        if (p.multiphase && sedimentState)
+        {
+            differ += pa.porePressure[i] == pb.porePressure[i] &&
+                              pa.apparentViscosity[i] == pb.apparentViscosity[i]
+                          ? 0
+                          : 1;
+        }
+    }
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(CudaBackend, TaylorDiffusionIsBitwiseTheReciprocalWalkByKind)
+{
+    taylorIsBitwise(bench::makeSphericDamBreak(0.05), false);
+}
+
+TEST(CudaBackend, TaylorDiffusionIsBitwiseTheReciprocalWalkByKindMultiphase)
+{
+    taylorIsBitwise(bench::makeSphericSedimentDamBreak(0.05), true);
+}
+
+TEST(CudaBackend, TaylorDiffusionIsNotTakenWhereItDoesNotApply)
+{
+    // A sound speed ten times lower: |e| of the hydrostatic term reaches beyond the series'
+    // range (taylorDiffusionApplies false): the backend keeps the reciprocal kernels.
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    p.c0 /= 10;
+    p.B /= 100;
+    ASSERT_FALSE(taylorDiffusionApplies(p));
+    gpu::CudaBackend<float> a;
+    a.setWallSplit(true);
+    a.setKnownKindLoops(true);
+    a.setReciprocal(true);
+    a.setTaylorDiffusion(true);
+    a.setParameters(p, makeCellGrid(p));
+    a.uploadParticles(c.particles);
+    a.sortParticles();
+    a.computeInteraction();
+    EXPECT_TRUE(a.reciprocal());
+    EXPECT_FALSE(a.taylorDiffusion());
+    EXPECT_EQ(a.kernelReport().find("Taylor diffusion"), std::string::npos);
+}
+
 TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)
 {
     // Against the CPU backend (IEEE divisions) within the CPU-GPU tolerances of the IEEE

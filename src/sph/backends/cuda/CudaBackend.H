@@ -142,6 +142,12 @@ public:
     // The reciprocal kernels are taken: allowed, float, the lean path, no Coulomb wall friction
     // (reciprocalPathApplies).
     bool reciprocal() const;
+    // The reciprocal kernels with the walk by kind and the density diffusion's Taylor branch
+    // only (SCOUR_CUDA_TAYLOR_DIFFUSION=1; default off until measured on a GPU): bitwise the
+    // same results wherever taylorDiffusionApplies (ComputeInteraction.H), which taylorDiffusion()
+    // asks with reciprocal() and knownKinds(); otherwise the reciprocal kernels.
+    void setTaylorDiffusion(bool on) { taylorDiffusionAllowed_ = on; }
+    bool taylorDiffusion() const;
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -205,6 +211,9 @@ private:
     bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
     bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
     bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
+
+    // SCOUR_CUDA_TAYLOR_DIFFUSION=1: the Taylor kernels (InteractionTaylorFloat.cu).
+    bool taylorDiffusionAllowed_ = false;
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

@@ -740,10 +740,17 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // 1: the lean kernels with reciprocals for the divisions of a pair (float only; A/B).
         reciprocalAllowed_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_TAYLOR_DIFFUSION"))
+    {
+        // 1: with the reciprocals and the walk by kind, the density diffusion's Taylor branch
+        // only where every pair takes it (bitwise the same results; A/B).
+        taylorDiffusionAllowed_ = std::atoi(env) != 0;
+    }
     if constexpr (std::is_same_v<Real, float>)
     {
         configureFastLeanInteraction();
         configureReciprocalLeanInteraction();
+        configureTaylorLeanInteraction();
     }
     if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
     {
@@ -1597,6 +1604,15 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     beginPhase(phaseInteraction);
     if constexpr (std::is_same_v<Real, float>)
     {
+        if (taylorDiffusion())
+        {
+            launchTaylorLeanInteraction(variant_, multiphase(), view(), grid(), params_,
+                                        pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(),
+                                        activeCells(), stream_);
+            endPhase();
+            ++interactions_;
+            return;
+        }
         if (reciprocal())
         {
             launchReciprocalLeanInteraction(variant_, multiphase(), knownKinds(), view(), grid(),
@@ -1882,6 +1898,12 @@ template <class Real> bool CudaBackend<Real>::reciprocal() const
            reciprocalPathApplies(params_);
 }
 
+template <class Real> bool CudaBackend<Real>::taylorDiffusion() const
+{
+    return taylorDiffusionAllowed_ && reciprocal() && knownKinds() &&
+           taylorDiffusionApplies(params_);
+}
+
 template <class Real> bool CudaBackend<Real>::fastDivision() const
 {
     return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
@@ -1956,6 +1978,10 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
         {
             kernel = reciprocalLeanKernel(variant_, multiphase(), knownKinds());
         }
+        if (taylorDiffusion())
+        {
+            kernel = taylorLeanKernel(variant_, multiphase());
+        }
     }
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
@@ -1977,8 +2003,9 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
-                  reciprocal() && knownKinds() ? " lean, reciprocals, walk by kind"
-                  : reciprocal()               ? " lean, reciprocals"
+                  taylorDiffusion() ? " lean, reciprocals, walk by kind, Taylor diffusion"
+                  : reciprocal() && knownKinds() ? " lean, reciprocals, walk by kind"
+                  : reciprocal()                 ? " lean, reciprocals"
                   : fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"
                   : knownKinds()   ? " lean, walk by kind"
                   : lean()         ? " lean"

@@ -60,8 +60,10 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
 // KnownKinds (SCOUR_CUDA_WALL_SPLIT=2, lean paths only; wallEnd non-null): computeInteraction's
 // walk by kind, two loops per cell (ComputeInteraction.H).  Reciprocal (SCOUR_CUDA_RECIPROCAL=1,
 // lean paths only, ReciprocalInteraction.H): the divisions of a pair as reciprocals.
+// TaylorDiffusion (SCOUR_CUDA_TAYLOR_DIFFUSION=1, the reciprocal kernels with the walk by kind;
+// InteractionTaylorFloat.cu): the diffusion's Taylor branch only (computeInteraction).
 template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
-          bool Reciprocal = false>
+          bool Reciprocal = false, bool TaylorDiffusion = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -85,7 +87,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
                 gi.range = 0;
             }
         }
-        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal>(i, v, gi, p, wallEnd);
+        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion>(i, v, gi, p,
+                                                                                      wallEnd);
     }
 }
 

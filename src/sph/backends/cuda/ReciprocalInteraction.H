@@ -35,4 +35,14 @@ const void* reciprocalLeanKernel(int variant, bool multiphase, bool knownKinds);
 // others.
 void configureReciprocalLeanInteraction();
 
+// The same kernels on the walk by kind with the density diffusion's Taylor branch only
+// (computeInteraction's TaylorDiffusion; SCOUR_CUDA_TAYLOR_DIFFUSION=1, where
+// taylorDiffusionApplies: bitwise the reciprocal kernels' results; InteractionTaylorFloat.cu).
+void launchTaylorLeanInteraction(int variant, bool multiphase, const ParticleView<float>& v,
+                                 const CellGridView<float>& g, const Parameters<float>& p,
+                                 const std::uint8_t* fluidCell, const std::uint32_t* wallEnd,
+                                 const std::uint8_t* active, cudaStream_t stream);
+const void* taylorLeanKernel(int variant, bool multiphase);
+void configureTaylorLeanInteraction();
+
 } // namespace scour::sph::gpu
