@@ -15,6 +15,12 @@
 // reciprocal path (SCOUR_CUDA_RECIPROCAL=1); with -sediment 1 those of the lean multiphase kernel
 // with its branches (a warp runs a branch where one of its lanes' pairs takes it; session 9).
 //
+// Session 10: with -knownKinds 1 single phase the weights of the reciprocal kernel on the walk by
+// kind and of levers B and C by their instruction cuts; and, for every weighting, the hit buffer
+// (bufferedWalks: 8, 16 or 32 entries a lane, flushed by a vote a candidate or a cell, r_ij
+// recomputed or stored), one BUFFERED line each (a few minutes a run: every lane's buffer is
+// simulated).
+//
 // Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2] [-knownKinds 0|1]
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
 //   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1).
