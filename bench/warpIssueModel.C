@@ -455,7 +455,7 @@ int main(int argc, char** argv)
                                                     // (C) as implemented: the Taylor branch of
                                                     // the hydrostatic difference only
                                                     // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
-                                                    {"kk-reciprocal-taylor", 18, 25, 8, 40, 113}};
+                                                    {"kk-reciprocal-taylor", 18, 25, 8, 40, 114}};
     const std::vector<Weights> multiphase = {
         {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
         {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
@@ -491,7 +491,7 @@ int main(int argc, char** argv)
         {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
         // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
         // -multiphase -knownKinds -reciprocal -taylor -regions.
-        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 184, 0, 32, 18, 14}};
+        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14}};
     for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
                              : knownKinds  ? multiphaseByKind
                                            : multiphase)

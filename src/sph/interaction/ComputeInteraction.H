@@ -170,7 +170,7 @@ template <class Real> SPH_HD bool taylorDiffusionApplies(const Parameters<Real>&
 // SCOUR_CUDA_TAYLOR_DIFFUSION=1, where taylorDiffusionApplies; docs/performance.md, session 10):
 // the Fourtakas hydrostatic difference without its range test and pow branch
 // (DensityDiffusion.H): the branch every pair takes where taylorDiffusionApplies, so the same
-// values bit for bit; in the SASS 13 instructions a fluid pair fewer and 16 B fewer spills.
+// values bit for bit; in the SASS 12 instructions a fluid pair fewer and 16 B fewer spills.
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
           bool TaylorDiffusion = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,

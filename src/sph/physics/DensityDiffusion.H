@@ -14,9 +14,31 @@
 #include "core/Vec3.H"
 
 #include <cmath>
+#include <type_traits>
 
 namespace scour::sph
 {
+
+// a b rounded on its own, never fused with the sum it feeds (CUDA's __fmul_rn: the compilers may
+// contract a plain product into a following add as one FMA, rounded once).  TaylorOnly below: in
+// the kernels with the range test the series' product ends its branch, so it is rounded before
+// drho - it; without the branch it would flow into that subtraction and be fused, a different
+// rounding (seen in the PTX: fma.rn.f32 instead of mul.f32 and sub.f32).
+template <class Real> SPH_HD Real productRoundedAlone(Real a, Real b)
+{
+#if defined(__CUDA_ARCH__)
+    if constexpr (std::is_same_v<Real, float>)
+    {
+        return __fmul_rn(a, b);
+    }
+    else
+    {
+        return __dmul_rn(a, b);
+    }
+#else
+    return a * b;
+#endif
+}
 
 template <class Real> struct DensityDiffusion
 {
@@ -59,6 +81,10 @@ template <class Real> struct DensityDiffusion
             const Real a1 = invGamma;
             const Real a2 = a1 * (a1 - Real(1)) * Real(0.5);
             const Real a3 = a2 * (a1 - Real(2)) * (Real(1) / Real(3));
+            if constexpr (TaylorOnly)
+            {
+                return productRoundedAlone(rho0 * e, a1 + e * (a2 + e * a3));
+            }
             return rho0 * e * (a1 + e * (a2 + e * a3));
         }
         return rho0 * (std::pow(Real(1) + e, invGamma) - Real(1));
