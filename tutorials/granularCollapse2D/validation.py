@@ -6,9 +6,13 @@ shared/data/validation/granular_column_collapse_scaling_laws.csv:
     (L_inf - L0)/L0 = 1.2 a (a < 2.3), 1.9 a^(2/3) (a > 2.3);  H_inf/L0 = a (a < 1.15), a^0.4.
 
 For each case folder given (a<a>/, written by Allrun) it reads the particles of the last time of
-VTK/sph.vtp.series (Debian's VTK 9 Python module of /usr/bin/python3): the run-out L_inf is the
-foremost particle's edge, the final height H_inf the highest particle's top, as in
-tests/sph/testGranularCollapse.C; and the mean kinetic energy per unit mass at the last two write
+VTK/sph.vtp.series (Debian's VTK 9 Python module of /usr/bin/python3) and measures the deposit as
+tests/sph/GranularCollapseCase.H (measure) does: the run-out L_inf is the edge of the furthest
+particle of the connected deposit (along the floor, the particles' positions sorted, the first
+gap of more than 2 dp ends it: Lube et al. measure L_inf at the front of the continuous deposit,
+a particle that slid ahead on its own is not part of it); the furthest particle's edge and the
+number of particles beyond the connected deposit are reported beside it; the final height H_inf
+is the highest particle's top; and the mean kinetic energy per unit mass at the last two write
 times (the deposit at rest).  Writes postProcessing/validation/numbers.dat and
 granularCollapse2D.png (the deposits, and run-out and height against the law).  The
 Lajeunesse, Monnier & Homsy (2005) glass-bead law is drawn for reference.
@@ -86,10 +90,23 @@ def analyse(case):
     for t, path in last:
         x, y, u2 = readParticles(path)
         kinetic.append(0.5 * float(u2.mean()))
-    runOut = (float(x.max()) + 0.5 * dp - L0) / L0
+    body, detached = connectedFront(x, dp)
+    runOut = (body + 0.5 * dp - L0) / L0
+    furthest = (float(x.max()) + 0.5 * dp - L0) / L0
     height = (float(y.max()) + 0.5 * dp) / L0
-    return {"case": case, "a": a, "t": last[-1][0], "runOut": runOut, "height": height,
-            "kinetic": kinetic, "x": x, "y": y, "dp": dp}
+    return {"case": case, "a": a, "t": last[-1][0], "runOut": runOut, "furthest": furthest,
+            "detached": detached, "height": height, "kinetic": kinetic, "x": x, "y": y, "dp": dp}
+
+
+def connectedFront(x, dp):
+    """The position of the last particle of the connected deposit along the floor (the positions
+    sorted, the first gap of more than 2 dp ends it) and the number of particles beyond it: the
+    measure of tests/sph/GranularCollapseCase.H (Deposit::bodyRunOut)."""
+    xs = sorted(float(v) for v in x)
+    k = 0
+    while k + 1 < len(xs) and xs[k + 1] - xs[k] <= 2 * dp:
+        k += 1
+    return xs[k], len(xs) - 1 - k
 
 
 def main(argv):
@@ -100,12 +117,17 @@ def main(argv):
     results = sorted((analyse(c) for c in cases), key=lambda r: r["a"])
     os.makedirs(os.path.join("postProcessing", "validation"), exist_ok=True)
     lines = ["# granularCollapse2D: planar collapse against Lube et al. (2005); L0 = %g m" % L0,
-             "# a  t[s]  runOut=(L-L0)/L0  law  ratio  H/L0  law  ratio  kineticEnergy[m2/s2](last two writes)"]
+             "# runOut: the connected deposit's (L-L0)/L0; furthest: the furthest particle's;"
+             " detached: particles beyond the connected deposit",
+             "# a  across  t[s]  runOut  law  ratio  furthest  ratio  detached  H/L0  law  ratio"
+             "  kineticEnergy[m2/s2](last two writes)"]
     for r in results:
         a = r["a"]
-        lines.append("%g %.4g %.3f %.3f %.2f %.3f %.3f %.2f %.2e %.2e" % (
-            a, r["t"], r["runOut"], lubeRunOut(a), r["runOut"] / lubeRunOut(a), r["height"],
-            lubeHeight(a), r["height"] / lubeHeight(a), r["kinetic"][0], r["kinetic"][1]))
+        lines.append("%g %d %.4g %.3f %.3f %.3f %.3f %.3f %d %.3f %.3f %.3f %.2e %.2e" % (
+            a, round(L0 / r["dp"]), r["t"], r["runOut"], lubeRunOut(a),
+            r["runOut"] / lubeRunOut(a), r["furthest"], r["furthest"] / lubeRunOut(a),
+            r["detached"], r["height"], lubeHeight(a), r["height"] / lubeHeight(a),
+            r["kinetic"][0], r["kinetic"][1]))
     text = "\n".join(lines) + "\n"
     sys.stdout.write(text)
     with open(os.path.join("postProcessing", "validation", "numbers.dat"), "w") as f:
@@ -119,7 +141,8 @@ def main(argv):
 
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for r in results:
-        axes[0].scatter(r["x"] / L0, r["y"] / L0, s=4, label="a = %g" % r["a"])
+        axes[0].scatter(r["x"] / L0, r["y"] / L0, s=4,
+                        label="a = %g, %d across" % (r["a"], round(L0 / r["dp"])))
     axes[0].set_xlabel("x / L0")
     axes[0].set_ylabel("y / L0")
     axes[0].set_title("deposits at t = 5 sqrt(H0/g)")
@@ -132,7 +155,9 @@ def main(argv):
     axes[1].plot(aa, [lajeunesseRunOut(a) for a in aa], "k--", lw=0.8,
                  label="Lajeunesse et al. 2005 (glass beads)")
     axes[1].plot([r["a"] for r in results], [r["runOut"] for r in results], "ro",
-                 label="ScourSPH, phi = 32")
+                 label="ScourSPH, phi = 32: connected deposit")
+    axes[1].plot([r["a"] for r in results], [r["furthest"] for r in results], "r+",
+                 label="ScourSPH: furthest particle")
     axes[1].set_xlabel("a = H0 / L0")
     axes[1].set_ylabel("(L_inf - L0) / L0")
     axes[1].legend(fontsize=8)
