@@ -60,3 +60,14 @@ target_compile_definitions(testGranularCollapse3D PRIVATE
     SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>")
 add_dependencies(testGranularCollapse3D scourSphFoam sphCreateParticles sphProbes)
 # --- end of granularCollapse3D ------------------------------------------------------------------
+
+# --- granularCollapse2D: Allrun -a 0.5 -noValidation, 20 particles across L0 -------------------
+scour_add_gtest(testGranularCollapse2D LABELS physics SOURCES testGranularCollapse2D.C LIBS sphCase
+    TIMEOUT 400)
+target_include_directories(testGranularCollapse2D PRIVATE ${PROJECT_SOURCE_DIR}/tests/sph)
+target_compile_definitions(testGranularCollapse2D PRIVATE
+    SCOUR_SOLVER="$<TARGET_FILE:scourSphFoam>"
+    SCOUR_CREATE_PARTICLES="$<TARGET_FILE:sphCreateParticles>"
+    SCOUR_SPHPROBES="$<TARGET_FILE:sphProbes>")
+add_dependencies(testGranularCollapse2D scourSphFoam sphCreateParticles sphProbes)
+# --- end of granularCollapse2D ------------------------------------------------------------------
