@@ -365,8 +365,8 @@ TEST(GranularCollapse, MuISandOnTheStaticCoulombBaseAspectRatio0p5At20AcrossFoll
 // 30%.  Measured on the CPU: a = 0.5 at 20 across 0.914, 0.914, 0.999; a = 2 and 6 at 16 across
 // 0.904, 0.9965, 0.865 and 0.886, 0.886, 1.130 (docs/sedimentModel.md, "Granular collapse
 // (session 9)"); a = 2 at 20 across 0.934, 0.934, 0.884 (18 min on the CPU at a load of 4-5);
-// a = 6 at 20 across not measured (its height, 1.130 at 16 across, is the number nearest its
-// bound).
+// a = 6 at 20 across through tutorials/granularCollapse2D (session 10, 42 min on the CPU): 0.983,
+// 0.983, 1.148, the height at its bound and still falling at 5 T (docs/validation.md).
 namespace
 {
 
