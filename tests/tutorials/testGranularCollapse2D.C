@@ -10,7 +10,7 @@
 // Why this case and not a = 2 and 6: the engine test asserts the same model on the same set-up
 // at a = 0.5; this one checks that the tutorial's dictionaries give that model through the
 // applications (the keywords read by src/sphCase), in about 70 s on two threads (a = 2 and 6 at
-// their 16 across take 4 and 14 min: tutorials/granularCollapse2D/README.md).
+// their 16 across take 4 and 18 min: tutorials/granularCollapse2D/README.md).
 
 #include "TutorialCase.H"
 
