@@ -548,7 +548,7 @@ template <class Real> void CpuBackend<Real>::sortParticles()
 template <class Real> bool CpuBackend<Real>::wallSplitByDefault()
 {
     const char* env = std::getenv("SCOUR_CPU_WALL_SPLIT");
-    return env != nullptr && std::atoi(env) != 0;
+    return env == nullptr || std::atoi(env) != 0;
 }
 
 template <class Real> bool CpuBackend<Real>::wallSplit() const

@@ -66,13 +66,12 @@ public:
     // Wall pruning (default on; the results do not depend on it, only the time).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default off, as the CUDA backend's, so that both
-    // hold the particles in the same order; SCOUR_CPU_WALL_SPLIT=1 turns it on; the CPU suite
-    // passes with it on, 2026-12-14; the CUDA backend's setWallSplit): the sort orders by (cell,
-    // wall), fluid first in each cell,
-    // and DBC wall particles walk the fluid ranges only.  The walls' sums are bit-identical; a
-    // fluid particle meets the neighbours of a cell holding both kinds in another order (fluid,
-    // then walls), so its sums change by round-off.
+    // The wall/fluid split of each cell's range (default on, as the CUDA backend's, so that both
+    // hold the particles in the same order; SCOUR_CPU_WALL_SPLIT=0 turns it off; the CUDA
+    // backend's setWallSplit): the sort orders by (cell, wall), fluid first in each cell, and DBC
+    // wall particles walk the fluid ranges only.  The walls' sums are bit-identical; a fluid
+    // particle meets the neighbours of a cell holding both kinds in another order (fluid, then
+    // walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
     // The lean interaction path (ComputeInteraction.H) where it applies (default); off: always

@@ -103,20 +103,21 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default off until the whole `cuda` suite has run
-    // with it on a GPU; its own tests passed on an H100, 2026-12-14; SCOUR_CUDA_WALL_SPLIT=1 or 2
-    // turns it on; docs/performance.md, sessions 7 to 9): the sort orders by (cell, wall), fluid
-    // first in each cell, as the CPU backend's setWallSplit, and DBC wall particles walk the fluid
-    // ranges only (InteractionKernel.H).  The walls' sums are bit-identical; a fluid particle meets
-    // the neighbours of a cell holding both kinds in another order (fluid, then walls), so its sums
+    // The wall/fluid split of each cell's range (default on since the whole `cuda` suite passed
+    // with it on an H100, 2026-12-14; SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md,
+    // sessions 7 to 10): the sort orders by (cell, wall), fluid first in each cell, as the CPU
+    // backend's setWallSplit, and DBC wall particles walk the fluid ranges only
+    // (InteractionKernel.H).  The walls' sums are bit-identical; a fluid particle meets the
+    // neighbours of a cell holding both kinds in another order (fluid, then walls), so its sums
     // change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
-    // With the split, the lean interaction paths' walk by kind (SCOUR_CUDA_WALL_SPLIT=2; default
-    // off, as the split): a fluid particle walks each cell's fluid and walls as two loops
-    // with the neighbour's kind known at compile time (ComputeInteraction.H, KnownKinds).  The same
-    // pairs in the same order as the split's one loop; not the fast-division kernels.  On an H100
-    // at dp 0.01 with the reciprocals: -4.6% single phase, -13% with the sediment bed (session 9).
+    // With the split, the lean interaction paths' walk by kind (default on;
+    // SCOUR_CUDA_WALL_SPLIT=1 keeps the split without it): a fluid particle walks each cell's fluid
+    // and walls as two loops with the neighbour's kind known at compile time (ComputeInteraction.H,
+    // KnownKinds).  The same pairs in the same order as the split's one loop; not the fast-division
+    // kernels.  On an H100 at dp 0.01 with the reciprocals: -4.6% single phase, -13% with the
+    // sediment bed (session 9).
     void setKnownKindLoops(bool on) { knownKinds_ = on; }
     bool knownKinds() const; // on, the last sort split and the lean path taken
     // The cell table built in one pass over the sorted particles (default) or per cell with two
@@ -133,14 +134,18 @@ public:
     void setFastDivision(bool on) { fastDivisionAllowed_ = on; }
     bool fastDivision() const; // the fast kernels are taken (allowed, float, lean path)
     // The lean kernels with the divisions of a pair as multiplies by approximate reciprocals and
-    // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only
-    // (SCOUR_CUDA_RECIPROCAL=1; default off until the whole `cuda` suite has run with it on a GPU:
-    // its own tests passed and it took 17-19% off the step on an H100, 2026-12-14,
-    // docs/performance.md session 9; taken before the fast-division kernels).  Results within
-    // round-off of the IEEE kernels', not bitwise.
-    void setReciprocal(bool on) { reciprocalAllowed_ = on; }
-    // The reciprocal kernels are taken: allowed, float, the lean path, no Coulomb wall friction
-    // (reciprocalPathApplies).
+    // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only, taken before the
+    // fast-division kernels.  Results within round-off of the IEEE kernels', not bitwise.
+    // Single phase: default on since the whole `cuda` suite passed with it on an H100 and it took
+    // 17-21% off the step (2026-12-14, docs/performance.md sessions 9 and 10).  Multiphase: off
+    // by default, because its comparison with the IEEE kernels under a swirl (testCudaBackend,
+    // ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState) failed on the H100 of session 10
+    // by more than round-off (positions 2.2e-5 m apart after three steps) although every physics
+    // test passed with it; SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the A/B).
+    // setReciprocal(on) sets both.
+    void setReciprocal(bool on) { reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = on; }
+    // The reciprocal kernels are taken: allowed (for this path's phases), float, the lean path,
+    // no Coulomb wall friction (reciprocalPathApplies).
     bool reciprocal() const;
     // The reciprocal kernels with the walk by kind and the density diffusion's Taylor branch
     // only (SCOUR_CUDA_TAYLOR_DIFFUSION=1; default off until measured on a GPU): bitwise the
@@ -206,11 +211,12 @@ private:
     bool leanMultiphaseAllowed_ = true; // SCOUR_CUDA_LEAN_MULTIPHASE=0: not the multiphase one
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
-    bool fastDivisionAllowed_ = false; // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool reciprocalAllowed_ = false;   // SCOUR_CUDA_RECIPROCAL=1: ReciprocalInteraction.H
-    bool wallSplit_ = false;           // SCOUR_CUDA_WALL_SPLIT=1: sort by (cell, wall)
-    bool knownKinds_ = false;          // SCOUR_CUDA_WALL_SPLIT=2: the walk by kind
-    bool splitSorted_ = false;         // the last sort split the cells (cellFluidEnd_ valid)
+    bool fastDivisionAllowed_ = false;         // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
+    bool reciprocalAllowed_ = true;            // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
+    bool reciprocalMultiphaseAllowed_ = false; // SCOUR_CUDA_RECIPROCAL=1: multiphase too
+    bool wallSplit_ = true;                    // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool knownKinds_ = true;                   // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
+    bool splitSorted_ = false; // the last sort split the cells (cellFluidEnd_ valid)
 
     // SCOUR_CUDA_TAYLOR_DIFFUSION=1: the Taylor kernels (InteractionTaylorFloat.cu).
     bool taylorDiffusionAllowed_ = false;

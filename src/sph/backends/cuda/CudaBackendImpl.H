@@ -737,8 +737,9 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_RECIPROCAL"))
     {
-        // 1: the lean kernels with reciprocals for the divisions of a pair (float only; A/B).
-        reciprocalAllowed_ = std::atoi(env) != 0;
+        // 0: the lean kernels with IEEE divisions; 1: the reciprocals on both lean paths (A/B);
+        // unset: on the single-phase path only (float only; CudaBackend.H says why).
+        reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = std::atoi(env) != 0;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_TAYLOR_DIFFUSION"))
     {
@@ -759,8 +760,8 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_WALL_SPLIT"))
     {
-        // 0 (default): sorted by cell only, 1: by (cell, wall), walls walk the fluid only;
-        // 2: also the walk by kind (two loops a cell, the lean paths).
+        // 0: sorted by cell only, 1: by (cell, wall), walls walk the fluid only; 2 (default):
+        // also the walk by kind (two loops a cell, the lean paths).
         wallSplit_ = std::atoi(env) != 0;
         knownKinds_ = std::atoi(env) == 2;
     }
@@ -1894,8 +1895,8 @@ template <class Real> bool CudaBackend<Real>::lean() const
 template <class Real> bool CudaBackend<Real>::reciprocal() const
 {
     // reciprocalPathApplies: not with a Coulomb wall friction (the default kernels then).
-    return reciprocalAllowed_ && sizeof(Real) == sizeof(float) && lean() &&
-           reciprocalPathApplies(params_);
+    return reciprocalAllowed_ && (reciprocalMultiphaseAllowed_ || !multiphase()) &&
+           sizeof(Real) == sizeof(float) && lean() && reciprocalPathApplies(params_);
 }
 
 template <class Real> bool CudaBackend<Real>::taylorDiffusion() const
