@@ -103,13 +103,13 @@ public:
     // fluid in the cells their search visits skip the search (bit-identical results).
     void setWallPruning(bool on) { pruneWalls_ = on; }
     bool wallPruning() const { return pruneWalls_; }
-    // The wall/fluid split of each cell's range (default on since the whole `cuda` suite passed
-    // with it on an H100, 2026-12-14; SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md,
-    // sessions 7 to 10): the sort orders by (cell, wall), fluid first in each cell, as the CPU
-    // backend's setWallSplit, and DBC wall particles walk the fluid ranges only
-    // (InteractionKernel.H).  The walls' sums are bit-identical; a fluid particle meets the
-    // neighbours of a cell holding both kinds in another order (fluid, then walls), so its sums
-    // change by round-off.
+    // The wall/fluid split of each cell's range (default on since the `cuda` suite passed with it
+    // on an H100, 2026-12-14, but for two tests of the multiphase reciprocals below;
+    // SCOUR_CUDA_WALL_SPLIT=0 turns it off; docs/performance.md, sessions 7 to 10): the sort orders
+    // by (cell, wall), fluid first in each cell, as the CPU backend's setWallSplit, and DBC wall
+    // particles walk the fluid ranges only (InteractionKernel.H).  The walls' sums are
+    // bit-identical; a fluid particle meets the neighbours of a cell holding both kinds in another
+    // order (fluid, then walls), so its sums change by round-off.
     void setWallSplit(bool on) { wallSplit_ = on; }
     bool wallSplit() const; // on and possible (2 numCells + 1 keys fit in 32 bits)
     // With the split, the lean interaction paths' walk by kind (default on;
@@ -136,13 +136,13 @@ public:
     // The lean kernels with the divisions of a pair as multiplies by approximate reciprocals and
     // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only, taken before the
     // fast-division kernels.  Results within round-off of the IEEE kernels', not bitwise.
-    // Single phase: default on since the whole `cuda` suite passed with it on an H100 and it took
+    // Single phase: default on since the `cuda` suite passed with it on an H100 and it took
     // 17-21% off the step (2026-12-14, docs/performance.md sessions 9 and 10).  Multiphase: off
     // by default, because its comparison with the IEEE kernels under a swirl (testCudaBackend,
     // ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState) failed on the H100 of session 10
-    // by more than round-off (positions 2.2e-5 m apart after three steps) although every physics
-    // test passed with it; SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the A/B).
-    // setReciprocal(on) sets both.
+    // by more than round-off (positions 2.2e-5 m apart after three steps) although the physics
+    // tests that finished passed with it; SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the
+    // A/B). setReciprocal(on) sets both.
     void setReciprocal(bool on) { reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = on; }
     // The reciprocal kernels are taken: allowed (for this path's phases), float, the lean path,
     // no Coulomb wall friction (reciprocalPathApplies).
