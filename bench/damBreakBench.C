@@ -229,6 +229,15 @@ template <class Real> int run(const Options& o)
         const auto now = std::chrono::steady_clock::now();
         ms.push_back(std::chrono::duration<double, std::milli>(now - last).count());
         last = now;
+        if (o.endTime > 0 && ms.size() % 2000 == 0)
+        {
+            // A long run cut by a time limit still says how far it came.
+            const double wallS = std::chrono::duration<double>(now - start).count();
+            std::printf("  progress: t = %.4f s after %zu steps, %.1f s of wall time (mean %.3f "
+                        "ms/step)\n",
+                        sim.time(), ms.size(), wallS, wallS * 1e3 / double(ms.size()));
+            std::fflush(stdout);
+        }
     }
     const int timedSteps = std::max<int>(1, int(ms.size()));
     const double totalMs = std::chrono::duration<double, std::milli>(last - start).count();
