@@ -8,8 +8,10 @@
 // What the coarse run can be held to (docs/validation.md, "granularCollapse3D"): the sand mass is
 // conserved, the deposit is at rest and axisymmetric, the final height is the law's (the top of
 // a short column, a < 0.74, is undisturbed) to one particle spacing, and the run-out lies in a
-// stated band around the law: at this resolution it is 0.69 of it (2026-12-13), like the planar
-// tutorial's 0.6 (tutorials/granularCollapse2D/README.md), not within the 15% the issue asks.
+// stated band around the law: at this resolution it is 0.69 of it (2026-12-13), not within the
+// 15% the issue asks (the planar tutorial, with the default sediment model at 10 particles across,
+// was 0.6 of its law; on the engine tests' model at 16-20 across it is within 15% since session
+// 10: tutorials/granularCollapse2D/README.md).
 
 #include "TutorialCase.H"
 
@@ -126,8 +128,8 @@ TEST(GranularCollapse3D, CoarseDepositConservedAtRestAxisymmetricAndNearTheLaw)
     // lower: the heap's top sinks, docs/validation.md).
     EXPECT_NEAR(end.height * R0, H0, dp);
     // Run-out: Lube et al. 2004, (R_inf - R0)/R0 = 1.24 a = 0.62.  The band: at least half of
-    // it (the planar tutorial at 10 particles across is 0.6 of its law, this one at 8 across
-    // 0.69: the known deficit of docs/sedimentModel.md, "Known gaps") and at most 15% above it
+    // it (this one at 8 across is 0.69: the coarse deficit of docs/sedimentModel.md, "Known
+    // gaps", which the planar tutorial shared at 10 across) and at most 15% above it
     // (the issue's tolerance).  A column that did not fail (run-out 0) or spread as a liquid
     // (several times the law) is outside it.
     EXPECT_GT(end.runOut, 0.5 * 1.24 * a);
