@@ -657,7 +657,7 @@ TEST(CudaBackend, SmallWallSplitAgreesWithTheCellOrderWithinRoundOff)
 // Three Symplectic steps of dt = 1e-4 s from the uploaded particles, then the derivatives of the
 // state they reach (and its sediment state, multiphase): what the comparisons of the walk by
 // kind and of the reciprocal path read.
-void threeStepsThenEvaluate(gpu::CudaBackend<float>& x, const Parameters<float>& p,
+void threeStepsThenEvaluate(Backend<float>& x, const Parameters<float>& p,
                             const CellGridView<float>& grid, const ParticleSet& particles)
 {
     x.setParameters(p, grid);
@@ -1020,6 +1020,66 @@ TEST(CudaBackend, TaylorDiffusionIsNotTakenWhereItDoesNotApply)
     EXPECT_TRUE(a.reciprocal());
     EXPECT_FALSE(a.taylorDiffusion());
     EXPECT_EQ(a.kernelReport().find("Taylor diffusion"), std::string::npos);
+}
+
+// Session 10: which of the two lean multiphase kernels left the other under the swirl
+// (ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState failed on an H100, 2026-12-14, by
+// positions 2.2e-5 m apart after three steps, on both walks alike)?  Each against the CPU
+// backend on that case, with the tolerances of reciprocalAgrees: on the host a one-ulp change of
+// every velocity of this case moves the positions by 7.5e-9 m after the same steps, so round-off
+// does not grow to them; a kernel beyond them computes something else than the host's formulas.
+void multiphaseKernelAgreesWithTheCpuUnderASwirl(bool reciprocal)
+{
+    bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
+    mixCellsOfDamBreak(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    CpuBackend<float> cpu;
+    gpu::CudaBackend<float> cuda;
+    cpu.setWallSplit(true);
+    cuda.setWallSplit(true);
+    cuda.setKnownKindLoops(true);
+    cuda.setReciprocal(reciprocal);
+    threeStepsThenEvaluate(cpu, p, grid, c.particles);
+    threeStepsThenEvaluate(cuda, p, grid, c.particles);
+    EXPECT_TRUE(cuda.lean());
+    EXPECT_EQ(cuda.reciprocal(), reciprocal);
+    std::vector<Real4<float>> accC, shiftC, accG, shiftG;
+    cpu.downloadDerivatives(accC, shiftC);
+    cuda.downloadDerivatives(accG, shiftG);
+    ASSERT_EQ(accC.size(), accG.size());
+    EXPECT_EQ(rowsBeyondRoundOff(accG, accC, componentScales(accC), 1e-4), 0u);
+    ParticleSet pc, pg;
+    cpu.downloadParticles(pc);
+    cuda.downloadParticles(pg);
+    expectSameParticles(pc, pg, 1e-5 * c.params.dp);
+    double poreScale = 0, muScale = 0;
+    for (std::size_t i = 0; i < pc.size(); ++i)
+    {
+        poreScale = std::max(poreScale, std::abs(pc.porePressure[i]));
+        muScale = std::max(muScale, std::abs(pc.apparentViscosity[i]));
+    }
+    std::size_t stateBeyond = 0;
+    for (std::size_t i = 0; i < pc.size(); ++i)
+    {
+        stateBeyond +=
+            std::abs(pc.porePressure[i] - pg.porePressure[i]) <= 1e-3 * poreScale &&
+                    std::abs(pc.apparentViscosity[i] - pg.apparentViscosity[i]) <= 1e-3 * muScale
+                ? 0
+                : 1;
+    }
+    EXPECT_EQ(stateBeyond, 0u);
+}
+
+TEST(CudaBackend, LeanMultiphaseKernelAgreesWithTheCpuUnderASwirl)
+{
+    multiphaseKernelAgreesWithTheCpuUnderASwirl(false);
+}
+
+TEST(CudaBackend, ReciprocalMultiphaseKernelAgreesWithTheCpuUnderASwirl)
+{
+    multiphaseKernelAgreesWithTheCpuUnderASwirl(true);
 }
 
 TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)
