@@ -141,8 +141,13 @@ public:
     // by default, because its comparison with the IEEE kernels under a swirl (testCudaBackend,
     // ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState) failed on the H100 of session 10
     // by more than round-off (positions 2.2e-5 m apart after three steps) although the physics
-    // tests that finished passed with it; SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the
-    // A/B). setReciprocal(on) sets both.
+    // tests that finished passed with it.  The host reproduces it exactly with the reciprocals
+    // one ulp high: the pore-pressure sweep counts a sediment neighbour only where its pore
+    // pressure is positive (PorePressure.H), so at the wetting front a round-off flips particles
+    // between zero and a tiny pore pressure and their neighbours' values jump; a knife-edge of
+    // that model, not of these kernels, which waits for a continuous gate or a comparison away
+    // from the front before the multiphase default (docs/performance.md, session 10);
+    // SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the A/B). setReciprocal(on) sets both.
     void setReciprocal(bool on) { reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = on; }
     // The reciprocal kernels are taken: allowed (for this path's phases), float, the lean path,
     // no Coulomb wall friction (reciprocalPathApplies).
