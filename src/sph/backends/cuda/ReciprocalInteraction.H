@@ -2,10 +2,10 @@
 // The lean interaction kernels (single phase and multiphase, the one loop a cell or the walk by
 // kind; InteractionKernel.H) in float with the divisions of a pair replaced by reciprocals and
 // the square root by the reciprocal square root (computeInteraction's Reciprocal path,
-// kernels/ApproximateArithmetic.H).  An A/B switch, never the default until measured
-// (SCOUR_CUDA_RECIPROCAL=1; docs/performance.md, "Session 8: the interaction kernel is
-// issue-bound (ncu)"): the results differ from the default kernels' (and the CPU backend's) by
-// round-off, a few ulps a term.
+// kernels/ApproximateArithmetic.H).  The default on the single-phase lean path since session
+// 10, opt-in on the multiphase one (CudaBackend::setReciprocal says why; SCOUR_CUDA_RECIPROCAL;
+// docs/performance.md, sessions 8 to 10): the results differ from the IEEE kernels' (and the CPU
+// backend's) by round-off, a few ulps a term.
 
 #include "core/CellGridView.H"
 #include "core/Parameters.H"
