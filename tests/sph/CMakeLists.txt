@@ -20,6 +20,7 @@ scour_add_gtest(testSphRestart LABELS unit SOURCES testSphRestart.C LIBS sph)
 scour_add_gtest(testSedimentBed LABELS physics SOURCES testSedimentBed.C LIBS sph)
 scour_add_gtest(testSedimentRheology LABELS physics SOURCES testSedimentRheology.C LIBS sph)
 scour_add_gtest(testSedimentSuspension LABELS unit SOURCES testSedimentSuspension.C LIBS sph)
+scour_add_gtest(testPorePressureSweep LABELS unit SOURCES testPorePressureSweep.C LIBS sph)
 scour_add_gtest(testGranularCollapse LABELS physics SOURCES testGranularCollapse.C LIBS sph)
 
 if(TARGET sphCuda)

@@ -195,6 +195,10 @@ template <class Real> void finaliseParameters(Parameters<Real>& p)
         p.bodyForce.y = 0;
         p.periodic[1] = 0;
     }
+    // The pore-pressure sweep's wetting ramp p_wet = rho_w |g| dp (PorePressure.H); without
+    // gravity standard gravity sets its scale.
+    const Real g = norm(p.gravity) > Real(0) ? norm(p.gravity) : Real(9.81);
+    p.invWettingPressure = Real(1) / (p.phase[p.liquidPhase].rho0 * g * p.dp);
 }
 
 template <class To, class From> Parameters<To> convertParameters(const Parameters<From>& s)
@@ -298,6 +302,7 @@ template <class To, class From> Parameters<To> convertParameters(const Parameter
     d.kernelAlpha = To(s.kernelAlpha);
     d.wDp = To(s.wDp);
     d.freeSurfaceDivr = To(s.freeSurfaceDivr);
+    d.invWettingPressure = To(s.invWettingPressure);
     d.multiphase = s.multiphase;
     d.liquidPhase = s.liquidPhase;
     return d;

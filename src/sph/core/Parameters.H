@@ -258,6 +258,8 @@ template <class Real> struct Parameters
     Real kernelAlpha = Real(0); // kernel normalisation for this dimension
     Real wDp = Real(0);         // W(dp), the reference of the shifting tensile term
     Real freeSurfaceDivr = Real(0);
+    // 1 / (rho_w |g| dp), the pore-pressure sweep's wetting ramp (physics/PorePressure.H)
+    Real invWettingPressure = Real(0);
     int multiphase = 0;  // more than one phase or a sediment phase: the multiphase interaction
     int liquidPhase = 0; // the first liquid phase (pore water, suspension base viscosity)
 };

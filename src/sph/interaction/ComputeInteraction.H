@@ -261,7 +261,8 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real selfVolumeKernel = Multiphase ? v.relPosMass[i].w / rhoi * kernel.value(Real(0)) : 0;
     Real fluidVolume = selfVolumeKernel;
     Real sedimentVolume = sedimentI ? selfVolumeKernel : Real(0);
-    HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity};
+    HydrostaticPorePressure<Real> pore{p.phase[p.liquidPhase].rho0, p.gravity,
+                                       p.invWettingPressure};
     // Cohesionless frictional sediment with a Coulomb base: the wall neighbours' viscous and
     // pressure accelerations, kept apart for the bound of WallFriction.H (the static base: also
     // their viscous term at the cap muMax, the force that holds the particle).

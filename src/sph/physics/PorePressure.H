@@ -19,15 +19,25 @@
 //   (consolidation) is not modelled: the pore water drains instantly (the sand beds of the
 //   validation cases have permeabilities of mm/s and more).
 //   Dry sediment (above the water, or a bed in air): the continuation is anchored only by water.
-//   A sediment neighbour enters the average only where its own pore pressure is positive (its
-//   pores are connected to the water), and the result is never negative (no suction: capillary
-//   pressure is not modelled).  Without this a bed with no water neighbours, starting from 0,
-//   relaxes to some p = C - rho_w g z (every such field is a fixed point, and the truncated
-//   kernel at the bed's top and bottom picks C ~ rho_w g H/2): the sweep then invents a pore
-//   pressure of the order of rho_w g H/2 in a dry column (measured: 600 Pa in a dry sand heap
-//   0.1 m high, 40% of its skeleton pressure at the base), and with it a wrong strength.  With the
-//   rule a dry bed keeps p_pw = 0, and the hydrostatic field of a submerged bed is still an exact
-//   fixed point (every term of the average equals it, whichever neighbours take part).
+//   A sediment neighbour's pore pressure p_j is continued with the weight s(p_j) V_j W_ij, and
+//   its remaining weight (1 - s) V_j W_ij is an anchor at p = 0 (atmospheric: dry pores), where
+//   s(p) = clamp(p / p_wet, 0, 1) and p_wet = rho_w |g| dp, the hydrostatic pressure over one
+//   particle spacing.  So a neighbour's pores count as connected to the water in proportion as
+//   its pore pressure rises from 0 to p_wet, and the result is never negative (no suction:
+//   capillary pressure is not modelled).  Without the anchor a bed with no water neighbours,
+//   starting from 0, relaxes to some p = C - rho_w g z (every such field is a fixed point, and the
+//   truncated kernel at the bed's top and bottom picks C ~ rho_w g H/2): the sweep then invents a
+//   pore pressure of the order of rho_w g H/2 in a dry column (measured: 600 Pa in a dry sand
+//   heap 0.1 m high, 40% of its skeleton pressure at the base), and with it a wrong strength.
+//   With it a dry bed keeps p_pw = 0, a particle cut off from the water decays to 0 in a few
+//   sweeps, and the hydrostatic field of a bed under at least dp of water is still an exact fixed
+//   point (every neighbour has s = 1 there and every term of the average equals it).  The ramp is
+//   continuous: until session 10 a sediment neighbour counted fully where p_j > 0 and not at all
+//   otherwise, a step at the wetting front where one rounding of p_j (one ulp of a reciprocal on
+//   the GPU) flipped front particles between 0 and a few Pa and moved their neighbours' pore
+//   pressures by ~60 Pa (docs/sedimentModel.md, docs/performance.md session 10).  Near a water
+//   table inside a bed the anchors pull the pore pressure down within about one dp of it (a
+//   bias below rho_w g dp, the ramp's scale).
 
 #include "core/HostDevice.H"
 #include "core/Vec3.H"
@@ -41,21 +51,22 @@ template <class Real> struct HydrostaticPorePressure
 {
     Real rhoWater;
     Vec3<Real> gravity;
+    Real invWettingPressure; // 1 / p_wet (Parameters::invWettingPressure)
     Real weightedSum = 0, weight = 0;
-    bool connected = false; // a neighbour carried water pressure (see add)
 
     // Neighbour j (x_i - x_j = rij) with weight V_j W_ij: a water particle with its EOS
-    // pressure pj, or a sediment particle with its pore pressure pj, which counts only where it
-    // is positive, i.e. where that particle's pores are connected to the water (see below).
+    // pressure pj, or a sediment particle with its pore pressure pj, continued with the weight
+    // s(pj) and anchored at 0 with the rest (see above).
     SPH_HD void add(Real pj, Real volumeKernel, const Vec3<Real>& rij, bool water)
     {
-        if (!water && !(pj > Real(0)))
+        Real s = Real(1);
+        if (!water)
         {
-            return;
+            s = pj * invWettingPressure;
+            s = s > Real(1) ? Real(1) : (s > Real(0) ? s : Real(0));
         }
-        weightedSum += volumeKernel * (pj + rhoWater * dot(gravity, rij));
+        weightedSum += s * volumeKernel * (pj + rhoWater * dot(gravity, rij));
         weight += volumeKernel;
-        connected = true;
     }
 
     // Particle i's own previous value p_i, weight V_i W(0) (the relaxation of the sweep).
@@ -65,10 +76,10 @@ template <class Real> struct HydrostaticPorePressure
         weight += volumeKernel;
     }
 
-    // The new pore pressure: 0 where no neighbour is connected to the water, never negative.
+    // The new pore pressure, never negative.
     SPH_HD Real value() const
     {
-        if (!connected || !(weight > Real(0)))
+        if (!(weight > Real(0)))
         {
             return Real(0);
         }
