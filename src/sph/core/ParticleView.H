@@ -58,6 +58,11 @@ template <class Real> struct ParticleView
     // strain-rate magnitude |gammaDot|} and sets yielded (1: yielded sediment).
     Real4<Real>* sediment = nullptr;
     std::uint8_t* yielded = nullptr;
+    // The (pressure, sound speed) of every particle from its density, written before the force
+    // evaluation that reads them (computeParticleEos, interaction/ParticleEquationOfState.H;
+    // computeInteraction with ParticleEos = true reads a neighbour's there instead of evaluating
+    // its EOS at every pair).  Null where the backend evaluates the EOS a pair.
+    Real2<Real>* pressureSound = nullptr;
 };
 
 // Copies the persistent state of particle s of view src to slot d of view dst (the permutation

@@ -29,6 +29,7 @@
 #include "core/Parameters.H"
 #include "core/ParticleType.H"
 #include "core/ParticleView.H"
+#include "interaction/ParticleEquationOfState.H"
 #include "kernels/ApproximateArithmetic.H"
 #include "kernels/SmoothingKernel.H"
 #include "kernels/WendlandC2.H"
@@ -171,8 +172,14 @@ template <class Real> SPH_HD bool taylorDiffusionApplies(const Parameters<Real>&
 // the Fourtakas hydrostatic difference without its range test and pow branch
 // (DensityDiffusion.H): the branch every pair takes where taylorDiffusionApplies, so the same
 // values bit for bit; in the SASS 12 instructions a fluid pair fewer and 16 B fewer spills.
+//
+// ParticleEos = true (v.pressureSound written by computeParticleEos for every particle before;
+// ParticleEquationOfState.H; the CPU backend always, the CUDA backend's SCOUR_CUDA_PARTICLE_EOS=1
+// on the reciprocal kernels with the walk by kind; docs/performance.md, session 11): a
+// neighbour's pressure and sound speed read from there instead of evaluated at every pair, the
+// same evaluator on the same density, so the same values.
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
-          bool TaylorDiffusion = false, class Real>
+          bool TaylorDiffusion = false, bool ParticleEos = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p,
                                const std::uint32_t* cellFluidEnd = nullptr)
@@ -327,7 +334,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             viscMax = vdt > viscMax ? vdt : viscMax;
             std::uint32_t phaseJ = 0;
             [[maybe_unused]] bool sedimentJ = false; // multiphase only
-            Real Pj, cj;
+            Real Pj = 0, cj = 0;
             if constexpr (Multiphase && Lean)
             {
                 // Phase 0 or 1, both gamma = 7: the same values as the general branch below.
@@ -335,25 +342,38 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 const bool second = phaseJ != 0;
                 sedimentJ =
                     fluidJ && (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
-                const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;
-                Pj = TaitEquationOfState<Real>::pressureGamma7(second ? p.phase[1].B : p.phase[0].B,
-                                                               invRho0J, rhoj);
-                cj = TaitEquationOfState<Real>::soundSpeedGamma7(
-                    second ? p.phase[1].c0 : p.phase[0].c0, invRho0J, rhoj);
+                if constexpr (!ParticleEos)
+                {
+                    const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;
+                    Pj = TaitEquationOfState<Real>::pressureGamma7(
+                        second ? p.phase[1].B : p.phase[0].B, invRho0J, rhoj);
+                    cj = TaitEquationOfState<Real>::soundSpeedGamma7(
+                        second ? p.phase[1].c0 : p.phase[0].c0, invRho0J, rhoj);
+                }
             }
             else if constexpr (Multiphase)
             {
                 phaseJ = phaseIndex(tj);
                 const PhaseParameters<Real>& phJ = p.phase[phaseJ];
                 sedimentJ = fluidJ && phJ.kind == PhaseKind::Sediment;
-                const TaitEquationOfState<Real> eosJ(phJ);
-                Pj = eosJ.pressure(rhoj);
-                cj = eosJ.soundSpeed(rhoj);
+                if constexpr (!ParticleEos)
+                {
+                    const TaitEquationOfState<Real> eosJ(phJ);
+                    Pj = eosJ.pressure(rhoj);
+                    cj = eosJ.soundSpeed(rhoj);
+                }
             }
-            else
+            else if constexpr (!ParticleEos)
             {
                 Pj = eos.pressure(rhoj);
                 cj = useArtificial ? eos.soundSpeed(rhoj) : Real(0);
+            }
+            if constexpr (ParticleEos)
+            {
+                // computeParticleEos's values for rho_j (ParticleEquationOfState.H): one load.
+                const Real2<Real> eosJ = v.pressureSound[j];
+                Pj = eosJ.x;
+                cj = eosJ.y;
             }
             if (useDiffusion && fluidJ && phaseJ == phaseI)
             {

@@ -8,6 +8,7 @@
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
 #include "interaction/ComputeInteraction.H"
+#include "interaction/ParticleEquationOfState.H"
 #include "neighbours/CellGrid.H"
 
 #include <algorithm>
@@ -61,7 +62,20 @@ template <bool Multiphase, bool Lean, class Real>
         {
             gi = fluidNear == nullptr || fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
         }
-        computeInteraction<Multiphase, Lean>(unsigned(i), v, *gi, p);
+        // The neighbours' pressures and sound speeds from particleEosRange (the same values as
+        // the EOS at every pair: ParticleEquationOfState.H).
+        computeInteraction<Multiphase, Lean, false, false, false, true>(unsigned(i), v, *gi, p);
+    }
+}
+
+// computeParticleEos over [begin, end): every particle's pressure and sound speed for the
+// evaluation that follows.
+template <bool Multiphase, bool Lean, class Real>
+void particleEosRange(int begin, int end, const ParticleView<Real>& v, const Parameters<Real>& p)
+{
+    for (int i = begin; i < end; ++i)
+    {
+        computeParticleEos<Multiphase, Lean>(unsigned(i), v, p);
     }
 }
 
@@ -206,6 +220,7 @@ template <class Real> ParticleView<Real> CpuBackend<Real>::view(State& s)
     v.viscDt = viscDt_.data();
     v.sediment = sediment_.data();
     v.yielded = yielded_.data();
+    v.pressureSound = pressureSound_.data(); // sized by computeInteraction
     return v;
 }
 
@@ -637,6 +652,10 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
 {
     const PhaseTimer timer(profiling_, profile_.interactionMs);
     ++profile_.interactions;
+    if (pressureSound_.size() < n_)
+    {
+        pressureSound_.resize(n_);
+    }
     const ParticleView<Real> v = view();
     const CellGridView<Real> g = grid();
     CellGridView<Real> own = g;
@@ -652,6 +671,26 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
     const bool lean = leanAllowed_ && leanPathApplies(p);
     const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
+    // Every particle's pressure and sound speed first (all of them, restricted or not: the
+    // active particles' neighbours may lie outside the active cells), then the force loop.
+#pragma omp parallel for schedule(static) if (n >= minParallelParticles)
+    for (int c = 0; c < chunks; ++c)
+    {
+        const int begin = c * interactionChunk;
+        const int end = std::min(count, begin + interactionChunk);
+        if (p.multiphase && lean)
+        {
+            particleEosRange<true, true>(begin, end, v, p);
+        }
+        else if (p.multiphase)
+        {
+            particleEosRange<true, false>(begin, end, v, p);
+        }
+        else
+        {
+            particleEosRange<false, false>(begin, end, v, p);
+        }
+    }
 #pragma omp parallel for schedule(dynamic, 1) if (n >= minParallelParticles)
     for (int c = 0; c < chunks; ++c)
     {

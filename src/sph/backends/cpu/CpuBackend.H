@@ -125,6 +125,9 @@ private:
     std::vector<Real> viscDt_;
     std::vector<Real4<Real>> sediment_;
     std::vector<std::uint8_t> yielded_;
+    // Every particle's (pressure, sound speed) of the current force evaluation (computeInteraction
+    // writes them first: interaction/ParticleEquationOfState.H).
+    std::vector<Real2<Real>> pressureSound_;
     // Per cell (DBC wall pruning): 1 when the cell holds fluid; 1 when some cell of its search
     // block does; the end of its range in the wall walk's cell table (its begin when no fluid;
     // with the wall split, the end of its fluid always).
