@@ -1022,6 +1022,110 @@ TEST(CudaBackend, TaylorDiffusionIsNotTakenWhereItDoesNotApply)
     EXPECT_EQ(a.kernelReport().find("Taylor diffusion"), std::string::npos);
 }
 
+// Session 11: the per-particle EOS (setParticleEos, SCOUR_CUDA_PARTICLE_EOS=1; lever B of
+// docs/performance.md) on the reciprocal kernels with the walk by kind, with and without the
+// Taylor branch: one pass writes every particle's pressure and sound speed with the pair's
+// evaluator (interaction/ParticleEquationOfState.H) and the kernels read a neighbour's from
+// there.  The values are the ones the pair computes (bitwise on the host: tests/sph/
+// testParticleEos.C); asserted bitwise against the per-pair kernels after three Symplectic steps
+// (derivatives, positions, densities; multiphase with the swirl, the pore pressures and
+// viscosities as well), the kernel taken the per-particle one, and its array in the pool (8 B a
+// particle more).
+void particleEosIsBitwise(bench::SphericDamBreak c, bool sedimentState, bool taylor)
+{
+    mixCellsOfDamBreak(c); // a swirl: every term acts (multiphase: the sediment's too)
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    ASSERT_TRUE(reciprocalPathApplies(p));
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setWallSplit(true);
+        x->setKnownKindLoops(true);
+        x->setReciprocal(true);
+        x->setTaylorDiffusion(taylor);
+    }
+    a.setParticleEos(true);
+    b.setParticleEos(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        threeStepsThenEvaluate(*x, p, grid, c.particles);
+    }
+    EXPECT_TRUE(a.particleEos());
+    EXPECT_FALSE(b.particleEos());
+    EXPECT_TRUE(b.reciprocal() && b.knownKinds());
+    EXPECT_EQ(a.taylorDiffusion(), taylor);
+    EXPECT_NE(a.kernelReport().find("particle EOS"), std::string::npos);
+    EXPECT_EQ(b.kernelReport().find("particle EOS"), std::string::npos);
+    EXPECT_EQ(a.kernelReport().find("Taylor diffusion") != std::string::npos, taylor);
+    // The array: n (float, float) in the pool, regions rounded up.
+    EXPECT_GE(a.deviceBytes(), b.deviceBytes() + 8 * c.particles.size());
+    EXPECT_LE(a.deviceBytes(), b.deviceBytes() + 8 * c.particles.size() + 4096);
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    const std::array<double, 4> scale = componentScales(accB);
+    ASSERT_GT(scale[3], 0.0); // drho/dt acts
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        differ += pa.density[i] == pb.density[i] ? 0 : 1;
+        if (p.multiphase && sedimentState)
+        {
+            differ += pa.porePressure[i] == pb.porePressure[i] &&
+                              pa.apparentViscosity[i] == pb.apparentViscosity[i]
+                          ? 0
+                          : 1;
+        }
+    }
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEos)
+{
+    particleEosIsBitwise(bench::makeSphericDamBreak(0.05), false, false);
+}
+
+TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEosWithTaylorDiffusion)
+{
+    particleEosIsBitwise(bench::makeSphericDamBreak(0.05), false, true);
+}
+
+TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEosMultiphase)
+{
+    particleEosIsBitwise(bench::makeSphericSedimentDamBreak(0.05), true, false);
+    particleEosIsBitwise(bench::makeSphericSedimentDamBreak(0.05), true, true);
+}
+
+TEST(CudaBackend, ParticleEosIsNotTakenWithoutTheReciprocalWalkByKind)
+{
+    // The per-particle kernels are the reciprocal walk-by-kind ones: without the walk by kind
+    // (SCOUR_CUDA_WALL_SPLIT=1) the backend keeps the per-pair EOS and allocates the array only
+    // when asked.
+    bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    gpu::CudaBackend<float> a;
+    a.setWallSplit(true);
+    a.setKnownKindLoops(false);
+    a.setReciprocal(true);
+    a.setParticleEos(true);
+    a.setParameters(p, makeCellGrid(p));
+    a.uploadParticles(c.particles);
+    a.sortParticles();
+    a.computeInteraction();
+    EXPECT_TRUE(a.reciprocal());
+    EXPECT_FALSE(a.particleEos());
+    EXPECT_EQ(a.kernelReport().find("particle EOS"), std::string::npos);
+}
+
 // Session 10: which of the two lean multiphase kernels left the other under the swirl
 // (ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState failed on an H100, 2026-12-14, by
 // positions 2.2e-5 m apart after three steps, on both walks alike)?  Each against the CPU

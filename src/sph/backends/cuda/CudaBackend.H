@@ -158,6 +158,14 @@ public:
     // asks with reciprocal() and knownKinds(); otherwise the reciprocal kernels.
     void setTaylorDiffusion(bool on) { taylorDiffusionAllowed_ = on; }
     bool taylorDiffusion() const;
+    // The reciprocal kernels with the walk by kind (with or without the Taylor branch) reading
+    // the neighbours' pressures and sound speeds from a per-particle array that one pass fills
+    // before the interaction (SCOUR_CUDA_PARTICLE_EOS=1; default off until measured on a GPU;
+    // interaction/ParticleEquationOfState.H; docs/performance.md, session 11): the same
+    // evaluator on the same densities, 8 B a particle more (in the evaluation pool).
+    // particleEos() asks it with reciprocal() and knownKinds(); otherwise the EOS at every pair.
+    void setParticleEos(bool on) { particleEosAllowed_ = on; }
+    bool particleEos() const;
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -225,6 +233,8 @@ private:
 
     // SCOUR_CUDA_TAYLOR_DIFFUSION=1: the Taylor kernels (InteractionTaylorFloat.cu).
     bool taylorDiffusionAllowed_ = false;
+    // SCOUR_CUDA_PARTICLE_EOS=1: the per-particle EOS kernels (InteractionParticleEosFloat.cu).
+    bool particleEosAllowed_ = false;
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that
@@ -252,7 +262,8 @@ private:
     bool restricted_ = false;
     const std::uint8_t* activeCells() const { return restricted_ ? activeCells_.data() : nullptr; }
     // The evaluation pool: accDrho (accBuffer_), shiftDivr (with shifting only) and viscDt
-    // (pool_), the outputs of computeInteraction, read until the next sort; during the sort, when
+    // (pool_), the outputs of computeInteraction, read until the next sort (and the per-particle
+    // EOS, pressureSound_, with SCOUR_CUDA_PARTICLE_EOS=1); during the sort, when
     // they are dead, the same bytes hold the radix sort's second key and index buffers and the
     // gather scratch (accBuffer_, gatherWords_ 4-byte words a particle) and the permutation
     // (pool_).  accBuffer_ has the type of relPosMass, velRho and velRho0: the permutation gathers
@@ -264,6 +275,10 @@ private:
     Real4<Real>* accDrho_ = nullptr;
     Real4<Real>* shiftDivr_ = nullptr;
     Real* viscDt_ = nullptr;
+    // With particleEosAllowed_ at makePool (else null): every particle's (pressure, sound speed)
+    // of the current evaluation, after viscDt in pool_ (written by the pass before the
+    // interaction, dead from the integration on like the derivatives).
+    Real2<Real>* pressureSound_ = nullptr;
     std::uint32_t* sortKeysAlt_ = nullptr;
     std::uint32_t* sortIndices_ = nullptr;
     std::uint32_t* sortIndicesAlt_ = nullptr;

@@ -529,12 +529,14 @@ template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
     poolShifting_ = params_.shifting != ShiftingModel::None;
     const std::size_t shift = poolShifting_ ? poolRegion(n * sizeof(Real4<Real>)) : 0;
     const std::size_t visc = poolRegion(n * sizeof(Real));
+    // The per-particle EOS (setParticleEos): written before the interaction, read by it only.
+    const std::size_t eos = particleEosAllowed_ ? poolRegion(n * sizeof(Real2<Real>)) : 0;
     // The sort: keysAlt and indicesAlt at the start of accBuffer_ (dead once the sorted keys and
     // the permutation are copied out; at least 2 index regions, which only tiny n needs beyond n
     // elements), the permutation at the start of pool_ (over shiftDivr and viscDt).
     const std::size_t index = poolRegion(n * sizeof(std::uint32_t));
     accBuffer_.resize(real4Elements<Real>(n));
-    pool_.resize(std::max(shift + visc, index));
+    pool_.resize(std::max(shift + visc + eos, index));
     poolCapacity_ = n;
     // The gather scratch: accBuffer_, 4 words a particle in float, 8 in double.
     static_assert(sizeof(Real4<Real>) / sizeof(std::uint32_t) <= maxGatherWords,
@@ -543,6 +545,8 @@ template <class Real> void CudaBackend<Real>::makePool(std::size_t n)
     std::uint8_t* base = pool_.data();
     shiftDivr_ = poolShifting_ ? reinterpret_cast<Real4<Real>*>(base) : nullptr;
     viscDt_ = reinterpret_cast<Real*>(base + shift);
+    pressureSound_ =
+        particleEosAllowed_ ? reinterpret_cast<Real2<Real>*>(base + shift + visc) : nullptr;
     sortIndices_ = reinterpret_cast<std::uint32_t*>(base);
     pointAtAccBuffer();
 }
@@ -747,11 +751,18 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // only where every pair takes it (bitwise the same results; A/B).
         taylorDiffusionAllowed_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_PARTICLE_EOS"))
+    {
+        // 1: with the reciprocals and the walk by kind, the neighbours' pressures and sound
+        // speeds from a per-particle array (the same values; A/B).
+        particleEosAllowed_ = std::atoi(env) != 0;
+    }
     if constexpr (std::is_same_v<Real, float>)
     {
         configureFastLeanInteraction();
         configureReciprocalLeanInteraction();
         configureTaylorLeanInteraction();
+        configureParticleEosLeanInteraction();
     }
     if (const char* env = std::getenv("SCOUR_CUDA_GATHER_SWAP"))
     {
@@ -840,6 +851,7 @@ template <class Real> ParticleView<Real> CudaBackend<Real>::view(const State& s)
     v.viscDt = viscDt_;
     v.sediment = multiphase() ? self.sediment_.data() : nullptr;
     v.yielded = multiphase() ? self.yielded_.data() : nullptr;
+    v.pressureSound = pressureSound_;
     return v;
 }
 
@@ -1605,6 +1617,24 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     beginPhase(phaseInteraction);
     if constexpr (std::is_same_v<Real, float>)
     {
+        if (particleEos())
+        {
+            if (pressureSound_ == nullptr)
+            {
+                // Switched on after the upload: the pool with the array (its contents are dead
+                // before an evaluation).
+                makePool(poolCapacity_);
+            }
+            // Every particle's pressure and sound speed (after the mDBC densities), then the
+            // interaction that reads them.
+            launchParticleEos(multiphase(), view(), params_, stream_);
+            launchParticleEosLeanInteraction(
+                variant_, multiphase(), taylorDiffusion(), view(), grid(), params_,
+                pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(), activeCells(), stream_);
+            endPhase();
+            ++interactions_;
+            return;
+        }
         if (taylorDiffusion())
         {
             launchTaylorLeanInteraction(variant_, multiphase(), view(), grid(), params_,
@@ -1905,6 +1935,11 @@ template <class Real> bool CudaBackend<Real>::taylorDiffusion() const
            taylorDiffusionApplies(params_);
 }
 
+template <class Real> bool CudaBackend<Real>::particleEos() const
+{
+    return particleEosAllowed_ && reciprocal() && knownKinds();
+}
+
 template <class Real> bool CudaBackend<Real>::fastDivision() const
 {
     return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
@@ -1983,6 +2018,10 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
         {
             kernel = taylorLeanKernel(variant_, multiphase());
         }
+        if (particleEos())
+        {
+            kernel = particleEosLeanKernel(variant_, multiphase(), taylorDiffusion());
+        }
     }
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
                      "cudaFuncGetAttributes (computeInteraction)");
@@ -2004,7 +2043,10 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
-                  taylorDiffusion() ? " lean, reciprocals, walk by kind, Taylor diffusion"
+                  particleEos() && taylorDiffusion()
+                      ? " lean, reciprocals, walk by kind, Taylor diffusion, particle EOS"
+                  : particleEos()     ? " lean, reciprocals, walk by kind, particle EOS"
+                  : taylorDiffusion() ? " lean, reciprocals, walk by kind, Taylor diffusion"
                   : reciprocal() && knownKinds() ? " lean, reciprocals, walk by kind"
                   : reciprocal()                 ? " lean, reciprocals"
                   : fastDivision() ? " lean, fast division (attributes of the IEEE kernel)"

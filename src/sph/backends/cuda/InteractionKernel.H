@@ -62,8 +62,11 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
 // lean paths only, ReciprocalInteraction.H): the divisions of a pair as reciprocals.
 // TaylorDiffusion (SCOUR_CUDA_TAYLOR_DIFFUSION=1, the reciprocal kernels with the walk by kind;
 // InteractionTaylorFloat.cu): the diffusion's Taylor branch only (computeInteraction).
+// ParticleEos (SCOUR_CUDA_PARTICLE_EOS=1, the reciprocal kernels with the walk by kind;
+// InteractionParticleEosFloat.cu): the neighbours' pressures and sound speeds read from
+// v.pressureSound (computeParticleEos, run before) instead of evaluated a pair.
 template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
-          bool Reciprocal = false, bool TaylorDiffusion = false>
+          bool Reciprocal = false, bool TaylorDiffusion = false, bool ParticleEos = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -87,8 +90,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
                 gi.range = 0;
             }
         }
-        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion>(i, v, gi, p,
-                                                                                      wallEnd);
+        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion, ParticleEos>(
+            i, v, gi, p, wallEnd);
     }
 }
 

@@ -45,4 +45,19 @@ void launchTaylorLeanInteraction(int variant, bool multiphase, const ParticleVie
 const void* taylorLeanKernel(int variant, bool multiphase);
 void configureTaylorLeanInteraction();
 
+// The reciprocal kernels on the walk by kind (with or without the Taylor branch) reading the
+// neighbours' pressures and sound speeds from v.pressureSound (computeInteraction's ParticleEos;
+// SCOUR_CUDA_PARTICLE_EOS=1; InteractionParticleEosFloat.cu), and the pass that writes them
+// first (computeParticleEos over the v.n particles: run it after the mDBC densities and before
+// the interaction).  The same values the pair would compute.
+void launchParticleEos(bool multiphase, const ParticleView<float>& v, const Parameters<float>& p,
+                       cudaStream_t stream);
+void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
+                                      const ParticleView<float>& v, const CellGridView<float>& g,
+                                      const Parameters<float>& p, const std::uint8_t* fluidCell,
+                                      const std::uint32_t* wallEnd, const std::uint8_t* active,
+                                      cudaStream_t stream);
+const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor);
+void configureParticleEosLeanInteraction();
+
 } // namespace scour::sph::gpu

@@ -1,0 +1,115 @@
+// The reciprocal lean kernels with the walk by kind reading the neighbours' pressures and sound
+// speeds from a per-particle array (SCOUR_CUDA_PARTICLE_EOS=1; ReciprocalInteraction.H): the
+// same source (InteractionKernel.H), ParticleEos = true, with and without the density
+// diffusion's Taylor branch (SCOUR_CUDA_TAYLOR_DIFFUSION=1), and the pass that fills the array
+// (computeParticleEos, interaction/ParticleEquationOfState.H).  The values the pair reads are
+// those it would compute (the same evaluator on the same density).
+
+#include "backends/cuda/CudaCheck.H"
+#include "backends/cuda/InteractionKernel.H"
+#include "backends/cuda/ReciprocalInteraction.H"
+#include "interaction/ParticleEquationOfState.H"
+
+namespace scour::sph::gpu
+{
+
+namespace
+{
+
+using ParticleEosKernel = void (*)(ParticleView<float>, CellGridView<float>, Parameters<float>,
+                                   const std::uint8_t*, const std::uint32_t*, const std::uint8_t*);
+
+template <bool Multiphase, bool Taylor> ParticleEosKernel selectFor(int variant)
+{
+    // The variants of selectInteractionKernel (CudaBackendImpl.H): 0 no cap, 1 80, 2 64, 3 72
+    // registers.
+    switch (variant)
+    {
+    case 1:
+        return interactionKernel<float, 6, Multiphase, true, true, true, Taylor, true>;
+    case 2:
+        return interactionKernel<float, 8, Multiphase, true, true, true, Taylor, true>;
+    case 3:
+        return interactionKernel<float, 7, Multiphase, true, true, true, Taylor, true>;
+    default:
+        return interactionKernel<float, 1, Multiphase, true, true, true, Taylor, true>;
+    }
+}
+
+ParticleEosKernel selectParticleEosKernel(int variant, bool multiphase, bool taylor)
+{
+    if (taylor)
+    {
+        return multiphase ? selectFor<true, true>(variant) : selectFor<false, true>(variant);
+    }
+    return multiphase ? selectFor<true, false>(variant) : selectFor<false, false>(variant);
+}
+
+// Every particle of the view (not restrictToCells' subset: the neighbours of the active particles
+// are read too).  Lean = true: the kernels above are the lean ones.
+template <bool Multiphase>
+__global__ void particleEosKernel(const ParticleView<float> v,
+                                  const __grid_constant__ Parameters<float> p)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i < v.n)
+    {
+        computeParticleEos<Multiphase, true>(i, v, p);
+    }
+}
+
+constexpr unsigned particleEosBlock = 256;
+
+} // namespace
+
+void launchParticleEos(bool multiphase, const ParticleView<float>& v, const Parameters<float>& p,
+                       cudaStream_t stream)
+{
+    const unsigned blocks = (v.n + particleEosBlock - 1) / particleEosBlock;
+    if (multiphase)
+    {
+        particleEosKernel<true><<<blocks, particleEosBlock, 0, stream>>>(v, p);
+    }
+    else
+    {
+        particleEosKernel<false><<<blocks, particleEosBlock, 0, stream>>>(v, p);
+    }
+    SCOUR_CUDA_LAUNCHED("computeParticleEos (pressure and sound speed a particle)");
+}
+
+void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
+                                      const ParticleView<float>& v, const CellGridView<float>& g,
+                                      const Parameters<float>& p, const std::uint8_t* fluidCell,
+                                      const std::uint32_t* wallEnd, const std::uint8_t* active,
+                                      cudaStream_t stream)
+{
+    const unsigned blocks = (v.n + interactionBlock - 1) / interactionBlock;
+    selectParticleEosKernel(variant, multiphase, taylor)<<<blocks, interactionBlock, 0, stream>>>(
+        v, g, p, fluidCell, wallEnd, active);
+    SCOUR_CUDA_LAUNCHED("computeInteraction (lean, reciprocals, walk by kind, particle EOS)");
+}
+
+const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor)
+{
+    return reinterpret_cast<const void*>(selectParticleEosKernel(variant, multiphase, taylor));
+}
+
+void configureParticleEosLeanInteraction()
+{
+    for (int variant = 0; variant <= 3; ++variant)
+    {
+        for (const bool multiphase : {false, true})
+        {
+            for (const bool taylor : {false, true})
+            {
+                SCOUR_CUDA_CHECK(
+                    cudaFuncSetAttribute(selectParticleEosKernel(variant, multiphase, taylor),
+                                         cudaFuncAttributePreferredSharedMemoryCarveout,
+                                         int(cudaSharedmemCarveoutMaxL1)),
+                    "cudaFuncSetAttribute (L1 carve-out, particle EOS)");
+            }
+        }
+    }
+}
+
+} // namespace scour::sph::gpu
