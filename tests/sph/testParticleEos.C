@@ -252,6 +252,16 @@ TEST(ParticleEos, IsTheTaitEquationOfState)
                 v.type = &type;
                 v.pressureSound = &out;
                 computeParticleEos<true, false>(0, v, q);
+                if (gamma == 7.0f)
+                {
+                    // The lean multiphase path's own expressions (the gamma = 7 branches on
+                    // their own): on the host, the same values.
+                    Real2<float> lean{0, 0};
+                    v.pressureSound = &lean;
+                    computeParticleEos<true, true>(0, v, q);
+                    EXPECT_EQ(lean.x, out.x);
+                    EXPECT_EQ(lean.y, out.y);
+                }
                 // Walls: phase 0's constants.
                 const PhaseParameters<float>& ph = q.phase[isFluid(t) ? phaseIndex(t) : 0];
                 const double x = double(rho) / double(ph.rho0);

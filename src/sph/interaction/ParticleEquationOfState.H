@@ -25,23 +25,36 @@
 namespace scour::sph
 {
 
-// Multiphase and Lean as computeInteraction's: each phase its own EOS (the lean multiphase path
-// holds two phases, a neighbour's selected by "phase index != 0", as the pair does); the single
-// phase the sphDict EOS.  The sound speed is written also where the pair does not use it (no
-// artificial viscosity).
+// Multiphase and Lean as computeInteraction's, and the same calls as its pair: the single phase
+// the sphDict EOS (TaitEquationOfState::pressure, soundSpeed); the general multiphase path the
+// phase's; the lean multiphase path (two phases, both gamma = 7: leanMultiphaseApplies) the
+// gamma = 7 branches on their own with the constants of phase 0 or 1 by "phase index != 0" and
+// 1 / rho0 formed as there.  The same expressions matter beyond the values on the GPU, where nvcc
+// contracts a multiply and an add into an FMA within a basic block: the lean pair's
+// x^7 - 1 is one FMA (no branch on gamma around it), the single-phase pair's a multiply and an
+// add (pressure's branch on gamma7 between them); each call here has the shape of its pair's
+// (read off the SASS, docs/performance.md, session 11).  The sound speed is written also where the
+// pair does not use it (no artificial viscosity).
 template <bool Multiphase, bool Lean = false, class Real>
 SPH_HD void computeParticleEos(unsigned i, const ParticleView<Real>& v, const Parameters<Real>& p)
 {
     const Real rho = v.velRho[i].w;
-    std::uint32_t phase = 0;
-    if constexpr (Multiphase)
+    if constexpr (Multiphase && Lean)
     {
-        const std::uint32_t index = phaseIndex(v.type[i]);
-        phase = Lean ? (index != 0 ? 1u : 0u) : index;
+        const bool second = phaseIndex(v.type[i]) != 0;
+        const PhaseParameters<Real>& ph = second ? p.phase[1] : p.phase[0];
+        const Real invRho0 = Real(1) / ph.rho0;
+        v.pressureSound[i] =
+            Real2<Real>{TaitEquationOfState<Real>::pressureGamma7(ph.B, invRho0, rho),
+                        TaitEquationOfState<Real>::soundSpeedGamma7(ph.c0, invRho0, rho)};
     }
-    const TaitEquationOfState<Real> eos =
-        Multiphase ? TaitEquationOfState<Real>(p.phase[phase]) : TaitEquationOfState<Real>(p);
-    v.pressureSound[i] = Real2<Real>{eos.pressure(rho), eos.soundSpeed(rho)};
+    else
+    {
+        const TaitEquationOfState<Real> eos =
+            Multiphase ? TaitEquationOfState<Real>(p.phase[phaseIndex(v.type[i])])
+                       : TaitEquationOfState<Real>(p);
+        v.pressureSound[i] = Real2<Real>{eos.pressure(rho), eos.soundSpeed(rho)};
+    }
 }
 
 } // namespace scour::sph
