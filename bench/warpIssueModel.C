@@ -448,14 +448,20 @@ int main(int argc, char** argv)
     // pair 126, a wall's 42), and the levers by their instruction cuts: (B) the neighbour's
     // pressure and sound speed read from a per-particle array (-12 of the EOS, +3 for the 8-byte
     // load and its address), (C) the density diffusion's per-particle constants (-8 of its 22).
-    const std::vector<Weights> singlePhaseByKind = {{"kk-reciprocal", 18, 25, 8, 42, 126},
-                                                    {"kk-reciprocal-B", 18, 25, 8, 42, 117},
-                                                    {"kk-reciprocal-C", 18, 25, 8, 42, 118},
-                                                    {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
-                                                    // (C) as implemented: the Taylor branch of
-                                                    // the hydrostatic difference only
-                                                    // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
-                                                    {"kk-reciprocal-taylor", 18, 25, 8, 40, 114}};
+    const std::vector<Weights> singlePhaseByKind = {
+        {"kk-reciprocal", 18, 25, 8, 42, 126},
+        {"kk-reciprocal-B", 18, 25, 8, 42, 117},
+        {"kk-reciprocal-C", 18, 25, 8, 42, 118},
+        {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
+        // (C) as implemented: the Taylor branch of
+        // the hydrostatic difference only
+        // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
+        {"kk-reciprocal-taylor", 18, 25, 8, 40, 114},
+        // Session 11: (B) as implemented
+        // (SCOUR_CUDA_PARTICLE_EOS=1), counted
+        // (-particleEos), alone and with (C).
+        {"kk-reciprocal-eos", 18, 25, 8, 40, 111},
+        {"kk-reciprocal-taylor-eos", 18, 25, 8, 40, 102}};
     const std::vector<Weights> multiphase = {
         {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
         {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
@@ -491,7 +497,14 @@ int main(int argc, char** argv)
         {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
         // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
         // -multiphase -knownKinds -reciprocal -taylor -regions.
-        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14}};
+        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14},
+        // Session 11: today's reciprocal kernel counted again (main at 3de2f86: the base impact
+        // damping since session 9), and (B) as implemented (SCOUR_CUDA_PARTICLE_EOS=1), alone and
+        // with (C), counted by bench/sassBudget -multiphase -knownKinds -reciprocal [-taylor]
+        // -particleEos -regions.
+        {"mp-kk-reciprocal-today-v2-jumps", 18, 29, 8, 37, 191, 0, 32, 21, 14},
+        {"mp-kk-reciprocal-eos-v2-jumps", 18, 29, 8, 37, 172, 0, 33, 18, 14},
+        {"mp-kk-reciprocal-taylor-eos-v2-jumps", 18, 27, 8, 36, 167, 0, 33, 18, 14}};
     for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
                              : knownKinds  ? multiphaseByKind
                                            : multiphase)
