@@ -1107,8 +1107,7 @@ TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEosMultiphase)
 TEST(CudaBackend, ParticleEosIsNotTakenWithoutTheReciprocalWalkByKind)
 {
     // The per-particle kernels are the reciprocal walk-by-kind ones: without the walk by kind
-    // (SCOUR_CUDA_WALL_SPLIT=1) the backend keeps the per-pair EOS and allocates the array only
-    // when asked.
+    // (SCOUR_CUDA_WALL_SPLIT=1) the backend keeps the per-pair EOS (the reciprocal kernels).
     bench::SphericDamBreak c = bench::makeSphericDamBreak(0.05);
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
