@@ -29,7 +29,6 @@
 #include "core/Parameters.H"
 #include "core/ParticleType.H"
 #include "core/ParticleView.H"
-#include "interaction/ParticleEquationOfState.H"
 #include "kernels/ApproximateArithmetic.H"
 #include "kernels/SmoothingKernel.H"
 #include "kernels/WendlandC2.H"
