@@ -926,6 +926,37 @@ TEST(CudaBackend, ReciprocalPathIsNotTakenWithACoulombWallFriction)
     EXPECT_EQ(a.kernelReport().find("reciprocals"), std::string::npos);
 }
 
+// Two backends after the same steps bit for bit: derivatives, order, positions, densities
+// (multiphase with the sediment state: the pore pressures and apparent viscosities as well).
+void expectBitwiseSameState(gpu::CudaBackend<float>& a, gpu::CudaBackend<float>& b,
+                            const Parameters<float>& p, bool sedimentState)
+{
+    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
+    a.downloadDerivatives(accA, shiftA);
+    b.downloadDerivatives(accB, shiftB);
+    ASSERT_EQ(accA.size(), accB.size());
+    const std::array<double, 4> scale = componentScales(accB);
+    ASSERT_GT(scale[3], 0.0); // drho/dt acts
+    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
+    ParticleSet pa, pb;
+    a.downloadParticles(pa);
+    b.downloadParticles(pb);
+    expectSameParticles(pa, pb, 0.0);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+    {
+        differ += pa.density[i] == pb.density[i] ? 0 : 1;
+        if (p.multiphase && sedimentState)
+        {
+            differ += pa.porePressure[i] == pb.porePressure[i] &&
+                              pa.apparentViscosity[i] == pb.apparentViscosity[i]
+                          ? 0
+                          : 1;
+        }
+    }
+    EXPECT_EQ(differ, 0u);
+}
+
 // Session 10: the density diffusion's Taylor branch only (setTaylorDiffusion,
 // SCOUR_CUDA_TAYLOR_DIFFUSION=1) on the reciprocal kernels with the walk by kind.  Where
 // taylorDiffusionApplies every pair takes that branch in the reciprocal kernels too, so the
@@ -962,30 +993,7 @@ void taylorIsBitwise(bench::SphericDamBreak c, bool sedimentState)
     EXPECT_TRUE(b.reciprocal() && b.knownKinds());
     EXPECT_NE(a.kernelReport().find("Taylor diffusion"), std::string::npos);
     EXPECT_EQ(b.kernelReport().find("Taylor diffusion"), std::string::npos);
-    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
-    a.downloadDerivatives(accA, shiftA);
-    b.downloadDerivatives(accB, shiftB);
-    ASSERT_EQ(accA.size(), accB.size());
-    const std::array<double, 4> scale = componentScales(accB);
-    ASSERT_GT(scale[3], 0.0); // drho/dt acts
-    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
-    ParticleSet pa, pb;
-    a.downloadParticles(pa);
-    b.downloadParticles(pb);
-    expectSameParticles(pa, pb, 0.0);
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-    {
-        differ += pa.density[i] == pb.density[i] ? 0 : 1;
-        if (p.multiphase && sedimentState)
-        {
-            differ += pa.porePressure[i] == pb.porePressure[i] &&
-                              pa.apparentViscosity[i] == pb.apparentViscosity[i]
-                          ? 0
-                          : 1;
-        }
-    }
-    EXPECT_EQ(differ, 0u);
+    expectBitwiseSameState(a, b, p, sedimentState);
 }
 
 TEST(CudaBackend, TaylorDiffusionIsBitwiseTheReciprocalWalkByKind)
@@ -1062,30 +1070,7 @@ void particleEosIsBitwise(bench::SphericDamBreak c, bool sedimentState, bool tay
     // The array: n (float, float) in the pool, regions rounded up.
     EXPECT_GE(a.deviceBytes(), b.deviceBytes() + 8 * c.particles.size());
     EXPECT_LE(a.deviceBytes(), b.deviceBytes() + 8 * c.particles.size() + 4096);
-    std::vector<Real4<float>> accA, shiftA, accB, shiftB;
-    a.downloadDerivatives(accA, shiftA);
-    b.downloadDerivatives(accB, shiftB);
-    ASSERT_EQ(accA.size(), accB.size());
-    const std::array<double, 4> scale = componentScales(accB);
-    ASSERT_GT(scale[3], 0.0); // drho/dt acts
-    EXPECT_EQ(rowsBeyondRoundOff(accA, accB, scale, 0.0), 0u);
-    ParticleSet pa, pb;
-    a.downloadParticles(pa);
-    b.downloadParticles(pb);
-    expectSameParticles(pa, pb, 0.0);
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-    {
-        differ += pa.density[i] == pb.density[i] ? 0 : 1;
-        if (p.multiphase && sedimentState)
-        {
-            differ += pa.porePressure[i] == pb.porePressure[i] &&
-                              pa.apparentViscosity[i] == pb.apparentViscosity[i]
-                          ? 0
-                          : 1;
-        }
-    }
-    EXPECT_EQ(differ, 0u);
+    expectBitwiseSameState(a, b, p, sedimentState);
 }
 
 TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEos)
