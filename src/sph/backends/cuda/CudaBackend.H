@@ -145,8 +145,9 @@ public:
     // one ulp high: the pore-pressure sweep counts a sediment neighbour only where its pore
     // pressure is positive (PorePressure.H), so at the wetting front a round-off flips particles
     // between zero and a tiny pore pressure and their neighbours' values jump; a knife-edge of
-    // that model, not of these kernels, which waits for a continuous gate or a comparison away
-    // from the front before the multiphase default (docs/performance.md, session 10);
+    // that model, not of these kernels.  The gate is continuous since session 11 (on the host
+    // the one-ulp change now moves the run by 2e-9 m): the multiphase default waits for the two
+    // comparisons' rerun on a GPU (docs/performance.md, sessions 10 and 11);
     // SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the A/B). setReciprocal(on) sets both.
     void setReciprocal(bool on) { reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = on; }
     // The reciprocal kernels are taken: allowed (for this path's phases), float, the lean path,
