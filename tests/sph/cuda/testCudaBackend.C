@@ -747,14 +747,14 @@ TEST(CudaBackend, SmallProfileMemoryAndPairCount)
     EXPECT_GT(prof.updateMs, 0.0);
     // Float, DBC, Symplectic, no shifting: the persistent arrays once, positions as cell + offset
     // (relPosMass, velRho, velRho0 16 B each, pos0 a float3 offset 12 B, type, id, exclusion,
-    // cellKey 4 B each: 76 B) and the evaluation pool 20 B (accDrho, viscDt; no shiftDivr without
-    // shifting; the sort's buffers and scratch live in it): 96 B, plus the cell table (13 B a
-    // cell with the wall split's fluid ends: about 7 B a particle at this coarse dp) and CUB's
-    // storage.  Above 96 (the arrays alone) and
-    // below 120 bytes a particle, the target (it was 152 with double positions and
-    // shiftDivr, 300 with a second copy of the persistent arrays).
+    // cellKey 4 B each: 76 B) and the evaluation pool 28 B (accDrho, viscDt, the per-particle
+    // EOS's pressure and sound speed; no shiftDivr without shifting; the sort's buffers and
+    // scratch live in it): 104 B, plus the cell table (13 B a cell with the wall split's fluid
+    // ends: about 7 B a particle at this coarse dp) and CUB's storage.  Above 104 (the arrays
+    // alone) and below 120 bytes a particle, the target (it was 152 with double
+    // positions and shiftDivr, 300 with a second copy of the persistent arrays).
     const double perParticle = double(cuda.deviceBytes()) / cuda.particleCount();
-    EXPECT_GT(perParticle, 96.0);
+    EXPECT_GT(perParticle, 104.0);
     EXPECT_LT(perParticle, 120.0);
     // Pairs: a fluid particle inside the lattice has about 4/3 pi 4^3 = 268 neighbours within
     // the support 2h = 4 dp (fluid or wall), fewer at the free surface; each fluid-wall pair is

@@ -137,32 +137,30 @@ public:
     // the square root as rr rsqrt(rr) (ReciprocalInteraction.H), float only, taken before the
     // fast-division kernels.  Results within round-off of the IEEE kernels', not bitwise.
     // Single phase: default on since the `cuda` suite passed with it on an H100 and it took
-    // 17-21% off the step (2026-12-14, docs/performance.md sessions 9 and 10).  Multiphase: off
-    // by default, because its comparison with the IEEE kernels under a swirl (testCudaBackend,
-    // ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState) failed on the H100 of session 10
-    // by more than round-off (positions 2.2e-5 m apart after three steps) although the physics
-    // tests that finished passed with it.  The host reproduces it exactly with the reciprocals
-    // one ulp high: the pore-pressure sweep counts a sediment neighbour only where its pore
-    // pressure is positive (PorePressure.H), so at the wetting front a round-off flips particles
-    // between zero and a tiny pore pressure and their neighbours' values jump; a knife-edge of
-    // that model, not of these kernels.  The gate is continuous since session 11 (on the host
-    // the one-ulp change now moves the run by 2e-9 m): the multiphase default waits for the two
-    // comparisons' rerun on a GPU (docs/performance.md, sessions 10 and 11);
-    // SCOUR_CUDA_RECIPROCAL=0 turns both off, =1 both on (the A/B). setReciprocal(on) sets both.
+    // 17-21% off the step (2026-12-14, docs/performance.md sessions 9 and 10).  Multiphase:
+    // default on since session 12, when its comparisons with the IEEE kernels under a swirl
+    // (testCudaBackend, ReciprocalMultiphaseKernelAgreesWithTheCpuUnderASwirl and
+    // ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState) passed on an H100 and the
+    // sediment programs passed with it; it takes 19% off the bed's step.  Session 10's failure
+    // of those comparisons was the pore-pressure sweep's step at zero pore pressure (a round-off
+    // flipped particles at the wetting front), made continuous in session 11 (PorePressure.H).
+    // SCOUR_CUDA_RECIPROCAL=0 turns both off (the A/B). setReciprocal(on) sets both.
     void setReciprocal(bool on) { reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = on; }
     // The reciprocal kernels are taken: allowed (for this path's phases), float, the lean path,
     // no Coulomb wall friction (reciprocalPathApplies).
     bool reciprocal() const;
     // The reciprocal kernels with the walk by kind and the density diffusion's Taylor branch
-    // only (SCOUR_CUDA_TAYLOR_DIFFUSION=1; default off until measured on a GPU): bitwise the
+    // only (default on since session 12: 4% off the single-phase step on an H100;
+    // SCOUR_CUDA_TAYLOR_DIFFUSION=0 turns it off): bitwise the
     // same results wherever taylorDiffusionApplies (ComputeInteraction.H), which taylorDiffusion()
     // asks with reciprocal() and knownKinds(); otherwise the reciprocal kernels.
     void setTaylorDiffusion(bool on) { taylorDiffusionAllowed_ = on; }
     bool taylorDiffusion() const;
     // The reciprocal kernels with the walk by kind (with or without the Taylor branch) reading
     // the neighbours' pressures and sound speeds from a per-particle array that one pass fills
-    // before the interaction (SCOUR_CUDA_PARTICLE_EOS=1; default off until measured on a GPU;
-    // interaction/ParticleEquationOfState.H; docs/performance.md, session 11): the same
+    // before the interaction (default on since session 12: with the Taylor branch 5.5% off the
+    // single-phase step and 8% off the bed's on an H100; SCOUR_CUDA_PARTICLE_EOS=0 turns it off;
+    // interaction/ParticleEquationOfState.H; docs/performance.md, sessions 11 and 12): the same
     // evaluator on the same densities, 8 B a particle more (in the evaluation pool).
     // particleEos() asks it with reciprocal() and knownKinds(); otherwise the EOS at every pair.
     void setParticleEos(bool on) { particleEosAllowed_ = on; }
@@ -227,15 +225,15 @@ private:
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
     bool fastDivisionAllowed_ = false;         // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
     bool reciprocalAllowed_ = true;            // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
-    bool reciprocalMultiphaseAllowed_ = false; // SCOUR_CUDA_RECIPROCAL=1: multiphase too
+    bool reciprocalMultiphaseAllowed_ = true;  // and on the multiphase path
     bool wallSplit_ = true;                    // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
     bool knownKinds_ = true;                   // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
     bool splitSorted_ = false; // the last sort split the cells (cellFluidEnd_ valid)
 
-    // SCOUR_CUDA_TAYLOR_DIFFUSION=1: the Taylor kernels (InteractionTaylorFloat.cu).
-    bool taylorDiffusionAllowed_ = false;
-    // SCOUR_CUDA_PARTICLE_EOS=1: the per-particle EOS kernels (InteractionParticleEosFloat.cu).
-    bool particleEosAllowed_ = false;
+    // SCOUR_CUDA_TAYLOR_DIFFUSION=0: not the Taylor kernels (InteractionTaylorFloat.cu).
+    bool taylorDiffusionAllowed_ = true;
+    // SCOUR_CUDA_PARTICLE_EOS=0: not the per-particle EOS kernels (InteractionParticleEosFloat.cu).
+    bool particleEosAllowed_ = true;
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

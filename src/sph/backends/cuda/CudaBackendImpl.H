@@ -741,20 +741,20 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     }
     if (const char* env = std::getenv("SCOUR_CUDA_RECIPROCAL"))
     {
-        // 0: the lean kernels with IEEE divisions; 1: the reciprocals on both lean paths (A/B);
-        // unset: on the single-phase path only (float only; CudaBackend.H says why).
+        // 0: the lean kernels with IEEE divisions (A/B); unset or 1: the reciprocals on both
+        // lean paths (float only).
         reciprocalAllowed_ = reciprocalMultiphaseAllowed_ = std::atoi(env) != 0;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_TAYLOR_DIFFUSION"))
     {
-        // 1: with the reciprocals and the walk by kind, the density diffusion's Taylor branch
-        // only where every pair takes it (bitwise the same results; A/B).
+        // Default (1): with the reciprocals and the walk by kind, the density diffusion's Taylor
+        // branch only where every pair takes it (bitwise the same results); 0: off (A/B).
         taylorDiffusionAllowed_ = std::atoi(env) != 0;
     }
     if (const char* env = std::getenv("SCOUR_CUDA_PARTICLE_EOS"))
     {
-        // 1: with the reciprocals and the walk by kind, the neighbours' pressures and sound
-        // speeds from a per-particle array (the same values; A/B).
+        // Default (1): with the reciprocals and the walk by kind, the neighbours' pressures and
+        // sound speeds from a per-particle array (the same values); 0: off (A/B).
         particleEosAllowed_ = std::atoi(env) != 0;
     }
     if constexpr (std::is_same_v<Real, float>)
