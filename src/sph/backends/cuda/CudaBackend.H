@@ -223,12 +223,12 @@ private:
     bool leanMultiphaseAllowed_ = true; // SCOUR_CUDA_LEAN_MULTIPHASE=0: not the multiphase one
     bool cellTablePerParticle_ = true;  // SCOUR_CUDA_CELL_TABLE=0: the per-cell table kernel
     bool gatherSwap_ = true; // SCOUR_CUDA_GATHER_SWAP=0: every array through the gather scratch
-    bool fastDivisionAllowed_ = false;         // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
-    bool reciprocalAllowed_ = true;            // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
-    bool reciprocalMultiphaseAllowed_ = true;  // and on the multiphase path
-    bool wallSplit_ = true;                    // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
-    bool knownKinds_ = true;                   // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
-    bool splitSorted_ = false; // the last sort split the cells (cellFluidEnd_ valid)
+    bool fastDivisionAllowed_ = false;        // SCOUR_CUDA_FAST_DIVISION=1: FastInteraction.H
+    bool reciprocalAllowed_ = true;           // SCOUR_CUDA_RECIPROCAL=0: the IEEE divisions
+    bool reciprocalMultiphaseAllowed_ = true; // and on the multiphase path
+    bool wallSplit_ = true;                   // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
+    bool knownKinds_ = true;                  // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
+    bool splitSorted_ = false;                // the last sort split the cells (cellFluidEnd_ valid)
 
     // SCOUR_CUDA_TAYLOR_DIFFUSION=0: not the Taylor kernels (InteractionTaylorFloat.cu).
     bool taylorDiffusionAllowed_ = true;
