@@ -31,6 +31,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 using namespace scour;
 using namespace scour::geometry;
@@ -46,7 +47,8 @@ fs::path tempDir()
     const fs::path d =
         fs::temp_directory_path() /
         ("scourSurface_" +
-         std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->line()));
+         std::to_string(::testing::UnitTest::GetInstance()->current_test_info()->line()) + "_" +
+         std::to_string(getpid()));
     fs::create_directories(d);
     return d;
 }

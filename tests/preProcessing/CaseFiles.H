@@ -8,14 +8,15 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 namespace scour::testing
 {
 
 inline std::filesystem::path freshCase(const std::string& name)
 {
-    const std::filesystem::path d =
-        std::filesystem::temp_directory_path() / ("scourParticles_" + name);
+    const std::filesystem::path d = std::filesystem::temp_directory_path() /
+                                    ("scourParticles_" + name + "_" + std::to_string(getpid()));
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d / "system");
     std::filesystem::create_directories(d / "constant");

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <regex>
 #include <sstream>
+#include <unistd.h>
 
 using namespace scour;
 using namespace scour::testing;
@@ -60,7 +61,8 @@ double wallDistance(double x, double y)
 
 TEST(DamBreakParticles, WallLayersWaterColumnHydrostaticsAndFoamToVTK)
 {
-    const fs::path c = fs::temp_directory_path() / "scourParticles_damBreak";
+    const fs::path c =
+        fs::temp_directory_path() / ("scourParticles_damBreak_" + std::to_string(getpid()));
     fs::remove_all(c);
     fs::copy(tutorial, c, fs::copy_options::recursive);
     ASSERT_EQ(run(c, "blockMesh"), 0) << readText(c / "log.blockMesh");
@@ -147,7 +149,8 @@ TEST(DamBreakParticles, PlaneMustMatchTheTwoDMesh)
 {
     // The damBreak mesh is one cell thick along z (empty patch defaultFaces): plane xz (normal y)
     // contradicts it.  Gravity along -z keeps sphDict's own gravity check (in-plane) satisfied.
-    const fs::path c = fs::temp_directory_path() / "scourParticles_damBreakPlane";
+    const fs::path c =
+        fs::temp_directory_path() / ("scourParticles_damBreakPlane_" + std::to_string(getpid()));
     fs::remove_all(c);
     fs::copy(tutorial, c, fs::copy_options::recursive);
     ASSERT_EQ(run(c, "blockMesh"), 0) << readText(c / "log.blockMesh");

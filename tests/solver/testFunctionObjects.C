@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 using namespace scour;
 using namespace scour::functionObjects;
@@ -50,7 +51,8 @@ FixedCloud threeParticles()
 
 fs::path freshCase(const std::string& name)
 {
-    const fs::path d = fs::temp_directory_path() / ("scourFunctionObjects_" + name);
+    const fs::path d = fs::temp_directory_path() /
+                       ("scourFunctionObjects_" + name + "_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

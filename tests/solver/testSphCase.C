@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 using namespace scour;
@@ -75,7 +76,8 @@ sph::ParticleSet waterOverSediment()
 
 fs::path freshDir(const std::string& name)
 {
-    const fs::path d = fs::temp_directory_path() / ("scourSphCase_" + name);
+    const fs::path d =
+        fs::temp_directory_path() / ("scourSphCase_" + name + "_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 
 TEST(VtkIO, PointCloudReadsBackExactly)
 {
-    const fs::path d = fs::temp_directory_path() / "scourVtkIO";
+    const fs::path d = fs::temp_directory_path() / ("scourVtkIO_" + std::to_string(getpid()));
     fs::remove_all(d);
     PointCloud pc;
     pc.points = {{0.1, 0.2, 0.3}, {1.0 / 3.0, -2.5, 1e-9}};
@@ -60,7 +60,7 @@ TEST(VtkIO, PointCloudReadsBackExactly)
 
 TEST(VtkIO, SeriesKeepsTimesUpToARestartAndReplacesLaterOnes)
 {
-    const fs::path d = fs::temp_directory_path() / "scourVtkIOSeries";
+    const fs::path d = fs::temp_directory_path() / ("scourVtkIOSeries_" + std::to_string(getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     {

@@ -237,12 +237,13 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
     const Real invRho0Phase1 =
         Multiphase && Lean && p.numPhases > 1 ? Real(1) / p.phase[1].rho0 : Real(0);
 
-    // The reciprocal multiphase path: the pair's artificial-viscosity coefficient
-    // (SedimentArtificialViscosity.H) by the neighbour's kind and phase, once a particle (the
-    // same values; a select a pair instead of the phase's constants and sedimentPairArtificialAlpha
-    // at every pair: ~12 SASS instructions a pair fewer).
+    // The lean multiphase paths (two phases at most): the pair's artificial-viscosity
+    // coefficient (SedimentArtificialViscosity.H) by the neighbour's kind and phase, once a
+    // particle (the same values; a select a pair instead of the phase's constants and
+    // sedimentPairArtificialAlpha at every pair: ~12 SASS instructions a pair fewer).  The general
+    // path, for any number of phases, picks it at the pair.
     [[maybe_unused]] Real alphaWithPhase0 = 0, alphaWithPhase1 = 0, alphaWithWall = 0;
-    if constexpr (Multiphase && reciprocal)
+    if constexpr (Multiphase && Lean)
     {
         const auto withPhase = [&](const PhaseParameters<Real>& phJ)
         {
@@ -399,7 +400,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                 if constexpr (Multiphase)
                 {
                     Real alphaPair;
-                    if constexpr (Lean && reciprocal)
+                    if constexpr (Lean)
                     {
                         alphaPair = !fluidJ       ? alphaWithWall
                                     : phaseJ != 0 ? alphaWithPhase1
@@ -407,10 +408,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
                     }
                     else
                     {
-                        const Real alphaJ = !sedimentJ ? p.alpha
-                                            : Lean     ? (phaseJ != 0 ? p.phase[1].artificialAlpha
-                                                                      : p.phase[0].artificialAlpha)
-                                                       : p.phase[phaseJ].artificialAlpha;
+                        const Real alphaJ = sedimentJ ? p.phase[phaseJ].artificialAlpha : p.alpha;
                         alphaPair = sedimentI && !fluidJ
                                         ? phI.wallArtificialAlpha
                                         : sedimentPairArtificialAlpha(p.alpha, sedimentI,
