@@ -7,8 +7,10 @@
 // viscosity of issue 7: alpha = 0.05 with 0.1 against the walls at dp = 0.01 and coarser, 0.1 with
 // 0.2 against the walls at the finer resolutions (dp = 0.006); the wall value as the sphDict
 // viscosity boundaryFactor 2 (DualSPHysics' ViscoBoundFactor), which costs the kernels nothing.
-// Built with the engine's set-up helpers (setup/LatticeFill.H). At dp = 0.01 m: about 1.13 M
-// particles (DualSPHysics: 1 116 258).
+// Built with the engine's set-up helpers (setup/LatticeFill.H), sized once from the lattice
+// count and filled on the OpenMP threads (the same particles in the same order at any thread
+// count).  At dp = 0.01 m: 1 152 148 particles (DualSPHysics: 1 116 258); the water grows as
+// dp^-3, the walls as dp^-2 (dp = 0.0011 m: about 0.55 G).
 
 #include "core/Parameters.H"
 #include "core/ParticleSet.H"
@@ -31,12 +33,36 @@ struct SphericDamBreak
     std::size_t walls = 0; // tank walls and obstacle
 };
 
-inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = CellSizeMode::H)
+// The number of particles makeSphericDamBreak(dp) builds (makeSphericSedimentDamBreak's when
+// sediment), counted on the same lattices without building them: the makers size their arrays
+// with it, damBreakBench -largest picks the finest dp that fits the card with it.
+inline std::size_t sphericDamBreakParticleCount(double dp, bool sediment = false)
 {
-    SphericDamBreak c;
-    Parameters<double>& p = c.params;
+    const double L = 3.22, W = 1.0, Ht = 1.0, a = 1.228, H = 0.55, bed = 0.1;
+    const double x0 = L - std::round(a / dp) * dp;
+    TankWalls closed;
+    closed.zMax = true;
+    std::size_t n = tankWallCount({0, 0, 0}, {L, W, Ht}, dp, 3, 3, closed) +
+                    boxLatticeCount({0.66, 0.30, 0.0}, {0.66 + 0.16, 0.30 + 0.40, 0.16}, dp, 3);
+    if (!sediment)
+    {
+        return n + boxLatticeCount({x0, 0, 0}, {L, W, H}, dp, 3);
+    }
+    n += boxLatticeCount({x0, 0, bed}, {L, W, bed + H}, dp, 3);
+    n += boxLatticeCount({0, 0, 0}, {0.66, W, bed}, dp, 3);
+    n += boxLatticeCount({0.82, 0, 0}, {L, W, bed}, dp, 3);
+    n += boxLatticeCount({0.66, 0, 0}, {0.82, 0.30, bed}, dp, 3);
+    n += boxLatticeCount({0.66, 0.70, 0}, {0.82, W, bed}, dp, 3);
+    return n;
+}
+
+// The parameters of makeSphericDamBreak(dp) (its particles aside).
+inline Parameters<double> sphericDamBreakParameters(double dp,
+                                                    CellSizeMode cellMode = CellSizeMode::H)
+{
+    Parameters<double> p;
     const double L = 3.22, W = 1.0, Ht = 1.0; // tank
-    const double a = 1.228, H = 0.55;         // water column
+    const double H = 0.55;                    // water column
     const int layers = 3;
     p.dimension = 3;
     p.dp = dp;
@@ -57,6 +83,18 @@ inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = Ce
     const double margin = (layers + 1) * dp;
     p.domainMin = {-margin, -margin, -margin};
     p.domainMax = {L + margin, W + margin, Ht + margin};
+    return p;
+}
+
+inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = CellSizeMode::H)
+{
+    SphericDamBreak c;
+    c.params = sphericDamBreakParameters(dp, cellMode);
+    c.particles.reserve(sphericDamBreakParticleCount(dp));
+    const Parameters<double>& p = c.params;
+    const double L = 3.22, W = 1.0, Ht = 1.0; // tank
+    const double a = 1.228, H = 0.55;         // water column
+    const int layers = 3;
 
     // Water: on the tank's lattice (x = (k + 1/2) dp), ending at the x = L wall.
     const double x0 = L - std::round(a / dp) * dp;
@@ -82,7 +120,8 @@ inline SphericDamBreak makeSphericDamBreak(double dp, CellSizeMode cellMode = Ce
 inline SphericDamBreak makeSphericSedimentDamBreak(double dp,
                                                    CellSizeMode cellMode = CellSizeMode::H)
 {
-    SphericDamBreak c = makeSphericDamBreak(dp, cellMode);
+    SphericDamBreak c;
+    c.params = sphericDamBreakParameters(dp, cellMode);
     Parameters<double>& p = c.params;
     const double L = 3.22, W = 1.0;
     const double a = 1.228, H = 0.55, bed = 0.1, g = 9.81;
@@ -111,8 +150,8 @@ inline SphericDamBreak makeSphericSedimentDamBreak(double dp,
     const double rhoSat = 0.42 * 1000 + 0.58 * 2650;
     const double Bw = c0 * c0 * 1000 / 7, Bs = c0 * c0 * rhoSat / 7;
 
-    // Rebuild the particles: water on the bed, the bed around the obstacle, walls, obstacle.
-    c.particles = ParticleSet{};
+    // The particles: water on the bed, the bed around the obstacle, walls, obstacle.
+    c.particles.reserve(sphericDamBreakParticleCount(dp, true));
     const double x0 = L - std::round(a / dp) * dp;
     const auto waterDensity = [&](const Vec3<double>& x)
     { return 1000 * std::pow(1 + 1000 * g * (bed + H - x.z) / Bw, 1.0 / 7); };

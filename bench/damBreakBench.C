@@ -17,11 +17,20 @@
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2|3 (default 2)]
-//                      [-prune 1|0] [-sediment 0|1] [-endTime T]
+//                      [-prune 1|0] [-sediment 0|1] [-endTime T] [-largest F [-probeDp 0.006]]
 // -endTime T: after the warm-up, step until the physical time reaches T s (the issue's runs: 2 s at
 // dp 0.01, the first 0.5 s at dp 0.006) instead of -steps N; the figures are then those of the
 // whole run (medians over its steps), and its wall time is printed.
+// -largest F (CUDA; issue 7's "show the largest case that runs"): instead of -dp, the finest dp
+// whose predicted device memory fits F of the card's free memory (and the host's): a probe run at
+// -probeDp (2 steps) measures the device bytes a particle and a cell (LargestCase.H), the dp is
+// picked from the lattice and grid counts, then the case runs as usual (-steps, -warmup).  Lines
+// starting with LARGEST give the probe, the pick and the result (particles, B/p, peak GiB,
+// ms/step, the set-up's seconds, the host's peak RSS).  The host's memory is where a large case
+// starts: every run prints the host's peak RSS after the set-up, and the case's host particle
+// arrays are released once the backend holds them.
 
+#include "LargestCase.H"
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
@@ -33,6 +42,7 @@
 #endif
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -41,6 +51,7 @@
 #include <cstring>
 #include <ctime>
 #include <exception>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,6 +73,8 @@ struct Options
     bool prune = true;
     bool sediment = false;
     double endTime = 0; // > 0: step to this physical time instead of `steps` steps
+    double largest = 0; // > 0: the finest dp that fits this fraction of the card (-largest)
+    double probeDp = 0.006;
 };
 
 Options parse(int argc, char** argv)
@@ -119,14 +132,27 @@ Options parse(int argc, char** argv)
                 throw std::invalid_argument("damBreakBench: -endTime must lie in (0, 10] s");
             }
         }
+        else if (a == "-largest")
+        {
+            o.largest = std::atof(v.c_str());
+            if (!(o.largest > 0 && o.largest <= 0.98))
+            {
+                throw std::invalid_argument("damBreakBench: -largest must lie in (0, 0.98]");
+            }
+        }
+        else if (a == "-probeDp")
+        {
+            o.probeDp = std::atof(v.c_str());
+        }
         else
         {
             throw std::invalid_argument("damBreakBench: unknown option " + a);
         }
     }
-    if (!(o.dp > 0.002 && o.dp < 0.2))
+    // Below 0.0008 m the grid's cells (about 0.8 G) near the 32-bit keys' limit of makeCellGrid.
+    if (!(o.dp > 0.0008 && o.dp < 0.2) || !(o.probeDp > 0.0008 && o.probeDp < 0.2))
     {
-        throw std::invalid_argument("damBreakBench: -dp must lie in (0.002, 0.2) m");
+        throw std::invalid_argument("damBreakBench: -dp and -probeDp must lie in (0.0008, 0.2) m");
     }
     return o;
 }
@@ -155,23 +181,136 @@ std::string memGetInfoText()
 }
 #endif
 
+// The process's peak resident set so far, GiB.
+double peakRssGiB()
+{
+    rusage r{};
+    getrusage(RUSAGE_SELF, &r);
+    return double(r.ru_maxrss) / (1024.0 * 1024.0); // ru_maxrss: KiB
+}
+
+// MemAvailable of /proc/meminfo, bytes (0 when unknown).
+double hostAvailableBytes()
+{
+    std::ifstream meminfo("/proc/meminfo");
+    std::string key;
+    double kib = 0;
+    std::string unit;
+    while (meminfo >> key >> kib >> unit)
+    {
+        if (key == "MemAvailable:")
+        {
+            return kib * 1024.0;
+        }
+    }
+    return 0;
+}
+
+// Host bytes a particle at the peak of a CUDA set-up (docs/performance.md, session 12): the
+// case's ParticleSet (96: position, velocity and ghost offset in double, density, mass, type,
+// id) and the upload's staging (48: cell keys, offsets and masses, velocities and densities,
+// start-of-step offsets), with the walls' ghost offsets and positions kept by id (about 4).
+constexpr double hostBytesPerParticleCuda = 150;
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-template <class Real> int run(const Options& o)
+#if defined(SCOUR_HAVE_CUDA)
+// -largest: a probe run at o.probeDp measures the device bytes a particle and a cell, then the
+// finest dp whose prediction fits o.largest of the free memory (and the host's) is picked.
+template <class Real> bench::LargestCaseChoice pickLargest(const Options& o)
 {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t probeParticles = 0, probePeak = 0, probeCellBytes = 0;
+    std::uint32_t probeCells = 0;
+    {
+        bench::SphericDamBreak c = o.sediment
+                                       ? bench::makeSphericSedimentDamBreak(o.probeDp, o.cell)
+                                       : bench::makeSphericDamBreak(o.probeDp, o.cell);
+        probeParticles = c.particles.size();
+        gpu::resetDeviceMemoryPeak();
+        Simulation<Real> sim("cuda", convertParameters<Real>(c.params), c.particles);
+        auto* cuda = dynamic_cast<gpu::CudaBackend<Real>*>(&sim.backend());
+        cuda->setInteractionVariant(o.variant);
+        cuda->setWallPruning(o.prune);
+        sim.step();
+        sim.step();
+        probePeak = gpu::deviceMemoryStats().peak;
+        // The cell tables alone: a backend given the grid and no particles.
+        const CellGridView<Real> grid = makeCellGrid(sim.parametersReal());
+        gpu::CudaBackend<Real> cells;
+        cells.setParameters(sim.parametersReal(), grid);
+        probeCells = grid.numCells;
+        probeCellBytes = cells.deviceBytes();
+    }
+    std::size_t freeBytes = 0, totalBytes = 0;
+    if (cudaMemGetInfo(&freeBytes, &totalBytes) != cudaSuccess)
+    {
+        throw std::runtime_error("damBreakBench -largest: cudaMemGetInfo failed");
+    }
+    bench::LargestCaseBudget b;
+    b.bytesPerCell = double(probeCellBytes) / double(probeCells);
+    b.bytesPerParticle = (double(probePeak) - double(probeCellBytes)) / double(probeParticles);
+    b.deviceBytes = o.largest * double(freeBytes);
+    b.hostBytesPerParticle = hostBytesPerParticleCuda;
+    const double available = hostAvailableBytes();
+    b.hostBytes = available > 0 ? 0.85 * available : 1e300;
+    const bench::LargestCaseChoice pick =
+        bench::largestSphericDamBreak(b, o.sediment, o.cell, o.probeDp);
+    const double probeS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double GiB = 1073741824.0;
+    std::printf("LARGEST probe: dp %.4f m, %zu particles, %u cells: peak %.1f MiB on the card, "
+                "%.1f B a particle + %.2f B a cell (%.1f s)\n",
+                o.probeDp, probeParticles, probeCells, double(probePeak) / 1048576.0,
+                b.bytesPerParticle, b.bytesPerCell, probeS);
+    std::printf("LARGEST budget: %.2f of %.2f GiB free (of %.2f GiB) on the card = %.2f GiB; "
+                "host %.1f GiB available, 0.85 of it at %.0f B a particle\n",
+                o.largest, double(freeBytes) / GiB, double(totalBytes) / GiB, b.deviceBytes / GiB,
+                available / GiB, b.hostBytesPerParticle);
+    if (pick.dp == 0)
+    {
+        throw std::runtime_error("damBreakBench -largest: not even dp = -probeDp fits");
+    }
+    std::printf("LARGEST pick: dp %.5f m, %zu particles, %u cells: predicted %.2f GiB on the card "
+                "(%.1f B a particle), %.1f GiB on the host\n",
+                pick.dp, pick.particles, pick.cells, pick.deviceBytes / GiB,
+                pick.deviceBytes / double(pick.particles), pick.hostBytes / GiB);
+    std::fflush(stdout);
+    return pick;
+}
+#endif
+
+template <class Real> int run(Options o)
+{
+    bench::LargestCaseChoice pick;
+    if (o.largest > 0)
+    {
+#if defined(SCOUR_HAVE_CUDA)
+        if (o.device != "cuda")
+        {
+            throw std::invalid_argument("damBreakBench: -largest needs -device cuda");
+        }
+        pick = pickLargest<Real>(o);
+        o.dp = pick.dp;
+        gpu::resetDeviceMemoryPeak();
+#else
+        throw std::invalid_argument("damBreakBench: -largest needs the CUDA backend");
+#endif
+    }
     const auto s0 = std::chrono::steady_clock::now();
-    const bench::SphericDamBreak c = o.sediment ? bench::makeSphericSedimentDamBreak(o.dp, o.cell)
-                                                : bench::makeSphericDamBreak(o.dp, o.cell);
+    bench::SphericDamBreak c = o.sediment ? bench::makeSphericSedimentDamBreak(o.dp, o.cell)
+                                          : bench::makeSphericDamBreak(o.dp, o.cell);
+    const std::size_t particles = c.particles.size();
     const double buildS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     std::printf("damBreakBench: SPHERIC #2 3-D dam break%s, dp %.4f m: %zu particles (%zu fluid, "
                 "%zu wall; built in %.1f s), %s, %s, cell %s, %d threads on the host\n",
                 o.sediment ? " over a 0.1 m saturated sediment bed (multiphase)" : "", o.dp,
-                c.particles.size(), c.fluid, c.walls, buildS, o.device.c_str(),
+                particles, c.fluid, c.walls, buildS, o.device.c_str(),
                 sizeof(Real) == 4 ? "float" : "double", o.cell == CellSizeMode::H ? "h" : "2h",
                 omp_get_max_threads());
 
@@ -179,6 +318,12 @@ template <class Real> int run(const Options& o)
     Simulation<Real> sim(o.device, convertParameters<Real>(c.params), c.particles);
     const double setupS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // The backend holds the particles now: the host copy goes (hundreds of GiB-scale cases).
+    const double setupRssGiB = peakRssGiB();
+    c.particles = ParticleSet{};
+    std::printf("  host: peak RSS %.2f GiB after the set-up (%.1f B a particle); build %.1f s + "
+                "engine set-up %.1f s\n",
+                setupRssGiB, setupRssGiB * 1073741824.0 / double(particles), buildS, setupS);
 
     // The lean interaction path (ComputeInteraction.H): the CPU backend takes it whenever it
     // applies, the CUDA backend too unless SCOUR_CUDA_LEAN=0.
@@ -279,7 +424,7 @@ template <class Real> int run(const Options& o)
         std::printf("  cudaMemGetInfo after the timed steps: %s\n", memGetInfoText().c_str());
         const gpu::DeviceMemoryStats mem = gpu::deviceMemoryStats();
         peakMiB = double(mem.peak) / (1024.0 * 1024.0);
-        bytesPerParticle = double(mem.peak) / double(c.particles.size());
+        bytesPerParticle = double(mem.peak) / double(particles);
         std::printf(
             "  device time per step: neighbour search %.3f ms (%.0f%%), interaction %.3f ms "
             "(%.0f%%), update %.3f ms (%.0f%%); host-side rest %.3f ms\n",
@@ -351,6 +496,16 @@ template <class Real> int run(const Options& o)
                 nsPerParticleStep, 1000.0 / med, gips, peakMiB, bytesPerParticle, splitN, splitI,
                 splitU, o.variant, o.prune ? 1 : 0, lean ? "  lean" : "",
                 o.sediment ? "  sediment" : "", runText.c_str());
+    if (o.largest > 0)
+    {
+        std::printf("LARGEST result: dp %.5f m, %.0f particles: peak %.2f GiB on the card "
+                    "(predicted %.2f), %.1f B a particle; %.1f ms/step (median of %d), %.3f ns a "
+                    "particle-step; set-up %.1f s (build %.1f + engine %.1f), host peak RSS %.1f "
+                    "GiB%s\n",
+                    o.dp, active, peakMiB / 1024.0, pick.deviceBytes / 1073741824.0,
+                    bytesPerParticle, med, timedSteps, nsPerParticleStep, buildS + setupS, buildS,
+                    setupS, peakRssGiB(), lean ? ", lean" : "");
+    }
     return 0;
 }
 

@@ -19,7 +19,10 @@ if(SCOUR_HAVE_CUDA)
         add_library(sphCuda STATIC ${sphCuda_SOURCES})
         target_include_directories(sphCuda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
         target_compile_definitions(sphCuda PUBLIC SCOUR_HAVE_CUDA)
-        target_link_libraries(sphCuda PUBLIC CUDA::cudart)
+        # The host loops of the upload (backends/PositionTransfer.H, uploadParticles) on the
+        # OpenMP threads: hundreds of millions of particles on a large card.
+        target_link_libraries(sphCuda PUBLIC CUDA::cudart OpenMP::OpenMP_CXX)
+        target_compile_options(sphCuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-fopenmp>)
         set_target_properties(sphCuda PROPERTIES CUDA_ARCHITECTURES "${CMAKE_CUDA_ARCHITECTURES}"
             POSITION_INDEPENDENT_CODE ON)
         scour_warnings(sphCuda)

@@ -26,7 +26,8 @@ namespace scour::sph
 // count; w left to the caller).  A particle outside the grid keeps its offset from the grid's
 // origin, so that a download before the first sort still gives its position back.  In 2-D the
 // offsets' y is 0 and planeY is the particles' common y (an error when they differ: the 2-D
-// engine has no y).
+// engine has no y; the first such particle is named).  On the OpenMP threads when large (the
+// upload of hundreds of millions of particles): the same keys and offsets.
 template <class Real>
 std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridView<Real>& g,
                                           std::vector<Real4<Real>>& relPosMass, double& planeY)
@@ -35,15 +36,17 @@ std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridV
     std::vector<std::uint32_t> keys(n);
     relPosMass.resize(n);
     planeY = n > 0 ? ps.position[0].y : 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    const auto count = (long long)n;
+    long long offPlane = count; // the first particle of a 2-D run off the plane y = planeY
+#pragma omp parallel for schedule(static) reduction(min : offPlane) if (count >= 65536)
+    for (long long k = 0; k < count; ++k)
     {
+        const auto i = std::size_t(k);
         const Vec3<double>& x = ps.position[i];
         if (g.dimension == 2 && !(x.y == planeY))
         {
-            throw std::invalid_argument("sph: particle " + std::to_string(ps.id[i]) +
-                                        " of a 2-D run is at y = " + std::to_string(x.y) +
-                                        ", not in the plane y = " + std::to_string(planeY) +
-                                        " of the others");
+            offPlane = k < offPlane ? k : offPlane;
+            continue;
         }
         Vec3<Real> offset;
         keys[i] = splitPosition(x, g, offset);
@@ -56,6 +59,14 @@ std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridV
         r.x = offset.x;
         r.y = offset.y;
         r.z = offset.z;
+    }
+    if (offPlane < count)
+    {
+        const auto i = std::size_t(offPlane);
+        throw std::invalid_argument("sph: particle " + std::to_string(ps.id[i]) +
+                                    " of a 2-D run is at y = " + std::to_string(ps.position[i].y) +
+                                    ", not in the plane y = " + std::to_string(planeY) +
+                                    " of the others");
     }
     return keys;
 }
@@ -104,8 +115,13 @@ public:
                 byId_.push_back({ps.id[i], ps.position[i]});
             }
         }
-        std::sort(byId_.begin(), byId_.end(),
-                  [](const auto& a, const auto& b) { return a.first < b.first; });
+        // A fresh set-up's ids are increasing already: the check costs one pass, the sort of
+        // tens of millions of walls seconds.
+        const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
+        if (!std::is_sorted(byId_.begin(), byId_.end(), less))
+        {
+            std::sort(byId_.begin(), byId_.end(), less);
+        }
         const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
         repeated_ = std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end();
         if (repeated_)

@@ -73,6 +73,20 @@ struct ParticleSet
         yielded.clear();
     }
 
+    // Reserves room for n particles in the basic arrays (position to ghostOffset): a large set-up
+    // that knows its count then appends without reallocating (each reallocation copies the
+    // arrays and holds both copies for a moment).
+    void reserve(std::size_t n)
+    {
+        position.reserve(n);
+        velocity.reserve(n);
+        density.reserve(n);
+        mass.reserve(n);
+        type.reserve(n);
+        id.reserve(n);
+        ghostOffset.reserve(n);
+    }
+
     // Resizes the basic arrays (position to ghostOffset); the optional ones are left to the caller.
     void resize(std::size_t n)
     {

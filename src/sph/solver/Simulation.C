@@ -21,8 +21,29 @@ Simulation<Real>::Simulation(const std::string& backendName, const Parameters<Re
     const CellGridView<Real> grid = makeCellGrid(params_);
     // A particle the first sort would drop (outside the domain) or that the first step would
     // exclude (density or speed beyond the limits) is an error of the set-up, not an exclusion:
-    // say which one, never drop it silently.
-    for (std::size_t i = 0; i < particles.size(); ++i)
+    // say which one, never drop it silently.  The check runs on the OpenMP threads (hundreds of
+    // millions of particles on a large card); the first invalid particle is then reported, as a
+    // loop on one thread finds it.
+    const auto valid = [&](std::size_t i)
+    {
+        const Vec3<double>& u = particles.velocity[i];
+        const Real4<Real> vr{Real(u.x), Real(u.y), Real(u.z), Real(particles.density[i])};
+        return !(isFluid(particles.type[i]) &&
+                 int(phaseIndex(particles.type[i])) >= params_.numPhases) &&
+               checkExclusion(particles.type[i], particles.position[i], vr, grid, params_) ==
+                   exclusionNone;
+    };
+    const auto count = (long long)particles.size();
+    long long firstInvalid = count;
+#pragma omp parallel for schedule(static) reduction(min : firstInvalid) if (count >= 65536)
+    for (long long k = 0; k < count; ++k)
+    {
+        if (k < firstInvalid && !valid(std::size_t(k)))
+        {
+            firstInvalid = k;
+        }
+    }
+    for (auto i = std::size_t(firstInvalid); i < particles.size(); ++i) // throws at firstInvalid
     {
         const Vec3<double>& u = particles.velocity[i];
         const Real4<Real> vr{Real(u.x), Real(u.y), Real(u.z), Real(particles.density[i])};

@@ -22,6 +22,7 @@
 #include <thrust/iterator/counting_iterator.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -948,7 +949,37 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     // Ghost offsets on the device for mDBC; else a host copy by id (unless ids repeat).
     hostGhost_.clear();
     ghostNeeded_ = params_.boundary == BoundaryModel::Mdbc;
+    const auto count = (long long)n;
+    long long notIncreasing = count; // the first i > 0 with id[i] <= id[i - 1]
     if (!ghostNeeded_)
+    {
+#pragma omp parallel for schedule(static) reduction(min : notIncreasing) if (count >= 65536)
+        for (long long k = 1; k < count; ++k)
+        {
+            if (ps.id[std::size_t(k)] <= ps.id[std::size_t(k) - 1] && k < notIncreasing)
+            {
+                notIncreasing = k;
+            }
+        }
+    }
+    if (!ghostNeeded_ && notIncreasing == count)
+    {
+        // Ids increasing (a fresh set-up's): only the offsets that are not +0 (the walls'), in
+        // order, since hostGhostOffset gives +0 for an id it does not hold (a fraction of the
+        // memory and no sort of hundreds of millions of entries).
+        for (unsigned i = 0; i < n; ++i)
+        {
+            const Vec3<double>& go = ps.ghostOffset[i];
+            const Vec3<Real> g{Real(go.x), Real(go.y), Real(go.z)};
+            const bool zero = g.x == 0 && g.y == 0 && g.z == 0 && !std::signbit(g.x) &&
+                              !std::signbit(g.y) && !std::signbit(g.z);
+            if (!zero)
+            {
+                hostGhost_.push_back({ps.id[i], g});
+            }
+        }
+    }
+    else if (!ghostNeeded_)
     {
         hostGhost_.resize(n);
         for (unsigned i = 0; i < n; ++i)
@@ -988,8 +1019,10 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     std::vector<Vec3<Real>> ghost(ghostNeeded_ ? n : 0);
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
     std::vector<Real4<Real>> velRho0(hasPrevious ? n : 0);
-    for (unsigned i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) if (count >= 65536)
+    for (long long k = 0; k < count; ++k)
     {
+        const auto i = std::size_t(k);
         const Vec3<double>& u = ps.velocity[i];
         velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
         if (hasPrevious)
