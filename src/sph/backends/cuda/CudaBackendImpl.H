@@ -1010,51 +1010,77 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         yielded_.resize(n);
     }
 
-    // Convert on the host, as the CPU backend does, then one copy per array.
+    // Convert on the host, as the CPU backend does, then copy.
     // Cell keys and offsets (the positions), as the CPU backend splits them.
-    std::vector<Real4<Real>> velRho(n), relPosMass;
+    std::vector<Real4<Real>> relPosMass;
     const std::vector<std::uint32_t> keys = splitPositions(ps, grid_, relPosMass, planeY_);
     fixedWalls_.capture(ps);
-    std::vector<Vec3<Real>> pos0(symplectic() ? n : 0);
-    std::vector<Vec3<Real>> ghost(ghostNeeded_ ? n : 0);
     const bool hasPrevious = ps.previousVelocity.size() == n && ps.previousDensity.size() == n;
-    std::vector<Real4<Real>> velRho0(hasPrevious ? n : 0);
-#pragma omp parallel for schedule(static) if (count >= 65536)
-    for (long long k = 0; k < count; ++k)
+    // The velocities, densities, start-of-step offsets and ghost offsets through staging arrays
+    // of 2^20 particles, a copy per array and chunk: full-size ones would add 28 B a particle to
+    // the host's peak (17 GB at the 600 M particles a large card holds).
+    const std::size_t chunk = std::min<std::size_t>(n, std::size_t(1) << 20);
+    std::vector<Real4<Real>> velRho(chunk), velRho0(hasPrevious ? chunk : 0);
+    std::vector<Vec3<Real>> pos0(symplectic() ? chunk : 0), ghost(ghostNeeded_ ? chunk : 0);
+    state_.velRho.resize(n);
+    state_.velRho0.resize(n);
+    if (symplectic())
     {
-        const auto i = std::size_t(k);
-        const Vec3<double>& u = ps.velocity[i];
-        velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
-        if (hasPrevious)
+        state_.pos0.resize(n);
+    }
+    if (ghostNeeded_)
+    {
+        state_.ghostOffset.resize(n);
+    }
+    const auto copyRows = [&](auto& buffer, std::size_t at, const auto& rows, std::size_t m)
+    {
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(buffer.data() + at, rows.data(), m * sizeof(rows[0]),
+                                         cudaMemcpyHostToDevice, stream_),
+                         "upload of the particles");
+    };
+    for (std::size_t begin = 0; begin < n; begin += chunk)
+    {
+        const std::size_t m = std::min<std::size_t>(chunk, n - begin);
+#pragma omp parallel for schedule(static) if (m >= 65536)
+        for (long long k = 0; k < (long long)m; ++k)
         {
-            const Vec3<double>& u0 = ps.previousVelocity[i];
-            velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+            const auto j = std::size_t(k);
+            const std::size_t i = begin + j;
+            const Vec3<double>& u = ps.velocity[i];
+            velRho[j] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
+            if (hasPrevious)
+            {
+                const Vec3<double>& u0 = ps.previousVelocity[i];
+                velRho0[j] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
+            }
+            relPosMass[i].w = Real(ps.mass[i]);
+            if (symplectic())
+            {
+                pos0[j] = relPosMass[i].xyz();
+            }
+            if (ghostNeeded_)
+            {
+                const Vec3<double>& go = ps.ghostOffset[i];
+                ghost[j] = {Real(go.x), Real(go.y), Real(go.z)};
+            }
         }
-        relPosMass[i].w = Real(ps.mass[i]);
+        copyRows(state_.velRho, begin, velRho, m);
+        copyRows(state_.velRho0, begin, hasPrevious ? velRho0 : velRho, m);
         if (symplectic())
         {
-            pos0[i] = relPosMass[i].xyz();
+            copyRows(state_.pos0, begin, pos0, m);
         }
         if (ghostNeeded_)
         {
-            const Vec3<double>& go = ps.ghostOffset[i];
-            ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
+            copyRows(state_.ghostOffset, begin, ghost, m);
         }
+        // The staging arrays take the next chunk: wait for these copies.
+        SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
     }
     cellKey_.upload(keys.data(), n, stream_);
-    if (symplectic())
-    {
-        state_.pos0.upload(pos0.data(), n, stream_);
-    }
-    state_.velRho.upload(velRho.data(), n, stream_);
-    state_.velRho0.upload(hasPrevious ? velRho0.data() : velRho.data(), n, stream_);
     state_.relPosMass.upload(relPosMass.data(), n, stream_);
     state_.type.upload(ps.type.data(), n, stream_);
     state_.id.upload(ps.id.data(), n, stream_);
-    if (ghostNeeded_)
-    {
-        state_.ghostOffset.upload(ghost.data(), n, stream_);
-    }
     state_.exclusion.fillBytes(0, stream_);
     std::vector<SymTensor<Real>> stress;
     std::vector<Real> pore, viscosity;
