@@ -208,9 +208,10 @@ double hostAvailableBytes()
 
 // Host bytes a particle at the peak of a CUDA set-up (docs/performance.md, session 12): the
 // case's ParticleSet (96: position, velocity and ghost offset in double, density, mass, type,
-// id) and the upload's staging (48: cell keys, offsets and masses, velocities and densities,
-// start-of-step offsets), with the walls' ghost offsets and positions kept by id (about 4).
-constexpr double hostBytesPerParticleCuda = 150;
+// id), the upload's full-size staging (20: cell keys, offsets and masses; the rest goes in
+// chunks) and the walls' ghost offsets and positions kept by id (48 B a wall: 3-7 B a particle).
+// Measured here 124-128 B at 13-51 M particles (a larger share of walls than at 600 M).
+constexpr double hostBytesPerParticleCuda = 125;
 
 double median(std::vector<double> v)
 {
@@ -219,9 +220,9 @@ double median(std::vector<double> v)
 }
 
 #if defined(SCOUR_HAVE_CUDA)
-// -largest: a probe run at o.probeDp measures the device bytes a particle and a cell, then the
-// finest dp whose prediction fits o.largest of the free memory (and the host's) is picked.
-template <class Real> bench::LargestCaseChoice pickLargest(const Options& o)
+// -largest: a probe run at o.probeDp measures the device bytes a particle and a cell; the budget
+// is o.largest of the free memory then (and 0.85 of the host's available memory).
+template <class Real> bench::LargestCaseBudget probeLargest(const Options& o)
 {
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t probeParticles = 0, probePeak = 0, probeCellBytes = 0;
@@ -258,8 +259,6 @@ template <class Real> bench::LargestCaseChoice pickLargest(const Options& o)
     b.hostBytesPerParticle = hostBytesPerParticleCuda;
     const double available = hostAvailableBytes();
     b.hostBytes = available > 0 ? 0.85 * available : 1e300;
-    const bench::LargestCaseChoice pick =
-        bench::largestSphericDamBreak(b, o.sediment, o.cell, o.probeDp);
     const double probeS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double GiB = 1073741824.0;
@@ -271,6 +270,15 @@ template <class Real> bench::LargestCaseChoice pickLargest(const Options& o)
                 "host %.1f GiB available, 0.85 of it at %.0f B a particle\n",
                 o.largest, double(freeBytes) / GiB, double(totalBytes) / GiB, b.deviceBytes / GiB,
                 available / GiB, b.hostBytesPerParticle);
+    return b;
+}
+
+// The finest dp whose prediction fits the budget.
+bench::LargestCaseChoice pickLargest(const bench::LargestCaseBudget& b, const Options& o)
+{
+    const bench::LargestCaseChoice pick =
+        bench::largestSphericDamBreak(b, o.sediment, o.cell, o.probeDp);
+    const double GiB = 1073741824.0;
     if (pick.dp == 0)
     {
         throw std::runtime_error("damBreakBench -largest: not even dp = -probeDp fits");
@@ -284,23 +292,9 @@ template <class Real> bench::LargestCaseChoice pickLargest(const Options& o)
 }
 #endif
 
-template <class Real> int run(Options o)
+// One case at o.dp (pick: -largest's prediction for it, else empty).
+template <class Real> int runCase(const Options& o, const bench::LargestCaseChoice& pick)
 {
-    bench::LargestCaseChoice pick;
-    if (o.largest > 0)
-    {
-#if defined(SCOUR_HAVE_CUDA)
-        if (o.device != "cuda")
-        {
-            throw std::invalid_argument("damBreakBench: -largest needs -device cuda");
-        }
-        pick = pickLargest<Real>(o);
-        o.dp = pick.dp;
-        gpu::resetDeviceMemoryPeak();
-#else
-        throw std::invalid_argument("damBreakBench: -largest needs the CUDA backend");
-#endif
-    }
     const auto s0 = std::chrono::steady_clock::now();
     bench::SphericDamBreak c = o.sediment ? bench::makeSphericSedimentDamBreak(o.dp, o.cell)
                                           : bench::makeSphericDamBreak(o.dp, o.cell);
@@ -507,6 +501,46 @@ template <class Real> int run(Options o)
                     setupS, peakRssGiB(), lean ? ", lean" : "");
     }
     return 0;
+}
+
+template <class Real> int run(Options o)
+{
+    if (o.largest <= 0)
+    {
+        return runCase<Real>(o, {});
+    }
+#if defined(SCOUR_HAVE_CUDA)
+    if (o.device != "cuda")
+    {
+        throw std::invalid_argument("damBreakBench: -largest needs -device cuda");
+    }
+    bench::LargestCaseBudget b = probeLargest<Real>(o);
+    for (int attempt = 1;; ++attempt)
+    {
+        const bench::LargestCaseChoice pick = pickLargest(b, o);
+        o.dp = pick.dp;
+        gpu::resetDeviceMemoryPeak();
+        try
+        {
+            return runCase<Real>(o, pick);
+        }
+        catch (const std::runtime_error& e)
+        {
+            // The card ran out after all (a buffer that grows faster than the probe's): the
+            // device call is one shot, so twice more at a budget 10% smaller each time (the
+            // failed case's buffers are freed by now; a failed cudaMalloc leaves the context
+            // usable).
+            if (attempt == 3 || std::string(e.what()).find("out of memory") == std::string::npos)
+            {
+                throw;
+            }
+            std::printf("LARGEST retry: %s\n", e.what());
+            b.deviceBytes *= 0.9;
+        }
+    }
+#else
+    throw std::invalid_argument("damBreakBench: -largest needs the CUDA backend");
+#endif
 }
 
 } // namespace

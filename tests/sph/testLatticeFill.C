@@ -329,3 +329,38 @@ TEST(LatticeFill, SplitPositionsNamesTheFirstParticleOffThePlane)
         EXPECT_NE(text.find("particle 120007 "), std::string::npos) << text;
     }
 }
+
+// The in-order compaction of the backends' tables by id (fixed walls' positions, the CUDA
+// backend's non-zero ghost offsets) on 3 threads: the one-thread filter's elements in its order,
+// also for a range that one thread finds empty and for none kept.
+TEST(LatticeFill, CompactInOrderKeepsTheOneThreadFiltersOrder)
+{
+    const std::size_t n = 300007;
+    const auto keep = [](std::size_t i) { return (i * 2654435761u) % 7 == 3 || i >= 250000; };
+    const auto make = [](std::size_t i)
+    { return std::make_pair(std::uint32_t(i), double(i) * 0.5); };
+    std::vector<std::pair<std::uint32_t, double>> expected, kept;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (keep(i) && !(i >= 100000 && i < 200000))
+        {
+            expected.push_back(make(i));
+        }
+    }
+    withThreads(3,
+                [&]
+                {
+                    compactInOrder(
+                        n, kept,
+                        [&](std::size_t i) { return keep(i) && !(i >= 100000 && i < 200000); },
+                        make);
+                });
+    EXPECT_EQ(kept, expected);
+    withThreads(3,
+                [&]
+                {
+                    compactInOrder(
+                        n, kept, [](std::size_t) { return false; }, make);
+                });
+    EXPECT_TRUE(kept.empty());
+}

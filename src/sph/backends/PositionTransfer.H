@@ -18,8 +18,59 @@
 #include <utility>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace scour::sph
 {
+
+// out = make(i) for each i in [0, n) with keep(i), in the order of i.  On the OpenMP threads when
+// large (each thread counts, then writes, its own contiguous range of i): the tables a backend
+// keeps by id of a few of hundreds of millions of particles, without a one-thread pass over all.
+template <class T, class Keep, class Make>
+void compactInOrder(std::size_t n, std::vector<T>& out, const Keep& keep, const Make& make)
+{
+#if defined(_OPENMP)
+    const int threads = n >= 65536 ? omp_get_max_threads() : 1;
+#else
+    const int threads = 1;
+#endif
+    std::vector<std::size_t> start(std::size_t(threads) + 1, 0);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+#if defined(_OPENMP)
+        const auto t = std::size_t(omp_get_thread_num());
+        const auto used = std::size_t(omp_get_num_threads());
+#else
+        const std::size_t t = 0, used = 1;
+#endif
+        const std::size_t first = n * t / used, last = n * (t + 1) / used;
+        std::size_t kept = 0;
+        for (std::size_t i = first; i < last; ++i)
+        {
+            kept += keep(i) ? 1 : 0;
+        }
+        start[t + 1] = kept;
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t k = 0; k < used; ++k)
+            {
+                start[k + 1] += start[k];
+            }
+            out.resize(start[used]);
+        }
+        std::size_t at = start[t];
+        for (std::size_t i = first; i < last; ++i)
+        {
+            if (keep(i))
+            {
+                out[at++] = make(i);
+            }
+        }
+    }
+}
 
 // The cell keys of the particles (grid.numCells outside the grid: the first sort drops them, as
 // it drops flagged particles) and their offsets into relPosMass.xyz (resized to the particle
@@ -108,13 +159,10 @@ public:
     void capture(const ParticleSet& ps)
     {
         byId_.clear();
-        for (std::size_t i = 0; i < ps.size(); ++i)
-        {
-            if (particleKind(ps.type[i]) == kindFixedBoundary)
-            {
-                byId_.push_back({ps.id[i], ps.position[i]});
-            }
-        }
+        compactInOrder(
+            ps.size(), byId_,
+            [&](std::size_t i) { return particleKind(ps.type[i]) == kindFixedBoundary; },
+            [&](std::size_t i) { return std::make_pair(ps.id[i], ps.position[i]); });
         // A fresh set-up's ids are increasing already: the check costs one pass, the sort of
         // tens of millions of walls seconds.
         const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };

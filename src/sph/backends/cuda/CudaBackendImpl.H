@@ -967,17 +967,20 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         // Ids increasing (a fresh set-up's): only the offsets that are not +0 (the walls'), in
         // order, since hostGhostOffset gives +0 for an id it does not hold (a fraction of the
         // memory and no sort of hundreds of millions of entries).
-        for (unsigned i = 0; i < n; ++i)
+        const auto offset = [&](std::size_t i)
         {
             const Vec3<double>& go = ps.ghostOffset[i];
-            const Vec3<Real> g{Real(go.x), Real(go.y), Real(go.z)};
-            const bool zero = g.x == 0 && g.y == 0 && g.z == 0 && !std::signbit(g.x) &&
-                              !std::signbit(g.y) && !std::signbit(g.z);
-            if (!zero)
+            return Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)};
+        };
+        compactInOrder(
+            n, hostGhost_,
+            [&](std::size_t i)
             {
-                hostGhost_.push_back({ps.id[i], g});
-            }
-        }
+                const Vec3<Real> g = offset(i);
+                return !(g.x == 0 && g.y == 0 && g.z == 0 && !std::signbit(g.x) &&
+                         !std::signbit(g.y) && !std::signbit(g.z));
+            },
+            [&](std::size_t i) { return std::make_pair(ps.id[i], offset(i)); });
     }
     else if (!ghostNeeded_)
     {
