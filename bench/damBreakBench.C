@@ -307,6 +307,7 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
                 particles, c.fluid, c.walls, buildS, o.device.c_str(),
                 sizeof(Real) == 4 ? "float" : "double", o.cell == CellSizeMode::H ? "h" : "2h",
                 omp_get_max_threads());
+    std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
     Simulation<Real> sim(o.device, convertParameters<Real>(c.params), c.particles);
@@ -318,6 +319,7 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
     std::printf("  host: peak RSS %.2f GiB after the set-up (%.1f B a particle); build %.1f s + "
                 "engine set-up %.1f s\n",
                 setupRssGiB, setupRssGiB * 1073741824.0 / double(particles), buildS, setupS);
+    std::fflush(stdout); // a run cut by its time limit still says how far the set-up came
 
     // The lean interaction path (ComputeInteraction.H): the CPU backend takes it whenever it
     // applies, the CUDA backend too unless SCOUR_CUDA_LEAN=0.
