@@ -18,15 +18,67 @@
 #include <utility>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace scour::sph
 {
+
+// out = make(i) for each i in [0, n) with keep(i), in the order of i.  On the OpenMP threads when
+// large (each thread counts, then writes, its own contiguous range of i): the tables a backend
+// keeps by id of a few of hundreds of millions of particles, without a one-thread pass over all.
+template <class T, class Keep, class Make>
+void compactInOrder(std::size_t n, std::vector<T>& out, const Keep& keep, const Make& make)
+{
+#if defined(_OPENMP)
+    const int threads = n >= 65536 ? omp_get_max_threads() : 1;
+#else
+    const int threads = 1;
+#endif
+    std::vector<std::size_t> start(std::size_t(threads) + 1, 0);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+#if defined(_OPENMP)
+        const auto t = std::size_t(omp_get_thread_num());
+        const auto used = std::size_t(omp_get_num_threads());
+#else
+        const std::size_t t = 0, used = 1;
+#endif
+        const std::size_t first = n * t / used, last = n * (t + 1) / used;
+        std::size_t kept = 0;
+        for (std::size_t i = first; i < last; ++i)
+        {
+            kept += keep(i) ? 1 : 0;
+        }
+        start[t + 1] = kept;
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t k = 0; k < used; ++k)
+            {
+                start[k + 1] += start[k];
+            }
+            out.resize(start[used]);
+        }
+        std::size_t at = start[t];
+        for (std::size_t i = first; i < last; ++i)
+        {
+            if (keep(i))
+            {
+                out[at++] = make(i);
+            }
+        }
+    }
+}
 
 // The cell keys of the particles (grid.numCells outside the grid: the first sort drops them, as
 // it drops flagged particles) and their offsets into relPosMass.xyz (resized to the particle
 // count; w left to the caller).  A particle outside the grid keeps its offset from the grid's
 // origin, so that a download before the first sort still gives its position back.  In 2-D the
 // offsets' y is 0 and planeY is the particles' common y (an error when they differ: the 2-D
-// engine has no y).
+// engine has no y; the first such particle is named).  On the OpenMP threads when large (the
+// upload of hundreds of millions of particles): the same keys and offsets.
 template <class Real>
 std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridView<Real>& g,
                                           std::vector<Real4<Real>>& relPosMass, double& planeY)
@@ -35,15 +87,17 @@ std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridV
     std::vector<std::uint32_t> keys(n);
     relPosMass.resize(n);
     planeY = n > 0 ? ps.position[0].y : 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    const auto count = (long long)n;
+    long long offPlane = count; // the first particle of a 2-D run off the plane y = planeY
+#pragma omp parallel for schedule(static) reduction(min : offPlane) if (count >= 65536)
+    for (long long k = 0; k < count; ++k)
     {
+        const auto i = std::size_t(k);
         const Vec3<double>& x = ps.position[i];
         if (g.dimension == 2 && !(x.y == planeY))
         {
-            throw std::invalid_argument("sph: particle " + std::to_string(ps.id[i]) +
-                                        " of a 2-D run is at y = " + std::to_string(x.y) +
-                                        ", not in the plane y = " + std::to_string(planeY) +
-                                        " of the others");
+            offPlane = k < offPlane ? k : offPlane;
+            continue;
         }
         Vec3<Real> offset;
         keys[i] = splitPosition(x, g, offset);
@@ -56,6 +110,14 @@ std::vector<std::uint32_t> splitPositions(const ParticleSet& ps, const CellGridV
         r.x = offset.x;
         r.y = offset.y;
         r.z = offset.z;
+    }
+    if (offPlane < count)
+    {
+        const auto i = std::size_t(offPlane);
+        throw std::invalid_argument("sph: particle " + std::to_string(ps.id[i]) +
+                                    " of a 2-D run is at y = " + std::to_string(ps.position[i].y) +
+                                    ", not in the plane y = " + std::to_string(planeY) +
+                                    " of the others");
     }
     return keys;
 }
@@ -97,15 +159,17 @@ public:
     void capture(const ParticleSet& ps)
     {
         byId_.clear();
-        for (std::size_t i = 0; i < ps.size(); ++i)
+        compactInOrder(
+            ps.size(), byId_,
+            [&](std::size_t i) { return particleKind(ps.type[i]) == kindFixedBoundary; },
+            [&](std::size_t i) { return std::make_pair(ps.id[i], ps.position[i]); });
+        // A fresh set-up's ids are increasing already: the check costs one pass, the sort of
+        // tens of millions of walls seconds.
+        const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
+        if (!std::is_sorted(byId_.begin(), byId_.end(), less))
         {
-            if (particleKind(ps.type[i]) == kindFixedBoundary)
-            {
-                byId_.push_back({ps.id[i], ps.position[i]});
-            }
+            std::sort(byId_.begin(), byId_.end(), less);
         }
-        std::sort(byId_.begin(), byId_.end(),
-                  [](const auto& a, const auto& b) { return a.first < b.first; });
         const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
         repeated_ = std::adjacent_find(byId_.begin(), byId_.end(), same) != byId_.end();
         if (repeated_)
