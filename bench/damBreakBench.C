@@ -17,10 +17,16 @@
 //
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2|3 (default 2)]
-//                      [-prune 1|0] [-sediment 0|1] [-endTime T] [-largest F [-probeDp 0.006]]
+//                      [-prune 1|0] [-sediment 0|1] [-endTime T] [-startTime T]
+//                      [-largest F [-probeDp 0.006]]
 // -endTime T: after the warm-up, step until the physical time reaches T s (the issue's runs: 2 s at
 // dp 0.01, the first 0.5 s at dp 0.006) instead of -steps N; the figures are then those of the
 // whole run (medians over its steps), and its wall time is printed.
+// -startTime T: the warm-up goes on (untimed) until the physical time reaches T s, so that the
+// timed steps are those of a late state of the same run (the water spread and splashing, not the
+// column at rest); on the GPU the timed steps lie between cudaProfilerStart and cudaProfilerStop,
+// so that `ncu --profile-from-start off` profiles the late kernels only (bench/profileInteraction
+// -late T).
 // -largest F (CUDA; issue 7's "show the largest case that runs"): instead of -dp, the finest dp
 // whose predicted device memory fits F of the card's free memory (and the host's): a probe run at
 // -probeDp (2 steps) measures the device bytes a particle and a cell (LargestCase.H), the dp is
@@ -39,6 +45,8 @@
 
 #if defined(SCOUR_HAVE_CUDA)
 #include "backends/cuda/CudaBackend.H"
+
+#include <cuda_profiler_api.h>
 #endif
 
 #include <omp.h>
@@ -72,8 +80,9 @@ struct Options
     int variant = 2; // the CUDA backend's default
     bool prune = true;
     bool sediment = false;
-    double endTime = 0; // > 0: step to this physical time instead of `steps` steps
-    double largest = 0; // > 0: the finest dp that fits this fraction of the card (-largest)
+    double endTime = 0;   // > 0: step to this physical time instead of `steps` steps
+    double startTime = 0; // > 0: warm up (untimed) to this physical time
+    double largest = 0;   // > 0: the finest dp that fits this fraction of the card (-largest)
     double probeDp = 0.006;
 };
 
@@ -130,6 +139,14 @@ Options parse(int argc, char** argv)
             if (!(o.endTime > 0 && o.endTime <= 10))
             {
                 throw std::invalid_argument("damBreakBench: -endTime must lie in (0, 10] s");
+            }
+        }
+        else if (a == "-startTime")
+        {
+            o.startTime = std::atof(v.c_str());
+            if (!(o.startTime >= 0 && o.startTime <= 10))
+            {
+                throw std::invalid_argument("damBreakBench: -startTime must lie in [0, 10] s");
             }
         }
         else if (a == "-largest")
@@ -343,9 +360,19 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
         cpu->enableProfiling(true);
     }
 
-    for (int s = 0; s < o.warmup; ++s)
+    const auto warmStart = std::chrono::steady_clock::now();
+    for (int s = 0; s < o.warmup || sim.time() < o.startTime; ++s)
     {
         sim.step();
+    }
+    const int warmSteps = int(sim.stepCount());
+    if (o.startTime > 0)
+    {
+        std::printf(
+            "  warm-up to t = %.4f s: %llu steps, %.1f s of wall time\n", sim.time(),
+            static_cast<unsigned long long>(sim.stepCount()),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - warmStart).count());
+        std::fflush(stdout);
     }
     if (cpu != nullptr)
     {
@@ -355,6 +382,12 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
     if (cuda != nullptr)
     {
         cuda->resetProfile();
+    }
+#endif
+#if defined(SCOUR_HAVE_CUDA)
+    if (cuda != nullptr)
+    {
+        cudaProfilerStart(); // ncu --profile-from-start off: the timed steps only
     }
 #endif
     // Each step ends synchronised (the exclusion count is read back), so host clocks time it.
@@ -380,6 +413,12 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
             std::fflush(stdout);
         }
     }
+#if defined(SCOUR_HAVE_CUDA)
+    if (cuda != nullptr)
+    {
+        cudaProfilerStop();
+    }
+#endif
     const int timedSteps = std::max<int>(1, int(ms.size()));
     const double totalMs = std::chrono::duration<double, std::milli>(last - start).count();
     const double cpuMsPerStep = (processCpuSeconds() - cpuStart) * 1e3 / timedSteps;
@@ -396,7 +435,7 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
 
     std::printf("  setup %.2f s; %d warm-up + %d timed steps, t = %.4f s, last dt %.3e s, "
                 "%zu excluded\n",
-                setupS, o.warmup, timedSteps, sim.time(), sim.lastTimeStep(),
+                setupS, warmSteps, timedSteps, sim.time(), sim.lastTimeStep(),
                 sim.excluded().size());
     std::printf("  ms/step: median %.3f, mean %.3f, min %.3f, max %.3f; steps/s %.1f; "
                 "ns per particle-step %.3f (DualSPHysics v5.4 on an H100: 5.17)\n",
