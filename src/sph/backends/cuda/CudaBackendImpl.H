@@ -939,6 +939,51 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     // The pageable source of the parameter copy is a member: it outlives the copy.
 }
 
+// The device rows of particles of a host ParticleSet, as the CPU backend holds them in Real:
+// velocity and density, the previous ones (restarts of a Verlet run), the start-of-step offset
+// (Symplectic: the cell offset itself) and the ghost offset (mDBC).  Shared by uploadParticles
+// (chunks of the whole set) and keepCellsAndAppend (the appended particles), so that both
+// convert a particle the same way.
+template <class Real> struct HostParticleRows
+{
+    std::vector<Real4<Real>> velRho, velRho0;
+    std::vector<Vec3<Real>> pos0, ghost;
+
+    HostParticleRows(std::size_t rows, bool previous, bool symplectic, bool ghostOffsets)
+        : velRho(rows), velRho0(previous ? rows : 0), pos0(symplectic ? rows : 0),
+          ghost(ghostOffsets ? rows : 0)
+    {
+    }
+
+    static Vec3<Real> toReal(const Vec3<double>& v) { return {Real(v.x), Real(v.y), Real(v.z)}; }
+
+    // Particle i of ps into row j; relPosMass (its cell offset from splitPositions) takes the
+    // mass.
+    void convert(const ParticleSet& ps, std::size_t i, std::size_t j, Real4<Real>& relPosMass)
+    {
+        velRho[j] = makeReal4(toReal(ps.velocity[i]), Real(ps.density[i]));
+        if (!velRho0.empty())
+        {
+            velRho0[j] = makeReal4(toReal(ps.previousVelocity[i]), Real(ps.previousDensity[i]));
+        }
+        relPosMass.w = Real(ps.mass[i]);
+        if (!pos0.empty())
+        {
+            pos0[j] = relPosMass.xyz();
+        }
+        if (!ghost.empty())
+        {
+            ghost[j] = toReal(ps.ghostOffset[i]);
+        }
+    }
+
+    // The start-of-step velocities and densities: the previous ones where the set has them.
+    const std::vector<Real4<Real>>& startOfStep() const
+    {
+        return velRho0.empty() ? velRho : velRho0;
+    }
+};
+
 template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet& ps)
 {
     const auto n = static_cast<unsigned>(ps.size());
@@ -968,10 +1013,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         // order, since hostGhostOffset gives +0 for an id it does not hold (a fraction of the
         // memory and no sort of hundreds of millions of entries).
         const auto offset = [&](std::size_t i)
-        {
-            const Vec3<double>& go = ps.ghostOffset[i];
-            return Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)};
-        };
+        { return HostParticleRows<Real>::toReal(ps.ghostOffset[i]); };
         compactInOrder(
             n, hostGhost_,
             [&](std::size_t i)
@@ -987,8 +1029,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         hostGhost_.resize(n);
         for (unsigned i = 0; i < n; ++i)
         {
-            const Vec3<double>& go = ps.ghostOffset[i];
-            hostGhost_[i] = {ps.id[i], Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)}};
+            hostGhost_[i] = {ps.id[i], HostParticleRows<Real>::toReal(ps.ghostOffset[i])};
         }
         std::sort(hostGhost_.begin(), hostGhost_.end(),
                   [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -1023,8 +1064,7 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     // of 2^20 particles, a copy per array and chunk: full-size ones would add 28 B a particle to
     // the host's peak (17 GB at the 600 M particles a large card holds).
     const std::size_t chunk = std::min<std::size_t>(n, std::size_t(1) << 20);
-    std::vector<Real4<Real>> velRho(chunk), velRho0(hasPrevious ? chunk : 0);
-    std::vector<Vec3<Real>> pos0(symplectic() ? chunk : 0), ghost(ghostNeeded_ ? chunk : 0);
+    HostParticleRows<Real> rows(chunk, hasPrevious, symplectic(), ghostNeeded_);
     state_.velRho.resize(n);
     state_.velRho0.resize(n);
     if (symplectic())
@@ -1035,9 +1075,9 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
     {
         state_.ghostOffset.resize(n);
     }
-    const auto copyRows = [&](auto& buffer, std::size_t at, const auto& rows, std::size_t m)
+    const auto copyRows = [&](auto& buffer, std::size_t at, const auto& staged, std::size_t m)
     {
-        SCOUR_CUDA_CHECK(cudaMemcpyAsync(buffer.data() + at, rows.data(), m * sizeof(rows[0]),
+        SCOUR_CUDA_CHECK(cudaMemcpyAsync(buffer.data() + at, staged.data(), m * sizeof(staged[0]),
                                          cudaMemcpyHostToDevice, stream_),
                          "upload of the particles");
     };
@@ -1048,34 +1088,17 @@ template <class Real> void CudaBackend<Real>::uploadParticles(const ParticleSet&
         for (long long k = 0; k < (long long)m; ++k)
         {
             const auto j = std::size_t(k);
-            const std::size_t i = begin + j;
-            const Vec3<double>& u = ps.velocity[i];
-            velRho[j] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
-            if (hasPrevious)
-            {
-                const Vec3<double>& u0 = ps.previousVelocity[i];
-                velRho0[j] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
-            }
-            relPosMass[i].w = Real(ps.mass[i]);
-            if (symplectic())
-            {
-                pos0[j] = relPosMass[i].xyz();
-            }
-            if (ghostNeeded_)
-            {
-                const Vec3<double>& go = ps.ghostOffset[i];
-                ghost[j] = {Real(go.x), Real(go.y), Real(go.z)};
-            }
+            rows.convert(ps, begin + j, j, relPosMass[begin + j]);
         }
-        copyRows(state_.velRho, begin, velRho, m);
-        copyRows(state_.velRho0, begin, hasPrevious ? velRho0 : velRho, m);
+        copyRows(state_.velRho, begin, rows.velRho, m);
+        copyRows(state_.velRho0, begin, rows.startOfStep(), m);
         if (symplectic())
         {
-            copyRows(state_.pos0, begin, pos0, m);
+            copyRows(state_.pos0, begin, rows.pos0, m);
         }
         if (ghostNeeded_)
         {
-            copyRows(state_.ghostOffset, begin, ghost, m);
+            copyRows(state_.ghostOffset, begin, rows.ghost, m);
         }
         // The staging arrays take the next chunk: wait for these copies.
         SCOUR_CUDA_CHECK(cudaStreamSynchronize(stream_), "upload of the particles");
@@ -1324,8 +1347,7 @@ void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cell
         hostGhost.reserve(hostGhost_.size() + added);
         for (unsigned i = 0; i < added; ++i)
         {
-            const Vec3<double>& go = ps.ghostOffset[i];
-            hostGhost.push_back({ps.id[i], Vec3<Real>{Real(go.x), Real(go.y), Real(go.z)}});
+            hostGhost.push_back({ps.id[i], HostParticleRows<Real>::toReal(ps.ghostOffset[i])});
         }
         const auto less = [](const auto& a, const auto& b) { return a.first < b.first; };
         const auto same = [](const auto& a, const auto& b) { return a.first == b.first; };
@@ -1342,33 +1364,12 @@ void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cell
                            hostGhost.end(), less);
         hostGhost.erase(std::unique(hostGhost.begin(), hostGhost.end(), same), hostGhost.end());
     }
-    std::vector<Real4<Real>> velRho(added), velRho0;
-    std::vector<Vec3<Real>> pos0(symplectic() ? added : 0), ghost(ghostNeeded_ ? added : 0);
     const bool hasPrevious =
         ps.previousVelocity.size() == added && ps.previousDensity.size() == added;
+    HostParticleRows<Real> rows(added, hasPrevious, symplectic(), ghostNeeded_);
     for (unsigned i = 0; i < added; ++i)
     {
-        const Vec3<double>& u = ps.velocity[i];
-        velRho[i] = {Real(u.x), Real(u.y), Real(u.z), Real(ps.density[i])};
-        relPosMass[i].w = Real(ps.mass[i]);
-        if (symplectic())
-        {
-            pos0[i] = relPosMass[i].xyz();
-        }
-        if (ghostNeeded_)
-        {
-            const Vec3<double>& go = ps.ghostOffset[i];
-            ghost[i] = {Real(go.x), Real(go.y), Real(go.z)};
-        }
-    }
-    if (hasPrevious)
-    {
-        velRho0.resize(added);
-        for (unsigned i = 0; i < added; ++i)
-        {
-            const Vec3<double>& u0 = ps.previousVelocity[i];
-            velRho0[i] = {Real(u0.x), Real(u0.y), Real(u0.z), Real(ps.previousDensity[i])};
-        }
+        rows.convert(ps, i, i, relPosMass[i]);
     }
     std::vector<SymTensor<Real>> stress;
     if (stressNeeded)
@@ -1510,17 +1511,17 @@ void CudaBackend<Real>::keepCellsAndAppend(const std::vector<std::uint8_t>& cell
     }
     uploadAt(cellKey_.data(), kept, keys, stream_);
     uploadAt(state_.relPosMass.data(), kept, relPosMass, stream_);
-    uploadAt(state_.velRho.data(), kept, velRho, stream_);
-    uploadAt(state_.velRho0.data(), kept, hasPrevious ? velRho0 : velRho, stream_);
+    uploadAt(state_.velRho.data(), kept, rows.velRho, stream_);
+    uploadAt(state_.velRho0.data(), kept, rows.startOfStep(), stream_);
     uploadAt(state_.type.data(), kept, ps.type, stream_);
     uploadAt(state_.id.data(), kept, ps.id, stream_);
     if (symplectic())
     {
-        uploadAt(state_.pos0.data(), kept, pos0, stream_);
+        uploadAt(state_.pos0.data(), kept, rows.pos0, stream_);
     }
     if (ghostNeeded_)
     {
-        uploadAt(state_.ghostOffset.data(), kept, ghost, stream_);
+        uploadAt(state_.ghostOffset.data(), kept, rows.ghost, stream_);
     }
     if (stressNeeded)
     {
