@@ -21,7 +21,13 @@
 // recomputed or stored), one BUFFERED line each (a few minutes a run: every lane's buffer is
 // simulated).
 //
+// Session 13: -startTime T models a late state instead of the initial one: the CPU backend (float,
+// the case's options) advances the case to T s first, so that the warps of the spread, splashing
+// water can be set beside those of the column at rest (docs/performance.md: over a whole run
+// the GPU step costs 32% more than over its first 100 steps).
+//
 // Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2] [-knownKinds 0|1]
+//                       [-startTime T]
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
 //   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1).
 // Prints one line per weighting, MODEL ...
@@ -30,6 +36,7 @@
 #include "SphericDamBreak.H"
 #include "core/FinaliseParameters.H"
 #include "neighbours/CellGrid.H"
+#include "solver/Simulation.H"
 
 #include <algorithm>
 #include <cmath>
@@ -151,7 +158,19 @@ struct Totals
     // The buffered walks (bufferedWalks): instructions, flushes, body steps, fluid body steps.
     double bufIssued[numBuffered] = {}, bufFlushes[numBuffered] = {};
     double bufBodySteps[numBuffered] = {}, bufFluidBodySteps[numBuffered] = {};
+    // Session 13, multiphase: the warps whose lanes' cells (every cell a lane walks) hold no
+    // sediment particle, and the instructions with those warps on the single-phase weights.
+    double sedimentFreeWarps = 0, splitIssued = 0;
 };
+
+// The instructions of a warp's walk from its counts (Totals' fields, one warp's share).
+double issuedBy(const Totals& t, const Weights& wt)
+{
+    return t.cellSteps * wt.cell + t.candidateSteps * wt.candidate + t.earlySteps * wt.earlyEnd +
+           t.wallBodies * wt.wallPair + t.fluidBodies * wt.fluidPair +
+           t.fluidNeighbourSteps * wt.fluidNeighbour + t.sedimentPairSteps * wt.sedimentPair +
+           t.poreSteps * wt.pore + t.seepageSteps * wt.seepage;
+}
 
 constexpr double bufferWrite = 3, bufferRead = 12;
 
@@ -173,10 +192,20 @@ std::uint32_t cellIndex(int kx, int ky, int kz, const CellGridView<float>& g)
 }
 
 Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridView<float>& g,
-             float support2, const Weights& wt, bool knownKinds)
+             float support2, const Weights& wt, bool knownKinds,
+             const Weights* singlePhaseWeights = nullptr)
 {
     const auto n = unsigned(w.key.size());
     Totals t;
+    // The cells that hold a sediment particle (for the split of the multiphase warps).
+    std::vector<std::uint8_t> sedimentCell(w.begin.size(), 0);
+    for (std::size_t cell = 0; cell < w.begin.size(); ++cell)
+    {
+        for (std::uint32_t j = w.begin[cell]; j < w.end[cell] && sedimentCell[cell] == 0; ++j)
+        {
+            sedimentCell[cell] = sedimentType(w.type[j]) ? 1 : 0;
+        }
+    }
     constexpr unsigned warp = 32;
     std::vector<int> cx(warp), cy(warp), cz(warp), range(warp);
     std::vector<bool> fluid(warp);
@@ -190,6 +219,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
         {
             lb.entries.assign(lanes, {});
         }
+        const Totals before = t;
         for (unsigned l = 0; l < lanes; ++l)
         {
             const unsigned i = order[first + l];
@@ -372,12 +402,37 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
         t.walkBodies +=
             *std::max_element(walkFluid.begin(), walkFluid.end()) * (wt.fluidPair + bufferRead) +
             *std::max_element(walkWall.begin(), walkWall.end()) * (wt.wallPair + bufferRead);
+        if (singlePhaseWeights != nullptr)
+        {
+            // Sediment-free: no lane's walked cell holds sediment (decidable before the walk from
+            // a per-cell flag), so the warp could take the single-phase body.
+            bool sedimentFree = true;
+            for (unsigned l = 0; l < lanes && sedimentFree; ++l)
+            {
+                for (int dz = -range[l]; dz <= range[l] && sedimentFree; ++dz)
+                    for (int dy = -range[l]; dy <= range[l] && sedimentFree; ++dy)
+                        for (int dx = -range[l]; dx <= range[l] && sedimentFree; ++dx)
+                        {
+                            const int kx = cx[l] + dx, ky = cy[l] + dy, kz = cz[l] + dz;
+                            sedimentFree = !inGrid(kx, ky, kz, g) ||
+                                           sedimentCell[cellIndex(kx, ky, kz, g)] == 0;
+                        }
+            }
+            Totals warpShare;
+            warpShare.cellSteps = t.cellSteps - before.cellSteps;
+            warpShare.candidateSteps = t.candidateSteps - before.candidateSteps;
+            warpShare.earlySteps = t.earlySteps - before.earlySteps;
+            warpShare.wallBodies = t.wallBodies - before.wallBodies;
+            warpShare.fluidBodies = t.fluidBodies - before.fluidBodies;
+            warpShare.fluidNeighbourSteps = t.fluidNeighbourSteps - before.fluidNeighbourSteps;
+            warpShare.sedimentPairSteps = t.sedimentPairSteps - before.sedimentPairSteps;
+            warpShare.poreSteps = t.poreSteps - before.poreSteps;
+            warpShare.seepageSteps = t.seepageSteps - before.seepageSteps;
+            t.sedimentFreeWarps += sedimentFree ? 1 : 0;
+            t.splitIssued += issuedBy(warpShare, sedimentFree ? *singlePhaseWeights : wt);
+        }
     }
-    t.issued = t.cellSteps * wt.cell + t.candidateSteps * wt.candidate +
-               t.earlySteps * wt.earlyEnd + t.wallBodies * wt.wallPair +
-               t.fluidBodies * wt.fluidPair + t.fluidNeighbourSteps * wt.fluidNeighbour +
-               t.sedimentPairSteps * wt.sedimentPair + t.poreSteps * wt.pore +
-               t.seepageSteps * wt.seepage;
+    t.issued = issuedBy(t, wt);
     return t;
 }
 
@@ -388,6 +443,7 @@ int main(int argc, char** argv)
     double dp = 0.01;
     int sediment = 0, sortOrder = 0;
     bool knownKinds = false;
+    double startTime = 0;
     for (int a = 1; a + 1 < argc; a += 2)
     {
         const std::string opt = argv[a];
@@ -407,16 +463,30 @@ int main(int argc, char** argv)
         {
             knownKinds = std::atoi(argv[a + 1]) != 0;
         }
+        else if (opt == "-startTime")
+        {
+            startTime = std::atof(argv[a + 1]);
+        }
         else
         {
-            std::fprintf(
-                stderr, "warpIssueModel: unknown option %s (-dp, -sediment, -order, -knownKinds)\n",
-                opt.c_str());
+            std::fprintf(stderr,
+                         "warpIssueModel: unknown option %s (-dp, -sediment, -order, -knownKinds, "
+                         "-startTime)\n",
+                         opt.c_str());
             return 1;
         }
     }
-    const bench::SphericDamBreak c =
+    bench::SphericDamBreak c =
         sediment != 0 ? bench::makeSphericSedimentDamBreak(dp) : bench::makeSphericDamBreak(dp);
+    if (startTime > 0)
+    {
+        Simulation<float> sim("cpu", convertParameters<float>(c.params), c.particles);
+        sim.advanceTo(startTime);
+        c.particles = sim.particles();
+        std::printf("warpIssueModel: the state at t = %.4f s after %llu steps (%zu excluded)\n",
+                    sim.time(), static_cast<unsigned long long>(sim.stepCount()),
+                    sim.excluded().size());
+    }
     Parameters<float> p = convertParameters<float>(c.params);
     finaliseParameters(p);
     const CellGridView<float> g = makeCellGrid(p);
@@ -509,7 +579,20 @@ int main(int argc, char** argv)
                              : knownKinds  ? multiphaseByKind
                                            : multiphase)
     {
-        const Totals t = count(w, order, g, support2, wt, knownKinds);
+        // Session 13: with the bed, the warps that meet no sediment on the single-phase weights
+        // of today's kernel (the reciprocal walk by kind with the Taylor branch and the
+        // per-particle EOS: kk-reciprocal-taylor-eos).
+        const Weights singleToday = singlePhaseByKind.back();
+        const Totals t = count(w, order, g, support2, wt, knownKinds,
+                               sediment != 0 && knownKinds ? &singleToday : nullptr);
+        if (sediment != 0 && knownKinds)
+        {
+            std::printf("SPLIT %s: %.1f%% of the warps meet no sediment in their cells; with "
+                        "those on the single-phase weights (%s) %.0f instructions a warp "
+                        "(%+.1f%%)\n",
+                        wt.name, 100.0 * t.sedimentFreeWarps / warps, singleToday.name,
+                        t.splitIssued / warps, 100.0 * (t.splitIssued / t.issued - 1.0));
+        }
         const double walk = t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
         std::printf("MODEL %s dp %g sediment %d order %d: per particle %.1f cells, %.1f "
                     "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
