@@ -88,15 +88,29 @@ struct ParticleSet
     }
 
     // Resizes the basic arrays (position to ghostOffset); the optional ones are left to the caller.
+    // A large growth takes each array on its own OpenMP thread: the zero fill of resize is the
+    // first touch of the memory, whose page faults dominate the set-up and the download of
+    // hundreds of millions of particles when one thread takes them all.
     void resize(std::size_t n)
     {
-        position.resize(n);
-        velocity.resize(n);
-        density.resize(n);
-        mass.resize(n);
-        type.resize(n);
-        id.resize(n);
-        ghostOffset.resize(n);
+        const bool parallel = n > size() && n - size() >= 16384;
+#pragma omp parallel sections if (parallel)
+        {
+#pragma omp section
+            position.resize(n);
+#pragma omp section
+            velocity.resize(n);
+#pragma omp section
+            density.resize(n);
+#pragma omp section
+            mass.resize(n);
+#pragma omp section
+            type.resize(n);
+#pragma omp section
+            id.resize(n);
+#pragma omp section
+            ghostOffset.resize(n);
+        }
     }
 };
 

@@ -18,31 +18,6 @@ int cellsAlong(double lo, double hi, double dp)
     return int(std::floor((hi - lo) / dp + 0.5));
 }
 
-// Grows the basic arrays of set to n, each array by its own thread: the zero fill of resize is
-// the first touch of the memory, whose page faults dominate a large set-up (hundreds of millions
-// of particles) when one thread takes them all.
-void growBasicArrays(ParticleSet& set, std::size_t n)
-{
-    const bool parallel = n - set.size() >= minParallelFill;
-#pragma omp parallel sections if (parallel)
-    {
-#pragma omp section
-        set.position.resize(n);
-#pragma omp section
-        set.velocity.resize(n);
-#pragma omp section
-        set.ghostOffset.resize(n);
-#pragma omp section
-        set.density.resize(n);
-#pragma omp section
-        set.mass.resize(n);
-#pragma omp section
-        set.type.resize(n);
-#pragma omp section
-        set.id.resize(n);
-    }
-}
-
 // Writes particle i as ParticleSet::add appends one (its id its index).
 void writeParticle(ParticleSet& set, std::size_t i, const Vec3<double>& x, const Vec3<double>& u,
                    double rho, double m, std::uint32_t typeCode, const Vec3<double>& ghost)
@@ -176,7 +151,7 @@ std::size_t fillBox(ParticleSet& set, const Vec3<double>& lo, const Vec3<double>
         return 0;
     }
     const std::size_t start = set.size();
-    growBasicArrays(set, start + added);
+    set.resize(start + added);
     // Particle (i, j, k) at start + (k ny + j) nx + i: the order of one loop over k, j, i.
     const long long rows = (long long)nz * ny;
 #pragma omp parallel for schedule(static) if (added >= minParallelFill)
@@ -218,7 +193,7 @@ std::size_t addTankWalls(ParticleSet& set, const Vec3<double>& lo, const Vec3<do
         return 0;
     }
     const std::size_t start = set.size();
-    growBasicArrays(set, start + added);
+    set.resize(start + added);
 #pragma omp parallel for schedule(dynamic, 16) if (added >= minParallelFill)
     for (int r = 0; r < rows; ++r)
     {
