@@ -26,10 +26,15 @@
 // water can be set beside those of the column at rest (docs/performance.md: over a whole run
 // the GPU step costs 32% more than over its first 100 steps).
 //
-// Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2] [-knownKinds 0|1]
-//                       [-startTime T]
+// -order takes a comma list (1,3: each order of the same state), order 3 the cells in Morton
+// (Z) order, then wall (bench/SortedWalk.H: a model of a sort no backend has); -weights NAME
+// keeps that weighting only (and no BUFFERED lines: they take minutes).
+//
+// Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2|3[,...]] [-knownKinds 0|1]
+//                       [-startTime T] [-weights NAME]
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
-//   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1).
+//   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1), 3 by
+//   (Morton code of the cell, wall).
 // Prints one line per weighting, MODEL ...
 
 #include "SortedWalk.H"
@@ -193,8 +198,9 @@ std::uint32_t cellIndex(int kx, int ky, int kz, const CellGridView<float>& g)
 
 Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridView<float>& g,
              float support2, const Weights& wt, bool knownKinds,
-             const Weights* singlePhaseWeights = nullptr)
+             const Weights* singlePhaseWeights = nullptr, bool simulateBuffers = true)
 {
+    const unsigned buffered = simulateBuffers ? numBuffered : 0u;
     const auto n = unsigned(w.key.size());
     Totals t;
     // The cells that hold a sediment particle (for the split of the multiphase warps).
@@ -272,7 +278,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                     }
                     t.cellSteps += 1;
                     t.candidateSteps += longest;
-                    for (unsigned b = 0; b < numBuffered; ++b)
+                    for (unsigned b = 0; b < buffered; ++b)
                     {
                         const Buffered& bw = bufferedWalks[b];
                         if (bw.check != 1)
@@ -351,7 +357,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                         }
                         // The buffered walks: a hit that ends early (j == i; wall-wall with the
                         // one loop) is not written (the write's predicate).
-                        for (unsigned b = 0; b < numBuffered; ++b)
+                        for (unsigned b = 0; b < buffered; ++b)
                         {
                             const Buffered& bw = bufferedWalks[b];
                             buf[b].issued += wt.candidate + bw.write + bw.candidateVote;
@@ -391,7 +397,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                 t.rowBodies +=
                     mostFluid * (wt.fluidPair + bufferRead) + mostWall * (wt.wallPair + bufferRead);
             }
-        for (unsigned b = 0; b < numBuffered; ++b)
+        for (unsigned b = 0; b < buffered; ++b)
         {
             buf[b].flush(bufferedWalks[b], wt);
             t.bufIssued[b] += buf[b].issued;
@@ -441,9 +447,11 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
 int main(int argc, char** argv)
 {
     double dp = 0.01;
-    int sediment = 0, sortOrder = 0;
+    int sediment = 0;
+    std::vector<int> sortOrders{0};
     bool knownKinds = false;
     double startTime = 0;
+    std::string onlyWeights;
     for (int a = 1; a + 1 < argc; a += 2)
     {
         const std::string opt = argv[a];
@@ -457,7 +465,22 @@ int main(int argc, char** argv)
         }
         else if (opt == "-order")
         {
-            sortOrder = std::atoi(argv[a + 1]);
+            sortOrders.clear();
+            for (const char* q = argv[a + 1]; *q != 0;)
+            {
+                char* next = nullptr;
+                sortOrders.push_back(int(std::strtol(q, &next, 10)));
+                q = *next == ',' ? next + 1 : next;
+                if (next == q && *q != 0)
+                {
+                    std::fprintf(stderr, "warpIssueModel: -order takes 0-3[,...]\n");
+                    return 1;
+                }
+            }
+        }
+        else if (opt == "-weights")
+        {
+            onlyWeights = argv[a + 1];
         }
         else if (opt == "-knownKinds")
         {
@@ -471,7 +494,7 @@ int main(int argc, char** argv)
         {
             std::fprintf(stderr,
                          "warpIssueModel: unknown option %s (-dp, -sediment, -order, -knownKinds, "
-                         "-startTime)\n",
+                         "-startTime, -weights)\n",
                          opt.c_str());
             return 1;
         }
@@ -491,133 +514,144 @@ int main(int argc, char** argv)
     finaliseParameters(p);
     const CellGridView<float> g = makeCellGrid(p);
     const float support2 = p.support * p.support;
-    const Walk w = sorted(c, g, sortOrder != 0);
-    std::vector<unsigned> order(w.key.size());
-    std::iota(order.begin(), order.end(), 0u);
-    if (sortOrder == 2)
+    for (const int sortOrder : sortOrders)
     {
-        std::stable_partition(order.begin(), order.end(),
-                              [&](unsigned i) { return isFluid(w.type[i]); });
-    }
-    const double n = double(w.key.size());
-    const double warps = std::ceil(n / 32.0);
-    // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
-    // understate the pair bodies (the multiphase ones are 2-3x longer): -sediment 1 takes those
-    // of the lean multiphase kernel, variant 2 (64 registers) and variant 1 (80), the cell walk
-    // (bench/sassBudget -multiphase [-reciprocal] -minBlocks 8|6 -regions, 2026-12-14): the
-    // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
-    // instructions ptxas placed under a guard predicate counted in the common part (if-converted:
-    // issued by every pair), "lo" with them in their branches (predicated inside a branch the
-    // warp skips); the truth lies between.  "jumps": each instruction placed by the jumps of its
-    // branch's `if` line (sassBudget's BRA targets; the central estimate).  The cell (18) and
-    // early-end (8) weights are the single-phase kernel's.
-    const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
-                                              {"reciprocal", 18, 27, 8, 47, 135}};
-    // Session 10, single phase on the walk by kind (-knownKinds 1 -order 1), the reciprocal
-    // kernel at variant 2 (bench/sassBudget -reciprocal -knownKinds: a candidate 22 + 3, a fluid
-    // pair 126, a wall's 42), and the levers by their instruction cuts: (B) the neighbour's
-    // pressure and sound speed read from a per-particle array (-12 of the EOS, +3 for the 8-byte
-    // load and its address), (C) the density diffusion's per-particle constants (-8 of its 22).
-    const std::vector<Weights> singlePhaseByKind = {
-        {"kk-reciprocal", 18, 25, 8, 42, 126},
-        {"kk-reciprocal-B", 18, 25, 8, 42, 117},
-        {"kk-reciprocal-C", 18, 25, 8, 42, 118},
-        {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
-        // (C) as implemented: the Taylor branch of
-        // the hydrostatic difference only
-        // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
-        {"kk-reciprocal-taylor", 18, 25, 8, 40, 114},
-        // Session 11: (B) as implemented
-        // (SCOUR_CUDA_PARTICLE_EOS=1), counted
-        // (-particleEos), alone and with (C).
-        {"kk-reciprocal-eos", 18, 25, 8, 40, 111},
-        {"kk-reciprocal-taylor-eos", 18, 25, 8, 40, 102}};
-    const std::vector<Weights> multiphase = {
-        {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
-        {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
-        {"mp-reciprocal-s8-v2-hi", 18, 34, 8, 44, 246, 7, 91, 3, 25},
-        {"mp-reciprocal-s8-v2-lo", 18, 34, 8, 44, 197, 15, 107, 18, 33},
-        {"mp-reciprocal-s9-v2-hi", 18, 27, 8, 42, 230, 7, 24, 4, 5},
-        {"mp-reciprocal-s9-v2-lo", 18, 27, 8, 42, 184, 15, 35, 19, 17},
-        {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
-        {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
-        {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
-        {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17},
-        {"mp-default-v2-jumps", 18, 34, 8, 89, 322, 17, 120, 16, 28},
-        {"mp-reciprocal-s8-v2-jumps", 18, 34, 8, 44, 211, 16, 130, 16, 28},
-        {"mp-reciprocal-s9-v2-jumps", 18, 27, 8, 42, 191, 17, 33, 16, 13},
-        {"mp-default-v1-jumps", 18, 28, 8, 89, 312, 17, 114, 16, 28},
-        {"mp-reciprocal-s9-v1-jumps", 18, 26, 8, 42, 174, 16, 33, 15, 13}};
-    // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
-    // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
-    // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
-    const std::vector<Weights> multiphaseByKind = {
-        {"mp-kk-default-v2-hi", 18, 29, 8, 77, 319, 7, 51, 3, 26},
-        {"mp-kk-default-v2-lo", 18, 29, 8, 77, 281, 15, 57, 20, 33},
-        {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
-        {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
-        {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
-        {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
-        {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
-        {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
-        {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13},
-        // Session 10's levers on it: (B) the neighbour's EOS (16) from a per-particle array (+3),
-        // (C) the density diffusion's per-particle constants (-8 of ~30).
-        {"mp-kk-reciprocal-s9-v2-jumps-B", 18, 29, 8, 37, 180, 0, 32, 21, 13},
-        {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
-        // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
-        // -multiphase -knownKinds -reciprocal -taylor -regions.
-        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14},
-        // Session 11: today's reciprocal kernel counted again (main at 3de2f86: the base impact
-        // damping since session 9), and (B) as implemented (SCOUR_CUDA_PARTICLE_EOS=1), alone and
-        // with (C), counted by bench/sassBudget -multiphase -knownKinds -reciprocal [-taylor]
-        // -particleEos -regions.
-        {"mp-kk-reciprocal-today-v2-jumps", 18, 29, 8, 37, 191, 0, 32, 21, 14},
-        {"mp-kk-reciprocal-eos-v2-jumps", 18, 29, 8, 37, 172, 0, 33, 18, 14},
-        {"mp-kk-reciprocal-taylor-eos-v2-jumps", 18, 27, 8, 36, 167, 0, 33, 18, 14}};
-    for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
-                             : knownKinds  ? multiphaseByKind
-                                           : multiphase)
-    {
-        // Session 13: with the bed, the warps that meet no sediment on the single-phase weights
-        // of today's kernel (the reciprocal walk by kind with the Taylor branch and the
-        // per-particle EOS: kk-reciprocal-taylor-eos).
-        const Weights singleToday = singlePhaseByKind.back();
-        const Totals t = count(w, order, g, support2, wt, knownKinds,
-                               sediment != 0 && knownKinds ? &singleToday : nullptr);
-        if (sediment != 0 && knownKinds)
+        const Walk w = sorted(c, g, sortOrder != 0, sortOrder == 3);
+        std::vector<unsigned> order(w.key.size());
+        std::iota(order.begin(), order.end(), 0u);
+        if (sortOrder == 2)
         {
-            std::printf("SPLIT %s: %.1f%% of the warps meet no sediment in their cells; with "
-                        "those on the single-phase weights (%s) %.0f instructions a warp "
-                        "(%+.1f%%)\n",
-                        wt.name, 100.0 * t.sedimentFreeWarps / warps, singleToday.name,
-                        t.splitIssued / warps, 100.0 * (t.splitIssued / t.issued - 1.0));
+            std::stable_partition(order.begin(), order.end(),
+                                  [&](unsigned i) { return isFluid(w.type[i]); });
         }
-        const double walk = t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
-        std::printf("MODEL %s dp %g sediment %d order %d: per particle %.1f cells, %.1f "
-                    "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
-                    "%.1f candidate steps, %.1f early ends, %.1f wall bodies, %.1f fluid bodies: "
-                    "%.0f instructions a warp (%.4g in all), lanes' own work %.0f a particle "
-                    "(%.1f lanes active); compacting a row %.0f a warp, the whole walk %.0f; "
-                    "multiphase branches a warp: %.1f fluid neighbour, %.1f sediment pair, %.1f "
-                    "pore, %.1f seepage\n",
-                    wt.name, dp, sediment, sortOrder, t.cells / n, t.candidates / n, t.pairs / n,
-                    t.fluidLanePairs / std::max(1.0, t.fluidLanes), t.cellSteps / warps,
-                    t.candidateSteps / warps, t.earlySteps / warps, t.wallBodies / warps,
-                    t.fluidBodies / warps, t.issued / warps, t.issued, t.laneWork / n,
-                    t.laneWork / t.issued,
-                    (walk + t.earlySteps * wt.earlyEnd + t.rowBodies) / warps,
-                    (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
-                    t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
-                    t.seepageSteps / warps);
-        for (unsigned b = 0; b < numBuffered; ++b)
+        const double n = double(w.key.size());
+        const double warps = std::ceil(n / 32.0);
+        // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
+        // understate the pair bodies (the multiphase ones are 2-3x longer): -sediment 1 takes those
+        // of the lean multiphase kernel, variant 2 (64 registers) and variant 1 (80), the cell walk
+        // (bench/sassBudget -multiphase [-reciprocal] -minBlocks 8|6 -regions, 2026-12-14): the
+        // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
+        // instructions ptxas placed under a guard predicate counted in the common part
+        // (if-converted: issued by every pair), "lo" with them in their branches (predicated inside
+        // a branch the warp skips); the truth lies between.  "jumps": each instruction placed by
+        // the jumps of its branch's `if` line (sassBudget's BRA targets; the central estimate). The
+        // cell (18) and early-end (8) weights are the single-phase kernel's.
+        const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
+                                                  {"reciprocal", 18, 27, 8, 47, 135}};
+        // Session 10, single phase on the walk by kind (-knownKinds 1 -order 1), the reciprocal
+        // kernel at variant 2 (bench/sassBudget -reciprocal -knownKinds: a candidate 22 + 3, a
+        // fluid pair 126, a wall's 42), and the levers by their instruction cuts: (B) the
+        // neighbour's pressure and sound speed read from a per-particle array (-12 of the EOS, +3
+        // for the 8-byte load and its address), (C) the density diffusion's per-particle constants
+        // (-8 of its 22).
+        const std::vector<Weights> singlePhaseByKind = {
+            {"kk-reciprocal", 18, 25, 8, 42, 126},
+            {"kk-reciprocal-B", 18, 25, 8, 42, 117},
+            {"kk-reciprocal-C", 18, 25, 8, 42, 118},
+            {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
+            // (C) as implemented: the Taylor branch of
+            // the hydrostatic difference only
+            // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
+            {"kk-reciprocal-taylor", 18, 25, 8, 40, 114},
+            // Session 11: (B) as implemented
+            // (SCOUR_CUDA_PARTICLE_EOS=1), counted
+            // (-particleEos), alone and with (C).
+            {"kk-reciprocal-eos", 18, 25, 8, 40, 111},
+            {"kk-reciprocal-taylor-eos", 18, 25, 8, 40, 102}};
+        const std::vector<Weights> multiphase = {
+            {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
+            {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
+            {"mp-reciprocal-s8-v2-hi", 18, 34, 8, 44, 246, 7, 91, 3, 25},
+            {"mp-reciprocal-s8-v2-lo", 18, 34, 8, 44, 197, 15, 107, 18, 33},
+            {"mp-reciprocal-s9-v2-hi", 18, 27, 8, 42, 230, 7, 24, 4, 5},
+            {"mp-reciprocal-s9-v2-lo", 18, 27, 8, 42, 184, 15, 35, 19, 17},
+            {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
+            {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
+            {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
+            {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17},
+            {"mp-default-v2-jumps", 18, 34, 8, 89, 322, 17, 120, 16, 28},
+            {"mp-reciprocal-s8-v2-jumps", 18, 34, 8, 44, 211, 16, 130, 16, 28},
+            {"mp-reciprocal-s9-v2-jumps", 18, 27, 8, 42, 191, 17, 33, 16, 13},
+            {"mp-default-v1-jumps", 18, 28, 8, 89, 312, 17, 114, 16, 28},
+            {"mp-reciprocal-s9-v1-jumps", 18, 26, 8, 42, 174, 16, 33, 15, 13}};
+        // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
+        // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
+        // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
+        const std::vector<Weights> multiphaseByKind = {
+            {"mp-kk-default-v2-hi", 18, 29, 8, 77, 319, 7, 51, 3, 26},
+            {"mp-kk-default-v2-lo", 18, 29, 8, 77, 281, 15, 57, 20, 33},
+            {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
+            {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
+            {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
+            {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
+            {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
+            {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
+            {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13},
+            // Session 10's levers on it: (B) the neighbour's EOS (16) from a per-particle array
+            // (+3), (C) the density diffusion's per-particle constants (-8 of ~30).
+            {"mp-kk-reciprocal-s9-v2-jumps-B", 18, 29, 8, 37, 180, 0, 32, 21, 13},
+            {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
+            // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
+            // -multiphase -knownKinds -reciprocal -taylor -regions.
+            {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14},
+            // Session 11: today's reciprocal kernel counted again (main at 3de2f86: the base impact
+            // damping since session 9), and (B) as implemented (SCOUR_CUDA_PARTICLE_EOS=1), alone
+            // and with (C), counted by bench/sassBudget -multiphase -knownKinds -reciprocal
+            // [-taylor] -particleEos -regions.
+            {"mp-kk-reciprocal-today-v2-jumps", 18, 29, 8, 37, 191, 0, 32, 21, 14},
+            {"mp-kk-reciprocal-eos-v2-jumps", 18, 29, 8, 37, 172, 0, 33, 18, 14},
+            {"mp-kk-reciprocal-taylor-eos-v2-jumps", 18, 27, 8, 36, 167, 0, 33, 18, 14}};
+        for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
+                                 : knownKinds  ? multiphaseByKind
+                                               : multiphase)
         {
-            const double issued = t.cellSteps * wt.cell + t.bufIssued[b];
-            std::printf("BUFFERED %s %s: %.0f instructions a warp (%+.1f%% against the walk "
-                        "above), %.1f flushes, %.1f body steps (%.1f with a fluid body) a warp\n",
-                        wt.name, bufferedWalks[b].name, issued / warps,
-                        100.0 * (issued / t.issued - 1.0), t.bufFlushes[b] / warps,
-                        t.bufBodySteps[b] / warps, t.bufFluidBodySteps[b] / warps);
+            if (!onlyWeights.empty() && onlyWeights != wt.name)
+            {
+                continue;
+            }
+            // Session 13: with the bed, the warps that meet no sediment on the single-phase weights
+            // of today's kernel (the reciprocal walk by kind with the Taylor branch and the
+            // per-particle EOS: kk-reciprocal-taylor-eos).
+            const Weights singleToday = singlePhaseByKind.back();
+            const Totals t =
+                count(w, order, g, support2, wt, knownKinds,
+                      sediment != 0 && knownKinds ? &singleToday : nullptr, onlyWeights.empty());
+            if (sediment != 0 && knownKinds)
+            {
+                std::printf("SPLIT %s: %.1f%% of the warps meet no sediment in their cells; with "
+                            "those on the single-phase weights (%s) %.0f instructions a warp "
+                            "(%+.1f%%)\n",
+                            wt.name, 100.0 * t.sedimentFreeWarps / warps, singleToday.name,
+                            t.splitIssued / warps, 100.0 * (t.splitIssued / t.issued - 1.0));
+            }
+            const double walk =
+                t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
+            std::printf(
+                "MODEL %s dp %g sediment %d order %d: per particle %.1f cells, %.1f "
+                "candidates, %.1f pairs (%.1f a fluid particle); per warp %.1f cell steps, "
+                "%.1f candidate steps, %.1f early ends, %.1f wall bodies, %.1f fluid bodies: "
+                "%.0f instructions a warp (%.4g in all), lanes' own work %.0f a particle "
+                "(%.1f lanes active); compacting a row %.0f a warp, the whole walk %.0f; "
+                "multiphase branches a warp: %.1f fluid neighbour, %.1f sediment pair, %.1f "
+                "pore, %.1f seepage\n",
+                wt.name, dp, sediment, sortOrder, t.cells / n, t.candidates / n, t.pairs / n,
+                t.fluidLanePairs / std::max(1.0, t.fluidLanes), t.cellSteps / warps,
+                t.candidateSteps / warps, t.earlySteps / warps, t.wallBodies / warps,
+                t.fluidBodies / warps, t.issued / warps, t.issued, t.laneWork / n,
+                t.laneWork / t.issued, (walk + t.earlySteps * wt.earlyEnd + t.rowBodies) / warps,
+                (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
+                t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
+                t.seepageSteps / warps);
+            for (unsigned b = 0; b < numBuffered && onlyWeights.empty(); ++b)
+            {
+                const double issued = t.cellSteps * wt.cell + t.bufIssued[b];
+                std::printf(
+                    "BUFFERED %s %s: %.0f instructions a warp (%+.1f%% against the walk "
+                    "above), %.1f flushes, %.1f body steps (%.1f with a fluid body) a warp\n",
+                    wt.name, bufferedWalks[b].name, issued / warps,
+                    100.0 * (issued / t.issued - 1.0), t.bufFlushes[b] / warps,
+                    t.bufBodySteps[b] / warps, t.bufFluidBodySteps[b] / warps);
+            }
         }
     }
     return 0;
