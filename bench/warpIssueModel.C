@@ -514,6 +514,81 @@ int main(int argc, char** argv)
     finaliseParameters(p);
     const CellGridView<float> g = makeCellGrid(p);
     const float support2 = p.support * p.support;
+    // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
+    // understate the pair bodies (the multiphase ones are 2-3x longer): -sediment 1 takes those
+    // of the lean multiphase kernel, variant 2 (64 registers) and variant 1 (80), the cell walk
+    // (bench/sassBudget -multiphase [-reciprocal] -minBlocks 8|6 -regions, 2026-12-14): the
+    // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
+    // instructions ptxas placed under a guard predicate counted in the common part
+    // (if-converted: issued by every pair), "lo" with them in their branches (predicated inside
+    // a branch the warp skips); the truth lies between.  "jumps": each instruction placed by
+    // the jumps of its branch's `if` line (sassBudget's BRA targets; the central estimate). The
+    // cell (18) and early-end (8) weights are the single-phase kernel's.
+    const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
+                                              {"reciprocal", 18, 27, 8, 47, 135}};
+    // Session 10, single phase on the walk by kind (-knownKinds 1 -order 1), the reciprocal
+    // kernel at variant 2 (bench/sassBudget -reciprocal -knownKinds: a candidate 22 + 3, a
+    // fluid pair 126, a wall's 42), and the levers by their instruction cuts: (B) the
+    // neighbour's pressure and sound speed read from a per-particle array (-12 of the EOS, +3
+    // for the 8-byte load and its address), (C) the density diffusion's per-particle constants
+    // (-8 of its 22).
+    const std::vector<Weights> singlePhaseByKind = {
+        {"kk-reciprocal", 18, 25, 8, 42, 126},
+        {"kk-reciprocal-B", 18, 25, 8, 42, 117},
+        {"kk-reciprocal-C", 18, 25, 8, 42, 118},
+        {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
+        // (C) as implemented: the Taylor branch of
+        // the hydrostatic difference only
+        // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
+        {"kk-reciprocal-taylor", 18, 25, 8, 40, 114},
+        // Session 11: (B) as implemented
+        // (SCOUR_CUDA_PARTICLE_EOS=1), counted
+        // (-particleEos), alone and with (C).
+        {"kk-reciprocal-eos", 18, 25, 8, 40, 111},
+        {"kk-reciprocal-taylor-eos", 18, 25, 8, 40, 102}};
+    const std::vector<Weights> multiphase = {
+        {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
+        {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
+        {"mp-reciprocal-s8-v2-hi", 18, 34, 8, 44, 246, 7, 91, 3, 25},
+        {"mp-reciprocal-s8-v2-lo", 18, 34, 8, 44, 197, 15, 107, 18, 33},
+        {"mp-reciprocal-s9-v2-hi", 18, 27, 8, 42, 230, 7, 24, 4, 5},
+        {"mp-reciprocal-s9-v2-lo", 18, 27, 8, 42, 184, 15, 35, 19, 17},
+        {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
+        {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
+        {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
+        {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17},
+        {"mp-default-v2-jumps", 18, 34, 8, 89, 322, 17, 120, 16, 28},
+        {"mp-reciprocal-s8-v2-jumps", 18, 34, 8, 44, 211, 16, 130, 16, 28},
+        {"mp-reciprocal-s9-v2-jumps", 18, 27, 8, 42, 191, 17, 33, 16, 13},
+        {"mp-default-v1-jumps", 18, 28, 8, 89, 312, 17, 114, 16, 28},
+        {"mp-reciprocal-s9-v1-jumps", 18, 26, 8, 42, 174, 16, 33, 15, 13}};
+    // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
+    // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
+    // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
+    const std::vector<Weights> multiphaseByKind = {
+        {"mp-kk-default-v2-hi", 18, 29, 8, 77, 319, 7, 51, 3, 26},
+        {"mp-kk-default-v2-lo", 18, 29, 8, 77, 281, 15, 57, 20, 33},
+        {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
+        {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
+        {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
+        {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
+        {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
+        {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
+        {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13},
+        // Session 10's levers on it: (B) the neighbour's EOS (16) from a per-particle array
+        // (+3), (C) the density diffusion's per-particle constants (-8 of ~30).
+        {"mp-kk-reciprocal-s9-v2-jumps-B", 18, 29, 8, 37, 180, 0, 32, 21, 13},
+        {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
+        // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
+        // -multiphase -knownKinds -reciprocal -taylor -regions.
+        {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14},
+        // Session 11: today's reciprocal kernel counted again (main at 3de2f86: the base impact
+        // damping since session 9), and (B) as implemented (SCOUR_CUDA_PARTICLE_EOS=1), alone
+        // and with (C), counted by bench/sassBudget -multiphase -knownKinds -reciprocal
+        // [-taylor] -particleEos -regions.
+        {"mp-kk-reciprocal-today-v2-jumps", 18, 29, 8, 37, 191, 0, 32, 21, 14},
+        {"mp-kk-reciprocal-eos-v2-jumps", 18, 29, 8, 37, 172, 0, 33, 18, 14},
+        {"mp-kk-reciprocal-taylor-eos-v2-jumps", 18, 27, 8, 36, 167, 0, 33, 18, 14}};
     for (const int sortOrder : sortOrders)
     {
         const Walk w = sorted(c, g, sortOrder != 0, sortOrder == 3);
@@ -526,81 +601,6 @@ int main(int argc, char** argv)
         }
         const double n = double(w.key.size());
         const double warps = std::ceil(n / 32.0);
-        // The weights of the single-phase lean kernel (bench/sassBudget); with the bed they
-        // understate the pair bodies (the multiphase ones are 2-3x longer): -sediment 1 takes those
-        // of the lean multiphase kernel, variant 2 (64 registers) and variant 1 (80), the cell walk
-        // (bench/sassBudget -multiphase [-reciprocal] -minBlocks 8|6 -regions, 2026-12-14): the
-        // default, session 8's reciprocal path and session 9's.  Two bounds each: "hi" with the
-        // instructions ptxas placed under a guard predicate counted in the common part
-        // (if-converted: issued by every pair), "lo" with them in their branches (predicated inside
-        // a branch the warp skips); the truth lies between.  "jumps": each instruction placed by
-        // the jumps of its branch's `if` line (sassBudget's BRA targets; the central estimate). The
-        // cell (18) and early-end (8) weights are the single-phase kernel's.
-        const std::vector<Weights> singlePhase = {{"default", 18, 24, 8, 87, 229},
-                                                  {"reciprocal", 18, 27, 8, 47, 135}};
-        // Session 10, single phase on the walk by kind (-knownKinds 1 -order 1), the reciprocal
-        // kernel at variant 2 (bench/sassBudget -reciprocal -knownKinds: a candidate 22 + 3, a
-        // fluid pair 126, a wall's 42), and the levers by their instruction cuts: (B) the
-        // neighbour's pressure and sound speed read from a per-particle array (-12 of the EOS, +3
-        // for the 8-byte load and its address), (C) the density diffusion's per-particle constants
-        // (-8 of its 22).
-        const std::vector<Weights> singlePhaseByKind = {
-            {"kk-reciprocal", 18, 25, 8, 42, 126},
-            {"kk-reciprocal-B", 18, 25, 8, 42, 117},
-            {"kk-reciprocal-C", 18, 25, 8, 42, 118},
-            {"kk-reciprocal-BC", 18, 25, 8, 42, 109},
-            // (C) as implemented: the Taylor branch of
-            // the hydrostatic difference only
-            // (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted.
-            {"kk-reciprocal-taylor", 18, 25, 8, 40, 114},
-            // Session 11: (B) as implemented
-            // (SCOUR_CUDA_PARTICLE_EOS=1), counted
-            // (-particleEos), alone and with (C).
-            {"kk-reciprocal-eos", 18, 25, 8, 40, 111},
-            {"kk-reciprocal-taylor-eos", 18, 25, 8, 40, 102}};
-        const std::vector<Weights> multiphase = {
-            {"mp-default-v2-hi", 18, 34, 8, 89, 358, 7, 82, 3, 25},
-            {"mp-default-v2-lo", 18, 34, 8, 89, 308, 16, 98, 18, 33},
-            {"mp-reciprocal-s8-v2-hi", 18, 34, 8, 44, 246, 7, 91, 3, 25},
-            {"mp-reciprocal-s8-v2-lo", 18, 34, 8, 44, 197, 15, 107, 18, 33},
-            {"mp-reciprocal-s9-v2-hi", 18, 27, 8, 42, 230, 7, 24, 4, 5},
-            {"mp-reciprocal-s9-v2-lo", 18, 27, 8, 42, 184, 15, 35, 19, 17},
-            {"mp-default-v1-hi", 18, 28, 8, 89, 349, 7, 78, 3, 24},
-            {"mp-default-v1-lo", 18, 28, 8, 89, 299, 16, 94, 18, 32},
-            {"mp-reciprocal-s9-v1-hi", 18, 26, 8, 42, 212, 7, 24, 3, 5},
-            {"mp-reciprocal-s9-v1-lo", 18, 26, 8, 42, 167, 15, 35, 17, 17},
-            {"mp-default-v2-jumps", 18, 34, 8, 89, 322, 17, 120, 16, 28},
-            {"mp-reciprocal-s8-v2-jumps", 18, 34, 8, 44, 211, 16, 130, 16, 28},
-            {"mp-reciprocal-s9-v2-jumps", 18, 27, 8, 42, 191, 17, 33, 16, 13},
-            {"mp-default-v1-jumps", 18, 28, 8, 89, 312, 17, 114, 16, 28},
-            {"mp-reciprocal-s9-v1-jumps", 18, 26, 8, 42, 174, 16, 33, 15, 13}};
-        // The walk by kind's weights (-knownKinds 1, with -order 1: its sort; the model still walks
-        // one loop a cell, the fluid and the walls of a cell as one range): its fluid loop's
-        // candidate and pair (bench/sassBudget -multiphase -knownKinds [-reciprocal] -minBlocks 8).
-        const std::vector<Weights> multiphaseByKind = {
-            {"mp-kk-default-v2-hi", 18, 29, 8, 77, 319, 7, 51, 3, 26},
-            {"mp-kk-default-v2-lo", 18, 29, 8, 77, 281, 15, 57, 20, 33},
-            {"mp-kk-reciprocal-s8-v2-hi", 18, 29, 8, 40, 219, 7, 50, 5, 25},
-            {"mp-kk-reciprocal-s8-v2-lo", 18, 29, 8, 40, 181, 14, 56, 22, 33},
-            {"mp-kk-reciprocal-s9-v2-hi", 18, 29, 8, 37, 211, 7, 27, 8, 6},
-            {"mp-kk-reciprocal-s9-v2-lo", 18, 29, 8, 37, 168, 14, 34, 25, 18},
-            {"mp-kk-default-v2-jumps", 18, 29, 8, 77, 306, 0, 55, 17, 28},
-            {"mp-kk-reciprocal-s8-v2-jumps", 18, 29, 8, 40, 205, 0, 54, 19, 28},
-            {"mp-kk-reciprocal-s9-v2-jumps", 18, 29, 8, 37, 193, 0, 32, 21, 13},
-            // Session 10's levers on it: (B) the neighbour's EOS (16) from a per-particle array
-            // (+3), (C) the density diffusion's per-particle constants (-8 of ~30).
-            {"mp-kk-reciprocal-s9-v2-jumps-B", 18, 29, 8, 37, 180, 0, 32, 21, 13},
-            {"mp-kk-reciprocal-s9-v2-jumps-C", 18, 29, 8, 37, 185, 0, 32, 21, 13},
-            // (C) as implemented (SCOUR_CUDA_TAYLOR_DIFFUSION=1), counted by bench/sassBudget
-            // -multiphase -knownKinds -reciprocal -taylor -regions.
-            {"mp-kk-reciprocal-taylor-v2-jumps", 18, 29, 8, 36, 185, 0, 32, 18, 14},
-            // Session 11: today's reciprocal kernel counted again (main at 3de2f86: the base impact
-            // damping since session 9), and (B) as implemented (SCOUR_CUDA_PARTICLE_EOS=1), alone
-            // and with (C), counted by bench/sassBudget -multiphase -knownKinds -reciprocal
-            // [-taylor] -particleEos -regions.
-            {"mp-kk-reciprocal-today-v2-jumps", 18, 29, 8, 37, 191, 0, 32, 21, 14},
-            {"mp-kk-reciprocal-eos-v2-jumps", 18, 29, 8, 37, 172, 0, 33, 18, 14},
-            {"mp-kk-reciprocal-taylor-eos-v2-jumps", 18, 27, 8, 36, 167, 0, 33, 18, 14}};
         for (const Weights& wt : sediment == 0 ? (knownKinds ? singlePhaseByKind : singlePhase)
                                  : knownKinds  ? multiphaseByKind
                                                : multiphase)
