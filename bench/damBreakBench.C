@@ -382,11 +382,6 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
     if (cuda != nullptr)
     {
         cuda->resetProfile();
-    }
-#endif
-#if defined(SCOUR_HAVE_CUDA)
-    if (cuda != nullptr)
-    {
         cudaProfilerStart(); // ncu --profile-from-start off: the timed steps only
     }
 #endif

@@ -424,18 +424,10 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                                            sedimentCell[cellIndex(kx, ky, kz, g)] == 0;
                         }
             }
-            Totals warpShare;
-            warpShare.cellSteps = t.cellSteps - before.cellSteps;
-            warpShare.candidateSteps = t.candidateSteps - before.candidateSteps;
-            warpShare.earlySteps = t.earlySteps - before.earlySteps;
-            warpShare.wallBodies = t.wallBodies - before.wallBodies;
-            warpShare.fluidBodies = t.fluidBodies - before.fluidBodies;
-            warpShare.fluidNeighbourSteps = t.fluidNeighbourSteps - before.fluidNeighbourSteps;
-            warpShare.sedimentPairSteps = t.sedimentPairSteps - before.sedimentPairSteps;
-            warpShare.poreSteps = t.poreSteps - before.poreSteps;
-            warpShare.seepageSteps = t.seepageSteps - before.seepageSteps;
             t.sedimentFreeWarps += sedimentFree ? 1 : 0;
-            t.splitIssued += issuedBy(warpShare, sedimentFree ? *singlePhaseWeights : wt);
+            // issuedBy is linear in the counts: this warp's share is the difference of the totals.
+            const Weights& warpWeights = sedimentFree ? *singlePhaseWeights : wt;
+            t.splitIssued += issuedBy(t, warpWeights) - issuedBy(before, warpWeights);
         }
     }
     t.issued = issuedBy(t, wt);
