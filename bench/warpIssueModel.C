@@ -30,6 +30,13 @@
 // (Z) order, then wall (bench/SortedWalk.H: a model of a sort no backend has); -weights NAME
 // keeps that weighting only (and no BUFFERED lines: they take minutes).
 //
+// Session 14: the warp queue (queuedWalks): the lanes' pairs appended to one queue a warp in shared
+// memory (a ballot and a prefix count a candidate step, the lane's r_ij and j written where it has
+// a pair), and the warp running 32 queued pairs at a time, one a lane, whenever 32 are waiting:
+// the bodies run at 32 lanes but the last flush's, whatever the lanes' imbalance; each queued pair
+// reads its entry and its particle i's state back and adds its sums to i's accumulators in shared
+// memory (atomics).  One QUEUED line each.
+//
 // Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2|3[,...]] [-knownKinds 0|1]
 //                       [-startTime T] [-weights NAME]
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
@@ -103,6 +110,55 @@ const Buffered bufferedWalks[] = {
 };
 constexpr unsigned numBuffered = sizeof(bufferedWalks) / sizeof(bufferedWalks[0]);
 
+// Session 14: one queue a warp (SASS estimates, to be counted on the kernel): write, a candidate
+// step's ballot, prefix count, the write of the lanes that hit, the count's update and the flush
+// test; read, a queued pair's entry (r_ij, j, the owner lane and the neighbour's kind), the owner's
+// state (u_i, rho_i, P_i, c_i, 1 / rho_i) and its sums' atomics in shared memory; general, what the
+// fluid body gains by taking the neighbour's kind from the entry at run time (viscosity factor,
+// diffusion gate) instead of at compile time; wallsQueued: a wall particle's pairs queued too (a
+// flush then runs the wall body where one of its entries is a wall's), else run where they are
+// found, as today.
+struct Queued
+{
+    const char* name;
+    bool wallsQueued;
+    double write, read, general;
+};
+
+const Queued queuedWalks[] = {
+    {"queue-fluid", false, 8, 14, 4},
+    {"queue-all", true, 8, 14, 4},
+    {"queue-fluid-dear", false, 12, 22, 8},
+};
+constexpr unsigned numQueued = sizeof(queuedWalks) / sizeof(queuedWalks[0]);
+
+// One warp's queue: the entries waiting (bit 0 a wall particle's pair, then the multiphase
+// branches of LaneBuffers).
+struct WarpQueue
+{
+    std::vector<int> waiting;
+    double issued = 0, flushes = 0;
+
+    // Runs the first min(32, waiting) entries: one body step.
+    void flushOnce(const Queued& q, const Weights& wt)
+    {
+        const std::size_t m = std::min<std::size_t>(32, waiting.size());
+        bool fluidBody = false, wallBody = false;
+        int branches = 0;
+        for (std::size_t k = 0; k < m; ++k)
+        {
+            (waiting[k] & 1 ? wallBody : fluidBody) = true;
+            branches |= waiting[k];
+        }
+        flushes += 1;
+        issued += q.read + (fluidBody ? wt.fluidPair + q.general : 0) +
+                  (wallBody ? wt.wallPair : 0) + ((branches & 4) ? wt.fluidNeighbour : 0) +
+                  ((branches & 8) ? wt.sedimentPair : 0) + ((branches & 16) ? wt.pore : 0) +
+                  ((branches & 32) ? wt.seepage : 0);
+        waiting.erase(waiting.begin(), waiting.begin() + std::ptrdiff_t(m));
+    }
+};
+
 // One lane's buffer: the kinds of its entries (0 fluid-fluid, 1 fluid-wall, 2 wall-fluid).
 struct LaneBuffers
 {
@@ -163,6 +219,8 @@ struct Totals
     // The buffered walks (bufferedWalks): instructions, flushes, body steps, fluid body steps.
     double bufIssued[numBuffered] = {}, bufFlushes[numBuffered] = {};
     double bufBodySteps[numBuffered] = {}, bufFluidBodySteps[numBuffered] = {};
+    // The warp queues (queuedWalks): instructions, flushes.
+    double queueIssued[numQueued] = {}, queueFlushes[numQueued] = {};
     // Session 13, multiphase: the warps whose lanes' cells (every cell a lane walks) hold no
     // sediment particle, and the instructions with those warps on the single-phase weights.
     double sedimentFreeWarps = 0, splitIssued = 0;
@@ -225,6 +283,7 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
         {
             lb.entries.assign(lanes, {});
         }
+        std::vector<WarpQueue> queue(numQueued);
         const Totals before = t;
         for (unsigned l = 0; l < lanes; ++l)
         {
@@ -377,6 +436,34 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
                                 buf[b].flush(bw, wt);
                             }
                         }
+                        // The warp queues: every lane's pair appended; a wall lane's run in
+                        // place (the wall body where one hits) unless wallsQueued.
+                        for (unsigned q = 0; q < queue.size(); ++q)
+                        {
+                            const Queued& qw = queuedWalks[q];
+                            queue[q].issued += wt.candidate + qw.write;
+                            bool wallInPlace = false;
+                            for (unsigned l = 0; l < lanes; ++l)
+                            {
+                                if (laneEntry[l] < 0)
+                                {
+                                    continue;
+                                }
+                                const bool wallLane = laneEntry[l] == 2;
+                                if (wallLane && !qw.wallsQueued)
+                                {
+                                    wallInPlace = true;
+                                    continue;
+                                }
+                                queue[q].waiting.push_back(wallLane ? 1 : (laneEntry[l] & ~3));
+                            }
+                            queue[q].issued +=
+                                (early ? wt.earlyEnd : 0) + (wallInPlace ? wt.wallPair : 0);
+                            while (queue[q].waiting.size() >= 32)
+                            {
+                                queue[q].flushOnce(qw, wt);
+                            }
+                        }
                         t.earlySteps += early ? 1 : 0;
                         t.wallBodies += wallBody ? 1 : 0;
                         t.fluidBodies += fluidBody ? 1 : 0;
@@ -404,6 +491,15 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
             t.bufFlushes[b] += buf[b].flushes;
             t.bufBodySteps[b] += buf[b].bodySteps;
             t.bufFluidBodySteps[b] += buf[b].fluidBodySteps;
+        }
+        for (unsigned q = 0; q < queue.size(); ++q)
+        {
+            while (!queue[q].waiting.empty())
+            {
+                queue[q].flushOnce(queuedWalks[q], wt);
+            }
+            t.queueIssued[q] += queue[q].issued;
+            t.queueFlushes[q] += queue[q].flushes;
         }
         t.walkBodies +=
             *std::max_element(walkFluid.begin(), walkFluid.end()) * (wt.fluidPair + bufferRead) +
@@ -603,18 +699,27 @@ int main(int argc, char** argv)
             }
             // Session 13: with the bed, the warps that meet no sediment on the single-phase weights
             // of today's kernel (the reciprocal walk by kind with the Taylor branch and the
-            // per-particle EOS: kk-reciprocal-taylor-eos).
+            // per-particle EOS: kk-reciprocal-taylor-eos).  Session 14: and on the weights of the
+            // liquid split's LiquidOnly kernel as built (bench/sassBudget -liquidOnly -taylor
+            // -regions: a candidate 22 + 3, a pair 120, a wall's pair 34), a second SPLIT line.
             const Weights singleToday = singlePhaseByKind.back();
+            const Weights liquidOnly = {"mp-kk-liquid-only-taylor-eos-v2", 18, 25, 8, 34, 120};
             const Totals t =
                 count(w, order, g, support2, wt, knownKinds,
                       sediment != 0 && knownKinds ? &singleToday : nullptr, onlyWeights.empty());
             if (sediment != 0 && knownKinds)
             {
-                std::printf("SPLIT %s: %.1f%% of the warps meet no sediment in their cells; with "
-                            "those on the single-phase weights (%s) %.0f instructions a warp "
-                            "(%+.1f%%)\n",
-                            wt.name, 100.0 * t.sedimentFreeWarps / warps, singleToday.name,
-                            t.splitIssued / warps, 100.0 * (t.splitIssued / t.issued - 1.0));
+                const Totals tl = count(w, order, g, support2, wt, knownKinds, &liquidOnly, false);
+                for (const auto& [split, name] :
+                     {std::pair{&t, singleToday.name}, std::pair{&tl, liquidOnly.name}})
+                {
+                    std::printf("SPLIT %s: %.1f%% of the warps meet no sediment in their cells; "
+                                "with those on the weights %s %.0f instructions a warp "
+                                "(%+.1f%%)\n",
+                                wt.name, 100.0 * split->sedimentFreeWarps / warps, name,
+                                split->splitIssued / warps,
+                                100.0 * (split->splitIssued / split->issued - 1.0));
+                }
             }
             const double walk =
                 t.cellSteps * wt.cell + t.candidateSteps * (wt.candidate + bufferWrite);
@@ -634,6 +739,15 @@ int main(int argc, char** argv)
                 (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
                 t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
                 t.seepageSteps / warps);
+            for (unsigned q = 0; q < numQueued; ++q)
+            {
+                const double issued = t.cellSteps * wt.cell + t.queueIssued[q];
+                std::printf("QUEUED %s %s: %.0f instructions a warp (%+.1f%% against the walk "
+                            "above), %.1f flushes a warp (%.1f a lane's pairs / 32)\n",
+                            wt.name, queuedWalks[q].name, issued / warps,
+                            100.0 * (issued / t.issued - 1.0), t.queueFlushes[q] / warps,
+                            t.pairs / warps / 32.0);
+            }
             for (unsigned b = 0; b < numBuffered && onlyWeights.empty(); ++b)
             {
                 const double issued = t.cellSteps * wt.cell + t.bufIssued[b];

@@ -15,6 +15,9 @@ scour_add_gtest(testReciprocalPath LABELS unit SOURCES testReciprocalPath.C LIBS
 target_include_directories(testReciprocalPath PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 scour_add_gtest(testParticleEos LABELS unit SOURCES testParticleEos.C LIBS sph)
 target_include_directories(testParticleEos PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+# The liquid split of the lean multiphase interaction (LiquidOnlySearch.H): flags, variant, backend.
+scour_add_gtest(testLiquidOnlySearch LABELS unit SOURCES testLiquidOnlySearch.C LIBS sph)
+target_include_directories(testLiquidOnlySearch PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 # The parallel lattice set-up against its one-thread loops, the counts of the largest case.
 scour_add_gtest(testLatticeFill LABELS unit SOURCES testLatticeFill.C LIBS sph)
 target_include_directories(testLatticeFill PRIVATE ${PROJECT_SOURCE_DIR}/bench)

@@ -177,12 +177,24 @@ template <class Real> SPH_HD bool taylorDiffusionApplies(const Parameters<Real>&
 // on the reciprocal kernels with the walk by kind; docs/performance.md, session 11): a
 // neighbour's pressure and sound speed read from there instead of evaluated at every pair, the
 // same evaluator on the same density, so the same values.
+//
+// LiquidOnly = true (the lean multiphase path with ParticleEos; the caller guarantees that no
+// cell of i's search block holds a fluid particle of another phase than p.liquidPhase:
+// searchBlockHoldsOnlyLiquid, LiquidOnlySearch.H; docs/performance.md, session 14): every fluid
+// neighbour is of the liquid phase and i, if fluid, too, so the sediment's terms (the apparent
+// viscosity, the seepage force, the pore-pressure sweep, the sediment volume) have no pair to act
+// on; they are left out at compile time, with the neighbour's type load that gives its phase.  The
+// same operations on the same values as LiquidOnly = false for such a particle: the same results
+// (tests LiquidOnlySearch.*).
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
-          bool TaylorDiffusion = false, bool ParticleEos = false, class Real>
+          bool TaylorDiffusion = false, bool ParticleEos = false, bool LiquidOnly = false,
+          class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p,
                                const std::uint32_t* cellFluidEnd = nullptr)
 {
+    static_assert(!LiquidOnly || (Multiphase && Lean && ParticleEos),
+                  "LiquidOnly is a variant of the lean multiphase path with the particle EOS");
     const std::uint32_t ti = v.type[i];
     const bool fluidI = isFluid(ti);
     const Real4<Real> vri = v.velRho[i];
@@ -210,7 +222,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
         Multiphase ? TaitEquationOfState<Real>(phI) : TaitEquationOfState<Real>(p);
     const DensityDiffusion<Real> diffusion =
         Multiphase ? DensityDiffusion<Real>(p, phI) : DensityDiffusion<Real>(p);
-    const bool sedimentI = Multiphase && fluidI && phI.kind == PhaseKind::Sediment;
+    const bool sedimentI = Multiphase && !LiquidOnly && fluidI && phI.kind == PhaseKind::Sediment;
     const ArtificialViscosity<Real> artificial{p.alpha, p.h, p.eta2};
     const LaminarViscosity<Real> laminar{p.nu, p.eta2};
     const ParticleShifting<Real> shifting(p);
@@ -302,9 +314,11 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             {
                 return;
             }
-            // Multiphase reads the type for the phase index of every neighbour.
-            const std::uint32_t tj =
-                knownKind == 0 || Multiphase ? v.type[j] : std::uint32_t(kindFluid);
+            // Multiphase reads the type for the phase index of every neighbour (LiquidOnly: the
+            // liquid's, below).
+            const std::uint32_t tj = knownKind == 0 || (Multiphase && !LiquidOnly)
+                                         ? v.type[j]
+                                         : std::uint32_t(kindFluid);
             const bool fluidJ = knownKind == 0 ? isFluid(tj) : knownKind == 1;
             if (!fluidI && !fluidJ)
             {
@@ -339,10 +353,13 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
             if constexpr (Multiphase && Lean)
             {
                 // Phase 0 or 1, both gamma = 7: the same values as the general branch below.
-                phaseJ = phaseIndex(tj);
+                // LiquidOnly: a fluid neighbour is of the liquid phase; a wall's phase is not
+                // read with ParticleEos (its pressure comes from the array, its coefficient is
+                // alphaWithWall, the diffusion and the sediment terms need fluidJ).
+                phaseJ = LiquidOnly ? std::uint32_t(p.liquidPhase) : phaseIndex(tj);
                 const bool second = phaseJ != 0;
-                sedimentJ =
-                    fluidJ && (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
+                sedimentJ = !LiquidOnly && fluidJ &&
+                            (second ? p.phase[1].kind : p.phase[0].kind) == PhaseKind::Sediment;
                 if constexpr (!ParticleEos)
                 {
                     const Real invRho0J = second ? invRho0Phase1 : invRho0Phase0;

@@ -1089,6 +1089,54 @@ TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEosMultiphase)
     particleEosIsBitwise(bench::makeSphericSedimentDamBreak(0.05), true, true);
 }
 
+// Session 14: the liquid split (setLiquidSplit, SCOUR_CUDA_LIQUID_SPLIT=1; LiquidOnlySearch.H):
+// the warps whose fluid particles' search blocks hold only liquid run the LiquidOnly kernel, the
+// others the full multiphase body.  The variant performs the full body's operations on such a
+// particle (bitwise on the host: tests/sph/testLiquidOnlySearch.C), so asserted bitwise against
+// the kernel without the split after three Symplectic steps under the swirl (derivatives,
+// positions, densities, pore pressures, viscosities), with and without the Taylor branch; the
+// split taken (the kernel report) and on a share of the warps that is neither none nor all (the
+// water column over the bed at dp 0.05: the warps more than a support above the bed).
+void liquidSplitIsBitwise(bool taylor)
+{
+    bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);
+    mixCellsOfDamBreak(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    gpu::CudaBackend<float> a, b;
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        x->setWallSplit(true);
+        x->setKnownKindLoops(true);
+        x->setReciprocal(true);
+        x->setTaylorDiffusion(taylor);
+        x->setParticleEos(true);
+    }
+    a.setLiquidSplit(true);
+    b.setLiquidSplit(false);
+    for (gpu::CudaBackend<float>* x : {&a, &b})
+    {
+        threeStepsThenEvaluate(*x, p, grid, c.particles);
+    }
+    EXPECT_TRUE(a.liquidSplit());
+    EXPECT_FALSE(b.liquidSplit());
+    EXPECT_TRUE(b.particleEos());
+    EXPECT_NE(a.kernelReport().find("liquid split"), std::string::npos);
+    EXPECT_EQ(b.kernelReport().find("liquid split"), std::string::npos);
+    const double share = a.liquidWarpShare();
+    EXPECT_GT(share, 0.1);
+    EXPECT_LT(share, 0.9);
+    EXPECT_EQ(b.liquidWarpShare(), 0.0);
+    expectBitwiseSameState(a, b, p, true);
+}
+
+TEST(CudaBackend, LiquidSplitIsBitwiseTheFullMultiphaseKernel)
+{
+    liquidSplitIsBitwise(false);
+    liquidSplitIsBitwise(true);
+}
+
 TEST(CudaBackend, ParticleEosIsNotTakenWithoutTheReciprocalWalkByKind)
 {
     // The per-particle kernels are the reciprocal walk-by-kind ones: without the walk by kind

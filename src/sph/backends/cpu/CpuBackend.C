@@ -8,6 +8,7 @@
 #include "boundaries/ModifiedDynamicBoundary.H"
 #include "integration/IntegrateParticle.H"
 #include "interaction/ComputeInteraction.H"
+#include "interaction/LiquidOnlySearch.H"
 #include "interaction/ParticleEquationOfState.H"
 #include "neighbours/CellGrid.H"
 
@@ -44,12 +45,15 @@ constexpr int interactionChunk = 256;
 // Either way only wall-wall candidates are dropped, so the walls' outputs are bit-identical to
 // the full search.
 // active non-null (restrictToCells): only the particles of the marked cells.
+// nonLiquidNear non-null (the lean multiphase path, CpuBackend::setLiquidSplit): a particle whose
+// search block holds no fluid of another phase than the liquid (nonLiquidNear[cell] == 0) takes
+// computeInteraction's LiquidOnly variant: the same results without the sediment's terms.
 template <bool Multiphase, bool Lean, class Real>
 [[gnu::flatten]] void interactionRange(int begin, int end, const ParticleView<Real>& v,
                                        const CellGridView<Real>& g, const CellGridView<Real>& walls,
                                        const CellGridView<Real>& own, bool wallTable,
                                        const std::uint8_t* fluidNear, const std::uint8_t* active,
-                                       const Parameters<Real>& p)
+                                       const std::uint8_t* nonLiquidNear, const Parameters<Real>& p)
 {
     for (int i = begin; i < end; ++i)
     {
@@ -64,6 +68,15 @@ template <bool Multiphase, bool Lean, class Real>
         }
         // The neighbours' pressures and sound speeds from particleEosRange (the same values as
         // the EOS at every pair: ParticleEquationOfState.H).
+        if constexpr (Multiphase && Lean)
+        {
+            if (nonLiquidNear != nullptr && nonLiquidNear[v.cellKey[i]] == 0)
+            {
+                computeInteraction<true, true, false, false, false, true, true>(unsigned(i), v, *gi,
+                                                                                p);
+                continue;
+            }
+        }
         computeInteraction<Multiphase, Lean, false, false, false, true>(unsigned(i), v, *gi, p);
     }
 }
@@ -247,6 +260,7 @@ void CpuBackend<Real>::setParameters(const Parameters<Real>& params, const CellG
     splitSorted_ = false; // the tables of the new grid are built by the next sort
     fluidNear_.assign(grid_.numCells, 0);
     fluidNearTmp_.assign(grid_.numCells, 0);
+    nonLiquidNear_.clear(); // (markNonLiquidNear at the next sort)
     // The shifting gradient and div(r) only when shifting is on (as the CUDA backend).
     if (params_.shifting == ShiftingModel::None)
     {
@@ -558,6 +572,64 @@ template <class Real> void CpuBackend<Real>::sortParticles()
     {
         markFluidNear();
     }
+    if (liquidSplit())
+    {
+        markNonLiquidNear();
+    }
+}
+
+template <class Real> bool CpuBackend<Real>::liquidSplitByDefault()
+{
+    const char* env = std::getenv("SCOUR_CPU_LIQUID_SPLIT");
+    return env == nullptr || std::atoi(env) != 0;
+}
+
+template <class Real> bool CpuBackend<Real>::liquidSplit() const
+{
+    return liquidSplit_ && leanAllowed_ && params_.multiphase != 0 && leanPathApplies(params_);
+}
+
+template <class Real> void CpuBackend<Real>::markNonLiquidNear()
+{
+    const std::uint32_t numCells = grid_.numCells;
+    nonLiquidCell_.resize(numCells);
+    nonLiquidNear_.resize(numCells);
+    fluidNearTmp_.resize(numCells);
+    const long long cells = (long long)numCells;
+    const std::uint32_t* type = state_.type.data();
+    const std::uint32_t* begin = cellBegin_.data();
+    const std::uint32_t* end = cellEnd_.data();
+    std::uint8_t* flag = nonLiquidCell_.data();
+    const int liquid = params_.liquidPhase;
+#pragma omp parallel for schedule(static) if (numCells >= minParallelParticles)
+    for (long long c = 0; c < cells; ++c)
+    {
+        std::uint8_t any = 0;
+        for (std::uint32_t j = begin[c]; j < end[c] && any == 0; ++j)
+        {
+            any = nonLiquidFluid(type[j], liquid) ? 1 : 0;
+        }
+        flag[c] = any;
+    }
+    dilateOverSearchBlock(flag, nonLiquidNear_.data(), fluidNearTmp_.data());
+}
+
+template <class Real>
+void CpuBackend<Real>::dilateOverSearchBlock(const std::uint8_t* in, std::uint8_t* out,
+                                             std::uint8_t* tmp) const
+{
+    // Along x into out, along y (3-D) and z through tmp: the block of forEachSearchCell.
+    const CellGridView<Real>& g = grid_;
+    const std::uint32_t numCells = g.numCells;
+    const std::uint32_t nx = std::uint32_t(g.nx), nxy = nx * std::uint32_t(g.ny);
+    dilateAxis(in, out, numCells, g.nx, 1, g.range, g.periodicX != 0);
+    if (g.dimension == 3)
+    {
+        dilateAxis(out, tmp, numCells, g.ny, nx, g.range, g.periodicY != 0);
+        std::copy(tmp, tmp + numCells, out);
+    }
+    dilateAxis(out, tmp, numCells, g.nz, nxy, g.range, g.periodicZ != 0);
+    std::copy(tmp, tmp + numCells, out);
 }
 
 template <class Real> bool CpuBackend<Real>::wallSplitByDefault()
@@ -610,21 +682,7 @@ template <class Real> void CpuBackend<Real>::markFluidNear()
         fluid[c] = any;
         endWalls[c] = any != 0 ? end[c] : begin[c];
     }
-    const CellGridView<Real>& g = grid_;
-    const std::uint32_t nx = std::uint32_t(g.nx), nxy = nx * std::uint32_t(g.ny);
-    std::uint8_t* near = fluidNear_.data();
-    std::uint8_t* tmp = fluidNearTmp_.data();
-    dilateAxis(fluid, near, numCells, g.nx, 1, g.range, g.periodicX != 0);
-    if (g.dimension == 3)
-    {
-        dilateAxis(near, tmp, numCells, g.ny, nx, g.range, g.periodicY != 0);
-        std::swap(near, tmp);
-    }
-    dilateAxis(near, tmp, numCells, g.nz, nxy, g.range, g.periodicZ != 0);
-    if (tmp != fluidNear_.data())
-    {
-        std::copy(tmp, tmp + numCells, fluidNear_.data());
-    }
+    dilateOverSearchBlock(fluid, fluidNear_.data(), fluidNearTmp_.data());
 }
 
 template <class Real> void CpuBackend<Real>::computeBoundaryDensity()
@@ -671,6 +729,9 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
     const int chunks = (count + interactionChunk - 1) / interactionChunk;
     const bool lean = leanAllowed_ && leanPathApplies(p);
     const std::uint8_t* active = activeCells_.empty() ? nullptr : activeCells_.data();
+    // The liquid-only flags of the last sort (markNonLiquidNear; a sort precedes every evaluation).
+    const std::uint8_t* nonLiquidNear =
+        liquidSplit() && nonLiquidNear_.size() == grid_.numCells ? nonLiquidNear_.data() : nullptr;
     // Every particle's pressure and sound speed first (all of them, restricted or not: the
     // active particles' neighbours may lie outside the active cells), then the force loop.
 #pragma omp parallel for schedule(static) if (n >= minParallelParticles)
@@ -699,22 +760,22 @@ template <class Real> void CpuBackend<Real>::computeInteraction()
         if (p.multiphase && lean)
         {
             interactionRange<true, true>(begin, end, v, g, walls, own, wallTable, fluidNear, active,
-                                         p);
+                                         nonLiquidNear, p);
         }
         else if (p.multiphase)
         {
             interactionRange<true, false>(begin, end, v, g, walls, own, wallTable, fluidNear,
-                                          active, p);
+                                          active, nullptr, p);
         }
         else if (lean)
         {
             interactionRange<false, true>(begin, end, v, g, walls, own, wallTable, fluidNear,
-                                          active, p);
+                                          active, nullptr, p);
         }
         else
         {
             interactionRange<false, false>(begin, end, v, g, walls, own, wallTable, fluidNear,
-                                           active, p);
+                                           active, nullptr, p);
         }
     }
 }

@@ -77,6 +77,12 @@ public:
     // The lean interaction path (ComputeInteraction.H) where it applies (default); off: always
     // the general path (the test of their equality).
     void setLeanInteraction(bool on) { leanAllowed_ = on; }
+    // The liquid-only variant of the lean multiphase interaction for the particles whose search
+    // block holds no fluid of another phase than the liquid (default on; SCOUR_CPU_LIQUID_SPLIT=0
+    // turns it off; interaction/LiquidOnlySearch.H): the same results, the sediment's terms
+    // left out where they have no pair.
+    void setLiquidSplit(bool on) { liquidSplit_ = on; }
+    bool liquidSplit() const; // on and applicable (a lean multiphase run)
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
     // pairs excluded, as there): the count behind "pair interactions per second".
     std::uint64_t countPairs() const;
@@ -109,6 +115,11 @@ private:
     void markFluidNear();
     // Whether DBC walls walk the cell table of cellEndWalls_ (wall pruning or the wall split).
     bool wallsWalkTheirTable() const;
+    // After the cell table (liquidSplit): nonLiquidCell_ per cell, then nonLiquidNear_.
+    void markNonLiquidNear();
+    // out per cell: whether some cell of its search block (forEachSearchCell's) is flagged in
+    // in; tmp: scratch of numCells.
+    void dilateOverSearchBlock(const std::uint8_t* in, std::uint8_t* out, std::uint8_t* tmp) const;
 
     Parameters<Real> params_{};
     CellGridView<Real> grid_{};
@@ -132,6 +143,9 @@ private:
     // block does; the end of its range in the wall walk's cell table (its begin when no fluid;
     // with the wall split, the end of its fluid always).
     std::vector<std::uint8_t> fluidCell_, fluidNear_, fluidNearTmp_;
+    // Per cell (liquidSplit): 1 when the cell holds a fluid particle of another phase than the
+    // liquid (nonLiquidFluid); 1 when some cell of its search block does.
+    std::vector<std::uint8_t> nonLiquidCell_, nonLiquidNear_;
     std::vector<std::uint32_t> cellEndWalls_;
     // The cell of every particle's current position (rowsInCells), until the state changes.
     mutable std::vector<std::uint32_t> currentKey_;
@@ -143,6 +157,8 @@ private:
     bool splitSorted_ = false;              // the last sort split the cells
     static bool wallSplitByDefault();
     bool leanAllowed_ = true;
+    bool liquidSplit_ = liquidSplitByDefault();
+    static bool liquidSplitByDefault();
     bool profiling_ = false;
     mutable CpuProfile profile_{};
 };

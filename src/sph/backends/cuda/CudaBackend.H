@@ -165,6 +165,17 @@ public:
     // particleEos() asks it with reciprocal() and knownKinds(); otherwise the EOS at every pair.
     void setParticleEos(bool on) { particleEosAllowed_ = on; }
     bool particleEos() const;
+    // The liquid split of the lean multiphase interaction with the per-particle EOS (opt-in,
+    // SCOUR_CUDA_LIQUID_SPLIT=1, for its A/B; interaction/LiquidOnlySearch.H,
+    // liquidSplitInteractionKernel): the warps whose fluid particles' search blocks hold only
+    // liquid run computeInteraction's LiquidOnly variant, without the sediment's terms; the same
+    // results.  One byte a cell more (the cells holding a fluid particle of another phase).
+    // liquidSplit() asks it with particleEos() and a multiphase run.
+    void setLiquidSplit(bool on) { liquidSplitAllowed_ = on; }
+    bool liquidSplit() const;
+    // The share of the warps that the last interaction ran on the liquid-only kernel (0 when it
+    // ran without the split).  Synchronises.
+    double liquidWarpShare() const;
     // Registers, local (spill) bytes and block size of the interaction kernel, and the device.
     std::string kernelReport() const;
     // Pairs (i, j != i) within the support that computeInteraction evaluates now (wall-wall
@@ -229,11 +240,14 @@ private:
     bool wallSplit_ = true;                   // SCOUR_CUDA_WALL_SPLIT=0: sort by cell only
     bool knownKinds_ = true;                  // SCOUR_CUDA_WALL_SPLIT=1: no walk by kind
     bool splitSorted_ = false;                // the last sort split the cells (cellFluidEnd_ valid)
+    bool liquidSplitSorted_ = false;          // the last sort flagged nonLiquidCell_
 
     // SCOUR_CUDA_TAYLOR_DIFFUSION=0: not the Taylor kernels (InteractionTaylorFloat.cu).
     bool taylorDiffusionAllowed_ = true;
     // SCOUR_CUDA_PARTICLE_EOS=0: not the per-particle EOS kernels (InteractionParticleEosFloat.cu).
     bool particleEosAllowed_ = true;
+    // SCOUR_CUDA_LIQUID_SPLIT=1: the liquid split (setLiquidSplit).
+    bool liquidSplitAllowed_ = false;
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that
@@ -253,6 +267,12 @@ private:
     DeviceBuffer<std::uint32_t> cellKey_{"cell keys"}, cellBegin_{"cell begin table"},
         cellEnd_{"cell end table"};
     DeviceBuffer<std::uint8_t> fluidCell_{"cells holding fluid"};
+    // Multiphase: 1 where the cell holds a fluid particle of another phase than the liquid
+    // (nonLiquidFluid; the liquid split reads it).
+    DeviceBuffer<std::uint8_t> nonLiquidCell_{"cells holding non-liquid fluid"};
+    // The liquid split's vote, one byte a warp of 32 particles (liquidWarpKernel).
+    DeviceBuffer<std::uint8_t> warpLiquid_{"liquid warps (liquid split)"};
+    bool lastInteractionSplit_ = false; // warpLiquid_ holds the last interaction's vote
     // With the wall split: the end of each cell's fluid (its walls are [cellFluidEnd, cellEnd)).
     DeviceBuffer<std::uint32_t> cellFluidEnd_{"cell fluid end table (wall split)"};
     const std::uint32_t* wallEnd() const;

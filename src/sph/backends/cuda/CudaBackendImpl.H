@@ -197,13 +197,15 @@ __device__ std::uint32_t lowerBound(const std::uint32_t* __restrict__ keys, std:
 // cells' own ranges, so a zeroed empty cell would do as well).  The same ranges as markCellRange
 // for the cells that hold particles.  fluidCell: 1 when the cell holds a fluid particle (the wall
 // pruning of the interaction reads it).  fluidEnd non-null (the wall split: fluid first in each
-// cell): the end of the cell's fluid.
+// cell): the end of the cell's fluid.  nonLiquidCell non-null (multiphase): 1 when the cell holds
+// a fluid particle of another phase than liquidPhase (the liquid split: LiquidOnlySearch.H).
 __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
                                 const std::uint32_t* __restrict__ type, std::uint32_t numCells,
                                 std::uint32_t* __restrict__ cellBegin,
                                 std::uint32_t* __restrict__ cellEnd,
                                 std::uint8_t* __restrict__ fluidCell,
-                                std::uint32_t* __restrict__ fluidEnd)
+                                std::uint32_t* __restrict__ fluidEnd, int liquidPhase,
+                                std::uint8_t* __restrict__ nonLiquidCell)
 {
     const std::uint32_t c = blockIdx.x * blockDim.x + threadIdx.x;
     if (c < numCells)
@@ -218,6 +220,15 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
             fluid = isFluid(type[j]) ? 1 : 0;
         }
         fluidCell[c] = fluid;
+        if (nonLiquidCell != nullptr)
+        {
+            std::uint8_t other = 0;
+            for (std::uint32_t j = begin; j < end && other == 0; ++j)
+            {
+                other = nonLiquidFluid(type[j], liquidPhase) ? 1 : 0;
+            }
+            nonLiquidCell[c] = other;
+        }
         if (fluidEnd != nullptr)
         {
             std::uint32_t e = begin;
@@ -238,12 +249,15 @@ __global__ void cellTableKernel(const std::uint32_t* __restrict__ sortedKeys, un
 // kernel's [first later particle, same)).  Reads 3 words a particle, coalesced, where the per-cell
 // kernel made two binary searches of ~21 dependent loads per cell and a scan of its types.
 // fluidEnd non-null (the wall split: fluid first in each cell): markFluidEnd, as the CPU backend.
+// nonLiquidCell non-null (zeroed before): the first particle of each run of non-liquid fluid in a
+// cell flags it (as cellTableKernel).
 __global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, unsigned n,
                                 const std::uint32_t* __restrict__ type, std::uint32_t numCells,
                                 std::uint32_t* __restrict__ cellBegin,
                                 std::uint32_t* __restrict__ cellEnd,
                                 std::uint8_t* __restrict__ fluidCell,
-                                std::uint32_t* __restrict__ fluidEnd)
+                                std::uint32_t* __restrict__ fluidEnd, int liquidPhase,
+                                std::uint8_t* __restrict__ nonLiquidCell)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < n)
@@ -254,6 +268,11 @@ __global__ void cellRangeKernel(const std::uint32_t* __restrict__ sortedKeys, un
             (i == 0 || sortedKeys[i - 1] != key || !isFluid(type[i - 1])))
         {
             fluidCell[key] = 1;
+        }
+        if (nonLiquidCell != nullptr && key < numCells && nonLiquidFluid(type[i], liquidPhase) &&
+            (i == 0 || sortedKeys[i - 1] != key || !nonLiquidFluid(type[i - 1], liquidPhase)))
+        {
+            nonLiquidCell[key] = 1;
         }
         if (fluidEnd != nullptr)
         {
@@ -758,6 +777,12 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // sound speeds from a per-particle array (the same values); 0: off (A/B).
         particleEosAllowed_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_LIQUID_SPLIT"))
+    {
+        // 1: the liquid split of the lean multiphase kernel with the per-particle EOS (the same
+        // results; setLiquidSplit); unset or 0: off.
+        liquidSplitAllowed_ = std::atoi(env) != 0;
+    }
     if constexpr (std::is_same_v<Real, float>)
     {
         configureFastLeanInteraction();
@@ -881,12 +906,18 @@ void CudaBackend<Real>::setParameters(const Parameters<Real>& params,
     cellBegin_.fillBytes(0, stream_);
     cellEnd_.fillBytes(0, stream_);
     fluidCell_.fillBytes(0, stream_);
+    if (params_.multiphase != 0)
+    {
+        nonLiquidCell_.resize(grid_.numCells);
+        nonLiquidCell_.fillBytes(0, stream_);
+    }
     if (wallSplit())
     {
         cellFluidEnd_.resize(grid_.numCells);
         cellFluidEnd_.fillBytes(0, stream_);
     }
-    splitSorted_ = false; // the table of the new grid is built by the next sort
+    splitSorted_ = false;       // the table of the new grid is built by the next sort
+    liquidSplitSorted_ = false; // and its liquid flags
     if ((params_.shifting != ShiftingModel::None) != poolShifting_ && n_ > 0)
     {
         // Shifting switched on or off after the upload: the pool with or without shiftDivr.
@@ -1607,7 +1638,12 @@ template <class Real> void CudaBackend<Real>::sortParticles()
     excludedCount_ = 0;
 
     std::uint32_t* fluidEnd = split ? cellFluidEnd_.data() : nullptr;
-    if (active == 0)
+    // The tables below are this split's (knownKinds, and so liquidSplit, ask it).
+    splitSorted_ = split;
+    // The liquid split's flags (liquidSplit: multiphase, so sized by setParameters).
+    std::uint8_t* nonLiquid = liquidSplit() ? nonLiquidCell_.data() : nullptr;
+    liquidSplitSorted_ = nonLiquid != nullptr;
+    if (active == 0 || cellTablePerParticle_)
     {
         cellBegin_.fillBytes(0, stream_);
         cellEnd_.fillBytes(0, stream_);
@@ -1615,30 +1651,26 @@ template <class Real> void CudaBackend<Real>::sortParticles()
         if (split)
         {
             cellFluidEnd_.fillBytes(0, stream_);
+        }
+        if (nonLiquid != nullptr)
+        {
+            nonLiquidCell_.fillBytes(0, stream_);
         }
     }
-    else if (cellTablePerParticle_)
+    if (active != 0 && cellTablePerParticle_)
     {
-        cellBegin_.fillBytes(0, stream_);
-        cellEnd_.fillBytes(0, stream_);
-        fluidCell_.fillBytes(0, stream_);
-        if (split)
-        {
-            cellFluidEnd_.fillBytes(0, stream_);
-        }
         cellRangeKernel<<<blocksFor(active, lightBlock), lightBlock, 0, stream_>>>(
             cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
-            cellEnd_.data(), fluidCell_.data(), fluidEnd);
+            cellEnd_.data(), fluidCell_.data(), fluidEnd, params_.liquidPhase, nonLiquid);
         SCOUR_CUDA_LAUNCHED("cellRange (cell ranges, fluid flags)");
     }
-    else
+    else if (active != 0)
     {
         cellTableKernel<<<blocksFor(grid_.numCells, lightBlock), lightBlock, 0, stream_>>>(
             cellKey_.data(), active, state_.type.data(), grid_.numCells, cellBegin_.data(),
-            cellEnd_.data(), fluidCell_.data(), fluidEnd);
+            cellEnd_.data(), fluidCell_.data(), fluidEnd, params_.liquidPhase, nonLiquid);
         SCOUR_CUDA_LAUNCHED("cellTable (cell ranges, fluid flags)");
     }
-    splitSorted_ = split;
     endPhase();
     ++sorts_;
 }
@@ -1677,6 +1709,7 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
     {
         return;
     }
+    lastInteractionSplit_ = false;
     beginPhase(phaseInteraction);
     if constexpr (std::is_same_v<Real, float>)
     {
@@ -1691,9 +1724,16 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
             // Every particle's pressure and sound speed (after the mDBC densities), then the
             // interaction that reads them.
             launchParticleEos(multiphase(), view(), params_, stream_);
+            const bool split = liquidSplit() && liquidSplitSorted_;
+            if (split)
+            {
+                warpLiquid_.resize((n_ + 31) / 32);
+            }
+            lastInteractionSplit_ = split;
             launchParticleEosLeanInteraction(
                 variant_, multiphase(), taylorDiffusion(), view(), grid(), params_,
-                pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(), activeCells(), stream_);
+                pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(), activeCells(),
+                split ? nonLiquidCell_.data() : nullptr, warpLiquid_.data(), stream_);
             endPhase();
             ++interactions_;
             return;
@@ -2003,6 +2043,11 @@ template <class Real> bool CudaBackend<Real>::particleEos() const
     return particleEosAllowed_ && reciprocal() && knownKinds();
 }
 
+template <class Real> bool CudaBackend<Real>::liquidSplit() const
+{
+    return liquidSplitAllowed_ && multiphase() && particleEos();
+}
+
 template <class Real> bool CudaBackend<Real>::fastDivision() const
 {
     return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
@@ -2038,11 +2083,28 @@ template <class Real> void CudaBackend<Real>::resetProfile()
 template <class Real> std::size_t CudaBackend<Real>::deviceBytes() const
 {
     return state_.bytes() + cellKey_.capacityBytes() + cellBegin_.capacityBytes() +
-           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + cellFluidEnd_.capacityBytes() +
-           pool_.capacityBytes() + accBuffer_.capacityBytes() + strain_.capacityBytes() +
-           sediment_.capacityBytes() + yielded_.capacityBytes() + sorter_.bytesHeld() +
-           reduceTemp_.capacityBytes() + reduceResult_.capacityBytes() +
-           deviceParams_.capacityBytes();
+           cellEnd_.capacityBytes() + fluidCell_.capacityBytes() + nonLiquidCell_.capacityBytes() +
+           warpLiquid_.capacityBytes() + cellFluidEnd_.capacityBytes() + pool_.capacityBytes() +
+           accBuffer_.capacityBytes() + strain_.capacityBytes() + sediment_.capacityBytes() +
+           yielded_.capacityBytes() + sorter_.bytesHeld() + reduceTemp_.capacityBytes() +
+           reduceResult_.capacityBytes() + deviceParams_.capacityBytes();
+}
+
+template <class Real> double CudaBackend<Real>::liquidWarpShare() const
+{
+    if (!lastInteractionSplit_ || n_ == 0)
+    {
+        return 0;
+    }
+    const std::size_t warps = (n_ + 31) / 32;
+    std::vector<std::uint8_t> flags(warps);
+    warpLiquid_.download(flags.data(), warps, stream_);
+    std::size_t liquid = 0;
+    for (const std::uint8_t f : flags)
+    {
+        liquid += f != 0 ? 1 : 0;
+    }
+    return double(liquid) / double(warps);
 }
 
 template <class Real> std::uint64_t CudaBackend<Real>::countPairs() const
@@ -2083,7 +2145,8 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
         }
         if (particleEos())
         {
-            kernel = particleEosLeanKernel(variant_, multiphase(), taylorDiffusion());
+            kernel =
+                particleEosLeanKernel(variant_, multiphase(), taylorDiffusion(), liquidSplit());
         }
     }
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
@@ -2106,7 +2169,10 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
-                  particleEos() && taylorDiffusion()
+                  liquidSplit() && taylorDiffusion()
+                      ? " lean, reciprocals, walk by kind, Taylor diffusion, particle EOS, liquid "
+                        "split"
+                  : particleEos() && taylorDiffusion()
                       ? " lean, reciprocals, walk by kind, Taylor diffusion, particle EOS"
                   : particleEos()     ? " lean, reciprocals, walk by kind, particle EOS"
                   : taylorDiffusion() ? " lean, reciprocals, walk by kind, Taylor diffusion"

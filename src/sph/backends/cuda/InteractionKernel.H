@@ -9,6 +9,7 @@
 #include "core/ParticleType.H"
 #include "core/ParticleView.H"
 #include "interaction/ComputeInteraction.H"
+#include "interaction/LiquidOnlySearch.H"
 #include "neighbours/CellGrid.H"
 #include "neighbours/NeighbourIteration.H"
 
@@ -65,6 +66,29 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
 // ParticleEos (SCOUR_CUDA_PARTICLE_EOS=1, the reciprocal kernels with the walk by kind;
 // InteractionParticleEosFloat.cu): the neighbours' pressures and sound speeds read from
 // v.pressureSound (computeParticleEos, run before) instead of evaluated a pair.
+// The grid particle i walks: g, or for a DBC wall the fluid ranges of the wall split (not on the
+// walk by kind, which reads wallEnd itself) and, pruned, its own cell only.
+template <class Real, bool KnownKinds>
+__device__ CellGridView<Real> walkGridOf(unsigned i, const ParticleView<Real>& v,
+                                         const CellGridView<Real>& g, const Parameters<Real>& p,
+                                         const std::uint8_t* __restrict__ fluidCell,
+                                         const std::uint32_t* __restrict__ wallEnd)
+{
+    CellGridView<Real> gi = g;
+    if (p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]))
+    {
+        if (!KnownKinds && wallEnd != nullptr)
+        {
+            gi.cellEnd = wallEnd;
+        }
+        if (fluidCell != nullptr && !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
+        {
+            gi.range = 0;
+        }
+    }
+    return gi;
+}
+
 template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
           bool Reciprocal = false, bool TaylorDiffusion = false, bool ParticleEos = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
@@ -77,21 +101,40 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
-        CellGridView<Real> gi = g;
-        if (p.boundary == BoundaryModel::Dbc && !isFluid(v.type[i]))
-        {
-            // (The walk by kind reads wallEnd itself: no per-thread end pointer.)
-            if (!KnownKinds && wallEnd != nullptr)
-            {
-                gi.cellEnd = wallEnd;
-            }
-            if (fluidCell != nullptr && !fluidInSearchBlock(v.cellKey[i], g, fluidCell))
-            {
-                gi.range = 0;
-            }
-        }
         computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion, ParticleEos>(
-            i, v, gi, p, wallEnd);
+            i, v, walkGridOf<Real, KnownKinds>(i, v, g, p, fluidCell, wallEnd), p, wallEnd);
+    }
+}
+
+// The liquid split (SCOUR_CUDA_LIQUID_SPLIT=1; LiquidOnlySearch.H) of the lean multiphase kernel
+// of the per-particle EOS (reciprocals, walk by kind): a warp whose fluid particles' search
+// blocks hold only liquid (nonLiquidCell, flagged with the cell table) runs computeInteraction's
+// LiquidOnly variant, the others the full multiphase body.  The choice is a warp's, so that a
+// warp runs one body, and the two bodies are two kernels, so that each has its own registers
+// (one kernel holding both spilled 208 / 232 B at the 64-register cap, against 126 / 128 for the
+// full body alone: ptxas, sm_90): liquidWarpKernel (InteractionParticleEosFloat.cu) votes once
+// per warp into warpLiquid, then each of the two kernels runs the warps of its kind and returns
+// at once for the others.
+// The warps whose warpLiquid flag says LiquidOnly (launched with interactionBlock threads, as
+// liquidWarpKernel).
+template <int MinBlocks, bool TaylorDiffusion, bool LiquidOnly>
+__global__ void __launch_bounds__(interactionBlock, MinBlocks)
+    liquidSplitInteractionKernel(const ParticleView<float> v, const CellGridView<float> g,
+                                 const __grid_constant__ Parameters<float> p,
+                                 const std::uint8_t* __restrict__ fluidCell,
+                                 const std::uint32_t* __restrict__ wallEnd,
+                                 const std::uint8_t* __restrict__ active,
+                                 const std::uint8_t* __restrict__ warpLiquid)
+{
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if ((warpLiquid[i / 32] != 0) != LiquidOnly)
+    {
+        return; // the other kernel's warp
+    }
+    if (i < v.n && inActiveCell(active, v.cellKey[i]))
+    {
+        computeInteraction<true, true, true, true, TaylorDiffusion, true, LiquidOnly>(
+            i, v, walkGridOf<float, true>(i, v, g, p, fluidCell, wallEnd), p, wallEnd);
     }
 }
 

@@ -36,6 +36,24 @@ template <bool Multiphase, bool Taylor> ParticleEosKernel selectFor(int variant)
     }
 }
 
+// The liquid split (liquidSplitInteractionKernel, SCOUR_CUDA_LIQUID_SPLIT=1) at the default
+// variant's cap (2: 64 registers) only, whatever the variant asked (the other caps are A/B runs
+// of the past).
+using LiquidSplitKernel = void (*)(ParticleView<float>, CellGridView<float>, Parameters<float>,
+                                   const std::uint8_t*, const std::uint32_t*, const std::uint8_t*,
+                                   const std::uint8_t*);
+
+LiquidSplitKernel selectLiquidSplitKernel(bool taylor, bool liquidOnly)
+{
+    if (taylor)
+    {
+        return liquidOnly ? liquidSplitInteractionKernel<8, true, true>
+                          : liquidSplitInteractionKernel<8, true, false>;
+    }
+    return liquidOnly ? liquidSplitInteractionKernel<8, false, true>
+                      : liquidSplitInteractionKernel<8, false, false>;
+}
+
 ParticleEosKernel selectParticleEosKernel(int variant, bool multiphase, bool taylor)
 {
     if (taylor)
@@ -60,6 +78,27 @@ __global__ void particleEosKernel(const ParticleView<float> v,
 
 constexpr unsigned particleEosBlock = 256;
 
+// The liquid split's vote (liquidSplitInteractionKernel, InteractionKernel.H): warpLiquid[w] = 1
+// where every lane of warp w votes yes, with the interaction's blocks so that the warps are the
+// same.  A lane with no particle and a DBC wall (its sums, continuity from the fluid, read no
+// phase: the same in both variants) vote yes.
+__global__ void liquidWarpKernel(const ParticleView<float> v, const CellGridView<float> g,
+                                 const std::uint8_t* __restrict__ active,
+                                 const std::uint8_t* __restrict__ nonLiquidCell,
+                                 std::uint8_t* __restrict__ warpLiquid)
+{
+    static_assert(interactionBlock % 32 == 0, "the vote needs whole warps");
+    const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    const bool participates = i < v.n && inActiveCell(active, v.cellKey[i]);
+    const bool liquidBlock = !participates || !isFluid(v.type[i]) ||
+                             searchBlockHoldsOnlyLiquid(v.cellKey[i], g, nonLiquidCell);
+    const bool liquid = __all_sync(0xffffffffu, liquidBlock);
+    if (threadIdx.x % 32 == 0)
+    {
+        warpLiquid[i / 32] = liquid ? 1 : 0;
+    }
+}
+
 } // namespace
 
 void launchParticleEos(bool multiphase, const ParticleView<float>& v, const Parameters<float>& p,
@@ -81,16 +120,38 @@ void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
                                       const ParticleView<float>& v, const CellGridView<float>& g,
                                       const Parameters<float>& p, const std::uint8_t* fluidCell,
                                       const std::uint32_t* wallEnd, const std::uint8_t* active,
+                                      const std::uint8_t* nonLiquidCell, std::uint8_t* warpLiquid,
                                       cudaStream_t stream)
 {
     const unsigned blocks = (v.n + interactionBlock - 1) / interactionBlock;
+    if (multiphase && nonLiquidCell != nullptr)
+    {
+        liquidWarpKernel<<<blocks, interactionBlock, 0, stream>>>(v, g, active, nonLiquidCell,
+                                                                  warpLiquid);
+        SCOUR_CUDA_LAUNCHED("liquidWarp (the liquid split's vote)");
+        for (const bool liquidOnly : {false, true})
+        {
+            selectLiquidSplitKernel(taylor, liquidOnly)<<<blocks, interactionBlock, 0, stream>>>(
+                v, g, p, fluidCell, wallEnd, active, warpLiquid);
+            SCOUR_CUDA_LAUNCHED(liquidOnly ? "computeInteraction (lean multiphase, particle EOS, "
+                                             "liquid split: the liquid warps)"
+                                           : "computeInteraction (lean multiphase, particle EOS, "
+                                             "liquid split: the other warps)");
+        }
+        return;
+    }
     selectParticleEosKernel(variant, multiphase, taylor)<<<blocks, interactionBlock, 0, stream>>>(
         v, g, p, fluidCell, wallEnd, active);
     SCOUR_CUDA_LAUNCHED("computeInteraction (lean, reciprocals, walk by kind, particle EOS)");
 }
 
-const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor)
+const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor, bool liquidSplit)
 {
+    if (multiphase && liquidSplit)
+    {
+        // The full body's kernel (the liquid one has fewer registers live).
+        return reinterpret_cast<const void*>(selectLiquidSplitKernel(taylor, false));
+    }
     return reinterpret_cast<const void*>(selectParticleEosKernel(variant, multiphase, taylor));
 }
 
@@ -108,6 +169,16 @@ void configureParticleEosLeanInteraction()
                                          int(cudaSharedmemCarveoutMaxL1)),
                     "cudaFuncSetAttribute (L1 carve-out, particle EOS)");
             }
+        }
+    }
+    for (const bool taylor : {false, true})
+    {
+        for (const bool liquidOnly : {false, true})
+        {
+            SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectLiquidSplitKernel(taylor, liquidOnly),
+                                                  cudaFuncAttributePreferredSharedMemoryCarveout,
+                                                  int(cudaSharedmemCarveoutMaxL1)),
+                             "cudaFuncSetAttribute (L1 carve-out, liquid split)");
         }
     }
 }
