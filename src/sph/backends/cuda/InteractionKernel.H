@@ -127,9 +127,9 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
                                  const std::uint8_t* __restrict__ warpLiquid)
 {
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
-    if ((warpLiquid[i / 32] != 0) != LiquidOnly)
+    if ((i & ~31u) >= v.n || (warpLiquid[i / 32] != 0) != LiquidOnly)
     {
-        return; // the other kernel's warp
+        return; // a warp past the last particle, or the other kernel's
     }
     if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {

@@ -79,9 +79,9 @@ __global__ void particleEosKernel(const ParticleView<float> v,
 constexpr unsigned particleEosBlock = 256;
 
 // The liquid split's vote (liquidSplitInteractionKernel, InteractionKernel.H): warpLiquid[w] = 1
-// where every lane of warp w votes yes, with the interaction's blocks so that the warps are the
-// same.  A lane with no particle and a DBC wall (its sums, continuity from the fluid, read no
-// phase: the same in both variants) vote yes.
+// where every lane of warp w votes yes (w < (v.n + 31) / 32), with the interaction's blocks so
+// that the warps are the same.  A lane with no particle and a DBC wall (its sums, continuity from
+// the fluid, read no phase: the same in both variants) vote yes.
 __global__ void liquidWarpKernel(const ParticleView<float> v, const CellGridView<float> g,
                                  const std::uint8_t* __restrict__ active,
                                  const std::uint8_t* __restrict__ nonLiquidCell,
@@ -89,6 +89,10 @@ __global__ void liquidWarpKernel(const ParticleView<float> v, const CellGridView
 {
     static_assert(interactionBlock % 32 == 0, "the vote needs whole warps");
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
+    if ((i & ~31u) >= v.n)
+    {
+        return; // a whole warp past the last particle (warpLiquid has (v.n + 31) / 32 bytes)
+    }
     const bool participates = i < v.n && inActiveCell(active, v.cellKey[i]);
     const bool liquidBlock = !participates || !isFluid(v.type[i]) ||
                              searchBlockHoldsOnlyLiquid(v.cellKey[i], g, nonLiquidCell);
