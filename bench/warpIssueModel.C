@@ -219,6 +219,12 @@ struct Totals
     // The buffered walks (bufferedWalks): instructions, flushes, body steps, fluid body steps.
     double bufIssued[numBuffered] = {}, bufFlushes[numBuffered] = {};
     double bufBodySteps[numBuffered] = {}, bufFluidBodySteps[numBuffered] = {};
+    // Session 14, the row walk: each (dz, dy) row of cells walked as one range (its cells are
+    // contiguous in the sorted order), the warp running the longest of its lanes' rows: rows,
+    // candidate steps, early ends, wall bodies, fluid bodies (any neighbour kind: the kind is
+    // read).
+    double rowWalkRows = 0, rowWalkCandidateSteps = 0, rowWalkEarly = 0, rowWalkWallBodies = 0,
+           rowWalkFluidBodies = 0;
     // The warp queues (queuedWalks): instructions, flushes.
     double queueIssued[numQueued] = {}, queueFlushes[numQueued] = {};
     // Session 13, multiphase: the warps whose lanes' cells (every cell a lane walks) hold no
@@ -309,6 +315,68 @@ Totals count(const Walk& w, const std::vector<unsigned>& order, const CellGridVi
             for (int dy = -R; dy <= R; ++dy)
             {
                 std::vector<double> rowFluid(lanes, 0), rowWall(lanes, 0);
+                {
+                    // The row walk: each lane's candidates of the row's cells in order, with their
+                    // cells' shifts.
+                    std::vector<std::vector<std::pair<std::uint32_t, int>>> row(lanes);
+                    std::size_t longestRow = 0;
+                    for (unsigned l = 0; l < lanes; ++l)
+                    {
+                        for (int dx = -R; dx <= R; ++dx)
+                        {
+                            const int kx = cx[l] + dx, ky = cy[l] + dy, kz = cz[l] + dz;
+                            if (std::abs(dx) > range[l] || std::abs(dy) > range[l] ||
+                                std::abs(dz) > range[l] || !inGrid(kx, ky, kz, g))
+                            {
+                                continue;
+                            }
+                            const std::uint32_t cell = cellIndex(kx, ky, kz, g);
+                            for (std::uint32_t j = w.begin[cell]; j < w.end[cell]; ++j)
+                            {
+                                row[l].push_back({j, dx});
+                            }
+                        }
+                        longestRow = std::max(longestRow, row[l].size());
+                    }
+                    bool anyRow = false;
+                    for (unsigned l = 0; l < lanes; ++l)
+                    {
+                        anyRow = anyRow || (std::abs(dy) <= range[l] && std::abs(dz) <= range[l]);
+                    }
+                    t.rowWalkRows += anyRow ? 1 : 0;
+                    t.rowWalkCandidateSteps += double(longestRow);
+                    for (std::size_t k = 0; k < longestRow; ++k)
+                    {
+                        bool early = false, wallBody = false, fluidBody = false;
+                        for (unsigned l = 0; l < lanes; ++l)
+                        {
+                            if (k >= row[l].size())
+                            {
+                                continue;
+                            }
+                            const auto [j, dx] = row[l][k];
+                            const unsigned i = order[first + l];
+                            const Vec3<float>& a = w.rel[i];
+                            const Vec3<float>& b = w.rel[j];
+                            const Vec3<float> r{(a.x - b.x) - float(dx) * g.cellSizeReal.x,
+                                                (a.y - b.y) - float(dy) * g.cellSizeReal.y,
+                                                (a.z - b.z) - float(dz) * g.cellSizeReal.z};
+                            if (!(norm2(r) < support2))
+                            {
+                                continue;
+                            }
+                            if (j == i || (!fluid[l] && !isFluid(w.type[j])))
+                            {
+                                early = true;
+                                continue;
+                            }
+                            (fluid[l] ? fluidBody : wallBody) = true;
+                        }
+                        t.rowWalkEarly += early ? 1 : 0;
+                        t.rowWalkWallBodies += wallBody ? 1 : 0;
+                        t.rowWalkFluidBodies += fluidBody ? 1 : 0;
+                    }
+                }
                 for (int dx = -R; dx <= R; ++dx)
                 {
                     bool anyLane = false;
@@ -739,6 +807,24 @@ int main(int argc, char** argv)
                 (walk + t.earlySteps * wt.earlyEnd + t.walkBodies) / warps,
                 t.fluidNeighbourSteps / warps, t.sedimentPairSteps / warps, t.poreSteps / warps,
                 t.seepageSteps / warps);
+            // The row walk (session 14; estimates, not counted SASS: a row's head 30 instructions,
+            // its bounds and the lanes' cell shifts; a candidate +4, its cell's shift found from
+            // its key; a fluid body +4, the neighbour's kind read and tested at run time).
+            {
+                const double rowHead = 30, candidateExtra = 4, kindExtra = 4;
+                const double issued = t.rowWalkRows * rowHead +
+                                      t.rowWalkCandidateSteps * (wt.candidate + candidateExtra) +
+                                      t.rowWalkEarly * wt.earlyEnd +
+                                      t.rowWalkWallBodies * wt.wallPair +
+                                      t.rowWalkFluidBodies * (wt.fluidPair + kindExtra);
+                std::printf("ROWS %s: %.1f rows, %.1f candidate steps, %.1f early ends, %.1f wall "
+                            "bodies, %.1f fluid bodies a warp: %.0f instructions a warp (%+.1f%% "
+                            "against the walk above)\n",
+                            wt.name, t.rowWalkRows / warps, t.rowWalkCandidateSteps / warps,
+                            t.rowWalkEarly / warps, t.rowWalkWallBodies / warps,
+                            t.rowWalkFluidBodies / warps, issued / warps,
+                            100.0 * (issued / t.issued - 1.0));
+            }
             for (unsigned q = 0; q < numQueued; ++q)
             {
                 const double issued = t.cellSteps * wt.cell + t.queueIssued[q];

@@ -1089,14 +1089,15 @@ TEST(CudaBackend, ParticleEosIsBitwiseThePerPairEosMultiphase)
     particleEosIsBitwise(bench::makeSphericSedimentDamBreak(0.05), true, true);
 }
 
-// Session 14: the liquid split (setLiquidSplit, SCOUR_CUDA_LIQUID_SPLIT=1; LiquidOnlySearch.H):
-// the warps whose fluid particles' search blocks hold only liquid run the LiquidOnly kernel, the
-// others the full multiphase body.  The variant performs the full body's operations on such a
-// particle (bitwise on the host: tests/sph/testLiquidOnlySearch.C), so asserted bitwise against
-// the kernel without the split after three Symplectic steps under the swirl (derivatives,
-// positions, densities, pore pressures, viscosities), with and without the Taylor branch; the
-// split taken (the kernel report) and on a share of the warps that is neither none nor all (the
-// water column over the bed at dp 0.05: the warps more than a support above the bed).
+// Session 14: the liquid split (setLiquidSplit, SCOUR_CUDA_LIQUID_SPLIT;
+// LiquidOnlySearch.H): the warps whose fluid particles' search blocks hold only liquid run the
+// LiquidOnly kernel, the others the full multiphase body.  The variant performs the full body's
+// operations on such a particle (bitwise on the host: tests/sph/testLiquidOnlySearch.C), so
+// asserted bitwise against the kernel without the split after three Symplectic steps under the
+// swirl (derivatives, positions, densities, pore pressures, viscosities), with and without the
+// Taylor branch; the split taken (the kernel report) and on a share of the warps that is neither
+// none nor all (the water column over the bed at dp 0.05: the warps more than a support above the
+// bed).
 void liquidSplitIsBitwise(bool taylor)
 {
     bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(0.05);

@@ -165,11 +165,12 @@ public:
     // particleEos() asks it with reciprocal() and knownKinds(); otherwise the EOS at every pair.
     void setParticleEos(bool on) { particleEosAllowed_ = on; }
     bool particleEos() const;
-    // The liquid split of the lean multiphase interaction with the per-particle EOS (opt-in,
-    // SCOUR_CUDA_LIQUID_SPLIT=1, for its A/B; interaction/LiquidOnlySearch.H,
-    // liquidSplitInteractionKernel): the warps whose fluid particles' search blocks hold only
-    // liquid run computeInteraction's LiquidOnly variant, without the sediment's terms; the same
-    // results.  One byte a cell more (the cells holding a fluid particle of another phase).
+    // The liquid split of the lean multiphase interaction with the per-particle EOS (opt-in until
+    // the whole `cuda` suite has run with it: 2.6% off the bed's step at its start, 0.8% at t =
+    // 0.4 s, on an H200; SCOUR_CUDA_LIQUID_SPLIT=1 turns it on; interaction/LiquidOnlySearch.H,
+    // liquidSplitInteractionKernel; docs/performance.md, session 14): the warps whose fluid
+    // particles' search blocks hold only liquid run computeInteraction's LiquidOnly variant,
+    // without the sediment's terms; bitwise the same results.  One byte a cell and one a warp more.
     // liquidSplit() asks it with particleEos() and a multiphase run.
     void setLiquidSplit(bool on) { liquidSplitAllowed_ = on; }
     bool liquidSplit() const;

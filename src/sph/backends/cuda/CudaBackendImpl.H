@@ -780,7 +780,7 @@ template <class Real> CudaBackend<Real>::CudaBackend()
     if (const char* env = std::getenv("SCOUR_CUDA_LIQUID_SPLIT"))
     {
         // 1: the liquid split of the lean multiphase kernel with the per-particle EOS (the same
-        // results; setLiquidSplit); unset or 0: off.
+        // results), 0: not (the A/B); unset: setLiquidSplit's default (CudaBackend.H).
         liquidSplitAllowed_ = std::atoi(env) != 0;
     }
     if constexpr (std::is_same_v<Real, float>)
@@ -2162,17 +2162,14 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                      "cudaFuncGetAttributes (integrateParticle)");
     char text[640];
     std::snprintf(text, sizeof text,
-                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s>%s variant %d, "
+                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s>%s%s variant %d, "
                   "wall pruning %s: %d registers, "
                   "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%); "
                   "integrateParticle: %d registers, %zu bytes local",
                   prop.name, prop.major, prop.minor, prop.multiProcessorCount,
                   double(prop.totalGlobalMem) / (1024.0 * 1024.0 * 1024.0),
                   sizeof(Real) == 4 ? "float" : "double",
-                  liquidSplit() && taylorDiffusion()
-                      ? " lean, reciprocals, walk by kind, Taylor diffusion, particle EOS, liquid "
-                        "split"
-                  : particleEos() && taylorDiffusion()
+                  particleEos() && taylorDiffusion()
                       ? " lean, reciprocals, walk by kind, Taylor diffusion, particle EOS"
                   : particleEos()     ? " lean, reciprocals, walk by kind, particle EOS"
                   : taylorDiffusion() ? " lean, reciprocals, walk by kind, Taylor diffusion"
@@ -2182,8 +2179,9 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   : knownKinds()   ? " lean, walk by kind"
                   : lean()         ? " lean"
                                    : "",
-                  variant_, pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes,
-                  interactionBlock, blocksPerSm,
+                  liquidSplit() ? ", liquid split (the full body's kernel)" : "", variant_,
+                  pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes, interactionBlock,
+                  blocksPerSm,
                   100.0 * blocksPerSm * interactionBlock / prop.maxThreadsPerMultiProcessor,
                   integrate.numRegs, integrate.localSizeBytes);
     return text;

@@ -106,17 +106,16 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     }
 }
 
-// The liquid split (SCOUR_CUDA_LIQUID_SPLIT=1; LiquidOnlySearch.H) of the lean multiphase kernel
-// of the per-particle EOS (reciprocals, walk by kind): a warp whose fluid particles' search
-// blocks hold only liquid (nonLiquidCell, flagged with the cell table) runs computeInteraction's
-// LiquidOnly variant, the others the full multiphase body.  The choice is a warp's, so that a
-// warp runs one body, and the two bodies are two kernels, so that each has its own registers
-// (one kernel holding both spilled 208 / 232 B at the 64-register cap, against 126 / 128 for the
-// full body alone: ptxas, sm_90): liquidWarpKernel (InteractionParticleEosFloat.cu) votes once
-// per warp into warpLiquid, then each of the two kernels runs the warps of its kind and returns
-// at once for the others.
-// The warps whose warpLiquid flag says LiquidOnly (launched with interactionBlock threads, as
-// liquidWarpKernel).
+// The liquid split (CudaBackend::setLiquidSplit; LiquidOnlySearch.H) of the lean
+// multiphase kernel of the per-particle EOS (reciprocals, walk by kind): a warp whose fluid
+// particles' search blocks hold only liquid (nonLiquidCell, flagged with the cell table) runs
+// computeInteraction's LiquidOnly variant, the others the full multiphase body.  The choice is a
+// warp's, so that a warp runs one body, and the two bodies are two kernels, so that each has its
+// own registers (one kernel holding both spilled 208 / 232 B at the 64-register cap, against 126 /
+// 128 for the full body alone: ptxas, sm_90): liquidWarpKernel (InteractionParticleEosFloat.cu)
+// votes once per warp into warpLiquid, then each of the two kernels runs the warps of its kind and
+// returns at once for the others. The warps whose warpLiquid flag says LiquidOnly (launched with
+// interactionBlock threads, as liquidWarpKernel).
 template <int MinBlocks, bool TaylorDiffusion, bool LiquidOnly>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     liquidSplitInteractionKernel(const ParticleView<float> v, const CellGridView<float> g,

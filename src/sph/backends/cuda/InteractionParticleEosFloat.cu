@@ -36,9 +36,9 @@ template <bool Multiphase, bool Taylor> ParticleEosKernel selectFor(int variant)
     }
 }
 
-// The liquid split (liquidSplitInteractionKernel, SCOUR_CUDA_LIQUID_SPLIT=1) at the default
-// variant's cap (2: 64 registers) only, whatever the variant asked (the other caps are A/B runs
-// of the past).
+// The liquid split (liquidSplitInteractionKernel; CudaBackend::setLiquidSplit) at
+// the default variant's cap (2: 64 registers) only, whatever the variant asked (the other caps are
+// A/B runs of the past).
 using LiquidSplitKernel = void (*)(ParticleView<float>, CellGridView<float>, Parameters<float>,
                                    const std::uint8_t*, const std::uint32_t*, const std::uint8_t*,
                                    const std::uint8_t*);

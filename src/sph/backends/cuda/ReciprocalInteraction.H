@@ -50,9 +50,9 @@ void configureTaylorLeanInteraction();
 // SCOUR_CUDA_PARTICLE_EOS=1; InteractionParticleEosFloat.cu), and the pass that writes them
 // first (computeParticleEos over the v.n particles: run it after the mDBC densities and before
 // the interaction).  The same values the pair would compute.  nonLiquidCell non-null
-// (multiphase; SCOUR_CUDA_LIQUID_SPLIT=1): the liquid split of liquidSplitInteractionKernel
-// (InteractionKernel.H), at the default variant's register cap whatever `variant` says, with
-// warpLiquid its scratch of one byte a warp of 32 particles.
+// (multiphase; CudaBackend::setLiquidSplit): the liquid split of
+// liquidSplitInteractionKernel (InteractionKernel.H), at the default variant's register cap
+// whatever `variant` says, with warpLiquid its scratch of one byte a warp of 32 particles.
 void launchParticleEos(bool multiphase, const ParticleView<float>& v, const Parameters<float>& p,
                        cudaStream_t stream);
 void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
