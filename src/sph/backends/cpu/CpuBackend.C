@@ -67,7 +67,8 @@ template <bool Multiphase, bool Lean, class Real>
             gi = fluidNear == nullptr || fluidNear[v.cellKey[i]] != 0 ? &walls : &own;
         }
         // The neighbours' pressures and sound speeds from particleEosRange (the same values as
-        // the EOS at every pair: ParticleEquationOfState.H).
+        // the EOS at every pair: ParticleEquationOfState.H); the liquid-only variant where the
+        // block holds only liquid.
         if constexpr (Multiphase && Lean)
         {
             if (nonLiquidNear != nullptr && nonLiquidNear[v.cellKey[i]] == 0)
