@@ -349,7 +349,8 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
         cuda->setInteractionVariant(o.variant);
         cuda->setWallPruning(o.prune);
         cuda->enableProfiling(true);
-        std::printf("  %s\n", cuda->kernelReport().c_str());
+        // (The kernel report comes after the timed steps: before the first sort the backend does
+        // not know yet that the walk by kind, and with it the per-particle EOS, applies.)
         std::printf("  cudaMemGetInfo after the set-up: %s\n", memGetInfoText().c_str());
     }
 #endif
@@ -452,6 +453,7 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
         // Two force evaluations a step, each evaluating every pair (from both sides).
         gips = 2.0 * pairs / (med * 1e-3) / 1e9;
         std::printf("  cudaMemGetInfo after the timed steps: %s\n", memGetInfoText().c_str());
+        std::printf("  %s\n", cuda->kernelReport().c_str());
         const gpu::DeviceMemoryStats mem = gpu::deviceMemoryStats();
         peakMiB = double(mem.peak) / (1024.0 * 1024.0);
         bytesPerParticle = double(mem.peak) / double(particles);
