@@ -58,14 +58,6 @@ __device__ inline bool inActiveCell(const std::uint8_t* __restrict__ active, std
     return active == nullptr || active[key] != 0;
 }
 
-// KnownKinds (SCOUR_CUDA_WALL_SPLIT=2, lean paths only; wallEnd non-null): computeInteraction's
-// walk by kind, two loops per cell (ComputeInteraction.H).  Reciprocal (SCOUR_CUDA_RECIPROCAL=1,
-// lean paths only, ReciprocalInteraction.H): the divisions of a pair as reciprocals.
-// TaylorDiffusion (SCOUR_CUDA_TAYLOR_DIFFUSION=1, the reciprocal kernels with the walk by kind;
-// InteractionTaylorFloat.cu): the diffusion's Taylor branch only (computeInteraction).
-// ParticleEos (SCOUR_CUDA_PARTICLE_EOS=1, the reciprocal kernels with the walk by kind;
-// InteractionParticleEosFloat.cu): the neighbours' pressures and sound speeds read from
-// v.pressureSound (computeParticleEos, run before) instead of evaluated a pair.
 // The grid particle i walks: g, or for a DBC wall the fluid ranges of the wall split (not on the
 // walk by kind, which reads wallEnd itself) and, pruned, its own cell only.
 template <class Real, bool KnownKinds>
@@ -89,6 +81,14 @@ __device__ CellGridView<Real> walkGridOf(unsigned i, const ParticleView<Real>& v
     return gi;
 }
 
+// KnownKinds (SCOUR_CUDA_WALL_SPLIT=2, lean paths only; wallEnd non-null): computeInteraction's
+// walk by kind, two loops per cell (ComputeInteraction.H).  Reciprocal (SCOUR_CUDA_RECIPROCAL=1,
+// lean paths only, ReciprocalInteraction.H): the divisions of a pair as reciprocals.
+// TaylorDiffusion (SCOUR_CUDA_TAYLOR_DIFFUSION=1, the reciprocal kernels with the walk by kind;
+// InteractionTaylorFloat.cu): the diffusion's Taylor branch only (computeInteraction).
+// ParticleEos (SCOUR_CUDA_PARTICLE_EOS=1, the reciprocal kernels with the walk by kind;
+// InteractionParticleEosFloat.cu): the neighbours' pressures and sound speeds read from
+// v.pressureSound (computeParticleEos, run before) instead of evaluated a pair.
 template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
           bool Reciprocal = false, bool TaylorDiffusion = false, bool ParticleEos = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
@@ -114,8 +114,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
 // own registers (one kernel holding both spilled 208 / 232 B at the 64-register cap, against 126 /
 // 128 for the full body alone: ptxas, sm_90): liquidWarpKernel (InteractionParticleEosFloat.cu)
 // votes once per warp into warpLiquid, then each of the two kernels runs the warps of its kind and
-// returns at once for the others. The warps whose warpLiquid flag says LiquidOnly (launched with
-// interactionBlock threads, as liquidWarpKernel).
+// returns at once for the others.  This kernel runs the warps whose warpLiquid flag is LiquidOnly
+// (launched with interactionBlock threads, as liquidWarpKernel).
 template <int MinBlocks, bool TaylorDiffusion, bool LiquidOnly>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     liquidSplitInteractionKernel(const ParticleView<float> v, const CellGridView<float> g,
