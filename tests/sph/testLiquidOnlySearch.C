@@ -15,6 +15,7 @@
 //    bit for bit, the sediment's state included.
 
 #include "MixedCellDamBreak.H"
+#include "SortedHostTank.H"
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
@@ -37,99 +38,40 @@ namespace
 
 using namespace scour::sph;
 
-// One particle's outputs of an evaluation: accDrho (4), viscDt, the strain rate (6), the
-// sediment sums (4).
 using Row = std::array<float, 15>;
 
-// The tank sorted by the CPU backend (the wall split: fluid first in each cell), as host arrays
-// and the views computeInteraction reads, with the cells' liquid flags.
-struct SortedTank
+// The tank over its bed at dp with the swirl, sorted (SortedHostTank), with the cells' liquid
+// flags and every particle's pressure and sound speed for the per-particle EOS.
+struct SortedTank : SortedHostTank
 {
     Parameters<float> p;
-    CellGridView<float> g;
-    std::vector<std::uint32_t> key, type, begin, end, fluidEnd;
-    std::vector<Real4<float>> relPosMass, velRho, acc, sediment;
-    std::vector<float> viscDt, viscosity, porePressure;
-    std::vector<SymTensor<float>> strain, stress;
-    std::vector<Real2<float>> pressureSound;
-    std::vector<Vec3<double>> position;
     std::vector<std::uint8_t> nonLiquidCell;
-    ParticleView<float> v;
 
-    explicit SortedTank(double dp)
+    static bench::SphericDamBreak swirled(double dp)
     {
         bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(dp);
         mixCellsOfDamBreak(c);
-        p = convertParameters<float>(c.params);
-        finaliseParameters(p);
-        g = makeCellGrid(p);
-        CpuBackend<float> backend;
-        backend.setParameters(p, g);
-        backend.uploadParticles(c.particles);
-        backend.sortParticles();
-        ParticleSet ps;
-        backend.downloadParticles(ps);
-        const auto n = unsigned(ps.size());
-        type = ps.type;
-        position = ps.position;
-        key.resize(n);
-        begin.assign(g.numCells, 0);
-        end.assign(g.numCells, 0);
-        fluidEnd.assign(g.numCells, 0);
-        relPosMass.resize(n);
-        velRho.resize(n);
-        acc.resize(n);
-        sediment.resize(n);
-        viscDt.resize(n);
-        viscosity.resize(n);
-        porePressure.resize(n);
-        strain.resize(n);
-        stress.assign(n, zeroSymTensor<float>());
-        pressureSound.resize(n);
-        nonLiquidCell.assign(g.numCells, 0);
-        for (unsigned i = 0; i < n; ++i)
+        return c;
+    }
+    static Parameters<float> finalised(const bench::SphericDamBreak& c)
+    {
+        Parameters<float> q = convertParameters<float>(c.params);
+        finaliseParameters(q);
+        return q;
+    }
+    SortedTank(const bench::SphericDamBreak& c, const Parameters<float>& q)
+        : SortedHostTank(c, q, makeCellGrid(q)), p(q), nonLiquidCell(g.numCells, 0)
+    {
+        for (unsigned i = 0; i < v.n; ++i)
         {
-            Vec3<float> offset;
-            key[i] = splitPosition(ps.position[i], g, offset);
-            relPosMass[i] = {offset.x, offset.y, offset.z, float(ps.mass[i])};
-            velRho[i] = {float(ps.velocity[i].x), float(ps.velocity[i].y), float(ps.velocity[i].z),
-                         float(ps.density[i])};
-            // The sediment's apparent viscosities spread over 0.1-50 Pa s and a hydrostatic pore
-            // pressure, so that its viscous term and pore sweep are far from zero.
-            viscosity[i] = sediment_(i) ? 0.1f + 8.3f * float(i % 7) : 1e-3f;
-            porePressure[i] = 9810.0f * float(0.65 - ps.position[i].z);
             if (nonLiquidFluid(type[i], p.liquidPhase))
             {
                 nonLiquidCell[key[i]] = 1;
             }
-        }
-        for (unsigned i = 0; i < n; ++i)
-        {
-            markCellRange(i, key.data(), n, g.numCells, begin.data(), end.data());
-            markFluidEnd(i, key.data(), type.data(), n, g.numCells, fluidEnd.data());
-        }
-        g.cellBegin = begin.data();
-        g.cellEnd = end.data();
-        v.n = n;
-        v.relPosMass = relPosMass.data();
-        v.velRho = velRho.data();
-        v.type = type.data();
-        v.cellKey = key.data();
-        v.accDrho = acc.data();
-        v.viscDt = viscDt.data();
-        v.stress = stress.data();
-        v.strain = strain.data();
-        v.viscosity = viscosity.data();
-        v.porePressure = porePressure.data();
-        v.sediment = sediment.data();
-        v.pressureSound = pressureSound.data();
-        for (unsigned i = 0; i < n; ++i)
-        {
             computeParticleEos<true, true>(i, v, p);
         }
     }
 
-    bool sediment_(unsigned i) const { return isFluid(type[i]) && phaseIndex(type[i]) == 1; }
     bool flagged(unsigned i) const
     {
         return searchBlockHoldsOnlyLiquid(key[i], g, nonLiquidCell.data());
@@ -142,10 +84,7 @@ struct SortedTank
     {
         computeInteraction<true, true, KnownKinds, Reciprocal, Taylor, true, LiquidOnly>(
             i, v, g, p, fluidEnd.data());
-        const SymTensor<float>& s = strain[i];
-        return {acc[i].x, acc[i].y,      acc[i].z,      acc[i].w,      viscDt[i],
-                s.xx,     s.yy,          s.zz,          s.xy,          s.xz,
-                s.yz,     sediment[i].x, sediment[i].y, sediment[i].z, sediment[i].w};
+        return row(i);
     }
 };
 
@@ -156,7 +95,8 @@ bool bitwiseEqual(const Row& a, const Row& b)
 
 TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
 {
-    const SortedTank t(0.04);
+    const bench::SphericDamBreak c = SortedTank::swirled(0.04);
+    const SortedTank t(c, SortedTank::finalised(c));
     ASSERT_EQ(t.g.dimension, 3);
     ASSERT_FALSE(t.g.periodicX || t.g.periodicY || t.g.periodicZ);
     const float support2 = t.p.support * t.p.support;
@@ -164,7 +104,7 @@ TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
     std::set<std::tuple<int, int, int>> sedimentCells;
     for (unsigned i = 0; i < t.v.n; ++i)
     {
-        if (t.sediment_(i))
+        if (t.sedimentParticle(i))
         {
             sediment.push_back(i);
             int cx, cy, cz;
@@ -204,7 +144,7 @@ TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
         {
             ++fluid;
             flaggedFluid += flagged ? 1 : 0;
-            flaggedSediment += flagged && t.sediment_(i) ? 1 : 0;
+            flaggedSediment += flagged && t.sedimentParticle(i) ? 1 : 0;
         }
     }
     EXPECT_EQ(flaggedSediment, 0u);
@@ -216,7 +156,8 @@ TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
 
 TEST(LiquidOnlySearch, LiquidOnlyVariantIsTheFullBodyBitwiseWhereFlagged)
 {
-    SortedTank t(0.04);
+    const bench::SphericDamBreak c = SortedTank::swirled(0.04);
+    SortedTank t(c, SortedTank::finalised(c));
     ASSERT_TRUE(leanMultiphaseApplies(t.p));
     ASSERT_TRUE(reciprocalPathApplies(t.p));
     ASSERT_TRUE(taylorDiffusionApplies(t.p));

@@ -14,8 +14,8 @@
 // rho0)^((gamma - 1) / 2), against the formula in double.
 
 #include "MixedCellDamBreak.H"
+#include "SortedHostTank.H"
 #include "SphericDamBreak.H"
-#include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
 #include "interaction/ComputeInteraction.H"
 #include "interaction/ParticleEquationOfState.H"
@@ -51,88 +51,34 @@ template <bool Multiphase, bool Lean, bool Reciprocal, bool Taylor>
 std::vector<Row> evaluate(const bench::SphericDamBreak& c, const Parameters<float>& p,
                           const CellGridView<float>& grid, const Options& o)
 {
-    CpuBackend<float> backend;
-    backend.setParameters(p, grid);
-    backend.uploadParticles(c.particles);
-    backend.sortParticles();
-    ParticleSet ps;
-    backend.downloadParticles(ps);
-    const auto n = unsigned(ps.size());
-    std::vector<std::uint32_t> key(n), type(ps.type), begin(grid.numCells, 0),
-        end(grid.numCells, 0);
-    std::vector<Real4<float>> relPosMass(n), velRho(n), acc(n), sediment(n), shiftDivr(n);
-    std::vector<float> viscDt(n), viscosity(n), porePressure(n);
-    std::vector<SymTensor<float>> strain(n), stress(n);
-    std::vector<Real2<float>> pressureSound(n);
-    for (unsigned i = 0; i < n; ++i)
-    {
-        Vec3<float> offset;
-        key[i] = splitPosition(ps.position[i], grid, offset);
-        relPosMass[i] = {offset.x, offset.y, offset.z, float(ps.mass[i])};
-        const float rho = o.wallDensities && !isFluid(type[i]) ? 1000.0f + 3.0f * float(i % 5)
-                                                               : float(ps.density[i]);
-        velRho[i] = {float(ps.velocity[i].x), float(ps.velocity[i].y), float(ps.velocity[i].z),
-                     rho};
-        const bool sed = isFluid(type[i]) && phaseIndex(type[i]) == 1;
-        viscosity[i] = sed ? 0.1f + 8.3f * float(i % 7) : 1e-3f;
-        porePressure[i] = 9810.0f * float(0.65 - ps.position[i].z);
-        stress[i] = zeroSymTensor<float>();
-    }
-    for (unsigned i = 0; i < n; ++i)
-    {
-        markCellRange(i, key.data(), n, grid.numCells, begin.data(), end.data());
-    }
-    CellGridView<float> g = grid;
-    g.cellBegin = begin.data();
-    g.cellEnd = end.data();
-    ParticleView<float> v;
-    v.n = n;
-    v.relPosMass = relPosMass.data();
-    v.velRho = velRho.data();
-    v.type = type.data();
-    v.cellKey = key.data();
-    v.accDrho = acc.data();
-    v.viscDt = viscDt.data();
-    v.shiftDivr = p.shifting != ShiftingModel::None ? shiftDivr.data() : nullptr;
-    v.stress = stress.data();
-    v.strain = strain.data();
-    v.viscosity = Multiphase ? viscosity.data() : nullptr;
-    v.porePressure = Multiphase ? porePressure.data() : nullptr;
-    v.sediment = Multiphase ? sediment.data() : nullptr;
-    v.pressureSound = pressureSound.data();
+    SortedHostTank t(c, p, grid, 1, o.wallDensities);
+    const unsigned n = t.v.n;
     if (o.particleEos)
     {
         for (unsigned i = 0; i < n; ++i)
         {
-            computeParticleEos<Multiphase, Lean>(i, v, p);
+            computeParticleEos<Multiphase, Lean>(i, t.v, p);
             for (int k = 0; k < o.pressureUlps; ++k)
             {
-                pressureSound[i].x = std::nextafter(pressureSound[i].x, 1e30f);
+                t.pressureSound[i].x = std::nextafter(t.pressureSound[i].x, 1e30f);
             }
         }
         for (unsigned i = 0; i < n; ++i)
         {
-            computeInteraction<Multiphase, Lean, false, Reciprocal, Taylor, true>(i, v, g, p);
+            computeInteraction<Multiphase, Lean, false, Reciprocal, Taylor, true>(i, t.v, t.g, p);
         }
     }
     else
     {
         for (unsigned i = 0; i < n; ++i)
         {
-            computeInteraction<Multiphase, Lean, false, Reciprocal, Taylor, false>(i, v, g, p);
+            computeInteraction<Multiphase, Lean, false, Reciprocal, Taylor, false>(i, t.v, t.g, p);
         }
     }
     std::vector<Row> rows(n);
     for (unsigned i = 0; i < n; ++i)
     {
-        const SymTensor<float>& s = strain[i];
-        rows[i] = {acc[i].x, acc[i].y, acc[i].z, acc[i].w, viscDt[i], 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-        if (Multiphase)
-        {
-            rows[i] = {acc[i].x, acc[i].y,      acc[i].z,      acc[i].w,      viscDt[i],
-                       s.xx,     s.yy,          s.zz,          s.xy,          s.xz,
-                       s.yz,     sediment[i].x, sediment[i].y, sediment[i].z, sediment[i].w};
-        }
+        rows[i] = t.row(i);
     }
     return rows;
 }

@@ -18,8 +18,8 @@
 // |e| can reach 0.01 (there the two branches do differ).
 
 #include "MixedCellDamBreak.H"
+#include "SortedHostTank.H"
 #include "SphericDamBreak.H"
-#include "backends/cpu/CpuBackend.H"
 #include "core/FinaliseParameters.H"
 #include "interaction/ComputeInteraction.H"
 #include "neighbours/CellGrid.H"
@@ -54,67 +54,19 @@ template <bool Multiphase, bool Reciprocal, bool Taylor = false>
 Outputs evaluate(const bench::SphericDamBreak& c, const Parameters<float>& p,
                  const CellGridView<float>& grid, float muScale = 1)
 {
-    CpuBackend<float> backend;
-    backend.setParameters(p, grid);
-    backend.uploadParticles(c.particles);
-    backend.sortParticles();
-    ParticleSet ps;
-    backend.downloadParticles(ps);
-    const auto n = unsigned(ps.size());
-    std::vector<std::uint32_t> key(n), type(ps.type), begin(grid.numCells, 0),
-        end(grid.numCells, 0);
-    std::vector<Real4<float>> relPosMass(n), velRho(n), acc(n), sediment(n);
-    std::vector<float> viscDt(n), viscosity(n), porePressure(n);
-    std::vector<SymTensor<float>> strain(n);
+    SortedHostTank t(c, p, grid, muScale);
+    const unsigned n = t.v.n;
     for (unsigned i = 0; i < n; ++i)
     {
-        Vec3<float> offset;
-        key[i] = splitPosition(ps.position[i], grid, offset);
-        relPosMass[i] = {offset.x, offset.y, offset.z, float(ps.mass[i])};
-        velRho[i] = {float(ps.velocity[i].x), float(ps.velocity[i].y), float(ps.velocity[i].z),
-                     float(ps.density[i])};
-        // Water 1e-3 Pa s; the sediment between 0.1 and 50 Pa s (its HBP range up to the cap
-        // muMax of the benchmark), so that the pair means see jumps of mu.
-        const bool sed = isFluid(type[i]) && phaseIndex(type[i]) == 1;
-        viscosity[i] = sed ? muScale * (0.1f + 8.3f * float(i % 7)) : 1e-3f;
-        porePressure[i] = 9810.0f * float(0.65 - ps.position[i].z);
-    }
-    for (unsigned i = 0; i < n; ++i)
-    {
-        markCellRange(i, key.data(), n, grid.numCells, begin.data(), end.data());
-    }
-    CellGridView<float> g = grid;
-    g.cellBegin = begin.data();
-    g.cellEnd = end.data();
-    ParticleView<float> v;
-    v.n = n;
-    v.relPosMass = relPosMass.data();
-    v.velRho = velRho.data();
-    v.type = type.data();
-    v.cellKey = key.data();
-    v.accDrho = acc.data();
-    v.viscDt = viscDt.data();
-    v.viscosity = Multiphase ? viscosity.data() : nullptr;
-    v.porePressure = Multiphase ? porePressure.data() : nullptr;
-    v.strain = Multiphase ? strain.data() : nullptr;
-    v.sediment = Multiphase ? sediment.data() : nullptr;
-    for (unsigned i = 0; i < n; ++i)
-    {
-        computeInteraction<Multiphase, true, false, Reciprocal, Taylor>(i, v, g, p);
+        computeInteraction<Multiphase, true, false, Reciprocal, Taylor>(i, t.v, t.g, p);
     }
     Outputs out;
-    out.type = type;
+    out.type = t.type;
     out.rows.resize(n);
     for (unsigned i = 0; i < n; ++i)
     {
-        const SymTensor<float>& s = strain[i];
-        out.rows[i] = {acc[i].x, acc[i].y,      acc[i].z,      acc[i].w,      viscDt[i],
-                       s.xx,     s.yy,          s.zz,          s.xy,          s.xz,
-                       s.yz,     sediment[i].x, sediment[i].y, sediment[i].z, sediment[i].w};
-        if (!Multiphase)
-        {
-            std::fill(out.rows[i].begin() + 5, out.rows[i].end(), 0.0);
-        }
+        const std::array<float, 15> r = t.row(i);
+        std::copy(r.begin(), r.end(), out.rows[i].begin());
     }
     return out;
 }
