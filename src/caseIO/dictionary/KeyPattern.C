@@ -69,7 +69,9 @@ std::string unbalancedParentheses(const std::string& p)
 // library estimates it): a recursive descent over alternation, concatenation, quantified atoms
 // and groups, where x+ counts 2 |x| + 1, x{n,m} counts max(n, m, 1) |x| and x* or x? |x| + 1.
 // It also measures how deeply quantifiers nest (a* is 1, (a*)* 2, ((a*)*){0,15} 3): regcomp's
-// epsilon closures grow far faster than the tree where they nest deeper.
+// epsilon closures grow far faster than the tree where they nest deeper. A group with an empty
+// branch, "()" or "(|a)", matches the empty string as a* does and counts as one quantifier: the
+// fuzzer's "(()*){35}" made regcomp run for minutes.
 // Malformed patterns are left to regcomp, which reports them.
 class PatternSize
 {
@@ -85,8 +87,9 @@ private:
     std::size_t pos_ = 0;
     int depth_ = 0; // open groups: a ')' outside any is an ordinary character (glibc's ERE)
     double nodes_ = 0;
-    int atomNesting_ = 0;  // the quantifier nesting inside the atom just read
-    int groupNesting_ = 0; // the deepest nesting in the group being read
+    int atomNesting_ = 0;      // the quantifier nesting inside the atom just read
+    int groupNesting_ = 0;     // the deepest nesting in the group being read
+    bool emptyBranch_ = false; // the group being read has an empty branch
     int deepest_ = 0;
     bool countsNested_ = false;
 
@@ -104,10 +107,13 @@ private:
     double concatenation()
     {
         double n = 0;
+        bool empty = true;
         while (more() && p_[pos_] != '|' && !(p_[pos_] == ')' && depth_ > 0))
         {
             n += quantified();
+            empty = false;
         }
+        emptyBranch_ = emptyBranch_ || empty;
         return n;
     }
     double quantified()
@@ -171,13 +177,16 @@ private:
         else if (c == '(')
         {
             const int outer = groupNesting_;
+            const bool outerEmptyBranch = emptyBranch_;
             groupNesting_ = 0;
+            emptyBranch_ = false;
             ++depth_;
             const double n = alternation() + 1;
             --depth_;
             pos_ += more() ? 1 : 0; // the ')'
-            atomNesting_ = groupNesting_;
+            atomNesting_ = std::max(groupNesting_, emptyBranch_ ? 1 : 0);
             groupNesting_ = outer;
+            emptyBranch_ = outerEmptyBranch;
             return n;
         }
         return 1;

@@ -293,11 +293,15 @@ TEST(Dictionary, QuantifiedKeysOfRealCasesCompile)
     // The expansion bound refuses only what regcomp would blow up: keys as OpenFOAM cases
     // write them, and moderate counts, still compile and match.
     const Dictionary d = Dictionary::parse("\"(U|k|epsilon|omega)Final\" 1;\n\"p_rgh.*\" 2;\n"
-                                           "\"a{2,5}b+[[:digit:]]?\" 3;\n\"(x+y+)+z\" 4;\n");
+                                           "\"a{2,5}b+[[:digit:]]?\" 3;\n\"(x+y+)+z\" 4;\n"
+                                           "\"T(|_0)\" 5;\n\"(a*|){20}\" 6;\n");
     EXPECT_EQ(d.get<int>("kFinal"), 1);
     EXPECT_EQ(d.get<int>("p_rghFinal"), 2);
     EXPECT_EQ(d.get<int>("aaabb7"), 3);
     EXPECT_EQ(d.get<int>("xxyxyz"), 4);
+    EXPECT_EQ(d.get<int>("T"), 5); // an empty branch, unquantified: a key (KeyPattern)
+    EXPECT_EQ(d.get<int>("T_0"), 5);
+    EXPECT_EQ(d.get<int>("aaaa"), 6); // a count of a group with one quantifier and an empty branch
 }
 
 TEST(Dictionary, NestedQuantifierKeysMatchInPolynomialTime)
@@ -665,6 +669,10 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         // nest 4 deep (160 nodes), and seconds for a count of nested ones.
         {"a 1;\n\"(((a*)*){0,15}){0,15}\" 1;\n", 2, "", "quantifiers nested 4 deep"},
         {"a 1;\n\"x((a*)*){0,15}y\" 1;\n", 2, "", "a count of nested quantifiers"},
+        // ... and minutes for "(()*){35}": an empty group matches the empty string as a* does,
+        // so that ()* nests two quantifiers (as does a group with an empty branch).
+        {"a 1;\n\"(()*){35}\" 1;\n", 2, "(()*){35}", "a count of a quantified empty group"},
+        {"a 1;\n\"((|a)+){16}\" 1;\n", 2, "((|a)+){16}", "a count of a group with an empty branch"},
         // ... and an unmatched ')' that closed the anchoring group, so that the count after it
         // repeated the whole key: "((a.)*){0,135}){0,15}" took gigabytes (now refused for the
         // unbalanced parentheses, as the two stacked '+' above: see
