@@ -18,7 +18,9 @@
 // Usage: damBreakBench [-device cuda|cpu] [-dp 0.01] [-steps 200] [-warmup 10]
 //                      [-real float|double] [-cell h|2h] [-variant 0|1|2|3 (default 2)]
 //                      [-prune 1|0] [-sediment 0|1] [-endTime T] [-startTime T]
-//                      [-largest F [-probeDp 0.006]]
+//                      [-largest F [-probeDp 0.006]] [-coefh 2]
+// -coefh C: the smoothing length h = C dp instead of the 2 dp (the tutorials' cases use
+// 1.5: the cell size's choice at their h; the particles are the same).
 // -endTime T: after the warm-up, step until the physical time reaches T s (the runs: 2 s at
 // dp 0.01, the first 0.5 s at dp 0.006) instead of -steps N; the figures are then those of the
 // whole run (medians over its steps), and its wall time is printed.
@@ -84,6 +86,7 @@ struct Options
     double startTime = 0; // > 0: warm up (untimed) to this physical time
     double largest = 0;   // > 0: the finest dp that fits this fraction of the card (-largest)
     double probeDp = 0.006;
+    double coefh = 0; // > 0: h = coefh dp instead of the case's 2 dp
 };
 
 Options parse(int argc, char** argv)
@@ -116,6 +119,10 @@ Options parse(int argc, char** argv)
         else if (a == "-real")
         {
             o.doublePrecision = v == "double";
+        }
+        else if (a == "-coefh")
+        {
+            o.coefh = std::atof(v.c_str());
         }
         else if (a == "-cell")
         {
@@ -315,15 +322,20 @@ template <class Real> int runCase(const Options& o, const bench::LargestCaseChoi
     const auto s0 = std::chrono::steady_clock::now();
     bench::SphericDamBreak c = o.sediment ? bench::makeSphericSedimentDamBreak(o.dp, o.cell)
                                           : bench::makeSphericDamBreak(o.dp, o.cell);
+    if (o.coefh > 0)
+    {
+        c.params.coefh = o.coefh; // the tank's margin of 4 dp holds supports up to 2 x 2 dp
+    }
     const std::size_t particles = c.particles.size();
     const double buildS =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     std::printf("damBreakBench: SPHERIC #2 3-D dam break%s, dp %.4f m: %zu particles (%zu fluid, "
-                "%zu wall; built in %.1f s), %s, %s, cell %s, %d threads on the host\n",
+                "%zu wall; built in %.1f s), %s, %s, h = %.2f dp, cell %s, %d threads on the "
+                "host\n",
                 o.sediment ? " over a 0.1 m saturated sediment bed (multiphase)" : "", o.dp,
                 particles, c.fluid, c.walls, buildS, o.device.c_str(),
-                sizeof(Real) == 4 ? "float" : "double", o.cell == CellSizeMode::H ? "h" : "2h",
-                omp_get_max_threads());
+                sizeof(Real) == 4 ? "float" : "double", c.params.coefh,
+                o.cell == CellSizeMode::H ? "h" : "2h", omp_get_max_threads());
     std::fflush(stdout);
 
     const auto t0 = std::chrono::steady_clock::now();
