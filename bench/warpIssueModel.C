@@ -38,7 +38,8 @@
 // memory (atomics).  One QUEUED line each.
 //
 // Usage: warpIssueModel [-dp 0.01] [-sediment 0|1] [-order 0|1|2|3[,...]] [-knownKinds 0|1]
-//                       [-startTime T] [-weights NAME]
+//                       [-startTime T] [-weights NAME] [-coefh C] [-cell h|2h]
+//   -coefh C: h = C dp instead of the case's 2 dp (the tutorials' 1.5); -cell: the cell size.
 //   order: 0 by cell (the default sort), 1 by (cell, wall) (the wall split), 2 the walls in warps
 //   of their own (fluid by cell, then the walls by cell; the cells' ranges as with 1), 3 by
 //   (Morton code of the cell, wall).
@@ -607,6 +608,8 @@ int main(int argc, char** argv)
     std::vector<int> sortOrders{0};
     bool knownKinds = false;
     double startTime = 0;
+    double coefh = 0; // > 0: h = coefh dp (the tutorials' 1.5) instead of the case's 2
+    CellSizeMode cell = CellSizeMode::H;
     std::string onlyWeights;
     for (int a = 1; a + 1 < argc; a += 2)
     {
@@ -646,17 +649,29 @@ int main(int argc, char** argv)
         {
             startTime = std::atof(argv[a + 1]);
         }
+        else if (opt == "-coefh")
+        {
+            coefh = std::atof(argv[a + 1]);
+        }
+        else if (opt == "-cell")
+        {
+            cell = std::string(argv[a + 1]) == "2h" ? CellSizeMode::TwoH : CellSizeMode::H;
+        }
         else
         {
             std::fprintf(stderr,
                          "warpIssueModel: unknown option %s (-dp, -sediment, -order, -knownKinds, "
-                         "-startTime, -weights)\n",
+                         "-startTime, -coefh, -cell, -weights)\n",
                          opt.c_str());
             return 1;
         }
     }
-    bench::SphericDamBreak c =
-        sediment != 0 ? bench::makeSphericSedimentDamBreak(dp) : bench::makeSphericDamBreak(dp);
+    bench::SphericDamBreak c = sediment != 0 ? bench::makeSphericSedimentDamBreak(dp, cell)
+                                             : bench::makeSphericDamBreak(dp, cell);
+    if (coefh > 0)
+    {
+        c.params.coefh = coefh;
+    }
     if (startTime > 0)
     {
         Simulation<float> sim("cpu", convertParameters<float>(c.params), c.particles);
