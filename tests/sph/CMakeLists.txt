@@ -18,6 +18,9 @@ target_include_directories(testParticleEos PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 # The liquid split of the lean multiphase interaction (LiquidOnlySearch.H): flags, variant, backend.
 scour_add_gtest(testLiquidOnlySearch LABELS unit SOURCES testLiquidOnlySearch.C LIBS sph)
 target_include_directories(testLiquidOnlySearch PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+# The row walk by kind (forEachNeighbourByKindRows): the pairs, the interaction, the liquid split.
+scour_add_gtest(testRowWalk LABELS unit SOURCES testRowWalk.C LIBS sph)
+target_include_directories(testRowWalk PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 # The parallel lattice set-up against its one-thread loops, the counts of the largest case.
 scour_add_gtest(testLatticeFill LABELS unit SOURCES testLatticeFill.C LIBS sph)
 target_include_directories(testLatticeFill PRIVATE ${PROJECT_SOURCE_DIR}/bench)

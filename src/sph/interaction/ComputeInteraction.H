@@ -186,9 +186,14 @@ template <class Real> SPH_HD bool taylorDiffusionApplies(const Parameters<Real>&
 // on; they are left out at compile time, with the neighbour's type load that gives its phase.  The
 // same operations on the same values as LiquidOnly = false for such a particle: the same results
 // (tests LiquidOnlySearch.*).
+//
+// RowWalk = true (KnownKinds; the CUDA backend's SCOUR_CUDA_ROW_WALK=1; docs/performance.md,
+// session 15): the walk by kind with each row of cells along x one loop a kind
+// (forEachNeighbourByKindRows, NeighbourIteration.H): the same pairs with the same r_ij in
+// another order, so the sums within round-off of the walk by kind's (testRowWalk).
 template <bool Multiphase, bool Lean = false, bool KnownKinds = false, bool Reciprocal = false,
           bool TaylorDiffusion = false, bool ParticleEos = false, bool LiquidOnly = false,
-          class Real>
+          bool RowWalk = false, class Real>
 SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                                const Parameters<Real>& p,
                                const std::uint32_t* cellFluidEnd = nullptr)
@@ -305,7 +310,7 @@ SPH_HD void computeInteraction(unsigned i, const ParticleView<Real>& v, const Ce
 
     // kind: NeighbourKind<0> (unknown: the type is read; the one loop of forEachNeighbour), <1>
     // (fluid) or <2> (wall) (KnownKinds: forEachNeighbourByKind).
-    forEachNeighbourMaybeByKind<KnownKinds>(
+    forEachNeighbourMaybeByKind<KnownKinds, RowWalk>(
         i, v, g, cellFluidEnd, fluidI, reciprocal ? p.support2 : p.support * p.support,
         [&](unsigned j, const Vec3<Real>& rij, Real rr, auto kind)
         {

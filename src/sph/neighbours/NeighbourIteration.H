@@ -359,6 +359,118 @@ SPH_HD void forEachNeighbourByKind(unsigned i, const ParticleView<Real>& v,
                       });
 }
 
+// The row walk by kind (computeInteraction's RowWalk, the CUDA backend's SCOUR_CUDA_ROW_WALK=1;
+// docs/performance.md, session 15): the cells and candidates of forEachNeighbourByKind, each row
+// of the search block along x (its 2 range + 1 cells at one (dy, dz)) walked as one loop per
+// kind: the fluid of the row's cells one cell after the other, then their walls (withWalls), the
+// end of a cell's range taking the loop on to the next cell of the row.  A warp then runs the
+// longest of its lanes' rows instead of the sum over the row's cells of its longest lane's cell,
+// and leaves one loop a row and kind instead of one a cell and kind: at h = 1.5 dp (the
+// tutorials) cells of h hold 3.4 particles, and the loop heads and the lanes' uneven cells are
+// much of the walk's cost (bench/warpIssueModel -coefh 1.5: ROWS).  f sees the (j, r_ij,
+// |r_ij|^2, kind) of forEachNeighbourByKind bit for bit (the same shifts and arithmetic), in
+// another order: per row the fluid of its cells, then their walls; sums therefore differ from
+// the walk by kind's by round-off.  A periodic x axis wraps each cell's index as
+// forEachSearchCell does.  Host-compiled in testRowWalk.
+template <class Real, class F>
+SPH_HD void
+forEachNeighbourByKindRows(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
+                           const std::uint32_t* cellFluidEnd, bool withWalls, Real support2, F&& f)
+{
+    int cx, cy, cz;
+    cellCoordinates(v.cellKey[i], g, cx, cy, cz);
+    const Vec3<Real> relPos = v.relPosMass[i].xyz();
+    const int R = g.range;
+    // The row's offsets along x that lie in the grid (all 2 R + 1 on a periodic axis).
+    const int dxLo = g.periodicX || cx - R >= 0 ? -R : -cx;
+    const int dxHi = g.periodicX || cx + R < g.nx ? R : g.nx - 1 - cx;
+    if (dxLo > dxHi)
+    {
+        return;
+    }
+    const auto cellOf = [&](int dx, std::uint32_t rowBase)
+    {
+        int kx = cx + dx;
+        if (g.periodicX)
+        {
+            kx = (kx + g.nx) % g.nx;
+        }
+        return rowBase + std::uint32_t(kx);
+    };
+    // One kind's candidates of a row: the ranges [beginOf[cell], endOf[cell]) of its cells in
+    // order, as one loop.
+    const auto row = [&](const std::uint32_t* beginOf, const std::uint32_t* endOf,
+                         std::uint32_t rowBase, Real shiftY, Real shiftZ, auto kind)
+    {
+        int dx = dxLo;
+        std::uint32_t cell = cellOf(dx, rowBase);
+        std::uint32_t j = beginOf[cell];
+        std::uint32_t stop = endOf[cell];
+        Real shiftX = Real(dx) * g.cellSizeReal.x;
+        for (;;)
+        {
+            if (j >= stop)
+            {
+                if (dx == dxHi)
+                {
+                    break;
+                }
+                ++dx;
+                cell = cellOf(dx, rowBase);
+                j = beginOf[cell];
+                stop = endOf[cell];
+                shiftX = Real(dx) * g.cellSizeReal.x;
+                continue;
+            }
+            const Real4<Real> pj = v.relPosMass[j];
+            const Vec3<Real> r{(relPos.x - pj.x) - shiftX, (relPos.y - pj.y) - shiftY,
+                               (relPos.z - pj.z) - shiftZ};
+            const Real rr = norm2(r);
+            if (rr < support2)
+            {
+                f(j, r, rr, kind);
+            }
+            ++j;
+        }
+    };
+    // The rows of forEachSearchCell's block, in its (dz, dy) order.
+    const int yLo = g.dimension == 2 ? 0 : -R;
+    const int yHi = g.dimension == 2 ? 0 : R;
+    for (int dz = -R; dz <= R; ++dz)
+    {
+        int kz = cz + dz;
+        if (g.periodicZ)
+        {
+            kz = (kz + g.nz) % g.nz;
+        }
+        else if (kz < 0 || kz >= g.nz)
+        {
+            continue;
+        }
+        for (int dy = yLo; dy <= yHi; ++dy)
+        {
+            int ky = cy + dy;
+            if (g.periodicY)
+            {
+                ky = (ky + g.ny) % g.ny;
+            }
+            else if (ky < 0 || ky >= g.ny)
+            {
+                continue;
+            }
+            const std::uint32_t rowBase =
+                std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+            const Real shiftY = Real(dy) * g.cellSizeReal.y;
+            const Real shiftZ = Real(dz) * g.cellSizeReal.z;
+            row(g.cellBegin, cellFluidEnd, rowBase, shiftY, shiftZ, NeighbourKind<1>{});
+            if (withWalls)
+            {
+                row(cellFluidEnd, g.cellEnd, rowBase, shiftY, shiftZ, NeighbourKind<2>{});
+            }
+        }
+    }
+}
+
 // Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos
 // (relative to the origin of cell (cx, cy, cz)): r = x_point - x_j, rr = |r|^2.  The point's own
 // particle is included (rr = 0): callers skip j == i.  f is called in the order of the cells of
@@ -385,14 +497,20 @@ SPH_HD void forEachNeighbour(unsigned i, const ParticleView<Real>& v, const Cell
     forEachNeighbourOfPoint(v.relPosMass[i].xyz(), cx, cy, cz, v, g, support2, f);
 }
 
-// computeInteraction's walk: KnownKinds, forEachNeighbourByKind (cellFluidEnd, withWalls);
-// otherwise forEachNeighbour, the kind handed over as unknown (NeighbourKind<0>).
-template <bool KnownKinds, class Real, class F>
+// computeInteraction's walk: KnownKinds, forEachNeighbourByKind (cellFluidEnd, withWalls), or
+// with RowWalk forEachNeighbourByKindRows; otherwise forEachNeighbour, the kind handed over as
+// unknown (NeighbourKind<0>).
+template <bool KnownKinds, bool RowWalk = false, class Real, class F>
 SPH_HD void
 forEachNeighbourMaybeByKind(unsigned i, const ParticleView<Real>& v, const CellGridView<Real>& g,
                             const std::uint32_t* cellFluidEnd, bool withWalls, Real support2, F&& f)
 {
-    if constexpr (KnownKinds)
+    static_assert(!RowWalk || KnownKinds, "the row walk is a walk by kind");
+    if constexpr (RowWalk)
+    {
+        forEachNeighbourByKindRows(i, v, g, cellFluidEnd, withWalls, support2, f);
+    }
+    else if constexpr (KnownKinds)
     {
         forEachNeighbourByKind(i, v, g, cellFluidEnd, withWalls, support2, f);
     }

@@ -1219,6 +1219,74 @@ TEST(CudaBackend, ReciprocalMultiphaseKernelAgreesWithTheCpuUnderASwirl)
     multiphaseKernelAgreesWithTheCpuUnderASwirl(true);
 }
 
+// Session 15: the row walk by kind (setRowWalk, SCOUR_CUDA_ROW_WALK=1:
+// forEachNeighbourByKindRows) against the CPU backend under the swirl, with the tolerances of
+// multiphaseKernelAgreesWithTheCpuUnderASwirl: the same pairs with the same r_ij summed in
+// another order (testRowWalk on the host: within 1e-5 of each output's scale), so round-off.
+// At h = 1.5 dp with cells of h (the tutorials' h, where the row walk is meant to pay), single
+// phase and with the bed, the bed with and without the liquid split (its two kernels have their
+// own row-walk instances).
+void rowWalkAgreesWithTheCpuUnderASwirl(bool sediment, bool liquidSplit)
+{
+    bench::SphericDamBreak c =
+        sediment ? bench::makeSphericSedimentDamBreak(0.05) : bench::makeSphericDamBreak(0.05);
+    c.params.coefh = 1.5;
+    mixCellsOfDamBreak(c);
+    Parameters<float> p = convertParameters<float>(c.params);
+    finaliseParameters(p);
+    const CellGridView<float> grid = makeCellGrid(p);
+    CpuBackend<float> cpu;
+    gpu::CudaBackend<float> cuda;
+    cpu.setWallSplit(true);
+    cuda.setWallSplit(true);
+    cuda.setKnownKindLoops(true);
+    cuda.setReciprocal(true);
+    cuda.setTaylorDiffusion(true);
+    cuda.setParticleEos(true);
+    cuda.setLiquidSplit(liquidSplit);
+    cuda.setRowWalk(true);
+    threeStepsThenEvaluate(cpu, p, grid, c.particles);
+    threeStepsThenEvaluate(cuda, p, grid, c.particles);
+    ASSERT_TRUE(cuda.rowWalk());
+    EXPECT_EQ(cuda.liquidSplit(), sediment && liquidSplit);
+    EXPECT_NE(cuda.kernelReport().find(", row walk"), std::string::npos) << cuda.kernelReport();
+    std::vector<Real4<float>> accC, shiftC, accG, shiftG;
+    cpu.downloadDerivatives(accC, shiftC);
+    cuda.downloadDerivatives(accG, shiftG);
+    ASSERT_EQ(accC.size(), accG.size());
+    EXPECT_EQ(rowsBeyondRoundOff(accG, accC, componentScales(accC), 1e-4), 0u);
+    ParticleSet pc, pg;
+    cpu.downloadParticles(pc);
+    cuda.downloadParticles(pg);
+    expectSameParticles(pc, pg, 1e-5 * c.params.dp);
+    if (sediment)
+    {
+        double poreScale = 0, muScale = 0;
+        for (std::size_t i = 0; i < pc.size(); ++i)
+        {
+            poreScale = std::max(poreScale, std::abs(pc.porePressure[i]));
+            muScale = std::max(muScale, std::abs(pc.apparentViscosity[i]));
+        }
+        std::size_t stateBeyond = 0;
+        for (std::size_t i = 0; i < pc.size(); ++i)
+        {
+            stateBeyond += std::abs(pc.porePressure[i] - pg.porePressure[i]) <= 1e-3 * poreScale &&
+                                   std::abs(pc.apparentViscosity[i] - pg.apparentViscosity[i]) <=
+                                       1e-3 * muScale
+                               ? 0
+                               : 1;
+        }
+        EXPECT_EQ(stateBeyond, 0u);
+    }
+}
+
+TEST(CudaBackend, RowWalkAgreesWithTheCpuUnderASwirl)
+{
+    rowWalkAgreesWithTheCpuUnderASwirl(false, false);
+    rowWalkAgreesWithTheCpuUnderASwirl(true, false);
+    rowWalkAgreesWithTheCpuUnderASwirl(true, true);
+}
+
 TEST(CudaBackend, ReciprocalPathAgreesWithTheCpuWithinRoundOff)
 {
     // Against the CPU backend (IEEE divisions) within the CPU-GPU tolerances of the IEEE

@@ -174,6 +174,14 @@ public:
     // liquidSplit() asks it with particleEos() and a multiphase run.
     void setLiquidSplit(bool on) { liquidSplitAllowed_ = on; }
     bool liquidSplit() const;
+    // The row walk by kind (opt-in, SCOUR_CUDA_ROW_WALK=1, until measured against the walk by kind
+    // on a GPU: docs/performance.md, session 15): the per-particle EOS kernels with the Taylor
+    // branch walking each row of cells along x as one loop a kind (forEachNeighbourByKindRows,
+    // NeighbourIteration.H), at the default variant's register cap; the same pairs in another
+    // order, so results within round-off.  rowWalk() asks it with particleEos() and
+    // taylorDiffusion().
+    void setRowWalk(bool on) { rowWalkAllowed_ = on; }
+    bool rowWalk() const;
     // The share of the warps that the last interaction ran on the liquid-only kernel (0 when it
     // ran without the split).  Synchronises.
     double liquidWarpShare() const;
@@ -249,6 +257,8 @@ private:
     bool particleEosAllowed_ = true;
     // SCOUR_CUDA_LIQUID_SPLIT=1: the liquid split (setLiquidSplit).
     bool liquidSplitAllowed_ = false;
+    // SCOUR_CUDA_ROW_WALK=1: the row walk (setRowWalk).
+    bool rowWalkAllowed_ = false;
     Parameters<Real> params_{};
     // The same parameters in device memory, for the functors of the CUB reductions (a functor
     // holding the whole struct by value would be copied to local memory by every thread that

@@ -783,6 +783,12 @@ template <class Real> CudaBackend<Real>::CudaBackend()
         // results), 0: not (the A/B); unset: setLiquidSplit's default (CudaBackend.H).
         liquidSplitAllowed_ = std::atoi(env) != 0;
     }
+    if (const char* env = std::getenv("SCOUR_CUDA_ROW_WALK"))
+    {
+        // 1: the row walk by kind (results within round-off), 0: not; unset: setRowWalk's
+        // default (CudaBackend.H).
+        rowWalkAllowed_ = std::atoi(env) != 0;
+    }
     if constexpr (std::is_same_v<Real, float>)
     {
         configureFastLeanInteraction();
@@ -1733,7 +1739,7 @@ template <class Real> void CudaBackend<Real>::computeInteraction()
             launchParticleEosLeanInteraction(
                 variant_, multiphase(), taylorDiffusion(), view(), grid(), params_,
                 pruneWalls_ ? fluidCell_.data() : nullptr, wallEnd(), activeCells(),
-                split ? nonLiquidCell_.data() : nullptr, warpLiquid_.data(), stream_);
+                split ? nonLiquidCell_.data() : nullptr, warpLiquid_.data(), rowWalk(), stream_);
             endPhase();
             ++interactions_;
             return;
@@ -2048,6 +2054,11 @@ template <class Real> bool CudaBackend<Real>::liquidSplit() const
     return liquidSplitAllowed_ && multiphase() && particleEos();
 }
 
+template <class Real> bool CudaBackend<Real>::rowWalk() const
+{
+    return rowWalkAllowed_ && particleEos() && taylorDiffusion();
+}
+
 template <class Real> bool CudaBackend<Real>::fastDivision() const
 {
     return fastDivisionAllowed_ && sizeof(Real) == sizeof(float) && lean();
@@ -2145,8 +2156,8 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
         }
         if (particleEos())
         {
-            kernel =
-                particleEosLeanKernel(variant_, multiphase(), taylorDiffusion(), liquidSplit());
+            kernel = particleEosLeanKernel(variant_, multiphase(), taylorDiffusion(), liquidSplit(),
+                                           rowWalk());
         }
     }
     SCOUR_CUDA_CHECK(cudaFuncGetAttributes(&a, kernel),
@@ -2162,7 +2173,7 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                      "cudaFuncGetAttributes (integrateParticle)");
     char text[640];
     std::snprintf(text, sizeof text,
-                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s>%s%s variant %d, "
+                  "device %s (sm_%d%d, %d SMs, %.1f GiB); computeInteraction<%s>%s%s%s variant %d, "
                   "wall pruning %s: %d registers, "
                   "%zu bytes local (spills), block %u, %d blocks/SM (occupancy %.0f%%); "
                   "integrateParticle: %d registers, %zu bytes local",
@@ -2179,6 +2190,7 @@ template <class Real> std::string CudaBackend<Real>::kernelReport() const
                   : knownKinds()   ? " lean, walk by kind"
                   : lean()         ? " lean"
                                    : "",
+                  rowWalk() ? ", row walk" : "",
                   liquidSplit() ? ", liquid split (the full body's kernel)" : "", variant_,
                   pruneWalls_ ? "on" : "off", a.numRegs, a.localSizeBytes, interactionBlock,
                   blocksPerSm,

@@ -89,8 +89,11 @@ __device__ CellGridView<Real> walkGridOf(unsigned i, const ParticleView<Real>& v
 // ParticleEos (SCOUR_CUDA_PARTICLE_EOS=1, the reciprocal kernels with the walk by kind;
 // InteractionParticleEosFloat.cu): the neighbours' pressures and sound speeds read from
 // v.pressureSound (computeParticleEos, run before) instead of evaluated a pair.
+// RowWalk (SCOUR_CUDA_ROW_WALK=1, the per-particle EOS kernels with the Taylor branch): the walk
+// by kind with each row of cells one loop a kind (forEachNeighbourByKindRows).
 template <class Real, int MinBlocks, bool Multiphase, bool Lean = false, bool KnownKinds = false,
-          bool Reciprocal = false, bool TaylorDiffusion = false, bool ParticleEos = false>
+          bool Reciprocal = false, bool TaylorDiffusion = false, bool ParticleEos = false,
+          bool RowWalk = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     interactionKernel(const ParticleView<Real> v, const CellGridView<Real> g,
                       const __grid_constant__ Parameters<Real> p,
@@ -101,7 +104,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     const unsigned i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
-        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion, ParticleEos>(
+        computeInteraction<Multiphase, Lean, KnownKinds, Reciprocal, TaylorDiffusion, ParticleEos,
+                           false, RowWalk>(
             i, v, walkGridOf<Real, KnownKinds>(i, v, g, p, fluidCell, wallEnd), p, wallEnd);
     }
 }
@@ -115,8 +119,8 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
 // 128 for the full body alone: ptxas, sm_90): liquidWarpKernel (InteractionParticleEosFloat.cu)
 // votes once per warp into warpLiquid, then each of the two kernels runs the warps of its kind and
 // returns at once for the others.  This kernel runs the warps whose warpLiquid flag is LiquidOnly
-// (launched with interactionBlock threads, as liquidWarpKernel).
-template <int MinBlocks, bool TaylorDiffusion, bool LiquidOnly>
+// (launched with interactionBlock threads, as liquidWarpKernel).  RowWalk: as interactionKernel's.
+template <int MinBlocks, bool TaylorDiffusion, bool LiquidOnly, bool RowWalk = false>
 __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     liquidSplitInteractionKernel(const ParticleView<float> v, const CellGridView<float> g,
                                  const __grid_constant__ Parameters<float> p,
@@ -132,7 +136,7 @@ __global__ void __launch_bounds__(interactionBlock, MinBlocks)
     }
     if (i < v.n && inActiveCell(active, v.cellKey[i]))
     {
-        computeInteraction<true, true, true, true, TaylorDiffusion, true, LiquidOnly>(
+        computeInteraction<true, true, true, true, TaylorDiffusion, true, LiquidOnly, RowWalk>(
             i, v, walkGridOf<float, true>(i, v, g, p, fluidCell, wallEnd), p, wallEnd);
     }
 }

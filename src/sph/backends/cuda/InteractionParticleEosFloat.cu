@@ -43,8 +43,13 @@ using LiquidSplitKernel = void (*)(ParticleView<float>, CellGridView<float>, Par
                                    const std::uint8_t*, const std::uint32_t*, const std::uint8_t*,
                                    const std::uint8_t*);
 
-LiquidSplitKernel selectLiquidSplitKernel(bool taylor, bool liquidOnly)
+LiquidSplitKernel selectLiquidSplitKernel(bool taylor, bool liquidOnly, bool rowWalk)
 {
+    if (rowWalk) // with the Taylor branch only (CudaBackend::rowWalk)
+    {
+        return liquidOnly ? liquidSplitInteractionKernel<8, true, true, true>
+                          : liquidSplitInteractionKernel<8, true, false, true>;
+    }
     if (taylor)
     {
         return liquidOnly ? liquidSplitInteractionKernel<8, true, true>
@@ -54,8 +59,15 @@ LiquidSplitKernel selectLiquidSplitKernel(bool taylor, bool liquidOnly)
                       : liquidSplitInteractionKernel<8, false, false>;
 }
 
-ParticleEosKernel selectParticleEosKernel(int variant, bool multiphase, bool taylor)
+// The row walk (CudaBackend::setRowWalk): with the Taylor branch, at the default variant's cap (2:
+// 64 registers) only, as the liquid split.
+ParticleEosKernel selectParticleEosKernel(int variant, bool multiphase, bool taylor, bool rowWalk)
 {
+    if (rowWalk)
+    {
+        return multiphase ? interactionKernel<float, 8, true, true, true, true, true, true, true>
+                          : interactionKernel<float, 8, false, true, true, true, true, true, true>;
+    }
     if (taylor)
     {
         return multiphase ? selectFor<true, true>(variant) : selectFor<false, true>(variant);
@@ -125,7 +137,7 @@ void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
                                       const Parameters<float>& p, const std::uint8_t* fluidCell,
                                       const std::uint32_t* wallEnd, const std::uint8_t* active,
                                       const std::uint8_t* nonLiquidCell, std::uint8_t* warpLiquid,
-                                      cudaStream_t stream)
+                                      bool rowWalk, cudaStream_t stream)
 {
     const unsigned blocks = (v.n + interactionBlock - 1) / interactionBlock;
     if (multiphase && nonLiquidCell != nullptr)
@@ -135,7 +147,8 @@ void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
         SCOUR_CUDA_LAUNCHED("liquidWarp (the liquid split's vote)");
         for (const bool liquidOnly : {false, true})
         {
-            selectLiquidSplitKernel(taylor, liquidOnly)<<<blocks, interactionBlock, 0, stream>>>(
+            selectLiquidSplitKernel(taylor, liquidOnly,
+                                    rowWalk)<<<blocks, interactionBlock, 0, stream>>>(
                 v, g, p, fluidCell, wallEnd, active, warpLiquid);
             SCOUR_CUDA_LAUNCHED(liquidOnly ? "computeInteraction (lean multiphase, particle EOS, "
                                              "liquid split: the liquid warps)"
@@ -144,19 +157,22 @@ void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
         }
         return;
     }
-    selectParticleEosKernel(variant, multiphase, taylor)<<<blocks, interactionBlock, 0, stream>>>(
-        v, g, p, fluidCell, wallEnd, active);
+    selectParticleEosKernel(variant, multiphase, taylor,
+                            rowWalk)<<<blocks, interactionBlock, 0, stream>>>(v, g, p, fluidCell,
+                                                                              wallEnd, active);
     SCOUR_CUDA_LAUNCHED("computeInteraction (lean, reciprocals, walk by kind, particle EOS)");
 }
 
-const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor, bool liquidSplit)
+const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor, bool liquidSplit,
+                                  bool rowWalk)
 {
     if (multiphase && liquidSplit)
     {
         // The full body's kernel (the liquid one has fewer registers live).
-        return reinterpret_cast<const void*>(selectLiquidSplitKernel(taylor, false));
+        return reinterpret_cast<const void*>(selectLiquidSplitKernel(taylor, false, rowWalk));
     }
-    return reinterpret_cast<const void*>(selectParticleEosKernel(variant, multiphase, taylor));
+    return reinterpret_cast<const void*>(
+        selectParticleEosKernel(variant, multiphase, taylor, rowWalk));
 }
 
 void configureParticleEosLeanInteraction()
@@ -167,11 +183,15 @@ void configureParticleEosLeanInteraction()
         {
             for (const bool taylor : {false, true})
             {
-                SCOUR_CUDA_CHECK(
-                    cudaFuncSetAttribute(selectParticleEosKernel(variant, multiphase, taylor),
-                                         cudaFuncAttributePreferredSharedMemoryCarveout,
-                                         int(cudaSharedmemCarveoutMaxL1)),
-                    "cudaFuncSetAttribute (L1 carve-out, particle EOS)");
+                for (const bool rowWalk : {false, true})
+                {
+                    SCOUR_CUDA_CHECK(
+                        cudaFuncSetAttribute(
+                            selectParticleEosKernel(variant, multiphase, taylor, rowWalk),
+                            cudaFuncAttributePreferredSharedMemoryCarveout,
+                            int(cudaSharedmemCarveoutMaxL1)),
+                        "cudaFuncSetAttribute (L1 carve-out, particle EOS)");
+                }
             }
         }
     }
@@ -179,10 +199,14 @@ void configureParticleEosLeanInteraction()
     {
         for (const bool liquidOnly : {false, true})
         {
-            SCOUR_CUDA_CHECK(cudaFuncSetAttribute(selectLiquidSplitKernel(taylor, liquidOnly),
-                                                  cudaFuncAttributePreferredSharedMemoryCarveout,
-                                                  int(cudaSharedmemCarveoutMaxL1)),
-                             "cudaFuncSetAttribute (L1 carve-out, liquid split)");
+            for (const bool rowWalk : {false, true})
+            {
+                SCOUR_CUDA_CHECK(
+                    cudaFuncSetAttribute(selectLiquidSplitKernel(taylor, liquidOnly, rowWalk),
+                                         cudaFuncAttributePreferredSharedMemoryCarveout,
+                                         int(cudaSharedmemCarveoutMaxL1)),
+                    "cudaFuncSetAttribute (L1 carve-out, liquid split)");
+            }
         }
     }
 }

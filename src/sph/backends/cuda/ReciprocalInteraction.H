@@ -53,6 +53,8 @@ void configureTaylorLeanInteraction();
 // (multiphase; CudaBackend::setLiquidSplit): the liquid split of
 // liquidSplitInteractionKernel (InteractionKernel.H), at the default variant's register cap
 // whatever `variant` says, with warpLiquid its scratch of one byte a warp of 32 particles.
+// rowWalk (CudaBackend::setRowWalk; taylor only): the kernels of the row walk by kind
+// (forEachNeighbourByKindRows), at the default variant's cap whatever `variant` says.
 void launchParticleEos(bool multiphase, const ParticleView<float>& v, const Parameters<float>& p,
                        cudaStream_t stream);
 void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
@@ -60,8 +62,9 @@ void launchParticleEosLeanInteraction(int variant, bool multiphase, bool taylor,
                                       const Parameters<float>& p, const std::uint8_t* fluidCell,
                                       const std::uint32_t* wallEnd, const std::uint8_t* active,
                                       const std::uint8_t* nonLiquidCell, std::uint8_t* warpLiquid,
-                                      cudaStream_t stream);
-const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor, bool liquidSplit);
+                                      bool rowWalk, cudaStream_t stream);
+const void* particleEosLeanKernel(int variant, bool multiphase, bool taylor, bool liquidSplit,
+                                  bool rowWalk);
 void configureParticleEosLeanInteraction();
 
 } // namespace scour::sph::gpu
