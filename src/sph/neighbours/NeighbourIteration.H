@@ -20,11 +20,12 @@
 namespace scour::sph
 {
 
-// Calls f(cell, dx, dy, dz) for every cell of the search block around cell (cx, cy, cz) that lies
-// in the grid, periodic axes wrapped (dx, dy, dz: the un-wrapped offset of the cell).  The walk
-// stops as soon as f returns false; the result tells whether it ran to the end.
+// Calls f(rowBase, dy, dz) for every row along x of the search block around cell (cx, cy, cz):
+// the rows at the offsets (dy, dz) whose cells lie in the grid, periodic axes wrapped (dy, dz:
+// the un-wrapped offsets), rowBase the index of the row's cell at x = 0.  The walk stops as soon
+// as f returns false; the result tells whether it ran to the end.
 template <class Real, class F>
-SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& g, F&& f)
+SPH_HD bool forEachSearchRow(int cy, int cz, const CellGridView<Real>& g, F&& f)
 {
     const int R = g.range;
     const int yLo = g.dimension == 2 ? 0 : -R;
@@ -51,29 +52,46 @@ SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& 
             {
                 continue;
             }
-            for (int dx = -R; dx <= R; ++dx)
+            const std::uint32_t rowBase =
+                std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
+            if (!f(rowBase, dy, dz))
             {
-                int kx = cx + dx;
-                if (g.periodicX)
-                {
-                    kx = (kx + g.nx) % g.nx;
-                }
-                else if (kx < 0 || kx >= g.nx)
-                {
-                    continue;
-                }
-                const std::uint32_t cell =
-                    std::uint32_t(kx) +
-                    std::uint32_t(g.nx) *
-                        (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
-                if (!f(cell, dx, dy, dz))
-                {
-                    return false;
-                }
+                return false;
             }
         }
     }
     return true;
+}
+
+// Calls f(cell, dx, dy, dz) for every cell of the search block around cell (cx, cy, cz) that lies
+// in the grid, periodic axes wrapped (dx, dy, dz: the un-wrapped offset of the cell), row by row
+// (forEachSearchRow).  The walk stops as soon as f returns false; the result tells whether it ran
+// to the end.
+template <class Real, class F>
+SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& g, F&& f)
+{
+    const int R = g.range;
+    return forEachSearchRow(cy, cz, g,
+                            [&](std::uint32_t rowBase, int dy, int dz)
+                            {
+                                for (int dx = -R; dx <= R; ++dx)
+                                {
+                                    int kx = cx + dx;
+                                    if (g.periodicX)
+                                    {
+                                        kx = (kx + g.nx) % g.nx;
+                                    }
+                                    else if (kx < 0 || kx >= g.nx)
+                                    {
+                                        continue;
+                                    }
+                                    if (!f(rowBase + std::uint32_t(kx), dx, dy, dz))
+                                    {
+                                        return false;
+                                    }
+                                }
+                                return true;
+                            });
 }
 
 // Squared distance from a point (at rel in its cell [0, size]) to the cell at offset d along one
@@ -434,32 +452,10 @@ forEachNeighbourByKindRows(unsigned i, const ParticleView<Real>& v, const CellGr
         }
     };
     // The rows of forEachSearchCell's block, in its (dz, dy) order.
-    const int yLo = g.dimension == 2 ? 0 : -R;
-    const int yHi = g.dimension == 2 ? 0 : R;
-    for (int dz = -R; dz <= R; ++dz)
-    {
-        int kz = cz + dz;
-        if (g.periodicZ)
+    forEachSearchRow(
+        cy, cz, g,
+        [&](std::uint32_t rowBase, int dy, int dz)
         {
-            kz = (kz + g.nz) % g.nz;
-        }
-        else if (kz < 0 || kz >= g.nz)
-        {
-            continue;
-        }
-        for (int dy = yLo; dy <= yHi; ++dy)
-        {
-            int ky = cy + dy;
-            if (g.periodicY)
-            {
-                ky = (ky + g.ny) % g.ny;
-            }
-            else if (ky < 0 || ky >= g.ny)
-            {
-                continue;
-            }
-            const std::uint32_t rowBase =
-                std::uint32_t(g.nx) * (std::uint32_t(ky) + std::uint32_t(g.ny) * std::uint32_t(kz));
             const Real shiftY = Real(dy) * g.cellSizeReal.y;
             const Real shiftZ = Real(dz) * g.cellSizeReal.z;
             row(g.cellBegin, cellFluidEnd, rowBase, shiftY, shiftZ, NeighbourKind<1>{});
@@ -467,8 +463,8 @@ forEachNeighbourByKindRows(unsigned i, const ParticleView<Real>& v, const CellGr
             {
                 row(cellFluidEnd, g.cellEnd, rowBase, shiftY, shiftZ, NeighbourKind<2>{});
             }
-        }
-    }
+            return true;
+        });
 }
 
 // Calls f(j, r, rr) for every particle j within radius sqrt(support2) of the point at relPos

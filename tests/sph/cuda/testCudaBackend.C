@@ -1159,6 +1159,28 @@ TEST(CudaBackend, ParticleEosIsNotTakenWithoutTheReciprocalWalkByKind)
     EXPECT_EQ(a.kernelReport().find("particle EOS"), std::string::npos);
 }
 
+// The particles whose pore pressure or apparent viscosity lie more than 1e-3 of the case's
+// largest apart (the sediment's state after the steps of the swirl cases below).
+std::size_t sedimentStateBeyond(const ParticleSet& pc, const ParticleSet& pg)
+{
+    double poreScale = 0, muScale = 0;
+    for (std::size_t i = 0; i < pc.size(); ++i)
+    {
+        poreScale = std::max(poreScale, std::abs(pc.porePressure[i]));
+        muScale = std::max(muScale, std::abs(pc.apparentViscosity[i]));
+    }
+    std::size_t beyond = 0;
+    for (std::size_t i = 0; i < pc.size(); ++i)
+    {
+        beyond +=
+            std::abs(pc.porePressure[i] - pg.porePressure[i]) <= 1e-3 * poreScale &&
+                    std::abs(pc.apparentViscosity[i] - pg.apparentViscosity[i]) <= 1e-3 * muScale
+                ? 0
+                : 1;
+    }
+    return beyond;
+}
+
 // Session 10: which of the two lean multiphase kernels left the other under the swirl
 // (ReciprocalPathAgreesWithinRoundOffMultiphaseSedimentState failed on an H100, 2026-12-14, by
 // positions 2.2e-5 m apart after three steps, on both walks alike)?  Each against the CPU
@@ -1191,22 +1213,7 @@ void multiphaseKernelAgreesWithTheCpuUnderASwirl(bool reciprocal)
     cpu.downloadParticles(pc);
     cuda.downloadParticles(pg);
     expectSameParticles(pc, pg, 1e-5 * c.params.dp);
-    double poreScale = 0, muScale = 0;
-    for (std::size_t i = 0; i < pc.size(); ++i)
-    {
-        poreScale = std::max(poreScale, std::abs(pc.porePressure[i]));
-        muScale = std::max(muScale, std::abs(pc.apparentViscosity[i]));
-    }
-    std::size_t stateBeyond = 0;
-    for (std::size_t i = 0; i < pc.size(); ++i)
-    {
-        stateBeyond +=
-            std::abs(pc.porePressure[i] - pg.porePressure[i]) <= 1e-3 * poreScale &&
-                    std::abs(pc.apparentViscosity[i] - pg.apparentViscosity[i]) <= 1e-3 * muScale
-                ? 0
-                : 1;
-    }
-    EXPECT_EQ(stateBeyond, 0u);
+    EXPECT_EQ(sedimentStateBeyond(pc, pg), 0u);
 }
 
 TEST(CudaBackend, LeanMultiphaseKernelAgreesWithTheCpuUnderASwirl)
@@ -1261,22 +1268,7 @@ void rowWalkAgreesWithTheCpuUnderASwirl(bool sediment, bool liquidSplit)
     expectSameParticles(pc, pg, 1e-5 * c.params.dp);
     if (sediment)
     {
-        double poreScale = 0, muScale = 0;
-        for (std::size_t i = 0; i < pc.size(); ++i)
-        {
-            poreScale = std::max(poreScale, std::abs(pc.porePressure[i]));
-            muScale = std::max(muScale, std::abs(pc.apparentViscosity[i]));
-        }
-        std::size_t stateBeyond = 0;
-        for (std::size_t i = 0; i < pc.size(); ++i)
-        {
-            stateBeyond += std::abs(pc.porePressure[i] - pg.porePressure[i]) <= 1e-3 * poreScale &&
-                                   std::abs(pc.apparentViscosity[i] - pg.apparentViscosity[i]) <=
-                                       1e-3 * muScale
-                               ? 0
-                               : 1;
-        }
-        EXPECT_EQ(stateBeyond, 0u);
+        EXPECT_EQ(sedimentStateBeyond(pc, pg), 0u);
     }
 }
 
