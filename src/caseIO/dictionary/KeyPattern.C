@@ -71,7 +71,9 @@ std::string unbalancedParentheses(const std::string& p)
 // It also measures how deeply quantifiers nest (a* is 1, (a*)* 2, ((a*)*){0,15} 3): regcomp's
 // epsilon closures grow far faster than the tree where they nest deeper. A group with an empty
 // branch, "()" or "(|a)", matches the empty string as a* does and counts as one quantifier: the
-// fuzzer's "(()*){35}" made regcomp run for minutes.
+// fuzzer's "(()*){35}" made regcomp run for minutes.  And it tells whether a count {n,m} is
+// applied to something that can match the empty string: "(()|()){70}" takes regcomp 0.3 s
+// (seconds under AddressSanitizer, growing with the count), as "(a*){0,100}" 30 ms.
 // Malformed patterns are left to regcomp, which reports them.
 class PatternSize
 {
@@ -81,6 +83,8 @@ public:
     int quantifierNesting() const { return deepest_; }
     // A count {n,m} applied to something that already nests two quantifiers, ((a*)*){0,15}.
     bool countsNestedQuantifiers() const { return countsNested_; }
+    // A count {n,m} applied to something that can match the empty string, (a|){2} or (a?){3}.
+    bool countsEmptyMatch() const { return countsEmptyMatch_; }
 
 private:
     const std::string& p_;
@@ -90,42 +94,54 @@ private:
     int atomNesting_ = 0;      // the quantifier nesting inside the atom just read
     int groupNesting_ = 0;     // the deepest nesting in the group being read
     bool emptyBranch_ = false; // the group being read has an empty branch
+    bool nullable_ = false;    // the construct just read can match the empty string
     int deepest_ = 0;
     bool countsNested_ = false;
+    bool countsEmptyMatch_ = false;
 
     bool more() const { return pos_ < p_.size(); }
     double alternation()
     {
         double n = concatenation();
+        bool nullable = nullable_;
         while (more() && p_[pos_] == '|')
         {
             ++pos_;
             n += concatenation() + 1;
+            nullable = nullable || nullable_;
         }
+        nullable_ = nullable;
         return n;
     }
     double concatenation()
     {
         double n = 0;
-        bool empty = true;
+        bool empty = true, nullable = true;
         while (more() && p_[pos_] != '|' && !(p_[pos_] == ')' && depth_ > 0))
         {
             n += quantified();
             empty = false;
+            nullable = nullable && nullable_;
         }
         emptyBranch_ = emptyBranch_ || empty;
+        nullable_ = nullable;
         return n;
     }
     double quantified()
     {
         double n = atom();
         int nesting = atomNesting_;
+        bool nullable = nullable_;
         while (more())
         {
             const char c = p_[pos_];
             if (c == '{' && nesting >= 2)
             {
                 countsNested_ = true;
+            }
+            if (c == '{' && nullable)
+            {
+                countsEmptyMatch_ = true;
             }
             if (c == '*' || c == '?' || c == '+' || c == '{')
             {
@@ -135,6 +151,7 @@ private:
             {
                 n += 1;
                 ++pos_;
+                nullable = true;
             }
             else if (c == '+')
             {
@@ -143,14 +160,17 @@ private:
             }
             else if (c == '{')
             {
-                double largest = 1, value = 0;
+                double largest = 1, value = 0, least = -1;
                 for (++pos_; more() && p_[pos_] != '}'; ++pos_)
                 {
+                    least = p_[pos_] == ',' && least < 0 ? value : least;
                     value = p_[pos_] >= '0' && p_[pos_] <= '9' ? 10 * value + (p_[pos_] - '0') : 0;
                     largest = std::max(largest, value);
                 }
+                least = least < 0 ? value : least;
                 pos_ += more() ? 1 : 0;
                 n *= largest;
+                nullable = nullable || least == 0; // x{0,m} matches the empty string
             }
             else
             {
@@ -160,14 +180,18 @@ private:
         }
         groupNesting_ = std::max(groupNesting_, nesting);
         deepest_ = std::max(deepest_, nesting);
+        nullable_ = nullable;
         return n;
     }
     double atom()
     {
         atomNesting_ = 0;
         const char c = p_[pos_++];
+        // The anchors and glibc's word boundaries (\b \B \< \> \` \') match the empty string.
+        nullable_ = c == '^' || c == '$';
         if (c == '\\')
         {
+            nullable_ = more() && std::string("bB<>`'").find(p_[pos_]) != std::string::npos;
             pos_ += more() ? 1 : 0;
         }
         else if (c == '[')
@@ -187,7 +211,7 @@ private:
             atomNesting_ = std::max(groupNesting_, emptyBranch_ ? 1 : 0);
             groupNesting_ = outer;
             emptyBranch_ = outerEmptyBranch;
-            return n;
+            return n; // nullable_: the group's alternation's
         }
         return 1;
     }
@@ -255,6 +279,11 @@ KeyPattern::KeyPattern(const std::string& pattern, const SourcePos& pos, const s
     {
         fail("quantifiers nested more than 3 deep, or a count {n,m} of nested quantifiers (as "
              "in ((a*)*){2}), are not supported in keys");
+    }
+    if (size.countsEmptyMatch())
+    {
+        fail("a count {n,m} of something that can match the empty string (as (a|){2}, (a?){3} or "
+             "(()*){4}) is not supported in keys");
     }
     const int rc = regcomp(&compiled_, anchored.c_str(), flags);
     if (rc != 0)

@@ -294,14 +294,14 @@ TEST(Dictionary, QuantifiedKeysOfRealCasesCompile)
     // write them, and moderate counts, still compile and match.
     const Dictionary d = Dictionary::parse("\"(U|k|epsilon|omega)Final\" 1;\n\"p_rgh.*\" 2;\n"
                                            "\"a{2,5}b+[[:digit:]]?\" 3;\n\"(x+y+)+z\" 4;\n"
-                                           "\"T(|_0)\" 5;\n\"(a*|){20}\" 6;\n");
+                                           "\"T(|_0)\" 5;\n\"(a|bc){2}d\" 6;\n");
     EXPECT_EQ(d.get<int>("kFinal"), 1);
     EXPECT_EQ(d.get<int>("p_rghFinal"), 2);
     EXPECT_EQ(d.get<int>("aaabb7"), 3);
     EXPECT_EQ(d.get<int>("xxyxyz"), 4);
     EXPECT_EQ(d.get<int>("T"), 5); // an empty branch, unquantified: a key (KeyPattern)
     EXPECT_EQ(d.get<int>("T_0"), 5);
-    EXPECT_EQ(d.get<int>("aaaa"), 6); // a count of a group with one quantifier and an empty branch
+    EXPECT_EQ(d.get<int>("abcd"), 6); // a count of a group that cannot match the empty string
 }
 
 TEST(Dictionary, NestedQuantifierKeysMatchInPolynomialTime)
@@ -673,6 +673,13 @@ TEST(Dictionary, MalformedInputGivesErrorAtTheRightLine)
         // so that ()* nests two quantifiers (as does a group with an empty branch).
         {"a 1;\n\"(()*){35}\" 1;\n", 2, "(()*){35}", "a count of a quantified empty group"},
         {"a 1;\n\"((|a)+){16}\" 1;\n", 2, "((|a)+){16}", "a count of a group with an empty branch"},
+        // ... and "(()|()){70}" 0.3 s (seconds under AddressSanitizer, more for larger counts): a
+        // count of anything that can match the empty string is refused.
+        {"a 1;\n\"(()|()){70}\" 1;\n", 2, "(()|()){70}", "a count of empty alternatives"},
+        {"a 1;\n\"x(a?){3}\" 1;\n", 2, "x(a?){3}", "a count of an optional atom"},
+        {"a 1;\n\"(a*){0,100}\" 1;\n", 2, "(a*){0,100}", "a count of a starred atom"},
+        {"a 1;\n\"(b{0,2}){5}\" 1;\n", 2, "(b{0,2}){5}", "a count of a count from 0"},
+        {"a 1;\n\"(\\b){9}\" 1;\n", 2, "(\\b){9}", "a count of a word boundary"},
         // ... and an unmatched ')' that closed the anchoring group, so that the count after it
         // repeated the whole key: "((a.)*){0,135}){0,15}" took gigabytes (now refused for the
         // unbalanced parentheses, as the two stacked '+' above: see
