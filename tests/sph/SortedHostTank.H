@@ -5,9 +5,12 @@
 // cell keys and offsets, the cell table (and the wall split's fluid ends), and arbitrary sediment
 // viscosities and pore pressures so that the sediment's terms act.
 
+#include "MixedCellDamBreak.H"
 #include "SphericDamBreak.H"
 #include "backends/cpu/CpuBackend.H"
+#include "core/FinaliseParameters.H"
 #include "core/ParticleView.H"
+#include "interaction/ParticleEquationOfState.H"
 #include "neighbours/CellGrid.H"
 
 #include <array>
@@ -94,6 +97,34 @@ struct SortedHostTank
         v.porePressure = multiphase ? porePressure.data() : nullptr;
         v.sediment = multiphase ? sediment.data() : nullptr;
         v.pressureSound = pressureSound.data();
+    }
+
+    // The tank over its bed at dp with the swirl (MixedCellDamBreak.H), cells of `cell`.
+    static bench::SphericDamBreak swirledSedimentTank(double dp,
+                                                      CellSizeMode cell = CellSizeMode::H)
+    {
+        bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(dp, cell);
+        mixCellsOfDamBreak(c);
+        return c;
+    }
+    // Its parameters in float, finalised; coefh > 0: h = coefh dp instead of the case's.
+    static Parameters<float> finalisedParameters(bench::SphericDamBreak c, double coefh = 0)
+    {
+        if (coefh > 0)
+        {
+            c.params.coefh = coefh;
+        }
+        Parameters<float> q = convertParameters<float>(c.params);
+        finaliseParameters(q);
+        return q;
+    }
+    // Every particle's pressure and sound speed (multiphase, lean) for the per-particle EOS.
+    void fillParticleEos(const Parameters<float>& p)
+    {
+        for (unsigned i = 0; i < v.n; ++i)
+        {
+            computeParticleEos<true, true>(i, v, p);
+        }
     }
 
     // The views point into this object's arrays.

@@ -47,18 +47,6 @@ struct SortedTank : SortedHostTank
     Parameters<float> p;
     std::vector<std::uint8_t> nonLiquidCell;
 
-    static bench::SphericDamBreak swirled(double dp)
-    {
-        bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(dp);
-        mixCellsOfDamBreak(c);
-        return c;
-    }
-    static Parameters<float> finalised(const bench::SphericDamBreak& c)
-    {
-        Parameters<float> q = convertParameters<float>(c.params);
-        finaliseParameters(q);
-        return q;
-    }
     SortedTank(const bench::SphericDamBreak& c, const Parameters<float>& q)
         : SortedHostTank(c, q, makeCellGrid(q)), p(q), nonLiquidCell(g.numCells, 0)
     {
@@ -68,8 +56,8 @@ struct SortedTank : SortedHostTank
             {
                 nonLiquidCell[key[i]] = 1;
             }
-            computeParticleEos<true, true>(i, v, p);
         }
+        fillParticleEos(p);
     }
 
     bool flagged(unsigned i) const
@@ -95,8 +83,8 @@ bool bitwiseEqual(const Row& a, const Row& b)
 
 TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
 {
-    const bench::SphericDamBreak c = SortedTank::swirled(0.04);
-    const SortedTank t(c, SortedTank::finalised(c));
+    const bench::SphericDamBreak c = SortedHostTank::swirledSedimentTank(0.04);
+    const SortedTank t(c, SortedHostTank::finalisedParameters(c));
     ASSERT_EQ(t.g.dimension, 3);
     ASSERT_FALSE(t.g.periodicX || t.g.periodicY || t.g.periodicZ);
     const float support2 = t.p.support * t.p.support;
@@ -156,8 +144,8 @@ TEST(LiquidOnlySearch, FlagsTheBlocksWithoutSedimentAndOnlyThose)
 
 TEST(LiquidOnlySearch, LiquidOnlyVariantIsTheFullBodyBitwiseWhereFlagged)
 {
-    const bench::SphericDamBreak c = SortedTank::swirled(0.04);
-    SortedTank t(c, SortedTank::finalised(c));
+    const bench::SphericDamBreak c = SortedHostTank::swirledSedimentTank(0.04);
+    SortedTank t(c, SortedHostTank::finalisedParameters(c));
     ASSERT_TRUE(leanMultiphaseApplies(t.p));
     ASSERT_TRUE(reciprocalPathApplies(t.p));
     ASSERT_TRUE(taylorDiffusionApplies(t.p));

@@ -56,26 +56,10 @@ struct Tank : SortedHostTank
 {
     Parameters<float> p;
 
-    static bench::SphericDamBreak swirled(double dp, CellSizeMode cell)
-    {
-        bench::SphericDamBreak c = bench::makeSphericSedimentDamBreak(dp, cell);
-        mixCellsOfDamBreak(c);
-        return c;
-    }
-    static Parameters<float> finalised(bench::SphericDamBreak c, double coefh)
-    {
-        c.params.coefh = coefh;
-        Parameters<float> q = convertParameters<float>(c.params);
-        finaliseParameters(q);
-        return q;
-    }
     Tank(const bench::SphericDamBreak& c, const Parameters<float>& q)
         : SortedHostTank(c, q, makeCellGrid(q)), p(q)
     {
-        for (unsigned i = 0; i < v.n; ++i)
-        {
-            computeParticleEos<true, true>(i, v, p);
-        }
+        fillParticleEos(p);
     }
 };
 
@@ -138,8 +122,8 @@ TEST(RowWalk, HandsOverThePairsOfTheWalkByKindBitForBit)
     for (const Case& k : {Case{0.04, 1.5, CellSizeMode::H}, Case{0.04, 1.5, CellSizeMode::TwoH},
                           Case{0.05, 2.0, CellSizeMode::H}})
     {
-        const bench::SphericDamBreak c = Tank::swirled(k.dp, k.cell);
-        const Tank t(c, Tank::finalised(c, k.coefh));
+        const bench::SphericDamBreak c = SortedHostTank::swirledSedimentTank(k.dp, k.cell);
+        const Tank t(c, SortedHostTank::finalisedParameters(c, k.coefh));
         for (const bool periodicX : {false, true})
         {
             SCOPED_TRACE(::testing::Message() << "coefh " << k.coefh << ", cell "
@@ -167,8 +151,8 @@ template <bool RowWalk, bool LiquidOnly = false> Row evaluate(Tank& t, unsigned 
 
 TEST(RowWalk, InteractionIsTheWalkByKindsWithinRoundOff)
 {
-    const bench::SphericDamBreak c = Tank::swirled(0.04, CellSizeMode::H);
-    Tank t(c, Tank::finalised(c, 1.5));
+    const bench::SphericDamBreak c = SortedHostTank::swirledSedimentTank(0.04, CellSizeMode::H);
+    Tank t(c, SortedHostTank::finalisedParameters(c, 1.5));
     ASSERT_TRUE(reciprocalPathApplies(t.p) && taylorDiffusionApplies(t.p));
     const unsigned n = t.v.n;
     std::vector<Row> byCell(n), byRow(n);
@@ -211,8 +195,8 @@ TEST(RowWalk, InteractionIsTheWalkByKindsWithinRoundOff)
 
 TEST(RowWalk, LiquidOnlyVariantIsTheFullBodyBitForBit)
 {
-    const bench::SphericDamBreak c = Tank::swirled(0.04, CellSizeMode::H);
-    Tank t(c, Tank::finalised(c, 1.5));
+    const bench::SphericDamBreak c = SortedHostTank::swirledSedimentTank(0.04, CellSizeMode::H);
+    Tank t(c, SortedHostTank::finalisedParameters(c, 1.5));
     std::vector<std::uint8_t> nonLiquidCell(t.g.numCells, 0);
     for (unsigned i = 0; i < t.v.n; ++i)
     {

@@ -20,6 +20,17 @@
 namespace scour::sph
 {
 
+// The index along an axis of n cells of the cell k cells from the grid's first: wrapped on a
+// periodic axis, -1 outside the grid otherwise.
+SPH_HD int cellAlong(int k, int n, bool periodic)
+{
+    if (periodic)
+    {
+        return (k + n) % n;
+    }
+    return k < 0 || k >= n ? -1 : k;
+}
+
 // Calls f(rowBase, dy, dz) for every row along x of the search block around cell (cx, cy, cz):
 // the rows at the offsets (dy, dz) whose cells lie in the grid, periodic axes wrapped (dy, dz:
 // the un-wrapped offsets), rowBase the index of the row's cell at x = 0.  The walk stops as soon
@@ -32,23 +43,15 @@ SPH_HD bool forEachSearchRow(int cy, int cz, const CellGridView<Real>& g, F&& f)
     const int yHi = g.dimension == 2 ? 0 : R;
     for (int dz = -R; dz <= R; ++dz)
     {
-        int kz = cz + dz;
-        if (g.periodicZ)
-        {
-            kz = (kz + g.nz) % g.nz;
-        }
-        else if (kz < 0 || kz >= g.nz)
+        const int kz = cellAlong(cz + dz, g.nz, g.periodicZ);
+        if (kz < 0)
         {
             continue;
         }
         for (int dy = yLo; dy <= yHi; ++dy)
         {
-            int ky = cy + dy;
-            if (g.periodicY)
-            {
-                ky = (ky + g.ny) % g.ny;
-            }
-            else if (ky < 0 || ky >= g.ny)
+            const int ky = cellAlong(cy + dy, g.ny, g.periodicY);
+            if (ky < 0)
             {
                 continue;
             }
@@ -76,12 +79,8 @@ SPH_HD bool forEachSearchCell(int cx, int cy, int cz, const CellGridView<Real>& 
                             {
                                 for (int dx = -R; dx <= R; ++dx)
                                 {
-                                    int kx = cx + dx;
-                                    if (g.periodicX)
-                                    {
-                                        kx = (kx + g.nx) % g.nx;
-                                    }
-                                    else if (kx < 0 || kx >= g.nx)
+                                    const int kx = cellAlong(cx + dx, g.nx, g.periodicX);
+                                    if (kx < 0)
                                     {
                                         continue;
                                     }
@@ -406,14 +405,12 @@ forEachNeighbourByKindRows(unsigned i, const ParticleView<Real>& v, const CellGr
     {
         return;
     }
+    // [dxLo, dxHi] lies in the grid: only a periodic axis wraps (cellAlong's test of the grid's
+    // bounds left out: the row walk's kernels spill more with it, ptxas sm_90).
     const auto cellOf = [&](int dx, std::uint32_t rowBase)
     {
-        int kx = cx + dx;
-        if (g.periodicX)
-        {
-            kx = (kx + g.nx) % g.nx;
-        }
-        return rowBase + std::uint32_t(kx);
+        const int kx = cx + dx;
+        return rowBase + std::uint32_t(g.periodicX ? (kx + g.nx) % g.nx : kx);
     };
     // One kind's candidates of a row: the ranges [beginOf[cell], endOf[cell]) of its cells in
     // order, as one loop.
