@@ -163,6 +163,30 @@ TEST_F(DamBreak, RunsWritesAndConvertsWithFoamToVTKAndTheOpenFOAMReader)
     {
         EXPECT_NE(log.find(s), std::string::npos) << s;
     }
+    // The run summary's phase times: Symplectic evaluates the forces twice a step, each time
+    // after a sort, and the phases' clocks add up to no more than the run's wall time (they
+    // leave out the function objects, the writes and the step's own bookkeeping).
+    {
+        std::smatch m, w, r;
+        ASSERT_TRUE(std::regex_search(log, m, std::regex("time steps += ([0-9]+) in this run")));
+        ASSERT_TRUE(std::regex_search(log, w, std::regex("wall time += ([0-9.eE+-]+) s")));
+        ASSERT_TRUE(std::regex_search(
+            log, r,
+            std::regex("backend report += time per force evaluation \\(wall clock\\): neighbour "
+                       "search ([0-9.]+) ms \\([0-9]+%\\), interaction ([0-9.]+) ms \\([0-9]+%\\), "
+                       "update ([0-9.]+) ms \\([0-9]+%\\); ([0-9]+) force evaluations, ([0-9]+) "
+                       "sorts")))
+            << log;
+        const long steps = std::stol(m[1]);
+        const long evaluations = std::stol(r[4]);
+        const double n = double(evaluations);
+        EXPECT_EQ(evaluations, 2 * steps);
+        EXPECT_EQ(std::stol(r[5]), evaluations);
+        const double phasesMs = n * (std::stod(r[1]) + std::stod(r[2]) + std::stod(r[3]));
+        EXPECT_GT(phasesMs, 0.0);
+        // The line rounds each phase to 1 us an evaluation.
+        EXPECT_LE(phasesMs, 1e3 * std::stod(w[1]) + 3e-3 * n);
+    }
     ASSERT_TRUE(fs::exists(d / "0.02" / "uniform" / "sphState"));
     ASSERT_TRUE(fs::exists(d / "0.04" / "lagrangian" / "sph" / "positions"));
 

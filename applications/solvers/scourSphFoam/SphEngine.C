@@ -35,6 +35,9 @@ public:
         grid_ = sph::makeCellGrid(p_);
         backend_->setParameters(p_, grid_);
         backend_->uploadParticles(particles);
+        // The phases' clocks for the run summary: a clock read (CPU) or an event pair (GPU,
+        // read back at the step's own synchronisations) a phase, nothing next to a step.
+        backend_->enableProfiling(true);
         hasPrevious_ = particles.previousVelocity.size() == particles.size() &&
                        particles.previousDensity.size() == particles.size();
     }
@@ -188,6 +191,7 @@ public:
     StepDiagnostics lastStepDiagnostics() const override { return diagnostics_; }
     unsigned particleCount() const override { return backend_->particleCount(); }
     std::string backendName() const override { return backend_->name(); }
+    std::string backendReport() const override { return backend_->runReport(); }
     bool doublePrecision() const override { return sizeof(Real) == sizeof(double); }
     const sph::Parameters<double>& parameters() const override { return params_; }
 

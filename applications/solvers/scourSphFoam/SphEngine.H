@@ -66,6 +66,10 @@ public:
     }
     virtual unsigned particleCount() const = 0;
     virtual std::string backendName() const = 0;
+    // The backend's Backend::runReport (the phases' times per force evaluation, the GPU's
+    // interaction kernel), for the run summary.  Empty by default: a parallel run's ranks
+    // each have their own (not gathered).
+    virtual std::string backendReport() const { return {}; }
     virtual bool doublePrecision() const = 0;
     // The finalised parameters, in double.
     virtual const sph::Parameters<double>& parameters() const = 0;

@@ -867,7 +867,13 @@ void SphRun::summary()
              << 100 * fetches_.fetched / fetches_.of << " %); " << fetches_.fetches
              << " fetches for the function objects\n";
     }
-    log_ << "    particles excluded     = " << excludedTotal_ << "\n\n";
+    log_ << "    particles excluded     = " << excludedTotal_ << "\n";
+    std::istringstream report(engine_->backendReport());
+    for (std::string line; std::getline(report, line);)
+    {
+        log_ << "    backend report         = " << line << "\n";
+    }
+    log_ << "\n";
 }
 
 } // namespace scour

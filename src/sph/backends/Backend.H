@@ -119,6 +119,12 @@ public:
     // drho/dt, shifting gradient and div(r).
     virtual void downloadDerivatives(std::vector<Real4<Real>>& accDrho,
                                      std::vector<Real4<Real>>& shiftDivr) const = 0;
+
+    // Where the time went, for a run's summary: the phases' times per force evaluation once
+    // enableProfiling(true) is on (the CPU's clocks, the GPU's events: no extra synchronisation)
+    // and, on the GPU, the interaction kernel that ran.  One line a fact, no trailing newline.
+    virtual void enableProfiling(bool on) = 0;
+    virtual std::string runReport() const = 0;
 };
 
 } // namespace scour::sph

@@ -6,10 +6,12 @@
 // bit-identical to the full search); the other walls skip the cells that hold no fluid.
 
 #include "backends/Backend.H"
+#include "backends/PhaseReport.H"
 #include "backends/PositionTransfer.H"
 #include "core/ParticleView.H"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace scour::sph
@@ -60,7 +62,15 @@ public:
                              std::vector<Real4<Real>>& shiftDivr) const override;
 
     // --- CPU-specific diagnostics (benchmarks)
-    void enableProfiling(bool on) { profiling_ = on; }
+    void enableProfiling(bool on) override
+    {
+        if (on && !profiling_)
+        {
+            resetProfile(); // the counts per force evaluation start with the timing
+        }
+        profiling_ = on;
+    }
+    std::string runReport() const override { return phaseReport(profile_, "wall clock"); }
     CpuProfile profile() const { return profile_; }
     void resetProfile() { profile_ = CpuProfile{}; }
     // Wall pruning (default on; the results do not depend on it, only the time).

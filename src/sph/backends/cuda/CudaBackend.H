@@ -83,7 +83,10 @@ public:
                              std::vector<Real4<Real>>& shiftDivr) const override;
 
     // --- CUDA-specific diagnostics (benchmarks, logs)
-    void enableProfiling(bool on);
+    void enableProfiling(bool on) override;
+    // The phases' device times per force evaluation (when profiling) and kernelReport().
+    // Synchronises.
+    std::string runReport() const override;
     CudaProfile profile() const; // synchronises
     void resetProfile();
     // Bytes of device memory this backend holds now.

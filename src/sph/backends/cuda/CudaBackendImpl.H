@@ -5,6 +5,7 @@
 
 #include "backends/CellSelection.H"
 #include "backends/OptionalState.H"
+#include "backends/PhaseReport.H"
 #include "backends/PositionTransfer.H"
 #include "backends/cuda/CudaBackend.H"
 #include "backends/cuda/FastInteraction.H"
@@ -2022,7 +2023,17 @@ template <class Real> void CudaBackend<Real>::harvestPhases() const
 
 template <class Real> void CudaBackend<Real>::enableProfiling(bool on)
 {
+    if (on && !profiling_)
+    {
+        resetProfile(); // the counts per force evaluation start with the timing
+    }
     profiling_ = on;
+}
+
+template <class Real> std::string CudaBackend<Real>::runReport() const
+{
+    const std::string phases = profiling_ ? phaseReport(profile(), "CUDA events") : std::string();
+    return phases.empty() ? kernelReport() : phases + "\n" + kernelReport();
 }
 
 template <class Real> bool CudaBackend<Real>::lean() const
