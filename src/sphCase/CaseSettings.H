@@ -87,7 +87,8 @@ struct CaseSettings
     int dimension = 2;
     Plane plane = Plane::xy;
 
-    std::string device = "cpu";   // engine backend (the -device option overrides)
+    std::string device = "cpu";   // engine backend (the -device option overrides: applyDevice)
+    bool cellSizeAuto = true;     // cellSize auto: the cells follow the device (autoCellSize)
     bool doublePrecision = false; // engine arithmetic: single (default) or double
     bool writeVTK = true;         // VTK/<cloud>_<index>.vtp + .vtp.series per write time
 

@@ -117,7 +117,8 @@ void readSphDict(const Dictionary& d, SphCase& c)
     p.kernel = kernel == "cubicSpline" ? sph::KernelType::CubicSpline : sph::KernelType::WendlandC2;
     // h/dp: below ~1 a particle has too few neighbours, above ~3 the cost explodes.
     p.coefh = d.getCheckOrDefault<double>("coefh", 1.5, between(0.9, 3.0), "[0.9, 3]");
-    const std::string cell = word(d, "cellSize", "twoH", {"twoH", "h"});
+    const std::string cell = word(d, "cellSize", "auto", {"auto", "twoH", "h"});
+    s.cellSizeAuto = cell == "auto";
     p.cellSizeMode = cell == "h" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
     const std::string grad =
         word(d, "pressureGradient", "sumOverProduct", {"sumOverProduct", "monaghan"});
@@ -293,7 +294,7 @@ void readSphDict(const Dictionary& d, SphCase& c)
     {
         d.failAt("cloud", "cloud name '" + s.cloudName + "' is not a valid word");
     }
-    s.device = word(d, "device", "cpu", {"cpu", "cuda"});
+    applyDevice(c, word(d, "device", "cpu", {"cpu", "cuda"}));
     s.doublePrecision = word(d, "precision", "single", {"single", "double"}) == "double";
     s.writeVTK = d.getOrDefault<bool>("writeVTK", true);
 }
@@ -699,6 +700,25 @@ void refuseVerletWithSediment(const Dictionary& sphDict, const SphCase& c)
 }
 
 } // namespace
+
+sph::CellSizeMode autoCellSize(const std::string& device)
+{
+    // The same pairs either way; which walk is faster differs.  The CPU's walk skips the cells
+    // beyond the support and filters candidates in SIMD batches, so 27 cells of 2h beat 125 of
+    // h there (106.5 against 116.8 ms a step, docs/performance.md, session 15); a GPU warp pays
+    // for every candidate of its lanes' union, about 420 of them with cells of h against 730
+    // with cells of 2h at coefh 1.5 (docs/performance.md, session 16).
+    return device == "cuda" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
+}
+
+void applyDevice(SphCase& c, const std::string& device)
+{
+    c.settings.device = device;
+    if (c.settings.cellSizeAuto)
+    {
+        c.parameters.cellSizeMode = autoCellSize(device);
+    }
+}
 
 SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
                      const Dictionary& gravity)

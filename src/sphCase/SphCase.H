@@ -62,4 +62,11 @@ SphCase parseSphCase(const Dictionary& sphDict, const Dictionary& sphProperties,
 void completeParameters(SphCase& c, const sph::ParticleSet& particles,
                         const RunState* restart = nullptr);
 
+// The backend a run uses ("cpu", "cuda": sphDict's device, or the -device option that overrides
+// it), set before completeParameters: settings.device and, with cellSize auto (the default),
+// the neighbour cells that suit that backend (autoCellSize).
+void applyDevice(SphCase& c, const std::string& device);
+// cellSize auto: cells of h on "cuda", of 2h on "cpu" (the same pairs; the faster walk of each).
+sph::CellSizeMode autoCellSize(const std::string& device);
+
 } // namespace scour::sphCase

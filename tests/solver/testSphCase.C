@@ -141,6 +141,35 @@ TEST(SphCase, EntriesAreMappedOntoTheEngine)
     EXPECT_DOUBLE_EQ(c.settings.liquid().c0, 30);
 }
 
+TEST(SphCase, CellSizeAutoFollowsTheDeviceAndAGivenCellSizeStays)
+{
+    // cellSize auto (the default): cells of 2h on the CPU, of h on the GPU, from sphDict's
+    // device or from applyDevice (scourSphFoam's -device); a given cellSize is kept on both.
+    SphCase c = parse("");
+    EXPECT_TRUE(c.settings.cellSizeAuto);
+    EXPECT_EQ(c.parameters.cellSizeMode, sph::CellSizeMode::TwoH);
+    applyDevice(c, "cuda");
+    EXPECT_EQ(c.settings.device, "cuda");
+    EXPECT_EQ(c.parameters.cellSizeMode, sph::CellSizeMode::H);
+    applyDevice(c, "cpu");
+    EXPECT_EQ(c.parameters.cellSizeMode, sph::CellSizeMode::TwoH);
+    EXPECT_EQ(parse("device cuda;").parameters.cellSizeMode, sph::CellSizeMode::H);
+    EXPECT_EQ(parse("device cuda; cellSize auto;").parameters.cellSizeMode, sph::CellSizeMode::H);
+    for (const char* given : {"twoH", "h"})
+    {
+        const sph::CellSizeMode mode =
+            std::string(given) == "h" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
+        for (const char* device : {"cpu", "cuda"})
+        {
+            SphCase g = parse(std::string("cellSize ") + given + "; device " + device + ";");
+            EXPECT_FALSE(g.settings.cellSizeAuto);
+            EXPECT_EQ(g.parameters.cellSizeMode, mode) << given << " " << device;
+            applyDevice(g, std::string(device) == "cpu" ? "cuda" : "cpu");
+            EXPECT_EQ(g.parameters.cellSizeMode, mode) << given << " " << device;
+        }
+    }
+}
+
 TEST(SphCase, BadEntriesNameTheKeywordAndLine)
 {
     EXPECT_NE(ioError("dp -0.01;").find("dp"), std::string::npos);

@@ -145,6 +145,7 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
     {
         throw FatalError("-device " + device + ": the devices are cpu and cuda");
     }
+    sphCase::applyDevice(case_, device);
     if (options.gpu)
     {
         if (*options.gpu < 0)
@@ -280,7 +281,9 @@ SphRun::SphRun(const fs::path& caseDir, const SphRunOptions& options, std::ostre
              << "xyz"[case_.axes.normalAxis()] << " = " << case_.axes.normalCoordinate();
     }
     log_ << ", dp = " << p.dp << " m, " << device << " backend, "
-         << (case_.settings.doublePrecision ? "double" : "single") << " precision";
+         << (case_.settings.doublePrecision ? "double" : "single") << " precision, cells of "
+         << (p.cellSizeMode == sph::CellSizeMode::H ? "h" : "2h")
+         << (case_.settings.cellSizeAuto ? " (cellSize auto)" : "");
     if (device == "cpu")
     {
         log_ << ", " << omp_get_max_threads() << " threads";
