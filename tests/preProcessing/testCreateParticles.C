@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -231,6 +232,70 @@ TEST(CreateParticles, TwoDTankFromShapes)
         }
     }
     EXPECT_EQ(fluid, 1200u);
+}
+
+TEST(CreateParticles, WallsOutOfTheFluidsReachAreLeftOut)
+{
+    // The 2-D tank with a fixed bed 0.1 high built on the left half of its floor (the 3-D
+    // erodible dam break's fixed beds): the tank's floor layers under the bed lie more than
+    // 2h + dp = 4 dp from any point open to the fluid and are left out; the bed's own layers
+    // and every wall near open space stay.  Expected: the tank's 992 wall points (the test
+    // above) less those farther than 0.04 m from every open lattice point, the open points
+    // being the lattice points inside the tank and outside the bed (an analytic set here).
+    const std::string dict = R"(
+domain { min (-0.03 -0.03 0); max (1.03 0.63 0.02); }
+walls
+(
+    tank { type box; min (0 0 -1); max (1 0.6 1); fluidSide inside; }
+    bed  { type box; min (-1 -1 -1); max (0.5 0.1 1); }
+);
+regions ( water { type box; min (0 0 -1); max (0.4 0.3 1); phase water; } );
+)";
+    const fs::path c = tankCase("bedOnFloor", dict);
+    std::ostringstream log;
+    const particles::CreateSummary s = particles::createParticles(c, log);
+    const double dp = 0.01; // reach 2h + dp = 0.04 m: 4 lattice steps
+    const auto open = [](double x, double y)
+    { return x > 0 && x < 1 && y > 0 && y < 0.6 && !(x < 0.5 && y < 0.1); };
+    std::size_t tankKept = 0;
+    for (int i = 0; i < 106; ++i)
+    {
+        for (int j = 0; j < 66; ++j)
+        {
+            const double x = -0.025 + dp * i, y = -0.025 + dp * j;
+            const double out = std::max({-x, x - 1, -y, y - 0.6}); // beyond the tank's faces
+            const double corner = std::hypot(std::max(0.0, std::max(-x, x - 1)),
+                                             std::max(0.0, std::max(-y, y - 0.6)));
+            if (!(out > 0 && corner < 3 * dp))
+            {
+                continue; // not a layer point of the tank
+            }
+            bool reached = false;
+            for (int a = -4; a <= 4 && !reached; ++a)
+            {
+                for (int b = -4; b <= 4 && !reached; ++b)
+                {
+                    reached = a * a + b * b <= 16 && open(x + dp * a, y + dp * b);
+                }
+            }
+            tankKept += reached ? 1 : 0;
+        }
+    }
+    ASSERT_EQ(s.wallCount.size(), 2u);
+    // Among those left out, by hand: the floor's three layers at x = 0.005 .. 0.465 (47 a
+    // layer), 0.11 m below the bed's top and at least hypot(0.04, 0.01) from the open corner
+    // (0.505, 0.005).
+    EXPECT_EQ(s.wallCount[0], tankKept) << log.str();
+    EXPECT_GE(992 - s.wallCount[0], 3u * 47u) << log.str();
+    // The bed's layers: the points inside the bed within 3 dp of its top or its right face,
+    // inside the tank: 47 x 3 along the top (x 0.005..0.465) and 10 x 3 along the right face
+    // (y 0.005..0.095), every one within 3 dp of open points.
+    EXPECT_EQ(s.wallCount[1], 47u * 3u + 10u * 3u) << log.str();
+    EXPECT_NE(log.str().find(std::to_string(992 - tankKept) + " more left out"), std::string::npos)
+        << log.str();
+    // A run sees the same pairs: the water and every fluid-reachable wall are there.
+    EXPECT_EQ(s.phaseCount[0], 1200u - 40u * 10u); // the column less its part in the bed
+    EXPECT_EQ(s.total, s.wallCount[0] + s.wallCount[1] + s.phaseCount[0]);
 }
 
 TEST(CreateParticles, StlRegionAndInvertedObstacle)
@@ -532,7 +597,8 @@ TEST(CreateParticles, DryGranularCaseLeavesTheFirstLiquidPhaseEmpty)
     ASSERT_EQ(s.phaseCount.size(), 2u);
     EXPECT_EQ(s.phaseCount[0], 0u);
     EXPECT_EQ(s.phaseCount[1], 200u);
-    EXPECT_NE(log.str().find("phase water: no particle (the pore water"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("phase water: no particle (the pore water"), std::string::npos)
+        << log.str();
     const sphCase::SphCloudData cloud = sphCase::readSphCloud(c / "0", "sph");
     const std::vector<double> pressure =
         FoamListReader(c / "0" / "lagrangian" / "sph" / "p").readScalarList();

@@ -218,8 +218,15 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
     }
     log << "\n" << spec.log;
 
+    // A fluid particle reaches the walls within its support 2h; it may come up to about dp
+    // closer to them than the lattice's open points (the wall layers' spacing), hence + dp.
+    // (Not with a periodic axis: the lattice scan does not wrap, and a wall's only open
+    // neighbours may lie across the periodic boundary.)
+    const bool periodic =
+        c.settings.periodic[0] || c.settings.periodic[1] || c.settings.periodic[2];
+    const double wallReach = periodic ? 0.0 : 2 * c.parameters.coefh * spec.dp + spec.dp;
     const GeneratedParticles g =
-        generateParticles(spec, lattice, domain, mesh.get(), locator.get());
+        generateParticles(spec, lattice, domain, mesh.get(), locator.get(), wallReach);
 
     // Every phase of sphProperties must have particles, except the first liquid when a sediment
     // phase has some: it is then only the pore water and the walls' equation of state of the
@@ -344,7 +351,13 @@ CreateSummary createParticles(const fs::path& caseDirIn, std::ostream& log, bool
         sum.wallNames.push_back(spec.walls[w].name);
         sum.wallCount.push_back(g.wallCount[w]);
         log << "    wall " << spec.walls[w].name << " (" << spec.walls[w].type << ", "
-            << spec.walls[w].layers << " layers): " << g.wallCount[w] << "\n";
+            << spec.walls[w].layers << " layers): " << g.wallCount[w];
+        if (g.wallUnreachable[w] > 0)
+        {
+            log << " (" << g.wallUnreachable[w] << " more left out: no fluid can come within "
+                << wallReach << " m, 2h + dp, of them)";
+        }
+        log << "\n";
     }
     for (std::size_t r = 0; r < hs.surface.size(); ++r)
     {

@@ -6,6 +6,7 @@
 #include "surface/SurfaceDistance.H"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -71,7 +72,7 @@ Point shapeSurfacePoint(const geometry::Shape& shape, const Point& x, double d, 
 
 GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::Lattice& lattice,
                                      const BoundBox& domain, const PolyMesh* mesh,
-                                     const CellLocator* locator)
+                                     const CellLocator* locator, double wallReach)
 {
     const std::size_t n = lattice.size();
     const double dp = lattice.dp();
@@ -197,6 +198,64 @@ GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::
             throw FatalIOError("wall " + wall.name + " has no particle in the domain " +
                                    boxText(domain) + " at dp = " + std::to_string(dp),
                                wall.file, wall.line, wall.name);
+        }
+    }
+
+    // 2b. walls out of every fluid particle's reach: a wall particle no lattice point open to
+    // the fluid (free, inside the mesh when there is one) comes within wallReach of can never
+    // enter a fluid particle's support (the fluid fills and flows through open points only, and
+    // wall-wall pairs have no terms), e.g. a flume's floor under a fixed bed built on it.  Such
+    // particles would cost a place in every sort and every pass for nothing: marked solid.
+    out.wallUnreachable.assign(spec.walls.size(), 0);
+    if (wallReach > 0)
+    {
+        const std::array<std::size_t, 3> counts = lattice.counts();
+        const int steps = int(std::ceil(wallReach / dp - 1e-9));
+        const auto open = [&](std::size_t i)
+        { return mark[i] == markFree && (!locator || cells[i] >= 0); };
+        const auto reachesOpenPoint = [&](std::size_t i)
+        {
+            const std::array<std::size_t, 3> c = lattice.ijk(i);
+            int lo[3], hi[3];
+            for (int k = 0; k < 3; ++k)
+            {
+                const int span = k == skip ? 0 : steps;
+                lo[k] = std::max(0, int(c[k]) - span);
+                hi[k] = std::min(int(counts[k]) - 1, int(c[k]) + span);
+            }
+            const double reach2 = (wallReach / dp) * (wallReach / dp) * (1 + 1e-9);
+            for (int a = lo[0]; a <= hi[0]; ++a)
+            {
+                for (int b = lo[1]; b <= hi[1]; ++b)
+                {
+                    for (int e = lo[2]; e <= hi[2]; ++e)
+                    {
+                        const double da = a - int(c[0]), db = b - int(c[1]), de = e - int(c[2]);
+                        if (da * da + db * db + de * de <= reach2 &&
+                            open(lattice.index(std::size_t(a), std::size_t(b), std::size_t(e))))
+                        {
+                            return true;
+                        }
+                    }
+                }
+            }
+            return false;
+        };
+        std::vector<std::size_t> unreachable;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (mark[i] >= 0 && !reachesOpenPoint(i))
+            {
+                unreachable.push_back(i);
+            }
+        }
+        // Marked after the scan, so that the order of the walls does not matter.
+        for (std::size_t i : unreachable)
+        {
+            const auto w = std::size_t(mark[i]);
+            ++out.wallUnreachable[w];
+            --out.wallCount[w];
+            mark[i] = markSolid;
         }
     }
 

@@ -5,6 +5,9 @@
 //      polyMeshPatches: the points inside the mesh within layers*dp of the patches;
 //      shapes: the points on the solid side within layers*dp of the surface; the points deeper
 //      in the solid are marked solid (no fluid there);
+//   2b. with wallReach > 0, the wall particles farther than wallReach from every lattice
+//      point open to the fluid (not wall, not solid, inside the mesh) are left out: no fluid
+//      particle can come within its support of them (wallUnreachable counts them);
 //   3. regions, in order (a later region overrides an earlier one, as in setFields): the points
 //      inside the region, inside the mesh (when there is one), not wall and not solid.  The
 //      region points that fell on walls or solids are counted (fluid overlapping walls) and the
@@ -47,6 +50,7 @@ struct GeneratedParticles
     std::vector<std::size_t> regionInSolids; // ... in a wall shape's solid
     std::vector<std::size_t> regionOutsideMesh;
     std::vector<std::size_t> wallCount;
+    std::vector<std::size_t> wallUnreachable; // left out: beyond wallReach of any open point
 
     std::size_t size() const { return position.size(); }
 };
@@ -55,6 +59,6 @@ struct GeneratedParticles
 // does not intersect the domain or ends with no particle, or a wall with no particle.
 GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::Lattice& lattice,
                                      const BoundBox& domain, const PolyMesh* mesh,
-                                     const CellLocator* locator);
+                                     const CellLocator* locator, double wallReach = 0);
 
 } // namespace scour::particles
