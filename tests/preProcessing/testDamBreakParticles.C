@@ -89,8 +89,15 @@ TEST(DamBreakParticles, WallLayersWaterColumnHydrostaticsAndFoamToVTK)
     const double a = 0.1461 - 3 * dp, b = 0.292 - 3 * dp;
     EXPECT_NEAR(double(s.phaseCount[0]), a * b / (dp * dp), (a + b) / dp + 1);
     // The 29 x 58 lattice points of the setFields box less the 26 x 55 water particles fall on
-    // the wall layers: reported as fluid overlapping walls.
-    EXPECT_NE(log.str().find("fluid overlapping walls: " + std::to_string(29 * 58 - 26 * 55)),
+    // the wall layers: reported as fluid overlapping walls, but for the corner point
+    // (dp/2, dp/2), which sphCreateParticles leaves out of the walls (the nearest point open to
+    // the fluid, (3.5 dp, 3.5 dp), is 4.24 dp away, beyond 2h + dp = 4 dp): inside wall solids.
+    EXPECT_NE(log.str().find("fluid overlapping walls: " + std::to_string(29 * 58 - 26 * 55 - 1) +
+                             " of its lattice points are wall particles, 1 inside wall solids"),
+              std::string::npos);
+    // Such corners of the wall layers (the tank's and the obstacle's foot's, where two walls
+    // meet at a right angle on the fluid's side): three on this lattice.
+    EXPECT_NE(log.str().find("(3 more left out: no fluid can come within 0.02 m"),
               std::string::npos);
 
     const PolyMesh mesh(c / "constant" / "polyMesh");
