@@ -707,7 +707,9 @@ sph::CellSizeMode autoCellSize(const std::string& device)
     // beyond the support and filters candidates in SIMD batches, so 27 cells of 2h beat 125 of
     // h there (106.5 against 116.8 ms a step, docs/performance.md, session 15); a GPU warp pays
     // for every candidate of its lanes' union, about 420 of them with cells of h against 730
-    // with cells of 2h at coefh 1.5 (docs/performance.md, session 16).
+    // with cells of 2h at coefh 1.5 (modelled -9% single phase, -15% with the sediment,
+    // bench/warpIssueModel, session 15; cells of h are also what the GPU benchmarks measured
+    // at coefh 2).  Not yet measured on a GPU at coefh 1.5 (docs/performance.md, session 16).
     return device == "cuda" ? sph::CellSizeMode::H : sph::CellSizeMode::TwoH;
 }
 
