@@ -575,6 +575,10 @@ void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string
     lastGoodEvery_ = std::uint64_t(s.lastGoodEvery > 0            ? s.lastGoodEvery
                                    : device == "cuda" || parallel ? 100
                                                                   : 1);
+    lastGoodAdaptive_ = s.lastGoodEvery == 0 && (device == "cuda" || parallel);
+    nextLastGoodStep_ = steps_ + lastGoodEvery_;
+    lastCopyStep_ = steps_;
+    lastCopyEnd_ = std::chrono::steady_clock::now();
     startSteps_ = steps_;
     enclosure_ = std::make_unique<sph::WallEnclosure>(initial, p);
     facts_.dtAtRest = dn.dtEstimate;
@@ -602,7 +606,9 @@ void SphRun::setUpFaultChecks(const sph::ParticleSet& initial, const std::string
     {
         log_ << "off (dtFixed)";
     }
-    log_ << "; last good state kept every " << lastGoodEvery_ << " steps; wall escape check ";
+    log_ << "; last good state kept every " << lastGoodEvery_ << " steps"
+         << (lastGoodAdaptive_ ? " or more (its copies at most 1% of the run's time)" : "")
+         << "; wall escape check ";
     if (enclosure_->active())
     {
         log_ << "on";
@@ -695,9 +701,28 @@ void SphRun::checkStep(const std::vector<sph::ExcludedParticle>& excluded, doubl
         }
         stopOnFault(sph::FaultKind::dtCollapse, 0, fastest, dt, endOfStep);
     }
-    if ((steps_ + 1 - startSteps_) % lastGoodEvery_ == 0)
+    if (steps_ + 1 >= nextLastGoodStep_)
     {
+        const auto start = std::chrono::steady_clock::now();
         current_ = engine_->particles();
+        const auto end = std::chrono::steady_clock::now();
+        std::uint64_t every = lastGoodEvery_;
+        if (lastGoodAdaptive_ && steps_ + 1 > lastCopyStep_ &&
+            lastCopyEnd_ != std::chrono::steady_clock::time_point{})
+        {
+            // The steps' own time since the last copy, against this copy's.
+            const double copy = std::chrono::duration<double>(end - start).count();
+            const double stepping = std::chrono::duration<double>(start - lastCopyEnd_).count() /
+                                    double(steps_ + 1 - lastCopyStep_);
+            if (stepping > 0)
+            {
+                every =
+                    std::max(every, std::uint64_t(std::ceil(copy / (lastGoodShare * stepping))));
+            }
+        }
+        lastCopyStep_ = steps_ + 1;
+        lastCopyEnd_ = end;
+        nextLastGoodStep_ = steps_ + 1 + every;
     }
     if (current_ && enclosure_->active())
     {

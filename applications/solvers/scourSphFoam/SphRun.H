@@ -16,6 +16,7 @@
 
 #include <RunClocks.H>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -131,6 +132,14 @@ private:
     bool stopOnLimits_ = false; // sphDict limits { action stop; }
     double dtFloor_ = 0;        // 0: no floor (dtFixed)
     std::uint64_t lastGoodEvery_ = 1;
+    // Without limits { lastGoodEvery N; } on a GPU or parallel run: the copies are spaced so
+    // that they take at most lastGoodShare of the run's time (a full download: about 0.55 s at
+    // 3.5 M particles on an H100's host, 5.5 ms a step at every 100; docs/performance.md).
+    bool lastGoodAdaptive_ = false;
+    static constexpr double lastGoodShare = 0.01;
+    std::uint64_t nextLastGoodStep_ = 1; // the step count (steps_ + 1) of the next copy
+    std::uint64_t lastCopyStep_ = 0;     // ... and of the last one
+    std::chrono::steady_clock::time_point lastCopyEnd_{};
     std::uint64_t startSteps_ = 0; // steps_ at the start of this run
     std::unique_ptr<sph::WallEnclosure> enclosure_;
     std::set<std::uint32_t> escapeReported_;  // under action exclude: warned once per particle
