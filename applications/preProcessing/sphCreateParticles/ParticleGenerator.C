@@ -211,6 +211,7 @@ GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::
     {
         const std::array<std::size_t, 3> counts = lattice.counts();
         const int steps = int(std::ceil(wallReach / dp - 1e-9));
+        const double reach2 = (wallReach / dp) * (wallReach / dp) * (1 + 1e-9); // lattice units
         const auto open = [&](std::size_t i)
         { return mark[i] == markFree && (!locator || cells[i] >= 0); };
         const auto reachesOpenPoint = [&](std::size_t i)
@@ -223,7 +224,6 @@ GeneratedParticles generateParticles(const ParticlesSpec& spec, const geometry::
                 lo[k] = std::max(0, int(c[k]) - span);
                 hi[k] = std::min(int(counts[k]) - 1, int(c[k]) + span);
             }
-            const double reach2 = (wallReach / dp) * (wallReach / dp) * (1 + 1e-9);
             for (int a = lo[0]; a <= hi[0]; ++a)
             {
                 for (int b = lo[1]; b <= hi[1]; ++b)

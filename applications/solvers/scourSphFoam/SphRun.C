@@ -707,10 +707,9 @@ void SphRun::checkStep(const std::vector<sph::ExcludedParticle>& excluded, doubl
         current_ = engine_->particles();
         const auto end = std::chrono::steady_clock::now();
         std::uint64_t every = lastGoodEvery_;
-        if (lastGoodAdaptive_ && steps_ + 1 > lastCopyStep_ &&
-            lastCopyEnd_ != std::chrono::steady_clock::time_point{})
+        if (lastGoodAdaptive_)
         {
-            // The steps' own time since the last copy, against this copy's.
+            // The steps' own time since the last copy (or the set-up), against this copy's.
             const double copy = std::chrono::duration<double>(end - start).count();
             const double stepping = std::chrono::duration<double>(start - lastCopyEnd_).count() /
                                     double(steps_ + 1 - lastCopyStep_);

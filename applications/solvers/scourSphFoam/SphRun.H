@@ -83,7 +83,7 @@ private:
     // counted: time_ and steps_ are still those before it): values not finite, exclusions under
     // limits { action stop; }, the time step against dtFloor, particles escaped through the
     // walls; a fault writes the last good state and throws the report.  rememberGoodState
-    // keeps the state after a good step (every lastGoodEvery steps).
+    // keeps the state after a good step (every lastGoodEvery steps, or more: lastGoodAdaptive_).
     // parallel: a copy of the particles is a gather to rank 0 (-parallel).
     void setUpFaultChecks(const sph::ParticleSet& initial, const std::string& device,
                           bool parallel);
